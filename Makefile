@@ -1,0 +1,65 @@
+# telenano — the two commands of the README, and a few helpers.
+#   make run    install missing Debian packages, build, start the main job
+#   make test   install missing Debian packages, build, run the whole test suite
+# Both are idempotent: packages are installed only when missing and the build
+# is incremental.
+
+BUILD   ?= build
+JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_BUILD_TYPE ?= RelWithDebInfo
+SUDO    := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
+
+# Debian 12 packages needed to build, test and run (see docs/building.md).
+PACKAGES := build-essential cmake pkg-config git \
+  libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev \
+  libosmesa6-dev libegl-dev libgl-dev libglfw3-dev libimgui-dev libstb-dev python3-glad \
+  libopencv-dev libassimp-dev \
+  xvfb xauth gwyddion
+# Extra packages for `make fuzz` only.
+FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
+
+.PHONY: all deps build run test demo fuzz bench clean
+
+all: build
+
+# Install only what dpkg says is missing; no network is touched otherwise.
+define install_missing
+	@missing=""; for p in $(1); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'install ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "telenano: installing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update -q && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$missing; \
+	fi
+endef
+
+deps:
+	$(call install_missing,$(PACKAGES))
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(CMAKE_BUILD_TYPE)
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+# The main job: the desktop app when there is a display, the headless demo
+# otherwise (the binary itself decides and says which).
+run: build
+	./$(BUILD)/bin/telenano
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	./$(BUILD)/bin/telenano bench
+
+fuzz: deps
+	$(call install_missing,$(FUZZ_PACKAGES))
+	cmake -S . -B $(BUILD)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTELENANO_FUZZ=ON \
+	  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DBUILD_TESTING=OFF -DTELENANO_BENCH=OFF
+	cmake --build $(BUILD)-fuzz -j $(JOBS) --target fuzz_all
+	./tests/fuzz/run-smoke.sh $(BUILD)-fuzz
+
+clean:
+	rm -rf $(BUILD) $(BUILD)-fuzz

@@ -1,0 +1,15 @@
+# app: the `telenano` command line and (later) the desktop app. It wires the
+# modules; OpenCV and assimp are used here, at the edge, and nowhere below.
+file(GLOB TELENANO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM TELENANO_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(telenano_app STATIC ${TELENANO_APP_SOURCES})
+target_link_libraries(telenano_app PUBLIC telenano_physics telenano_io PRIVATE telenano_warnings)
+target_compile_definitions(telenano_app PRIVATE TELENANO_VERSION="${PROJECT_VERSION}")
+foreach(optional_module telenano_haptics telenano_render)
+  if(TARGET ${optional_module})
+    target_link_libraries(telenano_app PUBLIC ${optional_module})
+  endif()
+endforeach()
+
+add_executable(telenano main.cpp)
+target_link_libraries(telenano PRIVATE telenano_app telenano_warnings)

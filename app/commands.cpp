@@ -1,0 +1,23 @@
+#include "app/commands.hpp"
+
+#include <iostream>
+
+#include "app/cli_args.hpp"
+
+namespace telenano::app {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = {
+      {"version", cmd_version, "print the version"},
+  };
+  return table;
+}
+
+int cmd_version(const Argv& argv) {
+  Args args("telenano version", "", "Print the telenano version as JSON.");
+  if (!args.parse(argv)) return 0;
+  std::cout << "{\"version\": \"" TELENANO_VERSION "\"}\n";
+  return 0;
+}
+
+}  // namespace telenano::app

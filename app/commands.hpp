@@ -1,0 +1,25 @@
+// The telenano subcommands. Each lives in its own cmd_<name>.cpp, takes the
+// arguments after its name and returns the process exit code:
+//   0 success, 2 bad input (usage, parameter or file; one line on stderr),
+//   1 an internal error.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace telenano::app {
+
+using Argv = std::vector<std::string>;
+
+struct Command {
+  const char* name;
+  int (*run)(const Argv& args);
+  const char* summary;
+};
+
+// The table main() dispatches on, in the order `telenano --help` lists them.
+const std::vector<Command>& commands();
+
+int cmd_version(const Argv& args);
+
+}  // namespace telenano::app
