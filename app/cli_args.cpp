@@ -66,7 +66,7 @@ const Args::Spec* Args::spec(const std::string& name) const {
 }
 
 void Args::fail(const std::string& why) const {
-  throw InputError(command_ + ": " + why + " (see " + command_ + " --help)");
+  throw InputError(why + " (see " + command_ + " --help)");
 }
 
 bool Args::parse(const std::vector<std::string>& argv) {

@@ -8,6 +8,7 @@ namespace telenano::app {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
+      {"bench", cmd_bench, "run the speed benchmarks (JSON figures)"},
       {"version", cmd_version, "print the version"},
   };
   return table;

@@ -21,5 +21,6 @@ struct Command {
 const std::vector<Command>& commands();
 
 int cmd_version(const Argv& args);
+int cmd_bench(const Argv& args);
 
 }  // namespace telenano::app

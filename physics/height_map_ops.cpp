@@ -142,7 +142,7 @@ HeightMap resample_bilinear(const HeightMap& map, int new_xres, int new_yres) {
 std::vector<ProfilePoint> line_profile(const HeightMap& map, double x0, double y0, double x1, double y1,
                                        int samples) {
   if (samples < 2) throw InputError("line profile: need at least 2 samples");
-  std::vector<ProfilePoint> pts(std::size_t(samples));
+  std::vector<ProfilePoint> pts(static_cast<std::size_t>(samples));
   const double length = std::hypot(x1 - x0, y1 - y0);
   for (int i = 0; i < samples; ++i) {
     const double t = double(i) / double(samples - 1);
