@@ -4,7 +4,9 @@ file(GLOB TELENANO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 list(REMOVE_ITEM TELENANO_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(telenano_app STATIC ${TELENANO_APP_SOURCES})
 target_link_libraries(telenano_app PUBLIC telenano_physics telenano_io PRIVATE telenano_warnings)
-target_compile_definitions(telenano_app PRIVATE TELENANO_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(telenano_app PRIVATE TELENANO_VERSION="${PROJECT_VERSION}"
+  TELENANO_ASSETS_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/assets"
+  TELENANO_SHADERS_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/shaders")
 foreach(optional_module telenano_haptics telenano_render)
   if(TARGET ${optional_module})
     target_link_libraries(telenano_app PUBLIC ${optional_module})
