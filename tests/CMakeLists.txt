@@ -17,7 +17,7 @@ function(telenano_test_dir module)
     TELENANO_SHARED_DIR="${TELENANO_SHARED_DIR}"
     TELENANO_BINARY="$<TARGET_FILE:telenano>")
   gtest_discover_tests(test_${module} DISCOVERY_MODE PRE_TEST
-    WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES LABELS ${module})
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endfunction()
 
 telenano_test_dir(physics telenano_physics)
