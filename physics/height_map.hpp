@@ -51,6 +51,9 @@ struct AfmFile {
   std::string path;
   std::string format;  // "gwy", "gsf", "txt", ..., or the Gwyddion name for imports
   std::vector<HeightMap> channels;
+  // What a reader noticed but did not refuse (NaN/Inf samples, ...): one line
+  // each, naming the channel and the byte offset. The CLI prints them on stderr.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace telenano::physics

@@ -1,0 +1,69 @@
+#include "physics/io/byte_writer.hpp"
+
+#include <bit>
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+
+namespace telenano::io {
+
+void ByteWriter::u32(std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) bytes_.push_back(std::uint8_t(v >> (8 * k)));
+}
+
+void ByteWriter::f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
+
+void ByteWriter::f64(double v) {
+  const auto bits = std::bit_cast<std::uint64_t>(v);
+  for (int k = 0; k < 8; ++k) bytes_.push_back(std::uint8_t(bits >> (8 * k)));
+}
+
+void ByteWriter::f64_array(std::span<const double> values) {
+  const std::size_t at = bytes_.size();
+  bytes_.resize(at + values.size() * 8);
+  if constexpr (std::endian::native == std::endian::little) {
+    if (!values.empty()) std::memcpy(bytes_.data() + at, values.data(), values.size() * 8);
+  } else {
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      const auto bits = std::bit_cast<std::uint64_t>(values[k]);
+      for (int b = 0; b < 8; ++b) bytes_[at + 8 * k + std::size_t(b)] = std::uint8_t(bits >> (8 * b));
+    }
+  }
+}
+
+void ByteWriter::f32_array(std::span<const double> values) {
+  bytes_.reserve(bytes_.size() + values.size() * 4);
+  for (double v : values) {
+    // A double beyond float's range would be undefined to convert: saturate.
+    const double clamped = std::isfinite(v) ? std::fmax(-double(FLT_MAX), std::fmin(double(FLT_MAX), v)) : v;
+    f32(static_cast<float>(clamped));
+  }
+}
+
+void ByteWriter::raw(std::string_view s) {
+  // resize + memcpy: GCC 12 misreports vector::insert after reserve (stringop-overflow).
+  const std::size_t at = bytes_.size();
+  bytes_.resize(at + s.size());
+  if (!s.empty()) std::memcpy(bytes_.data() + at, s.data(), s.size());
+}
+
+void ByteWriter::cstring(std::string_view s) {
+  for (char ch : s)
+    if (ch != '\0') bytes_.push_back(static_cast<std::uint8_t>(ch));
+  bytes_.push_back(0);
+}
+
+std::size_t ByteWriter::begin_size() {
+  const std::size_t pos = bytes_.size();
+  u32(0);
+  return pos;
+}
+
+bool ByteWriter::end_size(std::size_t pos) {
+  const std::size_t size = bytes_.size() - pos - 4;
+  if (size > 0xFFFFFFFFu) return false;
+  for (int k = 0; k < 4; ++k) bytes_[pos + std::size_t(k)] = std::uint8_t(size >> (8 * k));
+  return true;
+}
+
+}  // namespace telenano::io

@@ -1,0 +1,38 @@
+// ByteWriter: little-endian output buffer for the binary writers, with
+// size fields that are filled in when the object they measure is complete.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace telenano::io {
+
+class ByteWriter {
+ public:
+  void u8(std::uint8_t v) { bytes_.push_back(v); }
+  void u32(std::uint32_t v);
+  void i32(std::int32_t v) { u32(static_cast<std::uint32_t>(v)); }
+  void f32(float v);
+  void f64(double v);
+  void f64_array(std::span<const double> values);
+  void f32_array(std::span<const double> values);  // saturating to ±FLT_MAX
+  void raw(std::string_view s);
+  void cstring(std::string_view s);  // s without NUL bytes, then one NUL
+
+  // Reserve a u32 size field; returns its position.
+  std::size_t begin_size();
+  // Fill the size field at `pos` with the bytes written since it. False when
+  // that exceeds 2^32 - 1.
+  bool end_size(std::size_t pos);
+
+  void reserve(std::size_t n) { bytes_.reserve(n); }
+  std::size_t size() const { return bytes_.size(); }
+  std::vector<std::uint8_t>& bytes() { return bytes_; }
+
+ private:
+  std::vector<std::uint8_t> bytes_;
+};
+
+}  // namespace telenano::io

@@ -1,0 +1,67 @@
+#include "physics/io/file_bytes.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+
+#include "physics/error.hpp"
+
+namespace telenano::io {
+
+namespace {
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
+}  // namespace
+
+std::vector<std::uint8_t> read_file_bytes(const std::string& path, std::uint64_t max_bytes) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw FileError(path, "cannot open: " + std::string(ec ? ec.message() : "no such file"));
+  if (std::filesystem::is_directory(status)) throw FileError(path, "is a directory, not a file");
+  FilePtr file(std::fopen(path.c_str(), "rb"));
+  if (!file) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
+  // Regular files: take the size first; other files (pipes) are read in chunks.
+  std::vector<std::uint8_t> bytes;
+  if (std::filesystem::is_regular_file(status)) {
+    const std::uint64_t size = std::filesystem::file_size(path, ec);
+    if (ec) throw FileError(path, "cannot get its size: " + ec.message());
+    if (size > max_bytes)
+      throw FileError(path, "file of " + std::to_string(size) + " bytes is larger than the " +
+                                std::to_string(max_bytes) + "-byte limit");
+    bytes.resize(std::size_t(size));
+    const std::size_t got = bytes.empty() ? 0 : std::fread(bytes.data(), 1, bytes.size(), file.get());
+    if (got != bytes.size()) throw FileError(path, got, "read failed (file shrank while reading?)");
+    return bytes;
+  }
+  std::uint8_t chunk[1 << 16];
+  for (;;) {
+    const std::size_t got = std::fread(chunk, 1, sizeof chunk, file.get());
+    if (got == 0) break;
+    if (bytes.size() + got > max_bytes) throw FileError(path, bytes.size(), "input larger than the size limit");
+    bytes.insert(bytes.end(), chunk, chunk + got);
+  }
+  if (std::ferror(file.get())) throw FileError(path, bytes.size(), "read failed");
+  return bytes;
+}
+
+void write_file_bytes(const std::string& path, std::span<const std::uint8_t> bytes) {
+  FilePtr file(std::fopen(path.c_str(), "wb"));
+  if (!file) throw FileError(path, std::string("cannot open for writing: ") + std::strerror(errno));
+  if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size())
+    throw FileError(path, std::string("write failed: ") + std::strerror(errno));
+  if (std::fclose(file.release()) != 0) throw FileError(path, std::string("write failed: ") + std::strerror(errno));
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& ch : ext)
+    if (ch >= 'A' && ch <= 'Z') ch = char(ch - 'A' + 'a');
+  return ext;
+}
+
+}  // namespace telenano::io

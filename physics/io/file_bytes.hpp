@@ -1,0 +1,28 @@
+// Whole-file reads and writes for the format readers and writers. Readers
+// take the file as one buffer so that every declared size can be checked
+// against the real length before anything is allocated from it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace telenano::io {
+
+// Largest file a reader accepts (4 GiB: a .gwy cannot be larger, and 2^28
+// double samples take 2 GiB).
+inline constexpr std::uint64_t kMaxFileBytes = std::uint64_t(1) << 32;
+
+// The file's bytes; telenano::FileError when it cannot be opened or read, is
+// a directory, or is larger than max_bytes.
+std::vector<std::uint8_t> read_file_bytes(const std::string& path, std::uint64_t max_bytes = kMaxFileBytes);
+
+// Write `bytes` to `path` (replacing it); telenano::FileError on failure.
+void write_file_bytes(const std::string& path, std::span<const std::uint8_t> bytes);
+
+// Lower-case extension with its dot (".gwy", ".tiff"); "" when there is none.
+std::string lower_extension(const std::string& path);
+
+}  // namespace telenano::io

@@ -1,0 +1,103 @@
+// Writer for Gwyddion native files (GWYP; layout in gwy.hpp). Each channel
+// becomes /N/data (GwyDataField), /N/data/title and, when it has metadata,
+// /N/meta (a GwyContainer of strings) - what Gwyddion itself writes.
+#include "physics/error.hpp"
+#include "physics/io/byte_writer.hpp"
+#include "physics/io/file_bytes.hpp"
+#include "physics/io/gwy.hpp"
+
+namespace telenano::io {
+
+namespace {
+
+class GwyWriter {
+ public:
+  std::vector<std::uint8_t> write(std::span<const physics::HeightMap> channels) {
+    std::size_t total = 64;
+    for (const auto& map : channels) total += map.data.size() * 8 + 512;
+    w_.reserve(total);
+    w_.raw("GWYP");
+    const std::size_t top = begin_object("GwyContainer");
+    for (std::size_t id = 0; id < channels.size(); ++id) {
+      const physics::HeightMap& map = channels[id];
+      const std::string key = "/" + std::to_string(id);
+      component(key + "/data", 'o');
+      data_field(map);
+      component(key + "/data/title", 's');
+      w_.cstring(map.title);
+      if (!map.metadata.empty()) {
+        component(key + "/meta", 'o');
+        const std::size_t meta = begin_object("GwyContainer");
+        for (const auto& [name, value] : map.metadata) {
+          if (name.empty()) continue;
+          component(name, 's');
+          w_.cstring(value);
+        }
+        end_object(meta);
+      }
+    }
+    end_object(top);
+    return std::move(w_.bytes());
+  }
+
+ private:
+  ByteWriter w_;
+
+  void component(std::string_view name, char type) {
+    w_.cstring(name);
+    w_.u8(std::uint8_t(type));
+  }
+  std::size_t begin_object(std::string_view type_name) {
+    w_.cstring(type_name);
+    return w_.begin_size();
+  }
+  void end_object(std::size_t size_pos) {
+    if (!w_.end_size(size_pos)) throw InputError("gwy: the data exceed the 4 GiB a .gwy object can hold");
+  }
+  void si_unit(std::string_view name, const std::string& unit) {
+    component(name, 'o');
+    const std::size_t obj = begin_object("GwySIUnit");
+    component("unitstr", 's');
+    w_.cstring(unit);
+    end_object(obj);
+  }
+  void data_field(const physics::HeightMap& map) {
+    const std::size_t obj = begin_object("GwyDataField");
+    component("xres", 'i');
+    w_.i32(map.xres);
+    component("yres", 'i');
+    w_.i32(map.yres);
+    component("xreal", 'd');
+    w_.f64(map.xreal_m);
+    component("yreal", 'd');
+    w_.f64(map.yreal_m);
+    component("xoff", 'd');
+    w_.f64(map.xoff_m);
+    component("yoff", 'd');
+    w_.f64(map.yoff_m);
+    si_unit("si_unit_xy", map.xy_unit);
+    si_unit("si_unit_z", map.z_unit);
+    component("data", 'D');
+    w_.u32(std::uint32_t(map.data.size()));
+    w_.f64_array(map.data);
+    end_object(obj);
+  }
+};
+
+}  // namespace
+
+std::vector<std::uint8_t> gwy_bytes(std::span<const physics::HeightMap> channels) {
+  if (channels.empty()) throw InputError("gwy: nothing to write (no channels)");
+  for (const auto& map : channels) map.validate();
+  return GwyWriter().write(channels);
+}
+
+void write_gwy(const physics::AfmFile& file, const std::string& path) {
+  write_file_bytes(path, gwy_bytes(file.channels));
+}
+
+void write_gwy(const physics::HeightMap& map, const std::string& path) {
+  write_file_bytes(path, gwy_bytes(std::span(&map, 1)));
+}
+
+}  // namespace telenano::io
