@@ -4,10 +4,12 @@
 namespace telenano::app {
 
 json::Value bench_height_map_ops(const BenchOptions& options);
+json::Value bench_dilation(const BenchOptions& options);
 
 const std::vector<Benchmark>& benchmarks() {
   static const std::vector<Benchmark> table = {
       {"heightmap", "plane levelling and bilinear resampling of a 1024x1024 map", bench_height_map_ops},
+      {"dilation", "exact tip dilation of a 1024x1024 particles sample (30 nm sphere, cones)", bench_dilation},
   };
   return table;
 }

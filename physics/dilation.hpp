@@ -1,0 +1,22 @@
+// Exact tip–sample dilation: the image an ideal AFM tip records over a known
+// surface, I(p) = max_v [S(p + v) − T(v)] (ERRATA.md "AFM imaging",
+// Villarrubia 1997). The maximum runs over every pixel offset v of the tip's
+// footprint, with T evaluated exactly at that offset; samples outside the map
+// are not known and take no part. The result equals the brute-force maximum
+// bit for bit; the search is only pruned where it provably cannot win.
+#pragma once
+
+#include "physics/height_map.hpp"
+#include "physics/height_map_ops.hpp"
+#include "physics/tip_shape.hpp"
+
+namespace telenano::physics {
+
+// `known_plane`: a plane the surface contains (a sample's tilt). It is taken
+// out and handled exactly by shearing the tip, T'(v) = T(v) − plane slope·v,
+// which keeps the search bounds tight. The result does not depend on it
+// (beyond rounding in the last bits). Throws telenano::InputError for a
+// non-finite surface or an invalid tip.
+HeightMap dilate(const HeightMap& surface, const TipShape& tip, const Plane& known_plane = {});
+
+}  // namespace telenano::physics
