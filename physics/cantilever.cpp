@@ -5,12 +5,12 @@
 
 namespace telenano::physics {
 
-double effective_mass_kg(const CantileverParams& p) {
+double effective_mass_kg(const CantileverMode& p) {
   const double w = 2.0 * std::numbers::pi * p.resonance_Hz;
   return p.stiffness_N_per_m / (w * w);
 }
 
-double damping_N_s_per_m(const CantileverParams& p) {
+double damping_N_s_per_m(const CantileverMode& p) {
   const double b_c = std::numbers::pi * p.resonance_Hz / p.quality_factor;  // Eq. 3.6
   return 2.0 * effective_mass_kg(p) * b_c;
 }

@@ -16,8 +16,10 @@
 
 namespace telenano::physics {
 
-// The normal (z) mode of the cantilever.
-struct CantileverParams {
+// The normal (z) bending mode of the cantilever (named apart from the
+// parameter-file group physics::CantileverParams, which carries these and
+// the geometry).
+struct CantileverMode {
   double stiffness_N_per_m = 8.0;    // k_c
   double resonance_Hz = 150e3;       // f_r (100–400 kHz for the PSI piezolevers)
   double quality_factor = 100.0;     // Q_c in air
@@ -32,11 +34,11 @@ struct CantileverGeometry {
 };
 
 // m_c* = k_c / (4π² f_r²)  (Sec. 3.4.1; ERRATA for Sec. 7.3.3).
-double effective_mass_kg(const CantileverParams& p);
+double effective_mass_kg(const CantileverMode& p);
 // 2 m_c* b_c with b_c = π f_r / Q_c (Eq. 3.6): the coefficient of ζ̇.
-double damping_N_s_per_m(const CantileverParams& p);
+double damping_N_s_per_m(const CantileverMode& p);
 // The natural period 1 / f_r.
-inline double period_s(const CantileverParams& p) { return 1.0 / p.resonance_Hz; }
+inline double period_s(const CantileverMode& p) { return 1.0 / p.resonance_Hz; }
 
 // c1, c2, c3 of Eq. 3.3.
 struct ComplianceCoefficients {

@@ -18,7 +18,7 @@ bool finite(double x) { return std::isfinite(x); }
 
 }  // namespace
 
-CantileverDynamics::CantileverDynamics(const CantileverParams& p)
+CantileverDynamics::CantileverDynamics(const CantileverMode& p)
     : params_(p),
       mass_kg_(effective_mass_kg(p)),
       damping_(physics::damping_N_s_per_m(p)),

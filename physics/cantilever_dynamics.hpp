@@ -73,9 +73,9 @@ struct EquilibriumReport {
 
 class CantileverDynamics {
  public:
-  explicit CantileverDynamics(const CantileverParams& p);
+  explicit CantileverDynamics(const CantileverMode& p);
 
-  const CantileverParams& params() const { return params_; }
+  const CantileverMode& params() const { return params_; }
   double mass_kg() const { return mass_kg_; }
   double damping_N_s_per_m() const { return damping_; }
 
@@ -94,7 +94,7 @@ class CantileverDynamics {
   double stored_energy_J(const CantileverState& state, double base_gap_m) const noexcept;
 
  private:
-  CantileverParams params_;
+  CantileverMode params_;
   double mass_kg_;
   double damping_;
   double omega_;

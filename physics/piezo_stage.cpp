@@ -8,7 +8,7 @@
 
 namespace telenano::physics {
 
-StageParams::StageParams() {
+PiezoStageConfig::PiezoStageConfig() {
   // Integral gains for a 2 % settling of about 25 ms (x, y) and 20 ms (z):
   // with the notch the loop is close to first order, t_s ≈ ln(50)/K_i.
   axes[0].resonance_Hz = 250.0;
@@ -18,7 +18,7 @@ StageParams::StageParams() {
   axes[2].integral_gain_per_s = 200.0;
 }
 
-StageAxis::StageAxis(const StageAxisParams& p, double control_period_s, bool closed_loop, std::uint64_t seed)
+StageAxis::StageAxis(const StageAxisConfig& p, double control_period_s, bool closed_loop, std::uint64_t seed)
     : p_(p),
       closed_loop_(closed_loop),
       dt_(control_period_s),
@@ -123,7 +123,7 @@ void StageAxis::tick(double reference_m, double load_N) {
   time_ += dt_;
 }
 
-PiezoStage::PiezoStage(const StageParams& p) : params_(p), period_s_(1.0 / p.control_rate_Hz) {
+PiezoStage::PiezoStage(const PiezoStageConfig& p) : params_(p), period_s_(1.0 / p.control_rate_Hz) {
   for (int i = 0; i < 3; ++i)
     axes_[i] = StageAxis(p.axes[i], period_s_, p.closed_loop, p.seed * 3 + static_cast<std::uint64_t>(i));
 }

@@ -34,7 +34,7 @@
 
 namespace telenano::physics {
 
-struct StageAxisParams {
+struct StageAxisConfig {
   double resonance_Hz = 250.0;      // f (Eq. 3.7)
   double quality_factor = 20.0;     // Q (Eq. 3.7, 5.8)
   double stiffness_N_per_m = 1e6;   // k_s, only for the load term F/k_s
@@ -53,19 +53,19 @@ struct StageAxisParams {
   double drift_m_per_s = 0.0;            // thermal drift
 };
 
-struct StageParams {
-  std::array<StageAxisParams, 3> axes;  // x, y, z
+struct PiezoStageConfig {
+  std::array<StageAxisConfig, 3> axes;  // x, y, z
   bool closed_loop = true;
   double control_rate_Hz = 20000.0;
   std::uint64_t seed = 1;
-  StageParams();  // x, y: 250 Hz, K_i for 25 ms; z: 400 Hz, K_i for 20 ms
+  PiezoStageConfig();  // x, y: 250 Hz, K_i for 25 ms; z: 400 Hz, K_i for 20 ms
 };
 
 // One axis; PiezoStage holds three.
 class StageAxis {
  public:
   StageAxis() = default;
-  StageAxis(const StageAxisParams& p, double control_period_s, bool closed_loop, std::uint64_t seed);
+  StageAxis(const StageAxisConfig& p, double control_period_s, bool closed_loop, std::uint64_t seed);
   void reset(double position_m);
   // One control tick with reference r and load F.
   void tick(double reference_m, double load_N);
@@ -75,7 +75,7 @@ class StageAxis {
   double drive_m() const { return drive_; }
 
  private:
-  StageAxisParams p_;
+  StageAxisConfig p_;
   bool closed_loop_ = true;
   double dt_ = 5e-5;
   // Plant: exact ZOH transition [x, v] ← Φ [x, v] + Γ u.
@@ -91,7 +91,7 @@ class StageAxis {
 
 class PiezoStage {
  public:
-  explicit PiezoStage(const StageParams& p = StageParams());
+  explicit PiezoStage(const PiezoStageConfig& p = PiezoStageConfig());
   // At rest at `position` with the reference there.
   void reset(const Eigen::Vector3d& position_m);
   // Advance by dt toward `reference` (held over dt) under the load `force`.
@@ -105,10 +105,10 @@ class PiezoStage {
   // sensor, unused by the control).
   Eigen::Vector3d measured_m() const noexcept;
   double time_s() const noexcept { return time_s_; }
-  const StageParams& params() const { return params_; }
+  const PiezoStageConfig& params() const { return params_; }
 
  private:
-  StageParams params_;
+  PiezoStageConfig params_;
   std::array<StageAxis, 3> axes_;
   double period_s_;
   double pending_s_ = 0.0;  // time since the last tick

@@ -35,7 +35,7 @@ class LinearSpring final : public TipSampleForce {
 };
 
 // Analytic free response of m ζ̈ + c ζ̇ + k ζ = 0 from ζ(0) = ζ0, ζ̇(0) = 0.
-double free_response(const CantileverParams& p, double zeta0, double t) {
+double free_response(const CantileverMode& p, double zeta0, double t) {
   const double w = 2 * kPi * p.resonance_Hz, damping_ratio = 1.0 / (2.0 * p.quality_factor);
   const double wd = w * std::sqrt(1 - damping_ratio * damping_ratio);
   return zeta0 * std::exp(-damping_ratio * w * t) * (std::cos(wd * t) + damping_ratio * w / wd * std::sin(wd * t));
@@ -44,7 +44,7 @@ double free_response(const CantileverParams& p, double zeta0, double t) {
 }  // namespace
 
 TEST(Cantilever, EffectiveMassAndDampingFollowSec341) {
-  const CantileverParams p{40.0, 150e3, 100.0};  // Table 6.2
+  const CantileverMode p{40.0, 150e3, 100.0};  // Table 6.2
   // ERRATA: m_c* = k_c / (4π² f_r²) (the square on f_r).
   EXPECT_NEAR(effective_mass_kg(p), 40.0 / (4 * kPi * kPi * 150e3 * 150e3), 1e-25);
   EXPECT_NEAR(effective_mass_kg(p), 4.503e-11, 0.001e-11);
@@ -82,7 +82,7 @@ TEST(Cantilever, ComplianceMatrixIsSymmetricPositiveAndCouplesYIntoZ) {
 TEST(CantileverDynamics, FreeRingDownIsExactAtAnyOuterStep) {
   // The exponential step is exact for a linear system: one 1 ms step (150
   // periods) lands on the closed form, as do 1 µs and 10 µs steps.
-  const CantileverParams p{8.0, 150e3, 100.0};
+  const CantileverMode p{8.0, 150e3, 100.0};
   const CantileverDynamics dyn(p);
   const NoForce none;
   const double zeta0 = 1e-9, base = 20e-9;
@@ -101,8 +101,8 @@ TEST(CantileverDynamics, FreeResponseRecoversResonanceAndQ) {
   // 50 points per period: zero crossings (linearly interpolated) give the
   // damped frequency f_d = f_r √(1 − 1/(4Q²)), the logarithmic decrement of
   // successive maxima δ gives Q = π / δ · √(1 + (δ/2π)²)… ≈ π/δ.
-  for (const CantileverParams p : {CantileverParams{8.0, 150e3, 100.0}, CantileverParams{40.0, 400e3, 30.0},
-                                   CantileverParams{2.0, 100e3, 300.0}}) {
+  for (const CantileverMode p : {CantileverMode{8.0, 150e3, 100.0}, CantileverMode{40.0, 400e3, 30.0},
+                                   CantileverMode{2.0, 100e3, 300.0}}) {
     const CantileverDynamics dyn(p);
     const NoForce none;
     const double dt = 1.0 / (50.0 * p.resonance_Hz);
@@ -138,7 +138,7 @@ TEST(CantileverDynamics, FreeResponseRecoversResonanceAndQ) {
 TEST(CantileverDynamics, ContactSpringShiftsTheResonanceExactly) {
   // Against a linear contact k_s the tip rings at f_r √(1 + k_s/k_c) and
   // settles at the series-spring equilibrium: both exact for a linear force.
-  const CantileverParams p{8.0, 150e3, 100.0};
+  const CantileverMode p{8.0, 150e3, 100.0};
   const CantileverDynamics dyn(p);
   const LinearSpring spring(24.0, 0.0);  // k_s = 3 k_c: f doubles
   CantileverState s;
@@ -169,7 +169,7 @@ TEST(CantileverDynamics, ContactSpringShiftsTheResonanceExactly) {
 }
 
 TEST(CantileverDynamics, QuasiStaticSettleSolvesTheSeriesSprings) {
-  const CantileverParams p{8.0, 150e3, 100.0};
+  const CantileverMode p{8.0, 150e3, 100.0};
   const CantileverDynamics dyn(p);
   const LinearSpring spring(100.0, 0.0);
   CantileverState s;

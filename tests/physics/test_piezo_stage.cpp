@@ -18,7 +18,7 @@ namespace {
 // the sensor noise off (the 2 % band of a 0.5 µm step is 10 nm, inside the
 // 20 nm p-p noise).
 double settling_time_s(int axis, double step_m, double dt_s, double* overshoot = nullptr) {
-  StageParams p;
+  PiezoStageConfig p;
   for (auto& a : p.axes) a.sensor_noise_pp_m = 0.0, a.sensor_resolution_m = 0.0;
   PiezoStage stage(p);
   const Eigen::Vector3d start(40e-6, 40e-6, 40e-6);
@@ -84,7 +84,7 @@ TEST(PiezoStage, SensorHasTenNanometreResolutionAndTwentyNanometrePeakToPeakNois
 
 TEST(PiezoStage, NoiseIsSeeded) {
   const auto run = [](std::uint64_t seed) {
-    StageParams p;
+    PiezoStageConfig p;
     p.seed = seed;
     PiezoStage s(p);
     s.reset(Eigen::Vector3d(1e-6, 1e-6, 1e-6));
@@ -114,7 +114,7 @@ TEST(PiezoHysteresis, FullRangeLoopIsFourPercentWide) {
 
 TEST(PiezoStage, OpenLoopShowsHysteresisAndClosedLoopRemovesIt) {
   for (bool closed : {false, true}) {
-    StageParams p;
+    PiezoStageConfig p;
     p.closed_loop = closed;
     for (auto& a : p.axes) a.creep_per_decade = 0.0, a.sensor_noise_pp_m = 0.0;
     PiezoStage stage(p);
@@ -137,7 +137,7 @@ TEST(PiezoStage, OpenLoopShowsHysteresisAndClosedLoopRemovesIt) {
 }
 
 TEST(PiezoStage, OpenLoopCreepsLogarithmicallyAndDrifts) {
-  StageParams p;
+  PiezoStageConfig p;
   p.closed_loop = false;
   for (auto& a : p.axes) a.hysteresis_fraction = 0.0, a.creep_per_decade = 0.01;
   p.axes[2].drift_m_per_s = 1e-9;  // 1 nm/s thermal drift on z only
