@@ -9,6 +9,7 @@ namespace telenano::app {
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"bench", cmd_bench, "run the speed benchmarks (JSON figures)"},
+      {"sample", cmd_sample, "virtual sample and its simulated AFM scan, written to a file"},
       {"version", cmd_version, "print the version"},
   };
   return table;

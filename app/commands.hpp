@@ -22,5 +22,6 @@ const std::vector<Command>& commands();
 
 int cmd_version(const Argv& args);
 int cmd_bench(const Argv& args);
+int cmd_sample(const Argv& args);
 
 }  // namespace telenano::app

@@ -1,0 +1,164 @@
+// `telenano sample` and `telenano demo` through the built binary: the options
+// of the contract, their validation (exit 2 and one line on stderr), the
+// JSON summary and the files written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "physics/io/native.hpp"
+#include "physics/json.hpp"
+
+using namespace telenano;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliResult {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class SampleCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("telenano_sample_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs `telenano ARGS` in the test's folder (arguments are passed to sh as written).
+  CliResult run(const std::string& args) {
+    const std::string cmd = "cd '" + dir_.string() + "' && '" TELENANO_BINARY "' " + args + " >stdout.txt 2>stderr.txt";
+    const int status = std::system(cmd.c_str());
+    CliResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir_ / "stdout.txt");
+    r.err = slurp(dir_ / "stderr.txt");
+    return r;
+  }
+  // Expects exit 2 with exactly one line on stderr that contains `needle`.
+  void expect_refused(const std::string& args, const std::string& needle) {
+    const CliResult r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << args << ": '" << r.err << "' lacks '" << needle << "'";
+    EXPECT_TRUE(r.out.empty()) << args;
+  }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(SampleCli, WritesTheScanAndPrintsTheSummary) {
+  const CliResult r = run("sample particles -o p.gwy --pixels 64,48 --size-m 5e-6,4e-6 --count 4 --radius-m 0.4e-6 --seed 3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json::Value j = json::parse(r.out);
+  EXPECT_EQ(j.find("output")->as_string(), "p.gwy");
+  EXPECT_EQ(j.find("format")->as_string(), "gwy");
+  EXPECT_EQ(j.find("kind")->as_string(), "particles");
+  EXPECT_EQ(j.find("mode")->as_string(), "contact");
+  EXPECT_EQ(j.find("xres")->as_number(), 64);
+  EXPECT_EQ(j.find("yres")->as_number(), 48);
+  EXPECT_EQ(j.find("xreal_m")->as_number(), 5e-6);
+  EXPECT_EQ(j.find("yreal_m")->as_number(), 4e-6);
+  EXPECT_EQ(j.find("tip")->find("radius_m")->as_number(), 30e-9);
+  ASSERT_EQ(j.find("particles")->as_array().size(), 4u);
+  EXPECT_EQ(j.find("particles")->as_array()[0].find("radius_m")->as_number(), 0.4e-6);
+  // The .gwy holds the scan and the true surface.
+  const physics::AfmFile f = io::read_native((dir_ / "p.gwy").string());
+  ASSERT_EQ(f.channels.size(), 2u);
+  EXPECT_EQ(f.channels[0].xres, 64);
+  EXPECT_EQ(f.channels[0].yres, 48);
+  EXPECT_NEAR(f.channels[0].xreal_m, 5e-6, 1e-18);
+  EXPECT_NEAR(f.channels[1].yreal_m, 4e-6, 1e-18);
+  // The same seed gives the same sample; another seed another one.
+  EXPECT_EQ(run("sample particles -o p.gwy --pixels 64,48 --size-m 5e-6,4e-6 --count 4 --radius-m 0.4e-6 --seed 3").out,
+            r.out);
+  EXPECT_NE(run("sample particles -o p.gwy --pixels 64,48 --size-m 5e-6,4e-6 --count 4 --radius-m 0.4e-6 --seed 4").out,
+            r.out);
+}
+
+TEST_F(SampleCli, EveryKindAndFormat) {
+  for (const char* kind : {"flat", "particles", "grating", "digit", "digit:3", "qdots", "mica"}) {
+    const CliResult r = run(std::string("sample ") + kind + " -o k.gsf --pixels 32");
+    ASSERT_EQ(r.code, 0) << kind << ": " << r.err;
+    EXPECT_EQ(io::read_native((dir_ / "k.gsf").string()).channels.at(0).xres, 32) << kind;
+  }
+  EXPECT_EQ(json::parse(run("sample digit:3 -o d.txt --pixels 32").out).find("digit")->as_number(), 3);
+  const CliResult csv = run("sample grating -o g.csv --pixels 8 --mode true");
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  EXPECT_EQ(slurp(dir_ / "g.csv").substr(0, 20), "col,row,x_m,y_m,z_m\n");
+  EXPECT_EQ(json::parse(csv.out).find("tip"), nullptr);  // no tip in mode true
+}
+
+TEST_F(SampleCli, ExplicitParticlesAndTipOptions) {
+  const CliResult r = run(
+      "sample particles -o p.gsf --pixels 64 --size-m 4e-6 --particles-m '1e-6,1e-6,0.5e-6;3e-6,2.5e-6,0.25e-6' "
+      "--mode tapping --tip-radius-m 20e-9 --tip-half-angle-deg 15 --noise-m 1e-10 --tilt-deg 1,-0.5");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json::Value j = json::parse(r.out);
+  const auto& ps = j.find("particles")->as_array();
+  ASSERT_EQ(ps.size(), 2u);
+  EXPECT_EQ(ps[1].find("x_m")->as_number(), 3e-6);
+  EXPECT_EQ(ps[1].find("y_m")->as_number(), 2.5e-6);
+  EXPECT_EQ(ps[1].find("radius_m")->as_number(), 0.25e-6);
+  EXPECT_EQ(j.find("mode")->as_string(), "tapping");
+  EXPECT_EQ(j.find("tip")->find("shape")->as_string(), "cone");
+  EXPECT_EQ(j.find("tip")->find("half_angle_deg")->as_number(), 15);
+  EXPECT_EQ(j.find("tilt_deg")->as_array()[1].as_number(), -0.5);
+  EXPECT_EQ(j.find("noise_m")->as_number(), 1e-10);
+}
+
+TEST_F(SampleCli, BadValuesAreRefusedWithOneLine) {
+  expect_refused("sample particles -o p.gwy --pixels 1", "--pixels");
+  expect_refused("sample particles -o p.gwy --pixels 64.5", "--pixels");
+  expect_refused("sample particles -o p.gwy --pixels 64,64,64", "--pixels");
+  expect_refused("sample particles -o p.gwy --pixels 8192,8192", "--pixels");
+  expect_refused("sample particles -o p.gwy --size-m -1e-6", "--size-m");
+  expect_refused("sample particles -o p.gwy --size-m abc", "--size-m");
+  expect_refused("sample particles -o p.gwy --mode lateral", "--mode");
+  expect_refused("sample particles -o p.gwy --tip-radius-m 0", "--tip-radius-m");
+  expect_refused("sample particles -o p.gwy --tip-half-angle-deg 90", "--tip-half-angle-deg");
+  expect_refused("sample particles -o p.gwy --mode true --tip-radius-m 1e-8", "--tip-radius-m");
+  expect_refused("sample particles -o p.gwy --particles-m '1e-6,2e-6'", "--particles-m");
+  expect_refused("sample particles -o p.gwy --particles-m '1e-6,2e-6,x'", "--particles-m");
+  expect_refused("sample particles -o p.gwy --particles-m '2e-6,2e-6,1e-6;3e-6,2e-6,1e-6'", "overlaps");
+  expect_refused("sample particles -o p.gwy --particles-m '20e-6,2e-6,1e-6'", "outside");
+  expect_refused("sample particles -o p.gwy --particles-m '2e-6,2e-6,1e-6' --count 3", "--count");
+  expect_refused("sample particles -o p.gwy --count 0", "--count");
+  expect_refused("sample particles -o p.gwy --count 500 --radius-m 1e-6", "without overlap");
+  expect_refused("sample grating -o p.gwy --count 3", "--count");
+  expect_refused("sample particles -o p.gwy --radius-m 1", "--radius-m");
+  expect_refused("sample particles -o p.gwy --noise-m -1e-9", "--noise-m");
+  expect_refused("sample particles -o p.gwy --tilt-deg 1,2,3", "--tilt-deg");
+  expect_refused("sample particles -o p.gwy --tilt-deg 45", "--tilt-deg");
+  expect_refused("sample particles -o p.gwy --seed -3", "--seed");
+  expect_refused("sample particles -o p.gwy --frobnicate 1", "--frobnicate");
+  expect_refused("sample sponge -o p.gwy", "sponge");
+  expect_refused("sample digit:12 -o p.gwy", "digit:12");
+  expect_refused("sample particles", "-o");
+  expect_refused("sample particles -o p.bmp", "p.bmp");
+  expect_refused("sample particles -o missing-folder/p.gwy --pixels 8", "missing-folder/p.gwy");
+  EXPECT_FALSE(fs::exists(dir_ / "p.gwy"));
+}
+
+TEST_F(SampleCli, HelpListsTheOptions) {
+  const CliResult r = run("sample --help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* opt : {"--size-m", "--pixels", "--mode", "--tip-radius-m", "--tip-half-angle-deg", "--particles-m",
+                          "--count", "--radius-m", "--noise-m", "--tilt-deg", "--seed", "-o"})
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+}
