@@ -4,6 +4,10 @@ file(GLOB TELENANO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 list(REMOVE_ITEM TELENANO_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(telenano_app STATIC ${TELENANO_APP_SOURCES})
 target_link_libraries(telenano_app PUBLIC telenano_physics telenano_io PRIVATE telenano_warnings)
+# OpenCV: 16-bit PNG/TIFF height maps (app/image_io), later the camera.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+target_include_directories(telenano_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(telenano_app PRIVATE ${OpenCV_LIBS})
 target_compile_definitions(telenano_app PRIVATE TELENANO_VERSION="${PROJECT_VERSION}"
   TELENANO_ASSETS_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/assets"
   TELENANO_SHADERS_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/shaders")

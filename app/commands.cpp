@@ -8,6 +8,8 @@ namespace telenano::app {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
+      {"info", cmd_info, "describe a height-map file (.gwy .gsf .txt .png .tif, vendor formats via Gwyddion)"},
+      {"convert", cmd_convert, "convert a height-map file between formats, optionally levelled"},
       {"bench", cmd_bench, "run the speed benchmarks (JSON figures)"},
       {"sample", cmd_sample, "virtual sample and its simulated AFM scan, written to a file"},
       {"version", cmd_version, "print the version"},
