@@ -162,12 +162,28 @@ HeightMap dilate(const HeightMap& surface, const TipShape& tip, const Plane& pla
               continue;
             const int u0 = (tx + cand.oi) * kBlock, u1 = std::min(nx, u0 + kBlock);
             const int w0 = (ty + cand.oj) * kBlock, w1 = std::min(ny, w0 + kBlock);
-            for (int w = w0; w < w1; ++w) {
-              const double* srow = s.data() + std::size_t(w) * nx + u0;
-              const double* trow = tip_table.row(w - r) + (u0 - c);  // trow[k] = T'(u0 + k − c, w − r)
-              for (int k = 0; k < u1 - u0; ++k) {
-                const double v = srow[k] - trow[k];
-                best = v > best ? v : best;
+            if (u1 - u0 == kBlock) {
+              // Full-width block: a column-wise maximum the compiler vectorizes,
+              // then the maximum of the 8 columns.
+              double column_max[kBlock];
+              for (double& m : column_max) m = -kInf;
+              for (int w = w0; w < w1; ++w) {
+                const double* srow = s.data() + std::size_t(w) * nx + u0;
+                const double* trow = tip_table.row(w - r) + (u0 - c);  // trow[k] = T'(u0 + k − c, w − r)
+                for (int k = 0; k < kBlock; ++k) {
+                  const double v = srow[k] - trow[k];
+                  column_max[k] = v > column_max[k] ? v : column_max[k];
+                }
+              }
+              for (double m : column_max) best = m > best ? m : best;
+            } else {
+              for (int w = w0; w < w1; ++w) {
+                const double* srow = s.data() + std::size_t(w) * nx + u0;
+                const double* trow = tip_table.row(w - r) + (u0 - c);
+                for (int k = 0; k < u1 - u0; ++k) {
+                  const double v = srow[k] - trow[k];
+                  best = v > best ? v : best;
+                }
               }
             }
           }
