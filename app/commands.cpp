@@ -12,6 +12,7 @@ const std::vector<Command>& commands() {
       {"convert", cmd_convert, "convert a height-map file between formats, optionally levelled"},
       {"bench", cmd_bench, "run the speed benchmarks (JSON figures)"},
       {"sample", cmd_sample, "virtual sample and its simulated AFM scan, written to a file"},
+      {"demo", cmd_demo, "headless demo: simulated scan of latex particles -> out/demo-scan.gwy, and its info"},
       {"version", cmd_version, "print the version"},
   };
   return table;

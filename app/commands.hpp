@@ -23,6 +23,7 @@ const std::vector<Command>& commands();
 int cmd_version(const Argv& args);
 int cmd_bench(const Argv& args);
 int cmd_sample(const Argv& args);
+int cmd_demo(const Argv& args);
 int cmd_info(const Argv& args);
 int cmd_convert(const Argv& args);
 

@@ -1,28 +1,34 @@
 #include "app/sample_files.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "app/height_file.hpp"
+#include "app/image_io.hpp"
 #include "physics/io/native.hpp"
 
 namespace telenano::app {
 
-std::string sample_output_formats() { return ".gwy .gsf .txt .csv"; }
+std::string sample_output_formats() { return writable_extensions(); }
 
 void check_sample_output(const std::string& path, const Args& args) {
-  if (!io::format_for_extension(path))
+  if (!io::format_for_extension(path) && !is_image_path(path))
     args.fail("-o " + path + ": unknown output extension (use one of " + sample_output_formats() + ")");
 }
 
 std::string write_sample(const SimulatedSample& simulated, const std::string& path) {
-  const auto format = io::format_for_extension(path);
   physics::AfmFile file;
   file.path = path;
   file.channels.push_back(simulated.scan);
-  if (format == io::NativeFormat::kGwy && simulated.request.scan.mode != physics::ScanMode::true_surface)
+  const auto native = io::format_for_extension(path);
+  if (native == io::NativeFormat::kGwy && simulated.request.scan.mode != physics::ScanMode::true_surface)
     file.channels.push_back(simulated.sample.surface);
-  if (file.channels.size() > 1)
-    io::write_native(file, path);
-  else
-    io::write_native(simulated.scan, path);
-  return format ? io::format_name(*format) : "";
+  save_height_file(file, path);
+  if (native) return io::format_name(*native);
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+  return ext.empty() ? "" : ext.substr(1);
 }
 
 }  // namespace telenano::app

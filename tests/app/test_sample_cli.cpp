@@ -162,3 +162,23 @@ TEST_F(SampleCli, HelpListsTheOptions) {
                           "--count", "--radius-m", "--noise-m", "--tilt-deg", "--seed", "-o"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
+
+TEST_F(SampleCli, ImagesGetTheirSidecar) {
+  const CliResult r = run("sample grating -o g.png --pixels 32");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out).find("format")->as_string(), "png");
+  EXPECT_TRUE(fs::exists(dir_ / "g.png.json"));
+}
+
+TEST_F(SampleCli, DemoWritesTheScanAndPrintsItsInfo) {
+  const CliResult r = run("demo --out-dir results");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json::Value j = json::parse(r.out);
+  EXPECT_EQ(j.find("scan")->as_string(), "results/demo-scan.gwy");
+  EXPECT_TRUE(fs::exists(dir_ / "results" / "demo-scan.gwy"));
+  const auto& channels = j.find("info")->find("channels")->as_array();
+  ASSERT_EQ(channels.size(), 2u);
+  EXPECT_EQ(channels[0].find("title")->as_string(), "Topography (simulated contact scan)");
+  EXPECT_NEAR(channels[0].find("z_max")->as_number(), 2e-6, 1e-9);  // the 1 µm particles' tops
+  EXPECT_EQ(run("demo --bogus").code, 2);
+}
