@@ -45,44 +45,66 @@ DynamicStepReport CantileverDynamics::step(const TipSampleForce& force, double b
 
   while (elapsed < dt_s) {
     const double remaining = dt_s - elapsed;
-    bool force_accept = report.substeps >= opt.max_substeps;
-    if (force_accept) report.substep_limit_hit = true;
-    double sub = force_accept ? remaining : std::min(h_sub, remaining);
+    if (report.substeps + report.rejected >= opt.max_substeps) {
+      // Out of budget: a large leap through a nonlinear region could blow
+      // up, so the tip goes to its quasi-static equilibrium at the step's
+      // end instead (at rest, flagged; the energy ledger is not updated).
+      report.substep_limit_hit = true;
+      settle(force, base_end_m, state);
+      state.gap_rate_m_per_s = base_rate;
+      break;
+    }
+    bool force_accept = false;
+    double sub = std::min(h_sub, remaining);
+    if (opt.max_substep_phase_rad > 0.0) {
+      const double w_local = std::sqrt(std::max(k, k - f0.gradient_N_per_m) / m);
+      sub = std::min(sub, opt.max_substep_phase_rad / w_local);
+    }
     if (remaining - sub < 1e-6 * sub) sub = remaining;  // no sliver at the end
     if (sub <= min_substep) force_accept = true;
 
     // Linear ODE of the substep in x = h − h_n (dimensionless: x/ℓ, ẋ/(ℓω),
-    // s = ω t):  x'' = −(1 − F'/k) x − (c + b)/(m ω) x' + b0 + b1 s.
+    // s = ω t), with the force linearised about (x_ref, F_ref, F'_ref):
+    //   x'' = −(1 − F'/k) x − (c + b)/(m ω) x' + b0 + b1 s,
+    //   b0 = ((z0 − h_n) + (c ż + F_ref − F' x_ref)/k)/ℓ,  b1 = ż/(ℓ ω).
     const double z0 = base_start_m + base_rate * elapsed;
-    const double fp = f0.gradient_N_per_m;
-    const double b_int = std::max(0.0, f0.damping_N_s_per_m);
-    Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
-    a(0, 1) = 1.0;
-    a(1, 0) = -(1.0 - fp / k);
-    a(1, 1) = -(c + b_int) / (m * w);
-    a(1, 2) = base_rate / (kLength_m * w);
-    a(1, 3) = ((z0 - state.gap_m) + (c * base_rate + f0.force_N) / k) / kLength_m;
-    a(2, 3) = 1.0;
-    const Eigen::Matrix4d half = matrix_exponential(a * (0.5 * w * sub));
     const Eigen::Vector4d y0(0.0, state.gap_rate_m_per_s / (kLength_m * w), 0.0, 1.0);
-    const Eigen::Vector4d y_mid = half * y0;
-    const Eigen::Vector4d y_end = half * y_mid;
-
+    const auto solve = [&](const InteractionSample& ref, double x_ref, Eigen::Vector4d& y_mid, Eigen::Vector4d& y_end) {
+      Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
+      a(0, 1) = 1.0;
+      a(1, 0) = -(1.0 - ref.gradient_N_per_m / k);
+      a(1, 1) = -(c + std::max(0.0, ref.damping_N_s_per_m)) / (m * w);
+      a(1, 2) = base_rate / (kLength_m * w);
+      a(1, 3) = ((z0 - state.gap_m) + (c * base_rate + ref.force_N - ref.gradient_N_per_m * x_ref) / k) / kLength_m;
+      a(2, 3) = 1.0;
+      const Eigen::Matrix4d half = matrix_exponential(a * (0.5 * w * sub));
+      y_mid = half * y0;
+      y_end = half * y_mid;
+    };
+    // Predictor: linearised at the start (exponential Rosenbrock–Euler).
+    Eigen::Vector4d yp_mid, yp_end;
+    solve(f0, 0.0, yp_mid, yp_end);
+    const double hp_mid = state.gap_m + kLength_m * yp_mid(0);
+    const InteractionSample fp_mid = force.evaluate(hp_mid, force.advance(state.interaction, hp_mid));
+    // Corrector: linearised at the predicted midpoint (an exponential
+    // midpoint rule: second order and time-symmetric, so the energy of an
+    // oscillation in a nonlinear contact does not drift).
+    Eigen::Vector4d y_mid, y_end;
+    solve(fp_mid, kLength_m * yp_mid(0), y_mid, y_end);
     const double h_mid = state.gap_m + kLength_m * y_mid(0), v_mid = kLength_m * w * y_mid(1);
     const double h_end = state.gap_m + kLength_m * y_end(0), v_end = kLength_m * w * y_end(1);
     const InteractionState s_mid = force.advance(state.interaction, h_mid);
     const InteractionState s_end = force.advance(s_mid, h_end);
     const InteractionSample f_mid = force.evaluate(h_mid, s_mid);
     const InteractionSample f_end = force.evaluate(h_end, s_end);
+    const double b_int = std::max(0.0, fp_mid.damping_N_s_per_m);
 
-    // Local error: linearisation error of the force times the compliance of
-    // the oscillator over the substep (static 1/k_eff for long substeps,
-    // free mass sub²/(2m) for short ones).
-    const double lin_mid = f0.force_N + fp * (h_mid - state.gap_m);
-    const double lin_end = f0.force_N + fp * (h_end - state.gap_m);
-    const double force_error = std::max(std::abs(f_mid.force_N - lin_mid), std::abs(f_end.force_N - lin_end));
-    const double compliance = 1.0 / (std::max(k, k - fp) + 2.0 * m / (sub * sub));
-    const double err = force_error * compliance;
+    // Local error: the predictor–corrector difference (the predictor's
+    // error, an upper bound for the corrector's), in position and in
+    // velocity over the local oscillation frequency.
+    const double w_loc = std::sqrt(std::max(k, k - fp_mid.gradient_N_per_m) / m);
+    const double err = std::max(kLength_m * std::abs(y_end(0) - yp_end(0)),
+                                kLength_m * w * std::abs(y_end(1) - yp_end(1)) / w_loc);
     const bool ok = finite(h_end) && finite(v_end) && finite(f_end.force_N) && finite(f_mid.force_N) && finite(err);
 
     if (!ok && force_accept) {
@@ -164,6 +186,7 @@ EquilibriumReport CantileverDynamics::settle(const TipSampleForce& force, double
   step = std::clamp(step, 1e-16, max_march(p0.h));
   Point lo = p0, hi = p0;
   bool bracketed = false;
+  constexpr double kMinStep_m = 1e-15;
   while (rep.evaluations < opt.max_evaluations) {
     const double h = lo.h + dir * step;
     const Point p = eval(h, force.advance(lo.s, h));
@@ -173,7 +196,17 @@ EquilibriumReport CantileverDynamics::settle(const TipSampleForce& force, double
       bracketed = true;
       break;
     }
-    if (std::abs(p.g) > std::abs(lo.g)) rep.jumped = true;  // uphill in |G|: the branch is gone
+    if (std::abs(p.g) > std::abs(lo.g) && !rep.jumped) {
+      // |G| grew: either the branch is gone (a fold or a jump of the force)
+      // or the step skipped a stable root and the unstable one behind it.
+      // Retry from lo with smaller steps; only if |G| grows even for a
+      // vanishing step is the branch really gone.
+      if (step > kMinStep_m) {
+        step = std::max(kMinStep_m, 0.25 * step);
+        continue;
+      }
+      rep.jumped = true;
+    }
     lo = p;
     step = std::min(2.0 * step, max_march(p.h));
   }

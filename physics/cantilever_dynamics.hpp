@@ -49,14 +49,19 @@ struct EnergyLedger {
 
 struct DynamicStepOptions {
   double max_substep_s = 0.0;  // 0: bounded only by the error control and the step
+  // Longest substep as a phase of the local oscillation, ω_loc · dt with
+  // ω_loc = √(max(k_c, k_c − F')/m): 0 for none. Needed only when the energy
+  // ledger must be accurate (Simpson's rule per substep: relative error
+  // ≈ (2 ω_loc dt)⁴/2880, 4e-5 at 0.3 rad).
+  double max_substep_phase_rad = 0.0;
   double tolerance_m = 1e-12;  // local error bound on h per substep
-  int max_substeps = 100000;   // beyond this the rest of the step is taken at once (flagged)
+  int max_substeps = 100000;   // tried substeps; beyond, the tip is settled quasi-statically (flagged)
 };
 
 struct DynamicStepReport {
   int substeps = 0;
   int rejected = 0;
-  bool substep_limit_hit = false;
+  bool substep_limit_hit = false;  // the step ended in a quasi-static settle
   bool fault = false;  // a non-finite force or state: the state was left as it was
 };
 
