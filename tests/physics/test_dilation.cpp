@@ -16,16 +16,22 @@ using namespace telenano::physics;
 
 namespace {
 
-// The definition, literally: every sample of the map against every pixel.
+// The definition, literally: every sample of the map against every pixel
+// (T tabulated once over all offsets the map can have).
 HeightMap brute_force_dilate(const HeightMap& s, const TipShape& tip) {
+  const int w = 2 * s.xres - 1;
+  std::vector<double> t(std::size_t(w) * (2 * s.yres - 1));
+  for (int j = 1 - s.yres; j < s.yres; ++j)
+    for (int i = 1 - s.xres; i < s.xres; ++i)
+      t[std::size_t(j + s.yres - 1) * w + std::size_t(i + s.xres - 1)] = tip.height_at(std::hypot(i * s.dx_m(), j * s.dy_m()));
   HeightMap out = s;
   for (int r = 0; r < s.yres; ++r)
     for (int c = 0; c < s.xres; ++c) {
       double best = -std::numeric_limits<double>::infinity();
-      for (int w = 0; w < s.yres; ++w)
+      for (int v = 0; v < s.yres; ++v)
         for (int u = 0; u < s.xres; ++u) {
-          const double t = tip.height_at(std::hypot((u - c) * s.dx_m(), (w - r) * s.dy_m()));
-          if (std::isfinite(t)) best = std::max(best, s.at(u, w) - t);
+          const double tv = t[std::size_t(v - r + s.yres - 1) * w + std::size_t(u - c + s.xres - 1)];
+          if (std::isfinite(tv)) best = std::max(best, s.at(u, v) - tv);
         }
       out.at(c, r) = best;
     }
@@ -71,6 +77,14 @@ TEST(Dilation, EqualsBruteForceExactly) {
   const VirtualSample particles = make_sample(spec);
   for (const TipShape& tip : {TipShape::sphere(100e-9), TipShape::cone(15, 30e-9)})
     expect_same(dilate(particles.surface, tip), brute_force_dilate(particles.surface, tip));
+
+  // Several 64x64 super-blocks, a cone whose footprint spans most of the map.
+  spec.xreal_m = 6e-6, spec.yreal_m = 3e-6;
+  spec.xres = 150, spec.yres = 75;
+  spec.count = 5, spec.radii_m = {0.6e-6, 0.3e-6, 0.1e-6};
+  const VirtualSample wide = make_sample(spec);
+  for (const TipShape& tip : {TipShape::cone(40, 20e-9), TipShape::sphere(0.3e-6)})
+    expect_same(dilate(wide.surface, tip), brute_force_dilate(wide.surface, tip));
 }
 
 TEST(Dilation, KnownPlaneChangesOnlyRounding) {
