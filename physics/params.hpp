@@ -115,6 +115,7 @@ struct StageParams {
   double hysteresis_closed_loop_fraction = 0;
   double hysteresis_open_loop_fraction = 0;
   double drift_m_per_s = 0;         // open loop
+  double creep_per_decade = 0;      // open loop: creep per decade of time after a move
 };
 
 struct ParticleParams {
@@ -135,6 +136,14 @@ struct PushingParams {
   DerjaguinGammaRule derjaguin_gamma = DerjaguinGammaRule::keep;
 };
 
+// Approach-retract force curves (Sec. 6.4.5; physics/force_curve.hpp).
+struct ForceCurveParams {
+  double speed_m_per_s = 0;   // base speed toward and away from the sample
+  double start_gap_m = 0;     // base gap at the start and the end of the cycle
+  double max_load_N = 0;      // turn-around load
+  double step_m = 0;          // base step between curve points
+};
+
 // One complete, validated parameter set (all SI).
 struct Params {
   std::string preset;               // "thesis-6.3.4", or "" for a file without name
@@ -153,6 +162,7 @@ struct Params {
   StageParams stage;
   ParticleParams particle;
   PushingParams pushing;
+  ForceCurveParams force_curve;
 };
 
 // ---------------------------------------------------------------- schema

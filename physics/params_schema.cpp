@@ -30,6 +30,12 @@ double derive_area(const Params& p) {
   return 4 * std::numbers::pi * p.tip.radius_m * p.environment.kelvin_radius_m;  // S = 4 pi R r1 (Sec. 6.3.3)
 }
 double derive_threshold(const Params& p) { return p.interaction.interatomic_distance_m; }
+double derive_force_curve_start(const Params& p) {
+  // Start (and end) beyond every surface force that has a range: 20 nm, or
+  // 1.5 times where the meniscus forms or breaks.
+  const auto& e = p.environment;
+  return std::max({20e-9, 1.5 * e.meniscus_formation_distance_m, 1.5 * e.meniscus_break_distance_m});
+}
 
 }  // namespace
 
@@ -165,6 +171,8 @@ const std::vector<ParamSpec>& param_schema() {
              "hysteresis relative to the range, open loop (< 4 %, Table 3.2)"),
       TN_DEF(stage.drift_m_per_s, "stage_drift_m_per_s", "stage", "m/s", 0, 1e-5, 1e-9,
              "open-loop drift rate; 1 nm/s is an assumption, the thesis gives none"),
+      TN_DEF(stage.creep_per_decade, "stage_creep_per_decade", "stage", "1", 0, 0.2, 0.01,
+             "open-loop creep: fraction of a move added per decade of time after it (assumption, 1-2 % is typical)"),
       // ------------------------------------------------------------ particle
       TN_DEF(particle.radius_m, "particle_radius_m", "particle", "m", 1e-9, 1e-3, 250e-9,
              "particle radius R_a (250 nm: Sec. 6.3.3 example)"),
@@ -192,6 +200,16 @@ const std::vector<ParamSpec>& param_schema() {
       TN_CHOICE(pushing.derjaguin_gamma, DerjaguinGammaRule, "derjaguin_surface_tension", "pushing", 0,
                 "sphere-sphere capillary force: keep gamma_L (Derjaguin) or halve it as Eq. 7.3 prints (ERRATA)",
                 "keep", "halve"),
+      // ------------------------------------------------------------ force curve
+      TN_DEF(force_curve.speed_m_per_s, "force_curve_speed_m_per_s", "force_curve", "m/s", 1e-10, 1e-2, 1e-6,
+             "base speed of an approach-retract curve (Sec. 7.5.4 moves at about 1-2 um/s)"),
+      TN_DER(force_curve.start_gap_m, "force_curve_start_gap_m", "force_curve", "m", 1e-10, 1e-5,
+             "max(20 nm, 1.5 L_l, 1.5 delta): beyond the meniscus", derive_force_curve_start,
+             "base gap (undeflected tip above the surface) where the curve starts and ends"),
+      TN_DEF(force_curve.max_load_N, "force_curve_max_load_N", "force_curve", "N", 1e-12, 1e-5, 50e-9,
+             "load at which the approach turns into the retraction (assumption)"),
+      TN_DEF(force_curve.step_m, "force_curve_step_m", "force_curve", "m", 1e-14, 1e-8, 5e-12,
+             "base step between curve points (quasi-static: jumps are located to 1e-15 m regardless)"),
   };
   return schema;
 }
