@@ -13,6 +13,7 @@ const std::vector<Command>& commands() {
       {"bench", cmd_bench, "run the speed benchmarks (JSON figures)"},
       {"sample", cmd_sample, "virtual sample and its simulated AFM scan, written to a file"},
       {"demo", cmd_demo, "headless demo: simulated scan of latex particles -> out/demo-scan.gwy, and its info"},
+      {"scaling", cmd_scaling, "teleoperation scaling factors, step counts and scan-speed limit (JSON)"},
       {"version", cmd_version, "print the version"},
   };
   return table;

@@ -26,5 +26,6 @@ int cmd_sample(const Argv& args);
 int cmd_demo(const Argv& args);
 int cmd_info(const Argv& args);
 int cmd_convert(const Argv& args);
+int cmd_scaling(const Argv& args);
 
 }  // namespace telenano::app
