@@ -47,3 +47,7 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+# libFuzzer targets for the file readers (make fuzz).
+if(TELENANO_FUZZ)
+  add_subdirectory(tests/fuzz ${CMAKE_BINARY_DIR}/fuzz)
+endif()

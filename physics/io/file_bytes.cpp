@@ -1,5 +1,10 @@
 #include "physics/io/file_bytes.hpp"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -47,6 +52,42 @@ std::vector<std::uint8_t> read_file_bytes(const std::string& path, std::uint64_t
   }
   if (std::ferror(file.get())) throw FileError(path, bytes.size(), "read failed");
   return bytes;
+}
+
+FileBytes::FileBytes(const std::string& path, std::uint64_t max_bytes) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  const bool regular = !ec && std::filesystem::is_regular_file(status);
+  const int fd = regular ? ::open(path.c_str(), O_RDONLY | O_CLOEXEC) : -1;
+  struct stat st {};
+  if (fd < 0 || ::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_size == 0) {
+    if (fd >= 0) ::close(fd);
+    buffer_ = read_file_bytes(path, max_bytes);  // errors, empty and special files
+    data_ = buffer_.data();
+    size_ = buffer_.size();
+    return;
+  }
+  if (std::uint64_t(st.st_size) > max_bytes) {
+    ::close(fd);
+    throw FileError(path, "file of " + std::to_string(st.st_size) + " bytes is larger than the " +
+                              std::to_string(max_bytes) + "-byte limit");
+  }
+  void* map = ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (map == MAP_FAILED) {
+    buffer_ = read_file_bytes(path, max_bytes);
+    data_ = buffer_.data();
+    size_ = buffer_.size();
+    return;
+  }
+  ::madvise(map, std::size_t(st.st_size), MADV_SEQUENTIAL);
+  mapping_ = map;
+  data_ = static_cast<const std::uint8_t*>(map);
+  size_ = std::size_t(st.st_size);
+}
+
+FileBytes::~FileBytes() {
+  if (mapping_) ::munmap(mapping_, size_);
 }
 
 void write_file_bytes(const std::string& path, std::span<const std::uint8_t> bytes) {

@@ -19,6 +19,26 @@ inline constexpr std::uint64_t kMaxFileBytes = std::uint64_t(1) << 32;
 // a directory, or is larger than max_bytes.
 std::vector<std::uint8_t> read_file_bytes(const std::string& path, std::uint64_t max_bytes = kMaxFileBytes);
 
+// A file's bytes for reading: memory-mapped when it is a regular file (no
+// copy, so a 134 MB .gwy costs no second buffer), read into memory otherwise.
+// Same errors and size limit as read_file_bytes. (A mapped file that another
+// program truncates while we read it would fault; reading from a stable file,
+// whatever its content, cannot.)
+class FileBytes {
+ public:
+  explicit FileBytes(const std::string& path, std::uint64_t max_bytes = kMaxFileBytes);
+  ~FileBytes();
+  FileBytes(const FileBytes&) = delete;
+  FileBytes& operator=(const FileBytes&) = delete;
+  std::span<const std::uint8_t> bytes() const { return {data_, size_}; }
+
+ private:
+  const std::uint8_t* data_ = nullptr;
+  std::size_t size_ = 0;
+  void* mapping_ = nullptr;  // munmap on destruction when set
+  std::vector<std::uint8_t> buffer_;
+};
+
 // Write `bytes` to `path` (replacing it); telenano::FileError on failure.
 void write_file_bytes(const std::string& path, std::span<const std::uint8_t> bytes);
 

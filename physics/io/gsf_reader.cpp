@@ -114,8 +114,8 @@ physics::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::
 }
 
 physics::AfmFile read_gsf(const std::string& path) {
-  const std::vector<std::uint8_t> bytes = read_file_bytes(path);
-  return read_gsf_bytes(bytes, path);
+  const FileBytes file(path);
+  return read_gsf_bytes(file.bytes(), path);
 }
 
 }  // namespace telenano::io

@@ -364,8 +364,8 @@ physics::AfmFile read_gwy_bytes(std::span<const std::uint8_t> bytes, const std::
 }
 
 physics::AfmFile read_gwy(const std::string& path) {
-  const std::vector<std::uint8_t> bytes = read_file_bytes(path);
-  return read_gwy_bytes(bytes, path);
+  const FileBytes file(path);
+  return read_gwy_bytes(file.bytes(), path);
 }
 
 }  // namespace telenano::io

@@ -55,11 +55,11 @@ double pow10_int(int p) {
 }
 
 SiUnit parse_si_unit(std::string_view raw) {
-  // Trim blanks.
-  while (!raw.empty() && (raw.front() == ' ' || raw.front() == '\t')) raw.remove_prefix(1);
-  while (!raw.empty() && (raw.back() == ' ' || raw.back() == '\t')) raw.remove_suffix(1);
-  const std::string text = to_valid_utf8(raw);
+  // Valid UTF-8 on one line, without surrounding blanks.
+  const std::string text = one_line(to_valid_utf8(raw));
   std::string_view u = text;
+  while (!u.empty() && u.front() == ' ') u.remove_prefix(1);
+  while (!u.empty() && u.back() == ' ') u.remove_suffix(1);
   if (u.empty() || is_base_unit(u)) return {std::string(u), 0};
   // Ångström: the letter (U+00C5), the ANGSTROM SIGN (U+212B) or "A" spelled out.
   if (u == "\xC3\x85" || u == "\xE2\x84\xAB" || u == "Angstrom" || u == "angstrom") return {"m", -10};

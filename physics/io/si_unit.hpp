@@ -17,6 +17,8 @@ struct SiUnit {
 // "Å" -> {m, -10}; "m" -> {m, 0}; "mV" -> {V, -3}. A prefix is taken only
 // when what follows it is a known base unit, so "Pa", "min", "cd" stay whole;
 // anything else (compound units like "N/m") is kept as it is, power 0.
+// The base comes back as valid UTF-8 on one line (control bytes -> space),
+// trimmed, so that every writer can store it as it is.
 SiUnit parse_si_unit(std::string_view text);
 
 // 10^p for |p| <= 30, exact for the prefixes used (a power table).

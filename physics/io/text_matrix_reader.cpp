@@ -67,10 +67,13 @@ physics::AfmFile read_text_matrix_bytes(std::span<const std::uint8_t> bytes, con
       const std::string_view body = trim(line.substr(lead + 1));
       const std::size_t colon = body.find(':');
       if (colon == std::string_view::npos) continue;
-      const std::string_view key = trim(body.substr(0, colon));
-      const std::string_view value = trim(body.substr(colon + 1));
+      // Keys and values as valid single-line UTF-8, trimmed.
+      const std::string key_text = one_line(to_valid_utf8(body.substr(0, colon)));
+      const std::string value_text = one_line(to_valid_utf8(body.substr(colon + 1)));
+      const std::string_view key = trim(key_text);
+      const std::string_view value = trim(value_text);
       if (key == "Channel") {
-        map.title = to_valid_utf8(value);
+        map.title = std::string(value);
       } else if (key == "Width") {
         width = parse_length(value, path, line_at, key);
       } else if (key == "Height") {
@@ -83,7 +86,7 @@ physics::AfmFile read_text_matrix_bytes(std::span<const std::uint8_t> bytes, con
         value_unit = parse_si_unit(value);
         has_value_unit = true;
       } else if (!key.empty() && rows == 0) {
-        map.metadata[to_valid_utf8(key)] = to_valid_utf8(value);
+        map.metadata[std::string(key)] = std::string(value);
       }
       continue;
     }
@@ -148,8 +151,8 @@ physics::AfmFile read_text_matrix_bytes(std::span<const std::uint8_t> bytes, con
 }
 
 physics::AfmFile read_text_matrix(const std::string& path) {
-  const std::vector<std::uint8_t> bytes = read_file_bytes(path);
-  return read_text_matrix_bytes(bytes, path);
+  const FileBytes file(path);
+  return read_text_matrix_bytes(file.bytes(), path);
 }
 
 }  // namespace telenano::io

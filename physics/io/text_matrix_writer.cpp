@@ -4,6 +4,7 @@
 #include "physics/io/file_bytes.hpp"
 #include "physics/io/si_unit.hpp"
 #include "physics/io/text_matrix.hpp"
+#include "physics/io/text_parse.hpp"
 #include "physics/json.hpp"
 
 namespace telenano::io {
@@ -29,12 +30,12 @@ std::string text_matrix_string(const physics::HeightMap& map) {
   out += "# X offset: " + json::format_number(map.xoff_m) + " " + xy + "\n";
   out += "# Y offset: " + json::format_number(map.yoff_m) + " " + xy + "\n";
   for (const auto& [key, value] : map.metadata) {
-    std::string k = one_line(key);
+    std::string k(trim(one_line(key)));
     for (char& ch : k)
       if (ch == ':') ch = '_';
     static constexpr std::string_view kReserved[] = {"Channel", "Width", "Height", "Value units", "X offset",
                                                      "Y offset"};
-    bool reserved = std::string_view(k).find_first_not_of(' ') == std::string_view::npos;
+    bool reserved = k.empty();
     for (auto r : kReserved) reserved = reserved || k == r;
     if (reserved) continue;
     out += "# " + k + ": " + one_line(value) + "\n";

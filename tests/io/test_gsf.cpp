@@ -137,3 +137,11 @@ TEST(Gsf, TruncationsAndFlippedBytesNeverCrash) {
     }
   }
 }
+
+// Found by fuzz_gsf: control bytes inside a unit string did not survive a
+// write; units now come back as clean single-line text.
+TEST(Gsf, UnitsWithControlBytesComeBackClean) {
+  const auto m = io::read_gsf_bytes(gsf_file("XRes = 1\nYRes = 1\nZUnits = m\x14T\n", {1.0f}), "u.gsf").channels[0];
+  EXPECT_EQ(m.z_unit, "m T");
+  EXPECT_EQ(io::read_gsf_bytes(io::gsf_bytes(m), "v.gsf").channels[0].z_unit, "m T");
+}

@@ -96,3 +96,17 @@ TEST(TextMatrix, TruncationsAndFlippedBytesNeverCrash) {
     check(t, "trial " + std::to_string(trial));
   }
 }
+
+// Found by fuzz_text_matrix: a metadata key that was a header key behind
+// control bytes turned into that key ("Value units") after a write. Keys are
+// now cleaned when read, so the file means the same before and after.
+TEST(TextMatrix, MetadataKeysAreCleanedOnReadAndNeverShadowHeaderKeys) {
+  const std::string text = "# Width: 1 m\n# Height: 1 m\n#\x01\x01 Value units\x02: m\x03\n1 2\n";
+  const auto first = io::read_text_matrix_bytes(bytes_of(text), "a.txt").channels.at(0);
+  EXPECT_EQ(first.z_unit, "m");
+  EXPECT_TRUE(first.metadata.empty());
+  const std::string again_text = io::text_matrix_string(first);
+  const auto again = io::read_text_matrix_bytes(bytes_of(again_text), "b.txt").channels.at(0);
+  EXPECT_EQ(again.z_unit, first.z_unit);
+  EXPECT_EQ(again.metadata, first.metadata);
+}

@@ -1,0 +1,24 @@
+// libFuzzer target: the Gwyddion .gwy reader (GWYP and GWYO), then a write
+// and re-read of whatever it accepted.
+#include "physics/error.hpp"
+#include "physics/io/gwy.hpp"
+#include "tests/fuzz/fuzz_common.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace telenano;
+  physics::AfmFile file;
+  try {
+    file = io::read_gwy_bytes({data, size}, "fuzz.gwy");
+  } catch (const FileError&) {
+    return 0;
+  }
+  fuzz::check_valid(file);
+  const auto bytes = io::gwy_bytes(file.channels);
+  const auto again = io::read_gwy_bytes(bytes, "rewritten.gwy");
+  if (again.channels.size() != file.channels.size()) fuzz::finding("re-read changed the channel count");
+  for (std::size_t k = 0; k < file.channels.size(); ++k) {
+    fuzz::check_same(file.channels[k], again.channels[k]);
+    if (file.channels[k].title != again.channels[k].title) fuzz::finding("re-read changed a title");
+  }
+  return 0;
+}
