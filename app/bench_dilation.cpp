@@ -1,5 +1,10 @@
 // Benchmark: the exact tip–sample dilation on a 1024x1024 particles sample
-// (10 µm, the thesis' particle sizes, 2 µm tall at most), one core.
+// (10 µm, the thesis' particle sizes, 2 µm tall at most), one core. Each case
+// gives the median wall time and the median CPU time of the process (the
+// latter is steadier on a shared machine; on an idle one they agree).
+#include <ctime>
+#include <string>
+
 #include "app/bench.hpp"
 #include "physics/dilation.hpp"
 #include "physics/virtual_sample.hpp"
@@ -7,15 +12,19 @@
 namespace telenano::app {
 
 namespace {
-double median_seconds(const physics::VirtualSample& sample, const physics::TipShape& tip, int reps) {
-  std::vector<double> seconds;
+void time_case(json::Value& out, const std::string& name, const physics::VirtualSample& sample,
+               const physics::TipShape& tip, int reps) {
+  std::vector<double> wall_s, cpu_s;
   for (int i = 0; i < reps; ++i) {
     const double t0 = now_s();
+    const std::clock_t c0 = std::clock();
     physics::HeightMap image = physics::dilate(sample.surface, tip, sample.substrate);
-    seconds.push_back(now_s() - t0);
+    cpu_s.push_back(double(std::clock() - c0) / CLOCKS_PER_SEC);
+    wall_s.push_back(now_s() - t0);
     do_not_optimize(image.data[0]);
   }
-  return percentiles(seconds).median;
+  out[name + "_median_s"] = percentiles(wall_s).median;
+  out[name + "_cpu_median_s"] = percentiles(cpu_s).median;
 }
 }  // namespace
 
@@ -27,9 +36,9 @@ json::Value bench_dilation(const BenchOptions& options) {
   json::Value out;
   out["pixels"] = 1024 * 1024;
   out["pixel_m"] = sample.surface.dx_m();
-  out["sphere_30nm_median_s"] = median_seconds(sample, physics::TipShape::sphere(30e-9), reps);
-  out["cone_20deg_30nm_median_s"] = median_seconds(sample, physics::TipShape::cone(20, 30e-9), reps);
-  out["cone_10deg_10nm_median_s"] = median_seconds(sample, physics::TipShape::cone(10, 10e-9), reps);
+  time_case(out, "sphere_30nm", sample, physics::TipShape::sphere(30e-9), reps);
+  time_case(out, "cone_20deg_30nm", sample, physics::TipShape::cone(20, 30e-9), reps);
+  time_case(out, "cone_10deg_10nm", sample, physics::TipShape::cone(10, 10e-9), reps);
   return out;
 }
 

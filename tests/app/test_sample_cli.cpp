@@ -182,3 +182,13 @@ TEST_F(SampleCli, DemoWritesTheScanAndPrintsItsInfo) {
   EXPECT_NEAR(channels[0].find("z_max")->as_number(), 2e-6, 1e-9);  // the 1 µm particles' tops
   EXPECT_EQ(run("demo --bogus").code, 2);
 }
+
+TEST_F(SampleCli, DilationBenchmarkRuns) {
+  const CliResult r = run("bench dilation --quick");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json::Value j = json::parse(r.out);
+  const json::Value* d = j.find("dilation");
+  ASSERT_NE(d, nullptr);
+  for (const char* key : {"sphere_30nm_median_s", "cone_20deg_30nm_median_s", "cone_10deg_10nm_cpu_median_s"})
+    EXPECT_GT(d->find(key)->as_number(), 0) << key;
+}
