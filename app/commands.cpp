@@ -11,6 +11,8 @@ const std::vector<Command>& commands() {
       {"info", cmd_info, "describe a height-map file (.gwy .gsf .txt .png .tif, vendor formats via Gwyddion)"},
       {"convert", cmd_convert, "convert a height-map file between formats, optionally levelled"},
       {"bench", cmd_bench, "run the speed benchmarks (JSON figures)"},
+      {"forces", cmd_forces, "surface forces (vdW, capillary, electrostatic) against the separation, CSV"},
+      {"contact", cmd_contact, "contact mechanics (Hertz, DMT, JKR, Maugis-Dugdale): pull-off, radii, curve"},
       {"sample", cmd_sample, "virtual sample and its simulated AFM scan, written to a file"},
       {"demo", cmd_demo, "headless demo: simulated scan of latex particles -> out/demo-scan.gwy, and its info"},
       {"scaling", cmd_scaling, "teleoperation scaling factors, step counts and scan-speed limit (JSON)"},

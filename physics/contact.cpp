@@ -17,6 +17,9 @@ namespace telenano::physics {
 
 namespace {
 constexpr double pi = std::numbers::pi;
+// Dimensionless slack at the pull-off and separation points, so that a value
+// that went through SI and back (rounding) still finds its point.
+constexpr double kRoundoff = 1e-12;
 }
 
 double reduced_modulus_Pa(double E1_Pa, double nu1, double E2_Pa, double nu2) {
@@ -181,8 +184,8 @@ class Dmt final : public Adhesive {
   }
   ContactPoint at_load(double P) const override {
     if (elastic_only()) return hertz_.at_load(P);
-    const double Pbar = P / u_.P_N;
-    if (Pbar < -2) return detached();
+    const double Pbar = std::max(P / u_.P_N, -2.0);
+    if (P / u_.P_N < -2 - kRoundoff) return detached();
     return at_contact_radius(u_.a_m * std::cbrt(Pbar + 2));
   }
 };
@@ -210,8 +213,10 @@ class Jkr final : public Adhesive {
   }
   ContactPoint at_penetration(double delta) const override {
     if (elastic_only()) return hertz_.at_penetration(delta);
-    const double D = delta / u_.delta_m, A_f = std::cbrt(1 / 6.0);
-    if (D < dbar(A_f)) return detached();
+    const double A_f = std::cbrt(1 / 6.0), D_f = dbar(A_f);
+    double D = delta / u_.delta_m;
+    if (D < D_f - kRoundoff) return detached();
+    if (D <= D_f) return point(A_f);  // the separation point itself (within rounding)
     // Dbar(A) increases for A > A_f; bracket [A_f, A_hi] and solve.
     double A_hi = std::max(2 * A_f, std::sqrt(std::max(D, 0.0)) + 2);
     while (dbar(A_hi) < D) A_hi *= 2;
@@ -220,8 +225,8 @@ class Jkr final : public Adhesive {
   }
   ContactPoint at_load(double P) const override {
     if (elastic_only()) return hertz_.at_load(P);
-    const double Pbar = P / u_.P_N;
-    if (Pbar < -1.5) return detached();
+    const double Pbar = std::max(P / u_.P_N, -1.5);
+    if (P / u_.P_N < -1.5 - kRoundoff) return detached();
     // a^3 = R/K (P + 3 pi w R + sqrt(6 pi w R P + (3 pi w R)^2)) -> A^3 = Pbar + 3 + sqrt(6 Pbar + 9)
     return point(std::cbrt(Pbar + 3 + std::sqrt(std::max(0.0, 6 * Pbar + 9))));
   }

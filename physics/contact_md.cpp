@@ -57,6 +57,9 @@ Coeffs<T> coeffs(T lambda, T u) {
 }
 
 constexpr int kLoad = 0, kPenetration = 1;
+// Slack at the pull-off and separation points (dimensionless, units ~1), so
+// that a value that went through SI and back still finds its point.
+constexpr double kRoundoff = 1e-12;
 
 }  // namespace
 
@@ -164,7 +167,11 @@ Solver<T>::Solver(T lambda) : lambda_(lambda) {
 
 template <class T>
 bool Solver<T>::at_load(T P, Point<T>& out) const {
-  if (P < pulloff_.P) return false;
+  if (P < pulloff_.P - kRoundoff) return false;
+  if (P <= pulloff_.P) {
+    out = pulloff_;  // the pull-off point itself (within rounding)
+    return true;
+  }
   if (!pulloff_interior_ && P < at_u(u_end_).P) {
     out = pulloff_;  // between the A = 0 end and A = 1e-12: the end point itself
     return true;
@@ -180,7 +187,11 @@ T Solver<T>::u_at_penetration(T D) const {
 
 template <class T>
 bool Solver<T>::at_penetration(T D, Point<T>& out) const {
-  if (D < fixed_grip_.D) return false;
+  if (D < fixed_grip_.D - kRoundoff) return false;
+  if (D <= fixed_grip_.D) {
+    out = fixed_grip_;
+    return true;
+  }
   if (!fixed_grip_interior_ && D < at_u(u_end_).D) {
     out = fixed_grip_;
     return true;

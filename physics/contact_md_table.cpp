@@ -24,29 +24,30 @@ MdTable::MdTable(const ContactInputs& in, Options options) : solver_(checked_lam
   stiffness_unit_ = units_.P_N / units_.delta_m;
   D_min_ = solver_.fixed_grip().D;
   D_max_ = std::max(options.max_penetration_dimless, D_min_ + 1.0);
-  q_max_ = std::sqrt(D_max_ - D_min_);
+  xi_max_ = std::sqrt(std::sqrt(D_max_ - D_min_));
   intervals_ = options.nodes - 1;
-  const double h = q_max_ / intervals_;
+  const double h = xi_max_ / intervals_;
   inv_h_ = 1.0 / h;
 
-  // Node values and d/dq at q_i = i h. dq/du = D_u/(2q), so d/dq = 2 q (d/du)/D_u.
+  // Node values and d/dxi at xi_i = i h: xi^4 = D - D_min, so
+  // dxi/du = D_u/(4 xi^3) and d/dxi = 4 xi^3 (d/du)/D_u.
   std::vector<double> P(options.nodes), A(options.nodes), dP(options.nodes), dA(options.nodes);
-  auto derivatives_at = [&](double q, double& dPq, double& dAq) {
-    const md::CurvePoint<double> c = solver_.at_u(solver_.u_at_penetration(D_min_ + q * q));
-    dPq = 2 * q * c.P_u / c.D_u;
-    dAq = 2 * q * c.A_u / c.D_u;
+  auto derivatives_at = [&](double xi, double& dPx, double& dAx) {
+    const md::CurvePoint<double> c = solver_.at_u(solver_.u_at_penetration(D_min_ + xi * xi * xi * xi));
+    dPx = 4 * xi * xi * xi * c.P_u / c.D_u;
+    dAx = 4 * xi * xi * xi * c.A_u / c.D_u;
     return c;
   };
   for (int i = 0; i < options.nodes; ++i) {
-    const double q = i * h;
+    const double xi = i * h;
     if (i == 0) {
-      // The end point is exact; its slope is the limit q -> 0, taken at a
-      // tiny q (error O(q), far below the interpolation error).
+      // The end point is exact; its slope in xi is zero: the curve is a
+      // smooth function of q = xi^2 there.
       P[0] = solver_.fixed_grip().P;
       A[0] = solver_.fixed_grip().A;
-      derivatives_at(1e-4 * h, dP[0], dA[0]);
+      dP[0] = dA[0] = 0;
     } else {
-      const md::CurvePoint<double> c = derivatives_at(q, dP[i], dA[i]);
+      const md::CurvePoint<double> c = derivatives_at(xi, dP[i], dA[i]);
       P[i] = c.P;
       A[i] = c.A;
     }

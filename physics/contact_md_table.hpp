@@ -5,13 +5,16 @@
 // under fixed grips; below the fixed-grip separation the contact is
 // detached.
 //
-// Variable: q = sqrt(Dbar - Dbar_min) on a uniform grid. At Dbar_min the
+// Variable: xi = (Dbar - Dbar_min)^(1/4) on a uniform grid. At Dbar_min the
 // load has a square-root singularity in Dbar (d Dbar/dA = 0 there), which is
-// smooth in q; for large q, Pbar ~ q^3, which a cubic reproduces. Each
-// interval holds a cubic Hermite polynomial of Pbar(q) and A(q) built from
-// exact node values and exact derivatives (2 q P_u / D_u), so the error is
-// O(h^4): with 1024 nodes up to Dbar = 1e4 it is below 1e-7 (benchmark
-// `telenano bench md` measures it against the exact solver and reports it).
+// smooth in xi (a function of xi^2); the fourth root also puts the nodes
+// densely where the curve turns (near the separation the features can be
+// 1e-4 wide in Dbar, e.g. lambda ~ 1), and for large Dbar, Pbar ~ xi^6 is
+// smooth. Each interval holds a cubic Hermite polynomial of Pbar(xi) and
+// A(xi) built from exact node values and exact derivatives
+// (4 xi^3 P_u / D_u), so the error is O(h^4): with 1024 nodes up to
+// Dbar = 1e4 it is ~1e-6 or less (benchmark `telenano bench md` measures it
+// against the exact solver and reports it).
 // Beyond the table the exact solver answers (in_table = false).
 //
 // at_penetration() allocates nothing and throws nothing.
@@ -28,7 +31,7 @@ namespace telenano::physics {
 class MdTable {
  public:
   struct Options {
-    int nodes = 1024;                      // grid points in q (>= 8)
+    int nodes = 1024;                      // grid points in xi (>= 8)
     double max_penetration_dimless = 1e4;  // Dbar at the end of the table
   };
   struct Result {
@@ -45,7 +48,7 @@ class MdTable {
 
   double lambda() const { return solver_.lambda(); }
   double min_penetration_m() const { return D_min_ * units_.delta_m; }
-  double max_penetration_m() const { return (D_min_ + q_max_ * q_max_) * units_.delta_m; }
+  double max_penetration_m() const { return D_max_ * units_.delta_m; }
   const MaugisUnits& units() const { return units_; }
   const md::Solver<double>& solver() const { return solver_; }
 
@@ -54,7 +57,8 @@ class MdTable {
     const double x = D - D_min_;
     if (x < 0) return false;
     const double q = std::sqrt(x);
-    const double s = q * inv_h_;
+    const double xi = std::sqrt(q);
+    const double s = xi * inv_h_;
     if (!(s < intervals_)) return exact_dimless(D, P, A, dP_dD);
     const int i = static_cast<int>(s);
     const double t = s - i;
@@ -62,8 +66,8 @@ class MdTable {
     P = c[0] + t * (c[1] + t * (c[2] + t * c[3]));
     A = c[4] + t * (c[5] + t * (c[6] + t * c[7]));
     const double dP_dt = c[1] + t * (2 * c[2] + 3 * t * c[3]);
-    // dP/dD = (dP/dt)(dt/dq)(dq/dD) = dP_dt inv_h / (2q)
-    dP_dD = dP_dt * inv_h_ / (2 * std::max(q, 1e-12));
+    // dP/dD = (dP/dt)(dt/dxi)(dxi/dD) = dP_dt inv_h / (4 xi^3)
+    dP_dD = dP_dt * inv_h_ / (4 * std::max(xi * q, 1e-300));
     return true;
   }
 
@@ -85,7 +89,7 @@ class MdTable {
   md::Solver<double> solver_;
   MaugisUnits units_;
   double inv_delta_unit_ = 0, stiffness_unit_ = 0;
-  double D_min_ = 0, D_max_ = 0, q_max_ = 0, inv_h_ = 0;
+  double D_min_ = 0, D_max_ = 0, xi_max_ = 0, inv_h_ = 0;
   int intervals_ = 0;
   std::vector<double> coeffs_;  // per interval: Pbar c0..c3, A c0..c3 (one 64-byte line)
 };
