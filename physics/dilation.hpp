@@ -2,8 +2,9 @@
 // surface, I(p) = max_v [S(p + v) − T(v)] (ERRATA.md "AFM imaging",
 // Villarrubia 1997). The maximum runs over every pixel offset v of the tip's
 // footprint, with T evaluated exactly at that offset; samples outside the map
-// are not known and take no part. The result equals the brute-force maximum
-// bit for bit; the search is only pruned where it provably cannot win.
+// are not known and take no part. The search is only pruned where it
+// provably cannot win, so the result equals the brute-force maximum bit for
+// bit (to rounding when a known plane is given).
 #pragma once
 
 #include "physics/height_map.hpp"
