@@ -10,6 +10,7 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"info", cmd_info, "describe a height-map file (.gwy .gsf .txt .png .tif, vendor formats via Gwyddion)"},
       {"convert", cmd_convert, "convert a height-map file between formats, optionally levelled"},
+      {"force-curve", cmd_force_curve, "approach-retract force curve of a parameter set and contact model (CSV + JSON)"},
       {"bench", cmd_bench, "run the speed benchmarks (JSON figures)"},
       {"forces", cmd_forces, "surface forces (vdW, capillary, electrostatic) against the separation, CSV"},
       {"contact", cmd_contact, "contact mechanics (Hertz, DMT, JKR, Maugis-Dugdale): pull-off, radii, curve"},

@@ -104,33 +104,49 @@ void run_dynamic(const CantileverDynamics& dyn, const ForceCurveOptions& o, Reco
   double z = o.start_gap_m, t = 0.0;
   const double stored_start = dyn.stored_energy_J(s, z);
   rec.push(t, z, s, false);
+  bool jumping = false;
+  int slow_points = 0;
+  ForceCurveJump jump;
   for (const bool retract : {false, true}) {
     while (true) {
       if (!retract && (rec.load_N(s, z) >= o.max_load_N || z <= o.min_base_gap_m)) break;
       if (retract && z >= o.start_gap_m) break;
       const double z_next = retract ? std::min(z + o.step_m, o.start_gap_m) : std::max(z - o.step_m, o.min_base_gap_m);
       const double dt = std::abs(z_next - z) / o.speed_m_per_s;
-      const bool contact_before = rec.in_contact(s);
       const CantileverState before = s;
       dyn.step(rec.force, z, z_next, dt, s, step_options, &ledger);
       t += dt;
-      // A change of the contact state between two points is the dynamic
-      // counterpart of a jump.
-      if (rec.in_contact(s) != contact_before)
-        rec.curve.jumps.push_back({retract, z, before.gap_m, s.gap_m, rec.load_N(before, z), rec.load_N(s, z_next),
-                                   contact_before, rec.in_contact(s)});
+      // Jumps of a dynamic curve: the tip moves much faster than the base
+      // (|Δh| > 10 |Δz| between points) from the onset until it has been
+      // slow for 20 points (the ring-down aliases in the samples).
+      const bool fast = std::abs(s.gap_m - before.gap_m) > 10.0 * std::abs(z_next - z) + 1e-15;
+      if (fast && !jumping) {
+        jumping = true;
+        jump = {retract, z, before.gap_m, 0, rec.load_N(before, z), 0, rec.in_contact(before), false};
+      }
+      slow_points = fast ? 0 : slow_points + 1;
       z = z_next;
       rec.push(t, z, s, retract);
+      if (jumping && (slow_points >= 20 || retract != jump.retract)) {
+        jumping = false;
+        jump.h_after_m = s.gap_m;
+        jump.F_after_N = rec.load_N(s, z);
+        jump.contact_after = rec.in_contact(s);
+        rec.curve.jumps.push_back(jump);
+      }
     }
   }
   rec.curve.summary.stored_energy_change_J = dyn.stored_energy_J(s, z) - stored_start;
   rec.curve.summary.hysteresis_J = ledger.actuator_work_J;
 }
 
-void summarize(ForceCurve& c, bool quasi_static) {
+void summarize(ForceCurve& c, bool quasi_static, double contact_gap_m) {
   ForceCurveSummary& m = c.summary;
+  // The jump to contact: the first approach jump toward the sample that
+  // lands in or next to contact (h ≤ 2 a0: a Lennard-Jones law stops the tip
+  // just short of a0; a meniscus snaps it in from far away, which is not it).
   for (const ForceCurveJump& j : c.jumps)
-    if (!j.retract && !j.contact_before && j.contact_after) {
+    if (!j.retract && !j.contact_before && j.h_after_m < j.h_before_m && j.h_after_m <= 2.0 * contact_gap_m) {
       m.jump_in_z_m = j.z_m;
       m.jump_in_gap_m = j.h_before_m;
       break;
@@ -187,7 +203,7 @@ ForceCurve simulate_force_curve(const CantileverMode& cantilever, const TipSampl
     run_quasi_static(dyn, o, rec, s);
   else
     run_dynamic(dyn, o, rec, s);
-  summarize(curve, o.mode == ForceCurveMode::quasi_static);
+  summarize(curve, o.mode == ForceCurveMode::quasi_static, force.contact_gap_m());
   return curve;
 }
 

@@ -66,7 +66,9 @@ struct ForceCurveJump {
 constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
 struct ForceCurveSummary {
-  double jump_in_z_m = kNoValue;      // base gap of the jump into contact (NaN: none)
+  // Base gap of the jump to contact: the approach jump that lands closest to
+  // the sample (NaN: none, e.g. a cantilever stiffer than every gradient).
+  double jump_in_z_m = kNoValue;
   double jump_in_gap_m = kNoValue;    // tip gap just before it
   double pulloff_N = kNoValue;        // most attractive force on the retract branch (< 0)
   double pulloff_z_m = kNoValue;      // base gap where it occurs

@@ -1,0 +1,117 @@
+// `telenano force-curve` through the built binary: the CSV columns and JSON
+// keys of the contract, command-line overrides, and bad input (exit 2 with
+// one line on stderr).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "physics/json.hpp"
+
+using namespace telenano;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliResult {
+  int code = -1;
+  std::string out, err;
+};
+
+class ForceCurveCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("telenano_force_curve_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  static std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  CliResult run(const std::string& args) {
+    const std::string cmd = "cd '" + dir_.string() + "' && '" TELENANO_BINARY "' force-curve " + args +
+                            " >stdout.txt 2>stderr.txt";
+    const int status = std::system(cmd.c_str());
+    CliResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir_ / "stdout.txt");
+    r.err = slurp(dir_ / "stderr.txt");
+    return r;
+  }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(ForceCurveCli, WritesTheContractCsvAndJson) {
+  const CliResult r = run("--preset thesis-si-si --model jkr -o curve.csv");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json::Value v = json::parse(r.out);
+  for (const char* key : {"jump_in_z_m", "pulloff_N", "contact_slope_N_per_m", "hysteresis_J"})
+    ASSERT_NE(v.find(key), nullptr) << key;
+  EXPECT_GT(v.find("jump_in_z_m")->as_number(), 0.0);
+  EXPECT_LT(v.find("pulloff_N")->as_number(), 0.0);
+  EXPECT_GT(v.find("contact_slope_N_per_m")->as_number(), 0.0);
+  EXPECT_GT(v.find("hysteresis_J")->as_number(), 0.0);
+
+  std::ifstream csv(dir_ / "curve.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "t_s,z_m,h_m,zeta_m,F_N,phase");
+  int rows = 0, approach = 0, retract = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    if (line.ends_with(",approach")) ++approach;
+    if (line.ends_with(",retract")) ++retract;
+  }
+  EXPECT_EQ(rows, approach + retract);
+  EXPECT_GT(approach, 100);
+  EXPECT_GT(retract, 100);
+  EXPECT_EQ(static_cast<double>(rows), v.find("points")->as_number());
+}
+
+TEST_F(ForceCurveCli, CommandLineValuesOverrideThePreset) {
+  const CliResult a = run("--preset thesis-table-6.2 --model dmt --max-load-N 20e-9 -o a.csv");
+  const CliResult b = run("--preset thesis-table-6.2 --model dmt --max-load-N 20e-9 --set cantilever_stiffness_N_per_m=10 -o b.csv");
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  const json::Value va = json::parse(a.out), vb = json::parse(b.out);
+  EXPECT_NEAR(va.find("max_load_N")->as_number(), 20e-9, 0.5e-9);
+  // A softer cantilever jumps in from further out and unloads less steeply.
+  EXPECT_GT(vb.find("jump_in_z_m")->as_number(), va.find("jump_in_z_m")->as_number());
+  EXPECT_LT(vb.find("contact_slope_N_per_m")->as_number(), va.find("contact_slope_N_per_m")->as_number());
+}
+
+TEST_F(ForceCurveCli, DynamicModeAgreesWithQuasiStatic) {
+  const CliResult q = run("--preset thesis-table-6.2 --model md --max-load-N 20e-9 -o q.csv");
+  const CliResult d = run("--preset thesis-table-6.2 --model md --max-load-N 20e-9 --mode dynamic -o d.csv");
+  ASSERT_EQ(q.code, 0) << q.err;
+  ASSERT_EQ(d.code, 0) << d.err;
+  const json::Value vq = json::parse(q.out), vd = json::parse(d.out);
+  EXPECT_EQ(vd.find("mode")->as_string(), "dynamic");
+  const double pq = vq.find("pulloff_N")->as_number(), pd = vd.find("pulloff_N")->as_number();
+  EXPECT_NEAR(pd, pq, 0.02 * std::abs(pq));
+}
+
+TEST_F(ForceCurveCli, BadInputExitsTwoWithOneLine) {
+  for (const char* args : {"--preset thesis-si-si --model nope -o c.csv", "--preset thesis-si-si --model md",
+                           "--preset no-such-preset --model md -o c.csv",
+                           "--preset thesis-si-si --model md --speed-m-per-s -1 -o c.csv",
+                           "--preset thesis-si-si --model md --mode fast -o c.csv",
+                           "--preset thesis-si-si --model md -o /no/such/dir/c.csv"}) {
+    const CliResult r = run(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  }
+  EXPECT_EQ(run("--help").code, 0);
+}
