@@ -1,14 +1,16 @@
 #include "app/scaling_inputs.hpp"
 
-#include "app/scaling_preset.hpp"
+#include "app/params_cli.hpp"
+#include <algorithm>
+
 #include "haptics/linear_motor.hpp"
 #include "physics/json.hpp"
 
 namespace telenano::app {
 
 void declare_scaling_options(Args& args) {
-  args.option("--preset", "P", "parameter preset (assets/params/P.json): k_c, S, deflection limit and noise, stage resolution")
-      .option("--H-m", "M", "initial tip height above the contact point H [m] (default 0.1e-6)")
+  add_param_options(args);  // --preset / --params / --set: k_c, S, deflection limit and noise, stage resolution
+  args.option("--H-m", "M", "initial tip height above the contact point H [m] (default 0.1e-6)")
       .option("--delta-max-m", "M", "largest indentation delta_max [m] (default 0.3e-6; at most deflection limit * S)")
       .option("--delta-p-m", "M", "stage positioning resolution delta_p [m] (default 10e-9)")
       .flag("--open-loop", "stage in open loop: the force resolution is the deflection noise only")
@@ -30,11 +32,23 @@ void declare_scaling_options(Args& args) {
 ScalingInputs read_scaling_options(const Args& args) {
   ScalingInputs in;
   in.master.bandwidth_Hz = haptics::position_loop(haptics::LinearMotorParams{}).bandwidth_Hz();
-  if (auto preset = args.opt_str("--preset")) {
-    in.preset = *preset;
-    apply_scaling_preset(*preset, in.slave);
-  }
   haptics::SlaveLimits& s = in.slave;
+  if (has_param_source(args)) {
+    // From a parameter set: the cantilever, the electronics and the stage.
+    const physics::Params p = params_from_args(args);
+    in.preset = p.preset.empty() ? p.origin : p.preset;
+    s.k_c_N_per_m = p.cantilever.stiffness_N_per_m;
+    s.S_m_per_V = p.electronics.sensitivity_m_per_V;
+    s.deflection_limit_V = p.electronics.saturation_V;
+    s.noise_pp_V = p.electronics.noise_pp_V;
+    s.closed_loop = p.stage.control == physics::StageControl::closed_loop;
+    s.delta_p_m = s.closed_loop ? p.stage.sensor_resolution_m : p.stage.open_loop_resolution_m;
+    // The thesis' "typical" span -0.6 .. 2.6 uN is 10 V k_c S with the
+    // attractive side at 0.6/2.6 of it; scaled to this cantilever.
+    s.f_s_max_N = s.deflection_limit_V * s.k_c_N_per_m * s.S_m_per_V;
+    s.f_s_min_N = -s.f_s_max_N * 0.6 / 2.6;
+    s.delta_max_m = std::min(s.delta_max_m, s.deflection_limit_V * s.S_m_per_V);
+  }
   haptics::MasterLimits& m = in.master;
   s.H_m = args.number("--H-m", s.H_m, 0, 1e-3);
   s.delta_max_m = args.number("--delta-max-m", s.delta_max_m, 0, 1e-3);

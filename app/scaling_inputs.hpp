@@ -14,7 +14,7 @@ struct ScalingInputs {
   haptics::SlaveLimits slave;
   haptics::MasterLimits master;
   double feature_length_m = 10e-9;
-  std::string preset;  // "" when none was given
+  std::string preset;  // the parameter set's name (or file), "" when none was given
 };
 
 void declare_scaling_options(Args& args);

@@ -71,7 +71,11 @@ ControllerOutput ForceReflectingServoController::step(const ControllerInput& in)
   out.master_position_mode = false;
   out.master_force_N = out.drive_N - in.damping_N_s_per_m * in.v_m;  // tau_m = -alpha_f f_s - K_f (alpha_f f_s - f_m)
   const double a = scaling_.alpha_p;
-  out.slave_command_m = gains_.K_v_s * (a * in.v_m - in.v_s) + gains_.K_p * (a * in.x_m - in.x_s);  // tau_s
+  const double damping = gains_.K_v_s * (a * in.v_m - in.v_s);
+  if (gains_.slave_at_fixed_point)
+    out.slave_command_m = (gains_.K_p * a * in.x_m + damping) / (1.0 + gains_.K_p);  // 5.15 with x_s = tau_s
+  else
+    out.slave_command_m = damping + gains_.K_p * (a * in.x_m - in.x_s);  // tau_s of 5.15
   return out;
 }
 

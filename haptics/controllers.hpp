@@ -52,6 +52,15 @@ struct VirtualImpedanceGains {
 };
 struct ForceServoGains {
   double K_p = 10, K_v_s = 0, K_f = 2;  // K_v in s (multiplies a velocity in m/s into m)
+  // How tau_s reaches a stage that has its own closed position loop (the
+  // thesis' "closed-loop accurate control"): false feeds back the measured
+  // x_s each tick, as 5.15 is written (the stage sensor's noise then enters
+  // the reference multiplied by K_p, and a stage that settles within a tick
+  // makes the sampled loop x_s <- K_p (alpha_p x_m - x_s) diverge for K_p > 1);
+  // true uses 5.15 at its fixed point x_s = tau_s,
+  // tau_s = [K_p alpha_p x_m + K_v (alpha_p x_m' - x_s')] / (1 + K_p),
+  // which keeps 5.16's steady state, x_s = K_p/(1 + K_p) alpha_p x_m.
+  bool slave_at_fixed_point = false;
 };
 
 class Controller {

@@ -69,6 +69,7 @@ std::int64_t FixedRateLoop::run_tick(std::int64_t release_ns, std::int64_t wake_
   const double compute_s = double(compute_end - compute_start) * 1e-9;
   stats_.add_compute(compute_s);
   ++stats_.ticks;
+  ticks_done_.store(stats_.ticks, std::memory_order_release);
   if (timing_log_ && timing_log_->compute_count < timing_log_->capacity)
     timing_log_->compute_s[timing_log_->compute_count++] = compute_s;
 

@@ -76,6 +76,8 @@ class FixedRateLoop {
   // The statistics (read them when the loop is not running; during a run the
   // target sees them in TickContext::stats and publishes them).
   const LoopStats& stats() const noexcept { return stats_; }
+  // Ticks run so far; safe to read from any thread while the loop runs.
+  std::uint64_t ticks_done() const noexcept { return ticks_done_.load(std::memory_order_acquire); }
   const LoopConfig& config() const noexcept { return config_; }
 
  private:
@@ -96,6 +98,7 @@ class FixedRateLoop {
   // Real-time thread.
   std::thread thread_;
   std::atomic<bool> running_{false}, stop_requested_{false};
+  std::atomic<std::uint64_t> ticks_done_{0};
   std::atomic<int> thread_state_{0};  // 0 starting, 1 running (scheduling_ set)
   std::string scheduling_;
   // Simulated clock.

@@ -40,6 +40,7 @@ struct SlaveTruth {
   double surface_height_m = 0;  // sample height under the tip [m]
   bool contact = false;
   double x_m = 0, y_m = 0;      // lateral tip position over the sample [m]
+  double stage_z_m = 0;         // true stage position (the sensor reads it with noise) [m]
 };
 
 class SlaveDevice {

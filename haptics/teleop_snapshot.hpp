@@ -58,6 +58,7 @@ struct TeleopRecord {
   double t_s, x_m_m, F_m_N, x_s_m, F_s_N, alpha_p_x_m_m, alpha_f_F_s_N, tau_m_N;
   std::uint32_t fault;
   double x_mr_m, gap_m, deflection_V, surface_height_m, tip_x_m, compute_s;
+  double stage_z_m;  // true stage position relative to its start (simulators) [m]
   bool contact;
 };
 

@@ -27,6 +27,7 @@ Teleoperator::Teleoperator(MasterDevice& master, SlaveDevice& slave, Controller&
       passivity_(config.safety),
       v_m_estimate_(config.velocity_cutoff_Hz),
       v_s_estimate_(config.velocity_cutoff_Hz),
+      v_command_estimate_(config.velocity_cutoff_Hz),
       commands_(std::make_unique<CommandQueue>()),
       snapshots_(std::make_unique<SnapshotBuffer>()) {}
 
@@ -79,6 +80,7 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
     controller_.reset(0.0);
     v_m_estimate_.reset(0.0);
     v_s_estimate_.reset(0.0);
+    v_command_estimate_.reset(0.0);
   }
   const double x_m = m.x_m - x_m0_, x_s = s.z_m - z0_;
   const double v_m = v_m_estimate_.update(x_m, dt), v_s = v_s_estimate_.update(x_s, dt);
@@ -94,7 +96,9 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
   const double F_s_shown = safety_.clip_reflected(s.F_s_N);
   ControllerOutput out;
   if (inputs_ok) {
-    damping_ = passivity_.update(m.F_op_N, v_m, s.F_s_N, v_s, scaling.alpha_p, scaling.alpha_f, dt);
+    // The slave port's flow is the rate of the stage command: the stage
+    // sensor's noise, multiplied by 1/alpha_p, would swamp the observer.
+    damping_ = passivity_.update(m.F_op_N, v_m, s.F_s_N, v_command_estimate_.value(), scaling.alpha_p, scaling.alpha_f, dt);
     if (passivity_.active()) safety_.event(kFaultPassivityActive);
     ControllerInput in;
     in.dt_s = dt, in.x_m = x_m, in.v_m = v_m, in.F_m = m.F_op_N;
@@ -122,6 +126,7 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
     if (ss.z_max_m > ss.z_min_m) z_command = std::clamp(z_command, ss.z_min_m, ss.z_max_m);
     slave_.command_z(z_command);
   }
+  v_command_estimate_.update(z_command - z0_, dt);
 
   // Simulated devices advance over the next period.
   master_.advance(ctx.t_s, dt);
@@ -151,6 +156,8 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
   r.surface_height_m = truth.surface_height_m;
   r.tip_x_m = tip_x_;
   r.compute_s = ctx.stats ? ctx.stats->last_compute_s : 0.0;
+  if (!truth_started_) truth_z0_ = truth.stage_z_m, truth_started_ = true;
+  r.stage_z_m = truth.stage_z_m - truth_z0_;
   r.contact = truth.contact;
   if (records_ && !records_->push(r)) ++dropped_records_;
 

@@ -79,13 +79,14 @@ class Teleoperator final : public LoopTarget {
   TeleopConfig config_;
   SafetyMonitor safety_;
   PassivityObserver passivity_;
-  VelocityEstimator v_m_estimate_, v_s_estimate_;
+  VelocityEstimator v_m_estimate_, v_s_estimate_, v_command_estimate_;
   std::unique_ptr<CommandQueue> commands_;
   std::unique_ptr<SnapshotBuffer> snapshots_;
   RecordQueue* records_ = nullptr;
   SpringOperator* spring_ = nullptr;
   ScanPath scan_;
-  bool started_ = false, manual_xy_ = false;
+  bool started_ = false, manual_xy_ = false, truth_started_ = false;
+  double truth_z0_ = 0;
   double x_m0_ = 0, z0_ = 0, tip_x_ = 0, tip_y_ = 0, damping_ = 0;
   std::uint64_t dropped_records_ = 0;
   TeleopRecord record_{};

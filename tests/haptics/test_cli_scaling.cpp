@@ -32,6 +32,18 @@ TEST(CliScaling, OptionsChangeTheAnswer) {
   EXPECT_NEAR(v.find("speed_limit_m_per_s")->as_number(), 30e-9, 1e-15);
 }
 
+// A preset supplies k_c, S, the electronics and the stage: Table 6.2's
+// k_c = 40 N/m gives 10 V k_c S = 13.2 uN and 0.05 V k_c S = 66 nN of noise.
+TEST(CliScaling, PresetSuppliesTheCantilever) {
+  const auto r = run_cli("scaling --preset thesis-table-6.2");
+  ASSERT_EQ(r.rc, 0);
+  const json::Value v = json::parse(r.out);
+  EXPECT_NEAR(v.find("details")->find("f_s_limit_N")->as_number(), 13.2e-6, 1e-12);
+  EXPECT_NEAR(v.find("details")->find("force_noise_N")->as_number(), 66e-9, 1e-15);
+  EXPECT_EQ(v.find("details")->find("preset")->as_string(), "thesis-table-6.2");
+  EXPECT_EQ(run_cli("scaling --preset no-such-preset").rc, 2);
+}
+
 TEST(CliScaling, BadInputExitsTwo) {
   EXPECT_EQ(run_cli("scaling --delta-max-m 1e-6").rc, 2);  // beyond 10 V * S
   EXPECT_EQ(run_cli("scaling --k-c-N-per-m -1").rc, 2);

@@ -108,6 +108,20 @@ TEST(Controllers, ForceReflectingServoWithLinearMotorMaster) {
   EXPECT_NEAR(x_s / (s.alpha_p * m.x_m), 10.0 / 11.0, 1e-6);
 }
 
+// 5.15 at its fixed point (for a stage with its own closed loop): the same
+// steady state as 5.16 without feeding back the measured x_s.
+TEST(Controllers, ForceReflectingServoAtFixedPointKeeps516) {
+  ForceServoGains g{4, 0, 3, true};
+  const LinearScaling s{0.5, 0.2};
+  ForceReflectingServoController frs(g, s);
+  ControllerInput in;
+  in.dt_s = 1e-3, in.x_m = 2.0, in.x_s = 123.0;  // x_s is not used
+  EXPECT_NEAR(frs.step(in).slave_command_m, 4.0 / 5.0 * 0.5 * 2.0, 1e-15);
+  const SteadyState ss = settle(frs, 1.0, 2.0, 1.0, 5e-3, 1e-4, 100000);
+  EXPECT_NEAR(ss.F_m / ss.F_s / frs_steady_force_ratio(g, s, 2.0), 1.0, 1e-6);
+  EXPECT_NEAR(ss.x_m / ss.x_s / frs_steady_position_ratio(g, s), 1.0, 1e-6);
+}
+
 TEST(Controllers, RejectBadGains) {
   EXPECT_THROW(VirtualImpedanceController({0, 0, 0, 1}, {1, 1}), InputError);
   EXPECT_THROW(VirtualImpedanceController({0.1, 20, 0, 20}, {0, 1}), InputError);
