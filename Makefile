@@ -15,10 +15,12 @@ PACKAGES := build-essential cmake pkg-config git \
   libosmesa6-dev libegl-dev libgl-dev libglfw3-dev libimgui-dev libstb-dev python3-glad \
   libopencv-dev libassimp-dev \
   xvfb xauth gwyddion
+# Extra packages for `make docs-images` only (the plots of docs/physics.md).
+DOCS_PACKAGES := python3-matplotlib
 # Extra packages for `make fuzz` only.
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 
-.PHONY: all deps build run test demo fuzz bench clean
+.PHONY: all deps build run test demo fuzz bench clean docs-images
 
 all: build
 
@@ -60,6 +62,11 @@ fuzz: deps
 	  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DBUILD_TESTING=OFF -DTELENANO_BENCH=OFF
 	cmake --build $(BUILD)-fuzz -j $(JOBS) --target fuzz_all
 	./tests/fuzz/run-smoke.sh $(BUILD)-fuzz
+
+# Re-draw the pictures of docs/physics.md from the telenano commands.
+docs-images: build
+	$(call install_missing,$(DOCS_PACKAGES))
+	/usr/bin/python3 docs/scripts/plot_forces_contact.py ./$(BUILD)/bin/telenano
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-fuzz

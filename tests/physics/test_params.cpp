@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <unistd.h>
 
@@ -174,5 +175,21 @@ TEST(Params, SchemaKeysCarryUnitsAndSaneBounds) {
       EXPECT_LT(s.default_value, double(s.choices.size())) << s.key;
     }
     EXPECT_EQ(find_param(s.key), &s) << "duplicate key " << s.key;
+  }
+}
+
+TEST(ParamsDoc, EveryKeyIsDocumented) {
+  // docs/physics.md carries the schema table; a key added to the schema
+  // must get its row there (the failure prints it, ready to paste).
+  std::ifstream in(std::string(TELENANO_SOURCE_DIR) + "/docs/physics.md");
+  ASSERT_TRUE(in.good()) << "docs/physics.md missing";
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string table = param_schema_markdown();
+  for (const auto& s : param_schema()) {
+    const std::string cell = std::string("`") + s.key + "`";
+    if (doc.find("| " + cell + " |") != std::string::npos) continue;
+    const auto at = table.find("| " + cell + " |");
+    ADD_FAILURE() << "docs/physics.md lacks the row of " << s.key << ":\n"
+                  << table.substr(at, table.find('\n', at) - at + 1);
   }
 }
