@@ -7,6 +7,7 @@ json::Value bench_height_map_ops(const BenchOptions& options);
 json::Value bench_dilation(const BenchOptions& options);
 json::Value bench_io(const BenchOptions& options);
 json::Value bench_md(const BenchOptions& options);
+json::Value bench_dynamics(const BenchOptions& options);
 
 const std::vector<Benchmark>& benchmarks() {
   static const std::vector<Benchmark> table = {
@@ -14,6 +15,8 @@ const std::vector<Benchmark>& benchmarks() {
       {"dilation", "exact tip dilation of a 1024x1024 particles sample (30 nm sphere, cones)", bench_dilation},
       {"io", "read/write a 4096x4096 .gwy and .gsf, a 1024x1024 .txt and 16-bit .png", bench_io},
       {"md", "Maugis-Dugdale contact: exact solver per point, table evaluations/s and error", bench_md},
+      {"dynamics", "probe ticks (stage + cantilever + electronics, MD), stage ticks, thesis-si-si force curves",
+       bench_dynamics},
   };
   return table;
 }

@@ -32,12 +32,19 @@ double PrandtlIshlinskii::update(double u_m) {
 }
 
 double PiezoCreep::update(double y_m, double dt_s) {
+  if (g_ == 0.0) return y_m;
+  if (dt_s != dt_cached_) {  // the stage calls with one fixed control period
+    double tau = 0.01;
+    for (auto& d : decay_) {
+      d = 1.0 - std::exp(-dt_s / tau);
+      tau *= 10.0;
+    }
+    dt_cached_ = dt_s;
+  }
   double x = y_m;
-  double tau = 0.01;
-  for (auto& c : lags_) {
-    c += (y_m - c) * (1.0 - std::exp(-dt_s / tau));  // exact for y held over dt
-    x -= g_ * (y_m - c);
-    tau *= 10.0;
+  for (int k = 0; k < kModes; ++k) {
+    lags_[k] += (y_m - lags_[k]) * decay_[k];  // exact for y held over dt
+    x -= g_ * (y_m - lags_[k]);
   }
   return x;
 }

@@ -50,6 +50,8 @@ class PiezoCreep {
  private:
   double g_ = 0.0;
   std::array<double, kModes> lags_{};
+  double dt_cached_ = -1.0;                 // the decay factors below are for this dt
+  std::array<double, kModes> decay_{};      // 1 − exp(−dt/τ_k)
 };
 
 }  // namespace telenano::physics

@@ -90,8 +90,9 @@ void StageAxis::reset(double position_m) {
 
 void StageAxis::tick(double reference_m, double load_N) {
   // LVDT reading: noise, then quantisation to the sensor resolution.
-  noise_ = std::clamp(noise_a_ * noise_ + noise_b_ * random_.gaussian(), -0.5 * p_.sensor_noise_pp_m,
-                      0.5 * p_.sensor_noise_pp_m);
+  if (noise_b_ > 0.0)
+    noise_ = std::clamp(noise_a_ * noise_ + noise_b_ * random_.fast_gaussian(), -0.5 * p_.sensor_noise_pp_m,
+                        0.5 * p_.sensor_noise_pp_m);
   const double q = p_.sensor_resolution_m;
   measured_ = q > 0.0 ? std::round((x_ + noise_) / q) * q : x_ + noise_;
 

@@ -40,6 +40,16 @@ class SeededRandom {
   // Uniform in (0, 1): never exactly 0, so log() below is safe.
   double uniform() { return (static_cast<double>(next_u64() >> 11) + 0.5) * 0x1.0p-53; }
 
+  // Approximately standard normal (Irwin–Hall: 4 uniforms, unit variance,
+  // bounded at ±2√3): a tenth of the cost of gaussian(), for per-tick noise
+  // that is clipped anyway.
+  double fast_gaussian() {
+    constexpr double k = 0x1.0p-53 * 1.7320508075688772;  // √3 / 2^53
+    double sum = 0.0;
+    for (int i = 0; i < 4; ++i) sum += static_cast<double>(next_u64() >> 11);
+    return sum * k - 2.0 * 1.7320508075688772;
+  }
+
   // Standard normal deviate.
   double gaussian() {
     if (has_spare_) {
