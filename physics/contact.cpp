@@ -110,20 +110,19 @@ ContactPoint detached() { return ContactPoint{}; }
 class Hertz final : public ContactModel {
  public:
   explicit Hertz(const ContactInputs& in) : ContactModel(in) {
-    const double a0 = in.shape == TipShape::flat_punch ? in.radius_m : 0.0;
-    pulloff_ = zero_load_ = fixed_grip_ = ContactPoint{a0, 0.0, 0.0, true};
+    pulloff_ = zero_load_ = fixed_grip_ = Hertz::at_penetration(0.0);  // a = 0 (the punch: a = R)
   }
   ContactModelKind kind() const override { return ContactModelKind::hertz; }
 
   ContactPoint at_contact_radius(double a) const override {
     const double E = in_.reduced_modulus_Pa, R = in_.radius_m, tan_psi = std::tan(in_.half_angle_rad);
     switch (in_.shape) {
-      case TipShape::sphere: return {a, 4.0 / 3.0 * E * a * a * a / R, a * a / R, true};
+      case TipShape::sphere: return {a, 4.0 / 3.0 * E * a * a * a / R, a * a / R, true, 2 * E * a};
       case TipShape::cone: {
         const double delta = pi / 2 * a / tan_psi;
-        return {a, 2 / pi * E * tan_psi * delta * delta, delta, true};
+        return {a, 2 / pi * E * tan_psi * delta * delta, delta, true, 4 / pi * E * tan_psi * delta};
       }
-      case TipShape::flat_punch: return {R, 0.0, 0.0, true};
+      case TipShape::flat_punch: return {R, 0.0, 0.0, true, 2 * E * R};
     }
     return {};
   }
@@ -133,7 +132,7 @@ class Hertz final : public ContactModel {
     switch (in_.shape) {
       case TipShape::sphere: return at_contact_radius(std::sqrt(R * delta));
       case TipShape::cone: return at_contact_radius(2 / pi * tan_psi * delta);
-      case TipShape::flat_punch: return {R, 2 * E * R * delta, delta, true};
+      case TipShape::flat_punch: return {R, 2 * E * R * delta, delta, true, 2 * E * R};
     }
     return {};
   }
@@ -153,7 +152,10 @@ class Hertz final : public ContactModel {
 class Adhesive : public ContactModel {
  protected:
   explicit Adhesive(const ContactInputs& in) : ContactModel(in), u_(maugis_units(in)), hertz_(in) {}
-  ContactPoint to_si(double A, double P, double D) const { return {A * u_.a_m, P * u_.P_N, D * u_.delta_m, true}; }
+  // A dimensionless point (and its slope dPbar/dDbar) in SI.
+  ContactPoint to_si(double A, double P, double D, double dP_dD) const {
+    return {A * u_.a_m, P * u_.P_N, D * u_.delta_m, true, dP_dD * u_.P_N / u_.delta_m};
+  }
   bool elastic_only() const { return in_.work_J_per_m2 <= 0; }
   MaugisUnits u_;
   Hertz hertz_;
@@ -168,14 +170,15 @@ class Dmt final : public Adhesive {
       pulloff_ = zero_load_ = fixed_grip_ = hertz_.at_load(0);
       return;
     }
-    pulloff_ = fixed_grip_ = to_si(0, -2, 0);
-    zero_load_ = to_si(std::cbrt(2.0), 0, std::cbrt(4.0));
+    pulloff_ = fixed_grip_ = point(0);
+    zero_load_ = point(std::cbrt(2.0));
   }
   ContactModelKind kind() const override { return ContactModelKind::dmt; }
+  // Pbar = A^3 - 2, Dbar = A^2, dPbar/dDbar = 3A/2 (i.e. dP/d delta = 2 E* a).
+  ContactPoint point(double A) const { return to_si(A, A * A * A - 2, A * A, 1.5 * A); }
   ContactPoint at_contact_radius(double a) const override {
     if (elastic_only()) return hertz_.at_contact_radius(a);
-    const double A = a / u_.a_m;
-    return to_si(A, A * A * A - 2, A * A);
+    return point(a / u_.a_m);
   }
   ContactPoint at_penetration(double delta) const override {
     if (elastic_only()) return hertz_.at_penetration(delta);
@@ -233,7 +236,11 @@ class Jkr final : public Adhesive {
 
  private:
   static double dbar(double A) { return A * A - 2.0 / 3.0 * std::sqrt(6 * A); }
-  ContactPoint point(double A) const { return to_si(A, A * A * A - std::sqrt(6 * A * A * A), dbar(A)); }
+  // dPbar/dDbar = (3A^2 - (3/2) sqrt(6A)) / (2A - sqrt(6/A)/3) = 4.5 A near A = 0.
+  ContactPoint point(double A) const {
+    const double slope = A > 0 ? (3 * A * A - 1.5 * std::sqrt(6 * A)) / (2 * A - std::sqrt(6 / A) / 3) : 0.0;
+    return to_si(A, A * A * A - std::sqrt(6 * A * A * A), dbar(A), slope);
+  }
 };
 
 // ------------------------------------------------------------------ MD
@@ -269,7 +276,7 @@ class MaugisDugdale final : public Adhesive {
   }
 
  private:
-  ContactPoint si(const md::Point<double>& p) const { return to_si(p.A, p.P, p.D); }
+  ContactPoint si(const md::Point<double>& p) const { return to_si(p.A, p.P, p.D, p.dP_dD); }
   std::optional<md::Solver<double>> solver_;
 };
 

@@ -59,6 +59,10 @@ struct ContactPoint {
   double load_N = 0;
   double penetration_m = 0;
   bool in_contact = false;  // false: detached (below pull-off / separation)
+  // Contact stiffness dP/d delta along the curve (closed forms; MD from the
+  // solver's derivatives). +inf at the fixed-grip separation (d delta/da = 0),
+  // negative on the branch that is unstable under fixed grips.
+  double stiffness_N_per_m = 0;
 };
 
 class ContactModel {

@@ -89,7 +89,8 @@ Point<T> Solver<T>::detach_point() const {
   const T pi = std::numbers::pi_v<T>;
   const T qa = lambda_ * pi / 4, qb = T(4) / 3 * lambda_ * lambda_ * (pi / 2 - 1);
   const T C = 2 / (qb + std::sqrt(qb * qb + 4 * qa));
-  return {T(0), -lambda_ * pi * C * C / 2, -T(4) / 3 * lambda_ * C};
+  const CurvePoint<T> end = at_u(u_end_);  // the slope there: the curve at A = 1e-12
+  return {T(0), -lambda_ * pi * C * C / 2, -T(4) / 3 * lambda_ * C, end.P_u / end.D_u};
 }
 
 template <class T>

@@ -25,9 +25,10 @@ namespace telenano::physics::md {
 
 template <class T>
 struct Point {
-  T A = 0;  // contact radius
-  T P = 0;  // load
-  T D = 0;  // penetration
+  T A = 0;      // contact radius
+  T P = 0;      // load
+  T D = 0;      // penetration
+  T dP_dD = 0;  // slope of the curve dPbar/dDbar (infinite where d Dbar/dA = 0)
 };
 
 // A point with its derivatives along the curve parameter u = ln(m - 1).
@@ -72,7 +73,7 @@ class Solver {
   T u_pulloff_, u_fixed_grip_, u_end_;
   bool pulloff_interior_ = false, fixed_grip_interior_ = false;
   Point<T> pulloff_, zero_load_, fixed_grip_;
-  Point<T> point(const CurvePoint<T>& c) const { return {c.A, c.P, c.D}; }
+  Point<T> point(const CurvePoint<T>& c) const { return {c.A, c.P, c.D, c.P_u / c.D_u}; }
   // u where Pbar (which = 0) or Dbar (which = 1) equals target on u <= u_max,
   // where that quantity decreases in u.
   T solve_branch(int which, T target, T u_max) const;

@@ -68,10 +68,11 @@ MdTable::MdTable(const ContactInputs& in, Options options) : solver_(checked_lam
 }
 
 bool MdTable::exact_dimless(double D, double& P, double& A, double& dP_dD) const noexcept {
-  const md::CurvePoint<double> c = solver_.at_u(solver_.u_at_penetration(D));
-  P = c.P;
-  A = c.A;
-  dP_dD = c.P_u / c.D_u;
+  md::Point<double> p;
+  if (!solver_.at_penetration(D, p)) return false;
+  P = p.P;
+  A = p.A;
+  dP_dD = p.dP_dD;
   return true;
 }
 

@@ -279,3 +279,28 @@ TEST(Contact, ZeroWorkOfAdhesionIsHertzForEveryModel) {
     EXPECT_NEAR(m->at_penetration(1e-9).load_N, hertz->at_penetration(1e-9).load_N, 1e-20);
   }
 }
+
+TEST(Contact, StiffnessIsTheSlopeOfTheCurve) {
+  // dP/d delta from each model against a central difference of its own
+  // curve in the contact radius (step 1e-6 a: truncation ~1e-12, rounding
+  // ~1e-9 relative; tolerance 1e-6).
+  ContactInputs in = si_si();
+  for (auto kind : {ContactModelKind::hertz, ContactModelKind::dmt, ContactModelKind::jkr, ContactModelKind::md}) {
+    const auto m = make_contact_model(kind, in);
+    for (double a : {0.7e-9, 1.5e-9, 3e-9, 6e-9}) {
+      const double e = 1e-6 * a;
+      const ContactPoint lo = m->at_contact_radius(a - e), hi = m->at_contact_radius(a + e);
+      const double fd = (hi.load_N - lo.load_N) / (hi.penetration_m - lo.penetration_m);
+      EXPECT_NEAR(m->at_contact_radius(a).stiffness_N_per_m, fd, 1e-6 * std::abs(fd)) << m->name() << " a " << a;
+    }
+    // Displacement control reports the same slope.
+    const ContactPoint p = m->at_penetration(0.3e-9);
+    EXPECT_NEAR(p.stiffness_N_per_m, m->at_contact_radius(p.contact_radius_m).stiffness_N_per_m,
+                1e-6 * p.stiffness_N_per_m);
+    EXPECT_GT(p.stiffness_N_per_m, 0);
+  }
+  // Hertz sphere: dP/d delta = 2 E* a.
+  const auto hertz = make_contact_model(ContactModelKind::hertz, in);
+  EXPECT_NEAR(hertz->at_penetration(1e-9).stiffness_N_per_m,
+              2 * in.reduced_modulus_Pa * std::sqrt(in.radius_m * 1e-9), 1e-6);
+}
