@@ -6,8 +6,12 @@
 // beyond the table. Speed is measured by `telenano bench md`, not here.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <random>
+#include <vector>
 
 #include "physics/contact.hpp"
 #include "physics/contact_md_table.hpp"
@@ -15,6 +19,19 @@
 
 using namespace telenano;
 using namespace telenano::physics;
+
+// Counting replacement of the global allocation functions (for this test
+// binary): the real-time calls must not allocate.
+namespace {
+std::atomic<long> g_allocations{0};
+}
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -88,4 +105,25 @@ TEST(MdTable, RejectsZeroAdhesion) {
   ContactInputs in = inputs_for_lambda(1.0);
   in.work_J_per_m2 = 0;
   EXPECT_THROW(MdTable{in}, InputError);
+}
+
+TEST(MdTable, RealTimeCallsDoNotAllocate) {
+  const ContactInputs in = inputs_for_lambda(0.329);
+  const MdTable table(in);
+  const auto md = make_contact_model(ContactModelKind::md, in);
+  const auto jkr = make_contact_model(ContactModelKind::jkr, in);
+  const long before = g_allocations.load();
+  double sink = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const double d = table.min_penetration_m() + 1e-12 * i;
+    sink += table.at_penetration(d).load_N;
+    sink += table.at_penetration(10 * table.max_penetration_m()).load_N;  // the exact fallback
+    sink += md->at_penetration(d).load_N + md->at_load(1e-9 * i).contact_radius_m;
+    sink += jkr->at_penetration(d).load_N;
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(std::isfinite(sink));
+  // The counter works: a vector allocates.
+  std::vector<double> v(10);
+  EXPECT_GT(g_allocations.load() - before, 0);
 }
