@@ -8,6 +8,8 @@ json::Value bench_dilation(const BenchOptions& options);
 json::Value bench_io(const BenchOptions& options);
 json::Value bench_md(const BenchOptions& options);
 json::Value bench_dynamics(const BenchOptions& options);
+json::Value bench_tick(const BenchOptions& options);
+json::Value bench_realtime(const BenchOptions& options);
 
 const std::vector<Benchmark>& benchmarks() {
   static const std::vector<Benchmark> table = {
@@ -17,6 +19,9 @@ const std::vector<Benchmark>& benchmarks() {
       {"md", "Maugis-Dugdale contact: exact solver per point, table evaluations/s and error", bench_md},
       {"dynamics", "probe ticks (stage + cantilever + electronics, MD), stage ticks, thesis-si-si force curves",
        bench_dynamics},
+      {"tick", "one teleoperation tick: FRS + safety + Nano Simulator (MD table, stage, cantilever), median/p99", bench_tick},
+      {"realtime", "the 1 kHz loop thread on the wall clock for 60 s with a core kept busy: misses, p99 period error",
+       bench_realtime},
   };
   return table;
 }

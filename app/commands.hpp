@@ -28,6 +28,7 @@ int cmd_demo(const Argv& args);
 int cmd_info(const Argv& args);
 int cmd_convert(const Argv& args);
 int cmd_scaling(const Argv& args);
+int cmd_teleop(const Argv& args);
 int cmd_forces(const Argv& args);
 int cmd_contact(const Argv& args);
 
