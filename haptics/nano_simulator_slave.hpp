@@ -1,36 +1,32 @@
 // The Nano Simulator as the slave (thesis Sec. 6.5, training mode): the
-// physics engineers' pieces put together behind SlaveDevice.
+// physics engineers' z axis, physics::ProbeSimulator, behind SlaveDevice:
 //  - tip-sample force: physics::TipSampleLaw (surface forces out of contact,
 //    the chosen contact model in contact; Maugis-Dugdale through its
 //    tabulated fast path, physics/contact_md_table.hpp);
-//  - cantilever: quasi-static point mass (physics::CantileverDynamics::settle;
-//    f_r = 100-400 kHz is far above any loop rate, so the tip sits at its
-//    equilibrium and jumps to the next branch at snap-in and pull-off);
-//  - z stage: one axis of physics::PiezoStage (Eq. 5.8 with its closed-loop
-//    PI + notch, LVDT resolution and noise; or open loop), run at its own
-//    control rate inside advance();
+//  - cantilever: quasi-static point mass (f_r = 100-400 kHz is far above any
+//    loop rate: the tip sits at its equilibrium and jumps to the next branch
+//    at snap-in and pull-off);
+//  - the XYZ piezo stage (Eq. 3.7/5.8, closed-loop PI + notch with LVDT
+//    resolution and noise, or open loop) at its own control rate;
 //  - deflection electronics (Eq. 3.2): the amplified, noisy reading,
 //    saturating at +-10 V; the controller sees F_s = k_c S V.
 // The sample is flat, or a height map under the tip (tactile scans): the tip
 // apex follows the surface the tip's shape can reach (the dilation, ERRATA
-// "AFM imaging"), looked up bilinearly at the lateral position.
+// "AFM imaging"), looked up bilinearly where the lateral stage actually is.
+// This class adds the sample, the automatic approach (preload) and the
+// SlaveDevice view.
 //
-// Coordinates: z (stage) grows toward the sample, starting at mid-travel;
-// the base gap (the gap of the undeflected tip, physics/force_curve.hpp)
-// is gap0 - (z - z0) - (surface(x, y) - surface(x0, y0)).
+// Coordinates: z (= x_s) grows toward the sample from 0 at the start; the
+// lateral stage starts at mid-travel over the sample point (x0, y0).
 #pragma once
 
 #include <cstdint>
 #include <memory>
 
 #include "haptics/slave_device.hpp"
-#include "physics/cantilever_dynamics.hpp"
-#include "physics/deflection_electronics.hpp"
 #include "physics/height_map.hpp"
 #include "physics/params.hpp"
-#include "physics/piezo_stage.hpp"
-#include "physics/seeded_noise.hpp"
-#include "physics/tip_sample_law.hpp"
+#include "physics/probe_simulator.hpp"
 
 namespace telenano::haptics {
 
@@ -54,33 +50,26 @@ class NanoSimulatorSlave final : public SlaveDevice {
   const SlaveSpecs& specs() const override { return specs_; }
   SlaveSample read() noexcept override { return sample_; }
   void command_z(double z_m) noexcept override { z_reference_m_ = z_m; }
-  void hold() noexcept override { z_reference_m_ = stage_.position_m(); }
+  void hold() noexcept override { z_reference_m_ = probe_.truth().stage_position_m; }
   void set_xy(double x_m, double y_m) noexcept override;
   void advance(double t_s, double dt_s) noexcept override;
   SlaveTruth truth() const noexcept override { return truth_; }
 
-  const physics::TipSampleLaw& law() const { return *law_; }
-  double stage_position_m() const noexcept { return stage_.position_m(); }
-  double base_gap_m() const noexcept;
+  const physics::ProbeSimulator& probe() const { return probe_; }
+  double stage_position_m() const noexcept { return probe_.truth().stage_position_m; }
 
  private:
   double surface_height_m(double x_m, double y_m) const noexcept;
-  void settle_and_read() noexcept;
+  void read_out() noexcept;
   void approach_to(double preload_N);
 
   SlaveSpecs specs_;
-  std::unique_ptr<physics::TipSampleLaw> law_;
-  physics::CantileverDynamics cantilever_;
-  physics::CantileverState tip_;
-  physics::DeflectionElectronicsParams electronics_;
-  physics::StageAxis stage_;
-  physics::SeededRandom noise_;
+  physics::ProbeSimulator probe_;
   const physics::HeightMap* surface_;
-  double control_period_s_ = 5e-5, pending_s_ = 0;
-  double k_c_, S_m_per_V_, noise_sigma_V_;
-  double z0_m_ = 0, z_reference_m_ = 0, datum_m_ = 0;
-  double x_m_ = 0, y_m_ = 0;
-  double last_force_N_ = 0;
+  double k_c_, S_m_per_V_;
+  double z_reference_m_ = 0;
+  double x_ref_m_ = 0, y_ref_m_ = 0;      // lateral references, sample coordinates
+  double offset_x_m_ = 0, offset_y_m_ = 0; // stage = sample + offset
   SlaveSample sample_;
   SlaveTruth truth_;
 };

@@ -12,9 +12,11 @@ using namespace telenano::haptics;
 
 namespace {
 physics::Params si() {
-  // Sec. 6.7.1's Si tip on Si, noise off for exact checks.
-  return physics::load_params(TELENANO_SOURCE_DIR "/assets/params/thesis-6.7.1.json",
-                              physics::parse_overrides("deflection_noise_pp_V=0,stage_noise_pp_m=0"));
+  // Sec. 6.7.1's Si tip on Si, noise off and a continuous stage sensor for
+  // exact checks (with 10 nm LVDT steps the closed loop dithers by nm).
+  return physics::load_params(
+      TELENANO_SOURCE_DIR "/assets/params/thesis-6.7.1.json",
+      physics::parse_overrides("deflection_noise_pp_V=0,stage_noise_pp_m=0,stage_sensor_resolution_m=0"));
 }
 void run(NanoSimulatorSlave& slave, double z_m, double seconds) {
   for (int i = 0; i < int(seconds * 1000); ++i) {
@@ -31,13 +33,13 @@ TEST(NanoSimulator, FreeTipReadsNoForce) {
   const SlaveSample s = slave.read();
   EXPECT_NEAR(s.F_s_N, 0.0, 1e-12);  // beyond the 100 nm cut-off of the surface forces
   EXPECT_FALSE(slave.truth().contact);
-  EXPECT_NEAR(s.z_m, slave.specs().z_max_m / 2, 10e-9);  // mid-travel, within one LVDT step
+  EXPECT_NEAR(s.z_m, 0.0, 10e-9);  // z starts at 0, within one LVDT step
   EXPECT_DOUBLE_EQ(slave.specs().k_c_N_per_m, 8.0);
   EXPECT_EQ(slave.specs().force_resolution_N, 0.0);  // noise off here
 }
 
-// The deflection noise: Gaussian with sigma = peak-to-peak / 6 (50 mV pp,
-// k_c S = 0.264 uN/V: sigma = 2.2 nN); 2000 samples give it to ~5 %.
+// The deflection noise: uniform within the peak-to-peak (50 mV pp, k_c S =
+// 0.264 uN/V: sigma = 13.2 nN / sqrt(12) = 3.8 nN); 2000 samples give it to ~5 %.
 TEST(NanoSimulator, DeflectionNoise) {
   NanoSimulatorOptions o;
   o.initial_gap_m = 200e-9;
@@ -50,8 +52,8 @@ TEST(NanoSimulator, DeflectionNoise) {
     sum += slave.read().F_s_N, sum2 += slave.read().F_s_N * slave.read().F_s_N;
   }
   const double sigma = std::sqrt(sum2 / n - (sum / n) * (sum / n));
-  EXPECT_NEAR(sigma, 0.05 / 6 * 8 * 0.033e-6, 0.08 * 2.2e-9);
-  EXPECT_NEAR(sum / n, 0.0, 0.3e-9);
+  EXPECT_NEAR(sigma, 0.05 / std::sqrt(12.0) * 8 * 0.033e-6, 0.08 * 3.8e-9);
+  EXPECT_NEAR(sum / n, 0.0, 0.5e-9);
 }
 
 // Pressing 200 nm past the surface on hard Si: the cantilever takes nearly
@@ -105,9 +107,11 @@ TEST(NanoSimulator, TactileSurfaceUnderTheTip) {
   o.surface = &step;
   o.x0_m = 0.2e-6, o.y0_m = 0.05e-6;
   NanoSimulatorSlave slave(si(), o);
+  const double z = slave.stage_position_m();
+  run(slave, z, 0.05);
   const double before = slave.truth().force_N;
   slave.set_xy(1.8e-6, 0.05e-6);
-  run(slave, slave.stage_position_m(), 0.01);
+  run(slave, z, 0.05);  // the lateral stage settles in 25 ms
   EXPECT_NEAR(slave.truth().surface_height_m, 20e-9, 1e-15);
   EXPECT_NEAR(slave.truth().force_N - before, 8.0 * 20e-9, 0.02 * 160e-9);
 }
