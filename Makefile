@@ -67,6 +67,7 @@ fuzz: deps
 docs-images: build
 	$(call install_missing,$(DOCS_PACKAGES))
 	/usr/bin/python3 docs/scripts/plot_forces_contact.py ./$(BUILD)/bin/telenano
+	sh docs/scripts/haptics_images.sh ./$(BUILD)/bin/telenano
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-fuzz

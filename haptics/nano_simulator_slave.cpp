@@ -9,18 +9,22 @@
 namespace telenano::haptics {
 
 namespace {
-physics::ProbeSimulatorOptions probe_options(const NanoSimulatorOptions& o) {
+// The z stage starts at mid-travel (its drive is limited to the travel
+// [0, range]), so the probe's gap at x_s = 0 is the start gap plus that.
+double z_start_m(const physics::Params& params) { return physics::piezo_stage_config(params).axes[2].range_m / 2; }
+
+physics::ProbeSimulatorOptions probe_options(const physics::Params& params, const NanoSimulatorOptions& o) {
   physics::ProbeSimulatorOptions p;
   p.model = o.contact_model;
   p.stepping = physics::CantileverStepping::quasi_static;
-  p.initial_gap_m = o.initial_gap_m;
+  p.initial_gap_m = o.initial_gap_m + z_start_m(params);
   p.seed = o.seed;
   return p;
 }
 }  // namespace
 
 NanoSimulatorSlave::NanoSimulatorSlave(const physics::Params& params, const NanoSimulatorOptions& options)
-    : probe_(params, probe_options(options)),
+    : probe_(params, probe_options(params, options)),
       surface_(options.surface),
       k_c_(params.cantilever.stiffness_N_per_m),
       S_m_per_V_(params.electronics.sensitivity_m_per_V) {
@@ -31,11 +35,12 @@ NanoSimulatorSlave::NanoSimulatorSlave(const physics::Params& params, const Nano
   offset_x_m_ = stage.axes[0].range_m / 2 - options.x0_m;
   offset_y_m_ = stage.axes[1].range_m / 2 - options.y0_m;
   x_ref_m_ = options.x0_m, y_ref_m_ = options.y0_m;
-  probe_.reset(0.0, x_ref_m_ + offset_x_m_, y_ref_m_ + offset_y_m_, surface_height_m(x_ref_m_, y_ref_m_));
+  z_reference_m_ = z_start_m(params);
+  probe_.reset(z_reference_m_, x_ref_m_ + offset_x_m_, y_ref_m_ + offset_y_m_, surface_height_m(x_ref_m_, y_ref_m_));
 
   specs_.name = "nano simulator";
-  specs_.z_min_m = -range / 2;
-  specs_.z_max_m = range / 2;
+  specs_.z_min_m = 0;
+  specs_.z_max_m = range;
   specs_.position_resolution_m =
       stage.closed_loop ? stage.axes[2].sensor_resolution_m : stage.axes[2].open_loop_resolution_m;
   specs_.k_c_N_per_m = k_c_;
@@ -54,7 +59,8 @@ void NanoSimulatorSlave::approach_to(double preload_N) {
   const double limit = specs_.deflection_limit_V * S_m_per_V_ * k_c_;
   if (!(preload_N < limit)) throw InputError("nano simulator: the preload exceeds the deflection range");
   const double x = x_ref_m_ + offset_x_m_, y = y_ref_m_ + offset_y_m_, h = surface_height_m(x_ref_m_, y_ref_m_);
-  double lo = 0, hi = probe_.truth().base_gap_m + preload_N / k_c_ * 2 + 10e-9;
+  const double z0 = probe_.truth().stage_position_m;
+  double lo = z0, hi = z0 + probe_.truth().base_gap_m + preload_N / k_c_ * 2 + 10e-9;
   probe_.reset(hi, x, y, h);
   if (probe_.truth().force_N < preload_N) throw InputError("nano simulator: the approach did not reach the preload");
   for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {

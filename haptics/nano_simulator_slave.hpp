@@ -16,8 +16,8 @@
 // This class adds the sample, the automatic approach (preload) and the
 // SlaveDevice view.
 //
-// Coordinates: z (= x_s) grows toward the sample from 0 at the start; the
-// lateral stage starts at mid-travel over the sample point (x0, y0).
+// Coordinates: z (= x_s) grows toward the sample; the stage starts at
+// mid-travel in z (room to retract) and in x, y over the sample point (x0, y0).
 #pragma once
 
 #include <cstdint>

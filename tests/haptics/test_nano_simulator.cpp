@@ -33,7 +33,7 @@ TEST(NanoSimulator, FreeTipReadsNoForce) {
   const SlaveSample s = slave.read();
   EXPECT_NEAR(s.F_s_N, 0.0, 1e-12);  // beyond the 100 nm cut-off of the surface forces
   EXPECT_FALSE(slave.truth().contact);
-  EXPECT_NEAR(s.z_m, 0.0, 10e-9);  // z starts at 0, within one LVDT step
+  EXPECT_NEAR(s.z_m, slave.specs().z_max_m / 2, 10e-9);  // mid-travel, within one LVDT step
   EXPECT_DOUBLE_EQ(slave.specs().k_c_N_per_m, 8.0);
   EXPECT_EQ(slave.specs().force_resolution_N, 0.0);  // noise off here
 }
