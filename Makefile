@@ -68,6 +68,7 @@ docs-images: build
 	$(call install_missing,$(DOCS_PACKAGES))
 	/usr/bin/python3 docs/scripts/plot_forces_contact.py ./$(BUILD)/bin/telenano
 	sh docs/scripts/haptics_images.sh ./$(BUILD)/bin/telenano
+	/usr/bin/python3 docs/scripts/plot_dynamics.py ./$(BUILD)/bin/telenano
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-fuzz

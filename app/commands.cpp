@@ -11,6 +11,7 @@ const std::vector<Command>& commands() {
       {"info", cmd_info, "describe a height-map file (.gwy .gsf .txt .png .tif, vendor formats via Gwyddion)"},
       {"convert", cmd_convert, "convert a height-map file between formats, optionally levelled"},
       {"force-curve", cmd_force_curve, "approach-retract force curve of a parameter set and contact model (CSV + JSON)"},
+      {"stage-step", cmd_stage_step, "step response of one piezo-stage axis (CSV + settling time JSON)"},
       {"bench", cmd_bench, "run the speed benchmarks (JSON figures)"},
       {"forces", cmd_forces, "surface forces (vdW, capillary, electrostatic) against the separation, CSV"},
       {"contact", cmd_contact, "contact mechanics (Hertz, DMT, JKR, Maugis-Dugdale): pull-off, radii, curve"},

@@ -37,6 +37,7 @@ PiezoStageConfig piezo_stage_config(const Params& p, std::uint64_t seed) {
     a.sensor_noise_pp_m = s.noise_pp_m;
     a.open_loop_resolution_m = s.open_loop_resolution_m;
     a.hysteresis_fraction = s.hysteresis_open_loop_fraction;
+    a.sensor_hysteresis_fraction = s.hysteresis_closed_loop_fraction;
     a.creep_per_decade = s.creep_per_decade;
     a.drift_m_per_s = s.drift_m_per_s;
   }

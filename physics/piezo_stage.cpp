@@ -23,6 +23,7 @@ StageAxis::StageAxis(const StageAxisConfig& p, double control_period_s, bool clo
       closed_loop_(closed_loop),
       dt_(control_period_s),
       hysteresis_(p.range_m / 2, p.range_m / 2, p.hysteresis_fraction),
+      sensor_hysteresis_(p.range_m / 2, p.range_m / 2, p.sensor_hysteresis_fraction),
       creep_(p.creep_per_decade),
       random_(seed) {
   const double w = 2.0 * std::numbers::pi * p.resonance_Hz;
@@ -61,22 +62,27 @@ StageAxis::StageAxis(const StageAxisConfig& p, double control_period_s, bool clo
 }
 
 void StageAxis::reset(double position_m) {
-  // Drive that holds `position` at steady state: invert the virgin loading
-  // curve of the hysteresis by bisection (it is monotone).
-  double drive = position_m;
-  if (closed_loop_) {
+  // Closed loop: at rest the sensor reads `position`, so the stage sits
+  // where the LVDT's loading curve gives it and the drive holds it there;
+  // both curves are monotone and inverted by bisection.
+  const auto invert = [this](PrandtlIshlinskii& h, double target) {
     double lo = -p_.range_m, hi = 2.0 * p_.range_m;
     for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
       const double mid = 0.5 * (lo + hi);
-      hysteresis_.reset(mid);
-      (hysteresis_.output_m() < position_m ? lo : hi) = mid;
+      h.reset(mid);
+      (h.output_m() < target ? lo : hi) = mid;
     }
-    drive = 0.5 * (lo + hi);
+    return 0.5 * (lo + hi);
+  };
+  double drive = position_m;
+  if (closed_loop_) {
+    drive = invert(hysteresis_, invert(sensor_hysteresis_, position_m));
   } else if (p_.open_loop_resolution_m > 0.0) {
     drive = std::round(position_m / p_.open_loop_resolution_m) * p_.open_loop_resolution_m;
   }
   hysteresis_.reset(drive);
   creep_.reset(hysteresis_.output_m());
+  sensor_hysteresis_.reset(hysteresis_.output_m());
   drive_ = drive;
   integral_ = drive;
   // Notch at steady state with input and output `drive` (DC gain 1).
@@ -85,7 +91,7 @@ void StageAxis::reset(double position_m) {
   x_ = hysteresis_.output_m();
   v_ = 0.0;
   drift_ = 0.0;
-  measured_ = x_;
+  measured_ = sensor_hysteresis_.output_m();
 }
 
 void StageAxis::tick(double reference_m, double load_N) {
@@ -94,7 +100,8 @@ void StageAxis::tick(double reference_m, double load_N) {
     noise_ = std::clamp(noise_a_ * noise_ + noise_b_ * random_.fast_gaussian(), -0.5 * p_.sensor_noise_pp_m,
                         0.5 * p_.sensor_noise_pp_m);
   const double q = p_.sensor_resolution_m;
-  measured_ = q > 0.0 ? std::round((x_ + noise_) / q) * q : x_ + noise_;
+  const double sensed = sensor_hysteresis_.update(x_) + noise_;
+  measured_ = q > 0.0 ? std::round(sensed / q) * q : sensed;
 
   const double lo = -0.05 * p_.range_m, hi = 1.05 * p_.range_m;  // amplifier limits
   if (closed_loop_) {

@@ -17,7 +17,9 @@
 // Open loop: the drive goes straight to the actuator with 1 nm resolution,
 // through the piezo's hysteresis (Prandtl–Ishlinskii, 4 % of the range,
 // Table 3.2) and creep, plus a constant drift. In closed loop the same
-// nonlinearities sit inside the loop, which removes them at steady state.
+// nonlinearities sit inside the loop, which removes them at steady state;
+// what remains is the sensor's own hysteresis (0.1 %, Table 3.2), which the
+// loop faithfully follows.
 //
 // Internally the controller runs at a fixed rate (default 20 kHz, well above
 // the thesis' < 1 ms sampling) with the plant discretised exactly (zero-
@@ -46,6 +48,9 @@ struct StageAxisConfig {
   double sensor_resolution_m = 10e-9;  // LVDT (Sec. 3.5)
   double sensor_noise_pp_m = 20e-9;    // peak-to-peak (Sec. 3.5)
   double sensor_noise_bandwidth_Hz = 2000.0;
+  // The LVDT's own hysteresis (Table 3.2: < 0.1 % closed loop): the loop
+  // follows the sensor, so this is what remains of hysteresis in closed loop.
+  double sensor_hysteresis_fraction = 0.001;
   // Open loop.
   double open_loop_resolution_m = 1e-9;  // Sec. 5.4.1
   double hysteresis_fraction = 0.04;     // Table 3.2, < 4 %
@@ -85,6 +90,7 @@ class StageAxis {
   double noise_a_ = 0, noise_b_ = 0, noise_ = 0;
   double integral_ = 0, drive_ = 0, x_ = 0, v_ = 0, measured_ = 0, time_ = 0, drift_ = 0;
   PrandtlIshlinskii hysteresis_;
+  PrandtlIshlinskii sensor_hysteresis_;
   PiezoCreep creep_;
   SeededRandom random_;
 };

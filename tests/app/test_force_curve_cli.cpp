@@ -1,6 +1,6 @@
-// `telenano force-curve` through the built binary: the CSV columns and JSON
-// keys of the contract, command-line overrides, and bad input (exit 2 with
-// one line on stderr).
+// `telenano force-curve` and `telenano stage-step` through the built binary:
+// the CSV columns and JSON keys of the contract, command-line overrides, and
+// bad input (exit 2 with one line on stderr).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -39,7 +39,7 @@ class ForceCurveCli : public ::testing::Test {
     return ss.str();
   }
   CliResult run(const std::string& args) {
-    const std::string cmd = "cd '" + dir_.string() + "' && '" TELENANO_BINARY "' force-curve " + args +
+    const std::string cmd = "cd '" + dir_.string() + "' && '" TELENANO_BINARY "' " + args +
                             " >stdout.txt 2>stderr.txt";
     const int status = std::system(cmd.c_str());
     CliResult r;
@@ -54,7 +54,7 @@ class ForceCurveCli : public ::testing::Test {
 }  // namespace
 
 TEST_F(ForceCurveCli, WritesTheContractCsvAndJson) {
-  const CliResult r = run("--preset thesis-si-si --model jkr -o curve.csv");
+  const CliResult r = run("force-curve --preset thesis-si-si --model jkr -o curve.csv");
   ASSERT_EQ(r.code, 0) << r.err;
   const json::Value v = json::parse(r.out);
   for (const char* key : {"jump_in_z_m", "pulloff_N", "contact_slope_N_per_m", "hysteresis_J"})
@@ -81,8 +81,8 @@ TEST_F(ForceCurveCli, WritesTheContractCsvAndJson) {
 }
 
 TEST_F(ForceCurveCli, CommandLineValuesOverrideThePreset) {
-  const CliResult a = run("--preset thesis-table-6.2 --model dmt --max-load-N 20e-9 -o a.csv");
-  const CliResult b = run("--preset thesis-table-6.2 --model dmt --max-load-N 20e-9 --set cantilever_stiffness_N_per_m=10 -o b.csv");
+  const CliResult a = run("force-curve --preset thesis-table-6.2 --model dmt --max-load-N 20e-9 -o a.csv");
+  const CliResult b = run("force-curve --preset thesis-table-6.2 --model dmt --max-load-N 20e-9 --set cantilever_stiffness_N_per_m=10 -o b.csv");
   ASSERT_EQ(a.code, 0) << a.err;
   ASSERT_EQ(b.code, 0) << b.err;
   const json::Value va = json::parse(a.out), vb = json::parse(b.out);
@@ -93,8 +93,8 @@ TEST_F(ForceCurveCli, CommandLineValuesOverrideThePreset) {
 }
 
 TEST_F(ForceCurveCli, DynamicModeAgreesWithQuasiStatic) {
-  const CliResult q = run("--preset thesis-table-6.2 --model md --max-load-N 20e-9 -o q.csv");
-  const CliResult d = run("--preset thesis-table-6.2 --model md --max-load-N 20e-9 --mode dynamic -o d.csv");
+  const CliResult q = run("force-curve --preset thesis-table-6.2 --model md --max-load-N 20e-9 -o q.csv");
+  const CliResult d = run("force-curve --preset thesis-table-6.2 --model md --max-load-N 20e-9 --mode dynamic -o d.csv");
   ASSERT_EQ(q.code, 0) << q.err;
   ASSERT_EQ(d.code, 0) << d.err;
   const json::Value vq = json::parse(q.out), vd = json::parse(d.out);
@@ -104,14 +104,29 @@ TEST_F(ForceCurveCli, DynamicModeAgreesWithQuasiStatic) {
 }
 
 TEST_F(ForceCurveCli, BadInputExitsTwoWithOneLine) {
-  for (const char* args : {"--preset thesis-si-si --model nope -o c.csv", "--preset thesis-si-si --model md",
-                           "--preset no-such-preset --model md -o c.csv",
-                           "--preset thesis-si-si --model md --speed-m-per-s -1 -o c.csv",
-                           "--preset thesis-si-si --model md --mode fast -o c.csv",
-                           "--preset thesis-si-si --model md -o /no/such/dir/c.csv"}) {
+  for (const char* args : {"force-curve --preset thesis-si-si --model nope -o c.csv", "force-curve --preset thesis-si-si --model md",
+                           "force-curve --preset no-such-preset --model md -o c.csv",
+                           "force-curve --preset thesis-si-si --model md --speed-m-per-s -1 -o c.csv",
+                           "force-curve --preset thesis-si-si --model md --mode fast -o c.csv",
+                           "force-curve --preset thesis-si-si --model md -o /no/such/dir/c.csv",
+                           "stage-step --preset thesis-6.7.1 --axis w -o s.csv", "stage-step --preset thesis-6.7.1"}) {
     const CliResult r = run(args);
     EXPECT_EQ(r.code, 2) << args;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
   }
-  EXPECT_EQ(run("--help").code, 0);
+  EXPECT_EQ(run("force-curve --help").code, 0);
+  EXPECT_EQ(run("stage-step --help").code, 0);
+}
+
+TEST_F(ForceCurveCli, StageStepSettlesNearTheThesisTime) {
+  // Fig. 3.17: a 0.5 um x step settles in about 25 ms (noise on).
+  const CliResult r = run("stage-step --preset thesis-6.7.1 --axis x -o step.csv");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json::Value v = json::parse(r.out);
+  EXPECT_NEAR(v.find("settling_time_s")->as_number(), 25e-3, 0.15 * 25e-3);
+  EXPECT_NEAR(v.find("measured_pp_m")->as_number(), 20e-9, 10e-9 + 1e-12);
+  std::ifstream csv(dir_ / "step.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "t_s,reference_m,position_m,measured_m");
 }

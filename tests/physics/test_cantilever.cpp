@@ -129,9 +129,11 @@ TEST(CantileverDynamics, FreeResponseRecoversResonanceAndQ) {
     const double f_r = fd / std::sqrt(1.0 - 1.0 / (4.0 * p.quality_factor * p.quality_factor));
     const double delta = std::log(peaks.front() / peaks.back()) / (peaks.size() - 1);
     const double q = std::sqrt(kPi * kPi + delta * delta / 4.0) / delta;  // exact for a linear oscillator
-    // Tolerances: interpolation at 50 samples per period is good to 1e-4.
-    EXPECT_NEAR(f_r, p.resonance_Hz, 1e-4 * p.resonance_Hz);
-    EXPECT_NEAR(q, p.quality_factor, 2e-3 * p.quality_factor);
+    // Tolerances: the stepper is exact; what is left is the linear
+    // interpolation of the crossings and the parabolic peaks at 50 samples
+    // per period (measured: 2e-8 to 1e-7).
+    EXPECT_NEAR(f_r, p.resonance_Hz, 1e-6 * p.resonance_Hz);
+    EXPECT_NEAR(q, p.quality_factor, 1e-5 * p.quality_factor);
   }
 }
 

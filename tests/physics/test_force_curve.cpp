@@ -84,7 +84,7 @@ TEST(ForceCurve, DynamicAgreesWithQuasiStaticAtLowSpeed) {
   EXPECT_NEAR(dy.summary.pulloff_N, qs.summary.pulloff_N, 0.01 * std::abs(qs.summary.pulloff_N));
   EXPECT_NEAR(dy.summary.contact_slope_N_per_m, qs.summary.contact_slope_N_per_m,
               0.01 * qs.summary.contact_slope_N_per_m);
-  EXPECT_NEAR(dy.summary.hysteresis_J, qs.summary.hysteresis_J, 0.05 * qs.summary.hysteresis_J);
+  EXPECT_NEAR(dy.summary.hysteresis_J, qs.summary.hysteresis_J, 0.01 * qs.summary.hysteresis_J);
 }
 
 TEST(ForceCurve, DynamicEnergyBookkeepingCloses) {

@@ -161,4 +161,7 @@ TEST(ForceCurveModels, CalibrationRecoversSFromASimulatedCurve) {
   EXPECT_NEAR(true_scale_m_per_V(el), s_true, 1e-15);
   EXPECT_GT(cal.scale_m_per_V, s_true);
   EXPECT_LT(cal.scale_m_per_V, 1.05 * s_true);
+  // ... and by the factor the unloading slope gives (measured 1.019 vs
+  // 1.017: the two fits use different windows of a slightly curved line).
+  EXPECT_NEAR(cal.scale_m_per_V / s_true, p.cantilever.stiffness_N_per_m / c.summary.contact_slope_N_per_m, 0.005);
 }

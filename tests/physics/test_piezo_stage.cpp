@@ -25,13 +25,22 @@ double settling_time_s(int axis, double step_m, double dt_s, double* overshoot =
   stage.reset(start);
   Eigen::Vector3d target = start;
   target[axis] += step_m;
-  double last_outside = 0.0, peak = 0.0;
+  // Settling is to the final value: the loop holds the sensor reading at
+  // the target, and the LVDT's 0.1 % hysteresis puts the stage a few tens
+  // of nm beside it.
+  std::vector<double> x;
   for (int i = 1; i * dt_s <= 0.2; ++i) {
     stage.step(dt_s, target);
-    const double e = stage.position_m()[axis] - target[axis];
-    peak = std::max(peak, e);
-    if (std::abs(e) > 0.02 * std::abs(step_m)) last_outside = i * dt_s;
+    x.push_back(stage.position_m()[axis]);
   }
+  const double final_value = x.back();
+  double last_outside = 0.0, peak = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double e = x[i] - final_value;
+    peak = std::max(peak, e);
+    if (std::abs(e) > 0.02 * std::abs(step_m)) last_outside = (i + 1) * dt_s;
+  }
+  EXPECT_NEAR(final_value, target[axis], 0.001 * 100e-6);  // within the sensor hysteresis
   if (overshoot) *overshoot = peak / step_m;
   return last_outside;
 }
@@ -112,7 +121,7 @@ TEST(PiezoHysteresis, FullRangeLoopIsFourPercentWide) {
   EXPECT_NEAR(down[0], 0.0, 1e-12);
 }
 
-TEST(PiezoStage, OpenLoopShowsHysteresisAndClosedLoopRemovesIt) {
+TEST(PiezoStage, OpenLoopShowsHysteresisAndClosedLoopOnlyTheSensors) {
   for (bool closed : {false, true}) {
     PiezoStageConfig p;
     p.closed_loop = closed;
@@ -128,7 +137,10 @@ TEST(PiezoStage, OpenLoopShowsHysteresisAndClosedLoopRemovesIt) {
     go(100e-6);
     const double from_above = go(50e-6);
     if (closed) {
-      EXPECT_NEAR(from_above - from_below, 0.0, 10e-9);  // within the sensor resolution
+      // What is left is the LVDT's 0.1 % (Table 3.2): the loop follows the
+      // sensor, whose rising branch reads low, so from below the stage ends
+      // high. ±20 nm: the 10 nm resolution on each reading.
+      EXPECT_NEAR(from_above - from_below, -0.001 * 100e-6, 20e-9);
     } else {
       EXPECT_GT(from_above - from_below, 0.03 * 100e-6);  // a ~4 % loop
       EXPECT_LT(from_above - from_below, 0.045 * 100e-6);
