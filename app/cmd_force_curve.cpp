@@ -60,6 +60,8 @@ int cmd_force_curve(const Argv& argv) {
       .option("--start-gap-m", "Z", "start and end base gap (force_curve_start_gap_m)")
       .option("--max-load-N", "F", "turn-around load (force_curve_max_load_N)")
       .option("--step-m", "D", "base step between points (force_curve_step_m)")
+      .option("--contact-rule", "R", "plus-surface (default: surface forces stay on in contact, so the contact\n"
+                                      "hysteresis dissipates) or contact-only (Eq. 3.6 literally; docs/physics.md 5.1)")
       .option("--output", "FILE", "CSV file to write")
       .alias("-o", "--output");
   if (!args.parse(argv)) return 0;
@@ -75,7 +77,10 @@ int cmd_force_curve(const Argv& argv) {
   const physics::ForceCurveMode mode =
       mode_name == "dynamic" ? physics::ForceCurveMode::dynamic : physics::ForceCurveMode::quasi_static;
 
-  const physics::TipSampleLaw law(params, model_from(model_name));
+  physics::TipSampleLawOptions law_options;
+  if (args.choice("--contact-rule", "plus-surface", {"plus-surface", "contact-only"}) == "contact-only")
+    law_options.rule = physics::ContactForceRule::contact_only;
+  const physics::TipSampleLaw law(params, model_from(model_name), law_options);
   const physics::ForceCurveOptions options = physics::force_curve_options(params, mode);
   const physics::ForceCurve curve = physics::simulate_force_curve(physics::cantilever_mode(params), law, options);
   const std::string path = args.str("--output");

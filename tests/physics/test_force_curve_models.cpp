@@ -126,6 +126,20 @@ TEST(ForceCurveModels, HystereticContactOnlyDissipates) {
   EXPECT_GT(c.summary.hysteresis_J, 0.0);
 }
 
+TEST(ForceCurveModels, LiteralEq36JoinWouldPumpEnergy) {
+  // Why the surface forces stay on in contact (tip_sample_law.hpp): with
+  // Eq. 3.6 read literally the meniscus outside the contact (−27 nN) pulls
+  // harder than MD's adhesion inside (−24 nN), so the tip bounces at the
+  // contact edge and the sample does net positive work — here far more than
+  // the stage puts in.
+  Params p = preset("thesis-si-si", "force_curve_start_gap_m=9e-9,force_curve_max_load_N=10e-9,force_curve_step_m=2e-11");
+  const TipSampleLaw literal(p, ContactModelKind::md, {ContactForceRule::contact_only});
+  ForceCurveOptions o = force_curve_options(p, ForceCurveMode::dynamic);
+  o.max_substep_phase_rad = 0.3;
+  const ForceCurve c = simulate_force_curve(cantilever_mode(p), literal, o);
+  EXPECT_GT(c.summary.energy.interaction_work_J, 10.0 * std::abs(c.summary.energy.actuator_work_J));
+}
+
 TEST(ForceCurveModels, StifferSamplesGiveSteeperUnloadingCurves) {
   // Figs. 6.9/6.10: the larger E_s, the larger the unloading slope, toward
   // the rigid-surface line k_c.
