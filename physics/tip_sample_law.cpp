@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace telenano::physics {
@@ -30,6 +31,10 @@ double TipSampleLaw::surface_gradient(double h, bool meniscus) const noexcept {
 }
 
 void TipSampleLaw::contact_load(double delta, double& load, double& stiffness) const noexcept {
+  if (!std::isfinite(delta)) {  // a diverged trial step: report it, never hand it to a solver
+    load = stiffness = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
   delta = std::max(delta, min_penetration_m_);
   if (md_table_) {
     const MdTable::Result r = md_table_->at_penetration(delta);

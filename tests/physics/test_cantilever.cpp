@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -186,4 +187,26 @@ TEST(CantileverDynamics, QuasiStaticSettleSolvesTheSeriesSprings) {
   const EquilibriumReport small = dyn.settle(spring, -2e-9 - 1e-12, s);
   EXPECT_NEAR(s.gap_m, 8.0 * (-2e-9 - 1e-12) / 108.0, 1e-15);
   EXPECT_LE(small.evaluations, 6);
+}
+
+TEST(CantileverDynamics, NonFiniteForcesLeaveTheStateAlone) {
+  // A force law that breaks (NaN) must not poison the loop's state.
+  class Broken final : public TipSampleForce {
+   public:
+    InteractionSample evaluate(double, const InteractionState&) const noexcept override {
+      return {std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};
+    }
+  };
+  const CantileverDynamics dyn({8.0, 150e3, 100.0});
+  const Broken broken;
+  CantileverState s;
+  s.gap_m = 5e-9;
+  const DynamicStepReport r = dyn.step(broken, 5e-9, 4e-9, 1e-3, s);
+  EXPECT_TRUE(r.fault || r.substep_limit_hit);
+  EXPECT_TRUE(std::isfinite(s.gap_m));
+  EXPECT_TRUE(std::isfinite(s.gap_rate_m_per_s));
+  CantileverState q;
+  q.gap_m = 5e-9;
+  EXPECT_FALSE(dyn.settle(broken, 4e-9, q).converged);
+  EXPECT_EQ(q.gap_m, 5e-9);
 }
