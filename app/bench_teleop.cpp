@@ -78,7 +78,10 @@ json::Value bench_realtime(const BenchOptions& options) {
   run.rate_hz = 1000;
   run.realtime = true;
   run.hand = &hand;
-  // The other core busy: a spinning thread at normal priority.
+  // A core kept busy by a spinning thread at normal priority. Neither it
+  // nor the loop is pinned: on this virtual machine a pinned loop thread
+  // waits out its vCPU's preemptions (49 ms gaps, watchdog trips) where an
+  // unpinned one moves to the other CPU (LoopConfig::cpu pins it if wanted).
   std::atomic<bool> stop{false};
   std::thread busy([&] {
     volatile double x = 1.0;

@@ -133,6 +133,14 @@ void FixedRateLoop::thread_main() {
   } else {
     scheduling_ = "SCHED_OTHER (SCHED_FIFO not requested)";
   }
+  if (config_.cpu >= 0) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(config_.cpu, &set);
+    const int err = pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+    scheduling_ += err == 0 ? ", CPU " + std::to_string(config_.cpu)
+                            : std::string(", not pinned (") + std::strerror(err) + ")";
+  }
   thread_state_.store(1);
   thread_state_.notify_all();
 

@@ -42,6 +42,7 @@ struct LoopConfig {
   int watchdog_periods = 5;   // N of the watchdog
   bool request_fifo = true;   // try SCHED_FIFO for the real-time thread
   int fifo_priority = 80;
+  int cpu = -1;               // >= 0: pin the real-time thread to this CPU
 };
 
 class FixedRateLoop {

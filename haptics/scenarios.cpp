@@ -247,6 +247,7 @@ ScenarioRun run_scenario(const ScenarioSetup& setup, const physics::Params& para
   teleop.set_record_queue(records.get());
   LoopConfig loop_config;
   loop_config.rate_hz = opt.rate_hz;
+  loop_config.cpu = opt.cpu;
   FixedRateLoop loop(teleop, loop_config);  // validates the rate
   const auto ticks = static_cast<std::uint64_t>(std::llround(opt.duration_s * opt.rate_hz));
   run.records.reserve(ticks + 16);

@@ -58,6 +58,7 @@ struct ScenarioRunOptions {
   double duration_s = 6;
   double rate_hz = 1000;
   bool realtime = false;
+  int cpu = -1;              // real time: pin the loop thread to this CPU (-1: no)
   Operator* hand = nullptr;  // the operator (not owned)
 };
 
