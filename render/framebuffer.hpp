@@ -1,0 +1,37 @@
+// An offscreen render target: colour (RGBA8) + depth/stencil, optionally
+// multisampled (resolved into a plain FBO before reading back). The renderer
+// draws into whichever framebuffer is bound, so a window's default
+// framebuffer works the same way.
+#pragma once
+
+#include "render/gl.hpp"
+#include "render/image.hpp"
+
+namespace telenano::render {
+
+class Framebuffer {
+ public:
+  // `samples` 0 or 1: no multisampling; 4 gives smooth edges (llvmpipe
+  // supports it, at a cost in fill rate).
+  Framebuffer(int width, int height, int samples = 0);
+  ~Framebuffer();
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int samples() const { return samples_; }
+  // Bind for drawing and set the viewport to the whole target.
+  void bind();
+  // Resolve (when multisampled), wait for the GL and read the pixels back,
+  // rows top-down.
+  Image read_rgba();
+  GLuint draw_fbo() const { return samples_ > 1 ? msaa_fbo_ : fbo_; }
+
+ private:
+  int width_, height_, samples_;
+  GLuint fbo_ = 0, color_ = 0, depth_ = 0;
+  GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
+};
+
+}  // namespace telenano::render
