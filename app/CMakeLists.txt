@@ -8,6 +8,9 @@ target_link_libraries(telenano_app PUBLIC telenano_physics telenano_io PRIVATE t
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 target_include_directories(telenano_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(telenano_app PRIVATE ${OpenCV_LIBS})
+# assimp: tip and cantilever meshes for the 3-D view (app/mesh_loader).
+find_package(assimp REQUIRED)
+target_link_libraries(telenano_app PRIVATE assimp::assimp)
 target_compile_definitions(telenano_app PRIVATE TELENANO_VERSION="${PROJECT_VERSION}"
   TELENANO_ASSETS_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/assets"
   TELENANO_SHADERS_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/shaders")

@@ -10,10 +10,13 @@ json::Value bench_md(const BenchOptions& options);
 json::Value bench_dynamics(const BenchOptions& options);
 json::Value bench_tick(const BenchOptions& options);
 json::Value bench_realtime(const BenchOptions& options);
+json::Value bench_render(const BenchOptions& options);
 
 const std::vector<Benchmark>& benchmarks() {
   static const std::vector<Benchmark> table = {
       {"heightmap", "plane levelling and bilinear resampling of a 1024x1024 map", bench_height_map_ops},
+      {"render", "3-D view at 1280x800: LOD vs naive full mesh on a 1024x1024 map, pixel diff; 4096x4096 load+draw",
+       bench_render},
       {"dilation", "exact tip dilation of a 1024x1024 particles sample (30 nm sphere, cones)", bench_dilation},
       {"io", "read/write a 4096x4096 .gwy and .gsf, a 1024x1024 .txt and 16-bit .png", bench_io},
       {"md", "Maugis-Dugdale contact: exact solver per point, table evaluations/s and error", bench_md},

@@ -12,6 +12,7 @@ const std::vector<Command>& commands() {
       {"convert", cmd_convert, "convert a height-map file between formats, optionally levelled"},
       {"force-curve", cmd_force_curve, "approach-retract force curve of a parameter set and contact model (CSV + JSON)"},
       {"stage-step", cmd_stage_step, "step response of one piezo-stage axis (CSV + settling time JSON)"},
+      {"snapshot", cmd_snapshot, "render the 3-D/2-D/OM views of a file or virtual sample to a PNG (offscreen)"},
       {"bench", cmd_bench, "run the speed benchmarks (JSON figures)"},
       {"forces", cmd_forces, "surface forces (vdW, capillary, electrostatic) against the separation, CSV"},
       {"contact", cmd_contact, "contact mechanics (Hertz, DMT, JKR, Maugis-Dugdale): pull-off, radii, curve"},

@@ -24,6 +24,7 @@ int cmd_version(const Argv& args);
 int cmd_force_curve(const Argv& args);
 int cmd_stage_step(const Argv& args);
 int cmd_bench(const Argv& args);
+int cmd_snapshot(const Argv& args);
 int cmd_sample(const Argv& args);
 int cmd_demo(const Argv& args);
 int cmd_info(const Argv& args);

@@ -20,10 +20,8 @@ void OrbitCamera::zoom_by(double factor) {
   if (factor > 0 && std::isfinite(factor)) zoom = std::clamp(zoom * factor, 0.05, 500.0);
 }
 
-void OrbitCamera::pan_pixels(double dx_px, double dy_px, int viewport_width_px, int viewport_height_px,
-                             const Eigen::Vector3d& center, const Eigen::Vector3d& half_extent) {
+void OrbitCamera::pan_pixels(double dx_px, double dy_px, const CameraFrame& f) {
   // World units per pixel at the target's distance.
-  const CameraFrame f = camera_frame(*this, center, half_extent, viewport_width_px, viewport_height_px);
   const double per_px = 1.0 / f.pixels(1.0, (f.eye - f.target).norm());
   const Eigen::Vector3d right(f.view(0, 0), f.view(0, 1), f.view(0, 2));
   const Eigen::Vector3d up(f.view(1, 0), f.view(1, 1), f.view(1, 2));
@@ -68,8 +66,8 @@ Eigen::Matrix4f orthographic(double l, double r, double b, double t, double n, d
   return m.cast<float>();
 }
 
-CameraFrame camera_frame(const OrbitCamera& cam, const Eigen::Vector3d& center, const Eigen::Vector3d& half, int w,
-                         int h) {
+CameraFrame camera_frame(const OrbitCamera& cam, const Eigen::Vector3d& orbit_center,
+                         const std::vector<Eigen::Vector3d>& content, int w, int h) {
   CameraFrame f;
   const double aspect = double(std::max(w, 1)) / double(std::max(h, 1));
   const double fov_y = rad(cam.fov_y_deg);
@@ -79,23 +77,43 @@ CameraFrame camera_frame(const OrbitCamera& cam, const Eigen::Vector3d& center, 
   // The horizontal "right" of the orbit keeps the up vector defined at 90°.
   const Eigen::Vector3d right(std::cos(az), std::sin(az), 0.0);
   const Eigen::Vector3d up = right.cross(-dir).normalized();
-  // Fit the box's eight corners: the closest distance at which each corner
-  // is inside the field of view, with 8 % margin.
-  constexpr double kFill = 0.92;
-  double distance = 1e-6, half_h = 1e-6;
-  for (int k = 0; k < 8; ++k) {
-    const Eigen::Vector3d c((k & 1 ? 1 : -1) * half.x(), (k & 2 ? 1 : -1) * half.y(), (k & 4 ? 1 : -1) * half.z());
-    const double x = std::abs(c.dot(right)), y = std::abs(c.dot(up)), along = c.dot(dir);
-    distance = std::max({distance, along + x / (tan_x * kFill), along + y / (tan_y * kFill)});
-    half_h = std::max({half_h, y / kFill, x / (aspect * kFill)});
+  constexpr double kFill = 0.94;  // share of the viewport the content may fill
+  // Centre the content's projection, then find the distance at which every
+  // point is inside the field of view; twice, since centring depends on
+  // the distance under perspective.
+  Eigen::Vector3d center = orbit_center;
+  double distance = 1.0, half_h = 1e-6;
+  double radius = 1e-6;
+  for (const auto& p : content) radius = std::max(radius, (p - orbit_center).norm());
+  distance = radius / std::min(tan_x, tan_y);
+  for (int pass = 0; pass < 3; ++pass) {
+    double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
+    for (const auto& p : content) {
+      const Eigen::Vector3d c = p - center;
+      const double depth = cam.orthographic ? 1.0 : std::max(distance - c.dot(dir), 1e-9);
+      const double x = c.dot(right) / depth, y = c.dot(up) / depth;
+      lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x), lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
+    }
+    // Shift the centre by the offset of the projected box (in the view plane at the centre's depth).
+    const double scale = cam.orthographic ? 1.0 : distance;
+    center += right * (0.5 * (lo_x + hi_x) * scale) + up * (0.5 * (lo_y + hi_y) * scale);
+    // The distance (or orthographic half height) that fits the extents.
+    double need = 1e-9, need_h = 1e-9;
+    for (const auto& p : content) {
+      const Eigen::Vector3d c = p - center;
+      const double x = std::abs(c.dot(right)), y = std::abs(c.dot(up)), along = c.dot(dir);
+      need = std::max({need, along + x / (tan_x * kFill), along + y / (tan_y * kFill)});
+      need_h = std::max({need_h, y / kFill, x / (aspect * kFill)});
+    }
+    distance = need;
+    half_h = need_h;
   }
   distance /= cam.zoom;
   half_h /= cam.zoom;
-  const double radius = half.norm();
   f.target = center + cam.pan;
   f.eye = f.target + distance * dir;
   f.view = look_at(f.eye, f.target, up);
-  const double to_center = (f.eye - center).norm();
+  const double to_center = (f.eye - orbit_center).norm();
   f.near = std::max(to_center - 2.0 * radius, distance * 0.02);
   f.far = to_center + 2.0 * radius;
   f.focal_px = 0.5 * h / tan_y;

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <vector>
 
 namespace telenano::render {
 
@@ -23,8 +24,8 @@ struct OrbitCamera {
   void rotate(double d_azimuth_deg, double d_elevation_deg);
   void zoom_by(double factor);
   // Slide the target by a drag of (dx_px, dy_px) in a viewport of that height.
-  void pan_pixels(double dx_px, double dy_px, int viewport_width_px, int viewport_height_px,
-                  const Eigen::Vector3d& scene_center, const Eigen::Vector3d& scene_half_extent);
+  // `frame` is the current frame of this camera (camera_frame).
+  void pan_pixels(double dx_px, double dy_px, const struct CameraFrame& frame);
   void reset();
 };
 
@@ -43,11 +44,13 @@ struct CameraFrame {
   }
 };
 
-// `scene_center` and `scene_half_extent` give the box to frame (the map's
-// block); at zoom 1 the camera stands where the whole box just fits the
-// viewport (with a small margin) seen from its azimuth and elevation.
-CameraFrame camera_frame(const OrbitCamera& camera, const Eigen::Vector3d& scene_center,
-                         const Eigen::Vector3d& scene_half_extent, int viewport_width_px, int viewport_height_px);
+// `content` are points whose hull holds everything drawn (the corners of
+// the map's blocks at their lowest and highest samples); `orbit_center` is
+// what the camera turns around. At zoom 1 the view is centred on the
+// content's projection and the camera stands where it just fits the
+// viewport with a small margin, seen from its azimuth and elevation.
+CameraFrame camera_frame(const OrbitCamera& camera, const Eigen::Vector3d& orbit_center,
+                         const std::vector<Eigen::Vector3d>& content, int viewport_width_px, int viewport_height_px);
 
 // Window pixel (x right, y down, origin top-left of the viewport) of a
 // graphics point; z is the NDC depth. Returns false behind the eye.

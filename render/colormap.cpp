@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "physics/error.hpp"
 
@@ -51,41 +52,26 @@ std::array<double, 3> lab_to_linear_rgb(double L, double a, double b) {
 double srgb_gamma(double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055; }
 
 // A perceptually uniform map designed here: lightness L* rises linearly from
-// 16 to 92 while the hue turns from violet (315°) through blue and teal to
-// yellow (94°), like viridis. Chroma follows a quadratic Bézier and is cut
-// back where sRGB cannot show it; finally the curve is re-sampled at equal
-// CIE76 colour differences, so equal steps in ẑ look equally large.
+// 16 to 92 (so equal steps in ẑ are equal steps in lightness, and the map
+// reads in gray too) while the hue turns from violet (290°) through blue and
+// teal to yellow (100°), like viridis. Chroma follows a quadratic Bézier
+// (40, 30, 75) and is cut back where sRGB cannot show it. With these
+// control values the CIE76 colour difference between neighbouring entries
+// varies by less than a factor 2.5 along the map (tests/render/test_units).
 std::array<Rgb8, 256> make_uniform() {
-  constexpr int kFine = 2048;
-  std::vector<std::array<double, 3>> lab(kFine);
-  for (int i = 0; i < kFine; ++i) {
-    const double t = double(i) / (kFine - 1);
-    const double L = 16 + 76 * t;
-    const double hue = (315 - 221 * t) * kPi / 180;
-    double C = 48 * (1 - t) * (1 - t) + 2 * 10 * t * (1 - t) + 88 * t * t;
-    // Largest chroma (in steps of 0.5) that stays inside the sRGB gamut.
-    for (; C > 0; C -= 0.5) {
-      const auto rgb = lab_to_linear_rgb(L, C * std::cos(hue), C * std::sin(hue));
+  std::array<Rgb8, 256> t{};
+  for (int i = 0; i < 256; ++i) {
+    const double s = i / 255.0;
+    const double L = 16 + 76 * s;
+    const double hue = (290 - 190 * s) * kPi / 180;
+    double C = 40 * (1 - s) * (1 - s) + 2 * 30 * s * (1 - s) + 75 * s * s;
+    std::array<double, 3> rgb{};
+    // Largest chroma (in steps of 0.25) inside the sRGB gamut.
+    for (; C > 0; C -= 0.25) {
+      rgb = lab_to_linear_rgb(L, C * std::cos(hue), C * std::sin(hue));
       if (std::all_of(rgb.begin(), rgb.end(), [](double v) { return v >= 0 && v <= 1; })) break;
     }
-    C = std::max(C, 0.0);
-    lab[std::size_t(i)] = {L, C * std::cos(hue), C * std::sin(hue)};
-  }
-  std::vector<double> arc(kFine, 0.0);
-  for (int i = 1; i < kFine; ++i) {
-    const auto &p = lab[std::size_t(i - 1)], &q = lab[std::size_t(i)];
-    arc[std::size_t(i)] = arc[std::size_t(i - 1)] + std::sqrt((p[0] - q[0]) * (p[0] - q[0]) +
-                                                              (p[1] - q[1]) * (p[1] - q[1]) +
-                                                              (p[2] - q[2]) * (p[2] - q[2]));
-  }
-  std::array<Rgb8, 256> t{};
-  std::size_t j = 0;
-  for (int i = 0; i < 256; ++i) {
-    const double target = arc.back() * i / 255.0;
-    while (j + 2 < arc.size() && arc[j + 1] < target) ++j;
-    const double f = std::clamp((target - arc[j]) / std::max(arc[j + 1] - arc[j], 1e-12), 0.0, 1.0);
-    const auto &p = lab[j], &q = lab[j + 1];
-    const auto rgb = lab_to_linear_rgb(p[0] + f * (q[0] - p[0]), p[1] + f * (q[1] - p[1]), p[2] + f * (q[2] - p[2]));
+    if (C <= 0) rgb = lab_to_linear_rgb(L, 0, 0);
     t[std::size_t(i)] = {to_byte(srgb_gamma(rgb[0])), to_byte(srgb_gamma(rgb[1])), to_byte(srgb_gamma(rgb[2]))};
   }
   return t;

@@ -1,5 +1,5 @@
 // Colour maps for heights: gray, a Gwyddion-like gold, and a perceptually
-// uniform map computed here (constant lightness steps in CIELAB).
+// uniform map computed here (linear lightness in CIELAB, viridis-like hues).
 #pragma once
 
 #include <array>

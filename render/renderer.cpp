@@ -93,7 +93,19 @@ void Renderer::set_height_map(const physics::HeightMap& map) {
   map.validate();
   if (map.xres < 2 || map.yres < 2) throw std::runtime_error("the views need a map of at least 2x2 samples");
   range_ = height_range(map);
-  terrain_->upload(normalized_heights(map, range_), map.xres, map.yres);
+  const std::vector<float> heights = normalized_heights(map, range_);
+  terrain_->upload(heights, map.xres, map.yres);
+  // Height bounds of kContentBlocks² blocks, for framing the camera.
+  content_zmin_.assign(kContentBlocks * kContentBlocks, 1.f);
+  content_zmax_.assign(kContentBlocks * kContentBlocks, 0.f);
+  for (int r = 0; r < map.yres; ++r)
+    for (int c = 0; c < map.xres; ++c) {
+      const std::size_t b = std::size_t(std::min(r * kContentBlocks / map.yres, kContentBlocks - 1) * kContentBlocks +
+                                        std::min(c * kContentBlocks / map.xres, kContentBlocks - 1));
+      const float z = heights[std::size_t(r) * std::size_t(map.xres) + std::size_t(c)];
+      content_zmin_[b] = std::min(content_zmin_[b], z);
+      content_zmax_[b] = std::max(content_zmax_[b], z);
+    }
   glBindTexture(GL_TEXTURE_2D, terrain_->height_texture());
   glGenerateMipmap(GL_TEXTURE_2D);
   check_gl("Renderer::set_height_map");
@@ -143,15 +155,48 @@ void Renderer::upload_colormap(Colormap map) {
 
 // ---------------------------------------------------------------- geometry
 
-SceneScale Renderer::scene_scale(const View3DSettings& s) const {
+SceneScale Renderer::scene_scale(const View3DSettings& s, const physics::Scene& scene) const {
   if (!has_map_) return SceneScale{};
-  return make_scene_scale(map_info_, range_, s.xy_range, s.z_range);
+  std::optional<std::pair<double, double>> objects;
+  if (s.show_particles)
+    for (const auto& p : scene.particles) {
+      const double lo = p.center_m.z() - p.radius_m, hi = p.center_m.z() + p.radius_m;
+      objects = objects ? std::pair{std::min(objects->first, lo), std::max(objects->second, hi)} : std::pair{lo, hi};
+    }
+  return make_scene_scale(map_info_, range_, s.xy_range, s.z_range, objects);
 }
 
-CameraFrame Renderer::camera(const Viewport& vp, const View3DSettings& s) const {
-  const SceneScale sc = scene_scale(s);
-  return camera_frame(s.camera, Eigen::Vector3d(0, 0, 0.5 * s.z_range),
-                      Eigen::Vector3d(sc.half_width, sc.half_depth, 0.5 * s.z_range), vp.width, vp.height);
+CameraFrame Renderer::camera(const Viewport& vp, const View3DSettings& s, const physics::Scene& scene) const {
+  const SceneScale sc = scene_scale(s, scene);
+  // The content: each block of the map at its lowest and highest sample,
+  // the block's four corners (and the walls' base).
+  std::vector<Eigen::Vector3d> content;
+  const int n = kContentBlocks;
+  // Particles drawn over the map reach up to the top of the range.
+  const double objects_top = s.show_particles && !scene.particles.empty() ? s.z_range : 0.0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double zlo = s.walls ? -0.05 * s.xy_range / 3.0
+                                 : sc.surface_offset + content_zmin_[std::size_t(j * n + i)] * sc.surface_scale;
+      const double zhi = std::max(sc.surface_offset + content_zmax_[std::size_t(j * n + i)] * sc.surface_scale,
+                                  objects_top);
+      for (int c = 0; c < 4; ++c) {
+        const double x = -sc.half_width + 2 * sc.half_width * (i + (c & 1)) / n;
+        const double y = sc.half_depth - 2 * sc.half_depth * (j + (c >> 1)) / n;
+        content.emplace_back(x, y, zlo);
+        content.emplace_back(x, y, zhi);
+      }
+    }
+  // Room for the axes' tick labels and the scale bar beside the edges.
+  if (s.axes || s.scale_bar) {
+    const double out = (s.axes ? 0.45 : 0.25) * s.xy_range / 3.0;
+    for (const double x : {-sc.half_width - out, sc.half_width + out})
+      for (const double y : {-sc.half_depth - out, sc.half_depth + out}) content.emplace_back(x, y, 0.0);
+    if (s.axes)
+      for (const double x : {-sc.half_width, sc.half_width})
+        for (const double y : {-sc.half_depth, sc.half_depth}) content.emplace_back(x, y, s.z_range + out * 0.5);
+  }
+  return camera_frame(s.camera, Eigen::Vector3d(0, 0, 0.5 * s.z_range), content, vp.width, vp.height);
 }
 
 double Renderer::map_aspect() const {
@@ -241,8 +286,8 @@ TerrainDrawStats Renderer::draw_3d(const Viewport& vp, const View3DSettings& s, 
     glDisable(GL_SCISSOR_TEST);
     return stats;
   }
-  const SceneScale scale = scene_scale(s);
-  const CameraFrame frame = camera(vp, s);
+  const SceneScale scale = scene_scale(s, scene);
+  const CameraFrame frame = camera(vp, s, scene);
   const Eigen::Matrix4f vp_matrix = frame.projection * frame.view;
   upload_colormap(s.colormap);
 
@@ -258,7 +303,8 @@ TerrainDrawStats Renderer::draw_3d(const Viewport& vp, const View3DSettings& s, 
   p.set("u_colormap", 1);
   glUniform2i(p.location("u_size"), terrain_->xres(), terrain_->yres());
   p.set("u_cell", Eigen::Vector2f(float(scale.alpha_xy * map_info_.dx_m()), float(scale.alpha_xy * map_info_.dy_m())));
-  p.set("u_z_range", float(s.z_range));
+  p.set("u_z_scale", float(scale.surface_scale));
+  p.set("u_z_offset", float(scale.surface_offset));
   p.set("u_base_z", float(-0.05 * s.xy_range / 3.0));
   p.set("u_light_view", kLightView);
   glActiveTexture(GL_TEXTURE0);
@@ -277,7 +323,8 @@ TerrainDrawStats Renderer::draw_3d(const Viewport& vp, const View3DSettings& s, 
   tf.view_projection = vp_matrix;
   tf.eye = frame.eye;
   tf.half_extent = {scale.half_width, scale.half_depth};
-  tf.z_range = s.z_range;
+  tf.z_scale = scale.surface_scale;
+  tf.z_offset = scale.surface_offset;
   tf.focal_px = frame.focal_px;
   tf.ortho_px_per_unit = frame.ortho_px_per_unit;
   tf.max_error_px = s.max_error_px;
@@ -313,7 +360,7 @@ void Renderer::draw_objects(const CameraFrame& frame, const SceneScale& scale, c
     mesh.draw();
   };
   // Particles: spheres under the surface's scaling (Eq. 4.2-4.3).
-  for (const auto& particle : scene.particles) {
+  for (const auto& particle : s.show_particles ? scene.particles : std::vector<physics::ParticleState>{}) {
     const Eigen::Vector3d c = scale.to_graphics(particle.center_m);
     const double r = particle.radius_m;
     const Rgba color = particle.selected ? Rgba(0.55f, 1.0f, 0.6f, 1.f) : Rgba(1.0f, 0.78f, 0.32f, 1.f);
@@ -419,33 +466,33 @@ void Renderer::draw_3d_labels(const Viewport& vp, const CameraFrame& frame, cons
     const Edge& ey = facing(edges[2]) >= facing(edges[3]) ? edges[2] : edges[3];
     const Rgba axis_color(0.85f, 0.88f, 0.92f, 0.9f);
     const auto axis = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& out, double from,
-                          double span, const std::string& u, const char* name) {
+                          double span, const std::string& u, const char* name, bool skip_first) {
       Eigen::Vector2f pa, pb;
       if (!to_px(a, pa) || !to_px(b, pb)) return;
       overlay_->line(pa, pb, 1.5f, axis_color);
       const double step = nice_step(span, 4);
-      for (double t = 0; t <= span * (1 + 1e-9) && step > 0; t += step) {
+      for (double t = skip_first ? step : 0; t <= span * (1 + 1e-9) && step > 0; t += step) {
         const Eigen::Vector3d p = a + (b - a) * (t / span);
         Eigen::Vector2f q0, q1, ql;
         if (!to_px(p, q0) || !to_px(p + out * 0.05 * unit, q1) || !to_px(p + out * 0.16 * unit, ql)) continue;
         overlay_->line(q0, q1, 1.5f, axis_color);
-        overlay_->outlined_text(ql.x(), ql.y() + 0.35f * text_px, format_si(from + t, u), text_px * 0.85f, kLabel,
-                                Align::center);
+        overlay_->outlined_text(ql.x(), ql.y() + 0.35f * text_px, format_si_like(from + t, from + span, u),
+                                text_px * 0.85f, kLabel, Align::center);
       }
       Eigen::Vector2f pn;
       if (to_px(b + (b - a).normalized() * 0.12 * unit + out * 0.1 * unit, pn))
         overlay_->outlined_text(pn.x(), pn.y(), name, text_px, kLabel, Align::center);
     };
     const Eigen::Vector3d x0(-hw, ex.start.y(), 0), x1(hw, ex.start.y(), 0);
-    axis(x0, x1, ex.outward, 0, width_m, "m", "x");
+    axis(x0, x1, ex.outward, 0, width_m, "m", "x", false);
     const Eigen::Vector3d y0(ey.start.x(), -hd, 0), y1(ey.start.x(), hd, 0);
-    axis(y0, y1, ey.outward, 0, depth_m, "m", "y");
+    axis(y0, y1, ey.outward, 0, depth_m, "m", "y", false);
     // z rises at the far end of the x axis from the y axis.
     const Eigen::Vector3d corner(-ey.start.x(), ex.start.y(), 0);
     const std::string zu = map_info_.z_unit.empty() ? "" : map_info_.z_unit;
     if (!sc.flat)
       axis(corner, corner + Eigen::Vector3d(0, 0, s.z_range), (ex.outward + Eigen::Vector3d(corner.x() > 0 ? 1 : -1, 0, 0)).normalized(),
-           0, sc.z_max - sc.z_min, zu, "z");
+           0, sc.z_max - sc.z_min, zu, "z", true);  // its 0 sits at the x axis' end
   }
   if (s.scale_bar && sc.alpha_xy > 0) {
     const Edge* best = &edges[0];
@@ -594,8 +641,9 @@ void Renderer::draw_color_bar_2d(const PixelRect& r, const View2DSettings& s, co
   }
   const float tp = std::clamp(r.height() / 30.f, 10.f, 14.f);
   const std::string u = map_info_.z_unit;
-  overlay_->text(x1 + 4, r.y0 + tp, range_.flat ? format_si(range_.max, u) : format_si(range_.max, u), tp, kLabel);
-  overlay_->text(x1 + 4, r.y1, format_si(range_.min, u), tp, kLabel);
+  const double ref = std::max(std::abs(range_.max), std::abs(range_.min));
+  overlay_->text(x1 + 4, r.y0 + tp, format_si_like(range_.max, ref, u), tp, kLabel);
+  overlay_->text(x1 + 4, r.y1, format_si_like(range_.min, ref, u), tp, kLabel);
 }
 
 // ---------------------------------------------------------------- OM panel

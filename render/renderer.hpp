@@ -62,6 +62,7 @@ struct View3DSettings {
   Eigen::Vector3f background_bottom{0.035f, 0.04f, 0.05f};
   TipScale tip_scale = TipScale::enlarged;
   TipModel tip_model = TipModel::sphere;
+  bool show_particles = true;          // scene particles as spheres (off when the map already shows them)
   double enlarged_tip_radius = 0.035;  // graphics units at xy_range 3
   bool lod = true;                     // false: the naive full-resolution mesh
   double max_error_px = 2.0;           // LOD: largest projected vertical error
@@ -113,8 +114,10 @@ class Renderer {
   void draw_om(const Viewport& viewport);
 
   // Geometry the app needs for interaction (and tests for checks).
-  SceneScale scene_scale(const View3DSettings& settings) const;
-  CameraFrame camera(const Viewport& viewport, const View3DSettings& settings) const;
+  // With the scene's particles (when drawn) inside Δz of Eq. 4.3.
+  SceneScale scene_scale(const View3DSettings& settings, const physics::Scene& scene = physics::Scene{}) const;
+  CameraFrame camera(const Viewport& viewport, const View3DSettings& settings,
+                     const physics::Scene& scene = physics::Scene{}) const;
   // Where the map's image lies in the 2-D view.
   PixelRect image_rect_2d(const Viewport& viewport, const View2DSettings& settings) const;
   // Target pixel -> sample coordinates (x, y in metres); nullopt off the image.
@@ -153,6 +156,8 @@ class Renderer {
   bool has_map_ = false;
   physics::HeightMap map_info_;  // the map without its samples
   HeightRange range_;
+  static constexpr int kContentBlocks = 6;
+  std::vector<float> content_zmin_, content_zmax_;  // per block, normalized
   int target_width_ = 1, target_height_ = 1;
 };
 

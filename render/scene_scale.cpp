@@ -23,7 +23,7 @@ HeightRange height_range(const physics::HeightMap& map) {
 }
 
 SceneScale make_scene_scale(const physics::HeightMap& map, const HeightRange& range, double xy_range,
-                            double z_range) {
+                            double z_range, std::optional<std::pair<double, double>> objects) {
   SceneScale s;
   s.xy_range = xy_range;
   s.z_range = z_range;
@@ -32,11 +32,18 @@ SceneScale make_scene_scale(const physics::HeightMap& map, const HeightRange& ra
   s.alpha_xy = longest_m > 0 ? xy_range / longest_m : 1.0;
   s.x_center_m = map.xoff_m + 0.5 * map.xreal_m;
   s.y_center_m = map.yoff_m + 0.5 * map.yreal_m;
-  s.z_min = range.min;
-  s.z_max = range.max;
-  s.flat = range.flat;
-  // Eq. 4.3; a flat map has no Δz, so objects above it are drawn unexaggerated.
-  s.alpha_z = range.flat ? s.alpha_xy : z_range / (range.max - range.min);
+  double lo = range.min, hi = range.max;
+  if (objects) {
+    lo = std::min(lo, objects->first);
+    hi = std::max(hi, objects->second);
+  }
+  s.z_min = lo;
+  s.z_max = hi;
+  s.flat = !(hi - lo > 1e-18 && hi - lo > 1e-12 * std::max(std::abs(lo), std::abs(hi)));
+  // Eq. 4.3; with no Δz at all, objects are drawn unexaggerated.
+  s.alpha_z = s.flat ? s.alpha_xy : z_range / (hi - lo);
+  s.surface_scale = range.flat ? 0.0 : s.alpha_z * (range.max - range.min);
+  s.surface_offset = s.alpha_z * (range.min - lo);
   s.half_width = 0.5 * s.alpha_xy * std::max(map.xres - 1, 0) * map.dx_m();
   s.half_depth = 0.5 * s.alpha_xy * std::max(map.yres - 1, 0) * map.dy_m();
   return s;

@@ -9,6 +9,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "physics/height_map.hpp"
 
@@ -22,6 +25,10 @@ struct SceneScale {
   double x_center_m = 0.0, y_center_m = 0.0;
   double z_min = 0.0, z_max = 0.0;  // height range of the finite samples
   bool flat = true;                 // Δz is zero or numerical noise
+  // The surface in graphics z: surface_offset + surface_scale·ẑ (ẑ of the
+  // map, Eq. 4.1). Equal to z_range·ẑ unless scene objects (particles drawn
+  // over a substrate scan) widen the height range.
+  double surface_scale = 1.0, surface_offset = 0.0;
   // Graphics half extents of the drawn surface (between sample centres).
   double half_width = 0.0, half_depth = 0.0;
 
@@ -45,9 +52,12 @@ struct HeightRange {
 };
 HeightRange height_range(const physics::HeightMap& map);
 
-// Eq. 4.2-4.3 for `map` with the given ranges (both > 0).
+// Eq. 4.2-4.3 for `map` with the given ranges (both > 0). `objects`, when
+// given, is the height range of what is drawn over the map (particles):
+// Δz of Eq. 4.3 then spans the map and the objects, so that spheres on a
+// nearly flat substrate keep a sensible shape.
 SceneScale make_scene_scale(const physics::HeightMap& map, const HeightRange& range, double xy_range,
-                            double z_range);
+                            double z_range, std::optional<std::pair<double, double>> objects = std::nullopt);
 
 // ẑ of Eq. 4.1 as floats (row-major like the map); non-finite samples and a
 // flat map give 0.

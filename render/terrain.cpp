@@ -179,9 +179,12 @@ void Terrain::build_naive_mesh() {
   naive_index_count_ = static_cast<long long>(idx.size());
 }
 
-// Central differences of ẑ along columns and rows (one-sided at the
-// borders), so the fragment shader gets the full-resolution normal from one
-// look-up whatever grid the geometry uses.
+// Gradients of ẑ along columns and rows: central differences smoothed over
+// the three neighbouring rows (columns) with weights 1-2-1 (a Sobel
+// operator), one-sided at the borders. Steep flanks sampled on a grid are
+// staircases; the smoothing keeps their shading from breaking into stripes.
+// The fragment shader gets the full-resolution normal from one look-up
+// whatever grid the geometry uses.
 void Terrain::upload_gradients(const std::vector<float>& h) {
   std::vector<float> g(h.size() * 2);
   const auto z = [&](int c, int r) { return h[std::size_t(r) * std::size_t(xres_) + std::size_t(c)]; };
@@ -189,9 +192,11 @@ void Terrain::upload_gradients(const std::vector<float>& h) {
     const int ru = std::max(r - 1, 0), rd = std::min(r + 1, yres_ - 1);
     for (int c = 0; c < xres_; ++c) {
       const int cl = std::max(c - 1, 0), cr = std::min(c + 1, xres_ - 1);
+      const float dx_u = z(cr, ru) - z(cl, ru), dx_m = z(cr, r) - z(cl, r), dx_d = z(cr, rd) - z(cl, rd);
+      const float dy_l = z(cl, rd) - z(cl, ru), dy_m = z(c, rd) - z(c, ru), dy_r = z(cr, rd) - z(cr, ru);
       const std::size_t k = (std::size_t(r) * std::size_t(xres_) + std::size_t(c)) * 2;
-      g[k] = (z(cr, r) - z(cl, r)) / float(cr - cl);
-      g[k + 1] = (z(c, rd) - z(c, ru)) / float(rd - ru);
+      g[k] = (0.25f * dx_u + 0.5f * dx_m + 0.25f * dx_d) / float(cr - cl);
+      g[k + 1] = (0.25f * dy_l + 0.5f * dy_m + 0.25f * dy_r) / float(rd - ru);
     }
   }
   glBindTexture(GL_TEXTURE_2D, gradient_texture_);
@@ -275,7 +280,7 @@ TerrainDrawStats Terrain::draw(Program& program, const Frame& f) {
   const auto gy = [&](int row) { return float(f.half_extent.y() - row * cell_y); };
   const auto planes = frustum_planes(f.view_projection);
   const Eigen::Vector3f eye = f.eye.cast<float>();
-  const double px_scale = f.z_range;
+  const double px_scale = f.z_scale;
 
   // Walk the tree front to back; choose nodes.
   struct Node {
@@ -296,8 +301,8 @@ TerrainDrawStats Terrain::draw(Program& program, const Frame& f) {
     const std::size_t id = std::size_t(n.j) * std::size_t(L.nx) + std::size_t(n.i);
     const int col0 = n.i * L.size, row0 = n.j * L.size;
     const int col1 = std::min(col0 + L.size, xres_ - 1), row1 = std::min(row0 + L.size, yres_ - 1);
-    const Eigen::Vector3f lo(gx(col0), gy(row1), float(L.zmin[id] * f.z_range));
-    const Eigen::Vector3f hi(gx(col1), gy(row0), float(L.zmax[id] * f.z_range));
+    const Eigen::Vector3f lo(gx(col0), gy(row1), float(f.z_offset + L.zmin[id] * f.z_scale));
+    const Eigen::Vector3f hi(gx(col1), gy(row0), float(f.z_offset + L.zmax[id] * f.z_scale));
     if (box_outside(planes, lo, hi)) {
       ++stats.nodes_culled;
       continue;
@@ -305,7 +310,7 @@ TerrainDrawStats Terrain::draw(Program& program, const Frame& f) {
     const double distance = std::max(double((eye.cwiseMax(lo).cwiseMin(hi) - eye).norm()), 1e-9);
     const double px_per_unit = f.ortho_px_per_unit > 0 ? f.ortho_px_per_unit : f.focal_px / distance;
     if (n.level == 0 || L.error[id] * px_scale * px_per_unit <= f.max_error_px) {
-      Instance in{col0, row0, 1 << n.level, 0, 0, 0, 0, 0, float(L.error[id] * f.z_range)};
+      Instance in{col0, row0, 1 << n.level, 0, 0, 0, 0, 0, float(L.error[id] * f.z_scale)};
       instances_.push_back(in);
       for (int b = row0 / kPatchCells; b < std::min((row0 + L.size) / kPatchCells, by); ++b)
         for (int a = col0 / kPatchCells; a < std::min((col0 + L.size) / kPatchCells, bx); ++a) {
@@ -347,7 +352,7 @@ TerrainDrawStats Terrain::draw(Program& program, const Frame& f) {
     for (int s = 0; s < 4; ++s)
       if (sides[s].first > in.stride) {
         *out[s] = sides[s].first;
-        in.search_error = std::max(in.search_error, float(sides[s].second * f.z_range));
+        in.search_error = std::max(in.search_error, float(sides[s].second * f.z_scale));
       }
   }
   program.set("u_mode", 0);

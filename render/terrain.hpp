@@ -63,7 +63,8 @@ class Terrain {
     Eigen::Matrix4f view_projection;
     Eigen::Vector3d eye;            // graphics coordinates
     Eigen::Vector2d half_extent;    // graphics half width/depth of the surface
-    double z_range = 1.0;           // graphics height of ẑ = 1
+    double z_scale = 1.0;           // graphics z = z_offset + z_scale·ẑ
+    double z_offset = 0.0;
     double focal_px = 1.0;          // perspective: pixels per (size / distance)
     double ortho_px_per_unit = 0.0; // orthographic: pixels per graphics unit
     double max_error_px = 2.0;

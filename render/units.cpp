@@ -5,26 +5,25 @@
 
 namespace telenano::render {
 
-std::string format_si(double value, const std::string& unit, int digits) {
-  struct Prefix {
-    double scale;
-    const char* symbol;
-  };
-  static const Prefix prefixes[] = {{1e9, "G"},  {1e6, "M"},       {1e3, "k"},   {1, ""},     {1e-3, "m"},
-                                    {1e-6, "µ"}, {1e-9, "n"},      {1e-12, "p"}, {1e-15, "f"}};
-  if (!std::isfinite(value)) return "? " + unit;
-  const double a = std::abs(value);
-  const Prefix* p = &prefixes[3];
-  if (a > 0) {
-    p = &prefixes[std::size(prefixes) - 1];
-    // Leave room for rounding (999.96 nm -> "1 µm").
-    for (const Prefix& q : prefixes)
-      if (a >= q.scale * (1 - 0.5 * std::pow(10.0, -digits))) {
-        p = &q;
-        break;
-      }
-  }
-  double scaled = value / p->scale;
+namespace {
+
+struct Prefix {
+  double scale;
+  const char* symbol;
+};
+const Prefix kPrefixes[] = {{1e9, "G"},  {1e6, "M"},  {1e3, "k"},   {1, ""},     {1e-3, "m"},
+                            {1e-6, "µ"}, {1e-9, "n"}, {1e-12, "p"}, {1e-15, "f"}};
+
+const Prefix& prefix_for(double magnitude, int digits) {
+  if (!(magnitude > 0)) return kPrefixes[3];
+  // Leave room for rounding (999.96 nm -> "1 µm").
+  for (const Prefix& q : kPrefixes)
+    if (magnitude >= q.scale * (1 - 0.5 * std::pow(10.0, -digits))) return q;
+  return kPrefixes[std::size(kPrefixes) - 1];
+}
+
+std::string format_with(double value, const Prefix& p, const std::string& unit, int digits) {
+  const double scaled = value / p.scale;
   const int int_digits = std::abs(scaled) >= 1 ? int(std::floor(std::log10(std::abs(scaled)))) + 1 : 1;
   const int decimals = std::max(0, digits - int_digits);
   char buf[64];
@@ -35,7 +34,19 @@ std::string format_si(double value, const std::string& unit, int digits) {
     if (s.back() == '.') s.pop_back();
   }
   if (s == "-0") s = "0";
-  return s + " " + p->symbol + unit;
+  return s + " " + p.symbol + unit;
+}
+
+}  // namespace
+
+std::string format_si(double value, const std::string& unit, int digits) {
+  if (!std::isfinite(value)) return "? " + unit;
+  return format_with(value, prefix_for(std::abs(value), digits), unit, digits);
+}
+
+std::string format_si_like(double value, double reference, const std::string& unit, int digits) {
+  if (!std::isfinite(value)) return "? " + unit;
+  return format_with(value, prefix_for(std::abs(reference), digits), unit, digits);
 }
 
 ScaleBar choose_scale_bar(double max_length_m) {

@@ -10,7 +10,8 @@ uniform sampler2D u_colormap;
 uniform sampler2D u_gradients;  // dẑ/dcol, dẑ/drow
 uniform ivec2 u_size;
 uniform vec2 u_cell;
-uniform float u_z_range;
+uniform float u_z_scale;   // graphics z per unit of ẑ
+uniform float u_z_offset;
 uniform mat4 u_view;
 uniform vec3 u_light_view;   // direction towards the light, view space
 uniform vec3 u_eye;          // graphics coordinates
@@ -34,7 +35,7 @@ vec3 to_srgb(vec3 c) { return sqrt(clamp(c, 0.0, 1.0)); }
 vec2 to_sample(vec3 p) {
   return vec2(p.x / u_cell.x + 0.5 * float(u_size.x - 1), -p.y / u_cell.y + 0.5 * float(u_size.y - 1));
 }
-float surface_z(vec2 s) { return u_z_range * texture(u_heights, (s + 0.5) / vec2(u_size)).r; }
+float surface_z(vec2 s) { return u_z_offset + u_z_scale * texture(u_heights, (s + 0.5) / vec2(u_size)).r; }
 
 // A coarse patch's triangles lie within v_search_error of the true surface.
 // March the eye ray through that band to where it crosses the full-resolution
@@ -42,7 +43,7 @@ float surface_z(vec2 s) { return u_z_range * texture(u_heights, (s + 0.5) / vec2
 vec2 refine(vec2 s0) {
   vec3 d = normalize(v_world_pos - u_eye);
   vec2 g = texture(u_gradients, (s0 + 0.5) / vec2(u_size)).rg;
-  vec3 n = vec3(-g.x * u_z_range / u_cell.x, g.y * u_z_range / u_cell.y, 1.0);
+  vec3 n = vec3(-g.x * u_z_scale / u_cell.x, g.y * u_z_scale / u_cell.y, 1.0);
   float rate = -dot(d, n);  // how fast the ray sinks into the surface
   float half_span = v_search_error / max(rate, 0.25);
   float t = -half_span;
@@ -74,7 +75,7 @@ void main() {
   if (v_side < 0) {
     // Rows grow down the image while graphics y grows up.
     vec2 g = texture(u_gradients, uv).rg;
-    n_world = normalize(vec3(-g.x * u_z_range / u_cell.x, g.y * u_z_range / u_cell.y, 1.0));
+    n_world = normalize(vec3(-g.x * u_z_scale / u_cell.x, g.y * u_z_scale / u_cell.y, 1.0));
     h = texture(u_heights, uv).r;
   } else {
     n_world = v_side == 0 ? vec3(-1, 0, 0) : v_side == 1 ? vec3(1, 0, 0) : v_side == 2 ? vec3(0, 1, 0) : vec3(0, -1, 0);

@@ -1,0 +1,99 @@
+// `telenano snapshot` through the built binary: the JSON line, the PNG it
+// writes, and refusals with exit 2 and one line on stderr. Runs headless.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/png_file.hpp"
+#include "physics/json.hpp"
+
+using namespace telenano;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliResult {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class SnapshotCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("telenano_snapshot_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // No DISPLAY: the command must not need one.
+  CliResult run(const std::string& args) {
+    const std::string cmd = "cd '" + dir_.string() + "' && env -u DISPLAY '" TELENANO_BINARY "' " + args +
+                            " >stdout.txt 2>stderr.txt";
+    const int status = std::system(cmd.c_str());
+    CliResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir_ / "stdout.txt");
+    r.err = slurp(dir_ / "stderr.txt");
+    return r;
+  }
+  void expect_refused(const std::string& args, const std::string& needle) {
+    const CliResult r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << args << ": '" << r.err << "' lacks '" << needle << "'";
+  }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(SnapshotCli, SampleToPngWithJsonLine) {
+  const CliResult r = run("snapshot --sample particles --pixels 96 -o p.png --width 200 --height 150 --tip-m 5e-6,5e-6");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+  const json::Value j = json::parse(r.out);
+  EXPECT_EQ(j.find("output")->as_string(), "p.png");
+  EXPECT_EQ(j.find("width")->as_number(), 200);
+  EXPECT_EQ(j.find("height")->as_number(), 150);
+  EXPECT_EQ(j.find("view")->as_string(), "3d");
+  EXPECT_FALSE(j.find("renderer")->as_string().empty());
+  EXPECT_GT(j.find("ms")->as_number(), 0);
+  const render::Image img = app::read_png((dir_ / "p.png").string());
+  EXPECT_EQ(img.width, 200);
+  EXPECT_EQ(img.height, 150);
+}
+
+TEST_F(SnapshotCli, EveryViewOfAFile) {
+  ASSERT_EQ(run("sample grating --pixels 64 -o g.gsf").code, 0);
+  for (const char* view : {"2d", "om", "composite"}) {
+    const CliResult r = run(std::string("snapshot g.gsf -o ") + view + ".png --view " + view +
+                            " --width 240 --height 160 --colormap uniform --level plane");
+    ASSERT_EQ(r.code, 0) << view << ": " << r.err;
+    EXPECT_EQ(json::parse(r.out).find("view")->as_string(), view);
+    EXPECT_TRUE(fs::exists(dir_ / (std::string(view) + ".png")));
+  }
+}
+
+TEST_F(SnapshotCli, RefusesBadUsage) {
+  expect_refused("snapshot --sample flat", "-o OUT.png is required");
+  expect_refused("snapshot a.gsf --sample flat -o x.png", "either FILE or --sample");
+  expect_refused("snapshot -o x.png", "either FILE or --sample");
+  expect_refused("snapshot --sample flat -o x.png --view 4d", "--view");
+  expect_refused("snapshot --sample flat -o x.png --colormap jet", "jet");
+  expect_refused("snapshot --sample flat -o x.png --width 0", "--width");
+  expect_refused("snapshot missing.gsf -o x.png", "missing.gsf");
+  expect_refused("snapshot missing.gsf -o x.png --count 3", "--count applies to --sample only");
+  expect_refused("snapshot --sample flat -o no/such/dir/x.png", "does not exist");
+}
