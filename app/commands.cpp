@@ -19,6 +19,7 @@ const std::vector<Command>& commands() {
       {"sample", cmd_sample, "virtual sample and its simulated AFM scan, written to a file"},
       {"demo", cmd_demo, "headless demo: simulated scan of latex particles -> out/demo-scan.gwy, and its info"},
       {"teleop", cmd_teleop, "scaled bilateral teleoperation scenarios of the thesis (log CSV, JSON summary)"},
+      {"replay", cmd_replay, "replay a session recording of the app headless: summary JSON, signals CSV"},
       {"scaling", cmd_scaling, "teleoperation scaling factors, step counts and scan-speed limit (JSON)"},
       {"version", cmd_version, "print the version"},
   };

@@ -33,5 +33,6 @@ int cmd_scaling(const Argv& args);
 int cmd_teleop(const Argv& args);
 int cmd_forces(const Argv& args);
 int cmd_contact(const Argv& args);
+int cmd_replay(const Argv& args);
 
 }  // namespace telenano::app

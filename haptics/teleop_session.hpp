@@ -62,6 +62,14 @@ class TeleopSession {
   // Headless / tests: run ticks on the simulated clock in this thread.
   void run_simulated(std::uint64_t ticks) { loop_->run_simulated(ticks); }
 
+  // Every tick's log row goes to `queue` (not owned; null: none). Set it
+  // before start(); its one consumer may be any thread (the app's recorder).
+  void set_record_queue(RecordQueue* queue) noexcept { teleop_->set_record_queue(queue); }
+  std::uint64_t dropped_records() const noexcept { return teleop_->dropped_records(); }
+  // Ticks run so far (any thread).
+  std::uint64_t ticks_done() const noexcept { return loop_->ticks_done(); }
+  double rate_hz() const noexcept { return loop_->config().rate_hz; }
+
   // UI thread: false when the queue is full (the command was dropped).
   bool send(const LoopCommand& command) { return teleop_->commands().push(command); }
   // UI thread: true and `out` = the newest snapshot if one was published

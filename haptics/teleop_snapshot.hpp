@@ -60,6 +60,7 @@ struct TeleopRecord {
   double x_mr_m, gap_m, deflection_V, surface_height_m, tip_x_m, compute_s;
   double stage_z_m;  // true stage position relative to its start (simulators) [m]
   bool contact;
+  double tip_y_m;    // lateral tip position y (tip_x_m's partner) [m]
 };
 
 }  // namespace telenano::haptics

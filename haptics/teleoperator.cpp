@@ -155,6 +155,7 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
   r.deflection_V = s.deflection_V;
   r.surface_height_m = truth.surface_height_m;
   r.tip_x_m = tip_x_;
+  r.tip_y_m = tip_y_;
   r.compute_s = ctx.stats ? ctx.stats->last_compute_s : 0.0;
   if (!truth_started_) truth_z0_ = truth.stage_z_m, truth_started_ = true;
   r.stage_z_m = truth.stage_z_m - truth_z0_;
