@@ -215,10 +215,14 @@ TEST(Recording, LiveRecorderFlushesWithinItsPeriod) {
   // The cursor command was forwarded to the loop and recorded as an event.
   ASSERT_FALSE(rec.events.empty());
   EXPECT_EQ(rec.events[0].data.find("kind")->as_string(), "set_cursor");
-  // The same rows reached the UI's history.
+  // The same rows reached the UI's history (which also holds the rows from
+  // before the recording started).
   std::uint64_t next = 0;
   std::vector<TeleopRecord> history;
   live.copy_since(next, history);
-  ASSERT_GE(history.size(), rec.samples.size());
-  expect_rows_equal(std::vector<TeleopRecord>(history.begin(), history.begin() + rec.samples.size()), rec.samples);
+  std::size_t first = 0;
+  while (first < history.size() && history[first].t_s != rec.samples.front().t_s) ++first;
+  ASSERT_GE(history.size(), first + rec.samples.size());
+  expect_rows_equal(std::vector<TeleopRecord>(history.begin() + long(first), history.begin() + long(first + rec.samples.size())),
+                    rec.samples);
 }
