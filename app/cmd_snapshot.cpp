@@ -2,24 +2,15 @@
 // offscreen (OSMesa or EGL; no display, no GPU needed) and written as PNG.
 // Prints {"output", "width", "height", "view", "renderer", "gl_context", "ms", ...}.
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 
-#include "app/assets.hpp"
 #include "app/cli_args.hpp"
 #include "app/commands.hpp"
-#include "app/height_file.hpp"
-#include "app/mesh_loader.hpp"
-#include "app/om_synthetic.hpp"
-#include "app/png_file.hpp"
+#include "app/picture.hpp"
 #include "app/sample_options.hpp"
 #include "app/snapshot_scene.hpp"
 #include "physics/error.hpp"
 #include "render/context.hpp"
-#include "render/framebuffer.hpp"
-#include "render/gl.hpp"
-#include "render/layout.hpp"
-#include "render/renderer.hpp"
 
 namespace telenano::app {
 
@@ -99,64 +90,23 @@ int cmd_snapshot(const Argv& argv) {
   const auto settings = snapshot_settings(args);
   in.scene = snapshot_scene(args, in);
 
-  // GL and the renderer.
-  const auto t_gl = std::chrono::steady_clock::now();
-  auto context = render::create_headless_context(render::parse_headless_backend(args.choice("--gl", "auto", {"auto", "osmesa", "egl"})));
-  render::Renderer renderer({shaders_dir(), ""});
-  if (!renderer.font_error().empty())
-    std::cerr << "telenano snapshot: no text (" << renderer.font_error() << ")\n";
-  if (settings.view3d.tip_model == render::TipModel::mesh) {
-    const TipMeshes meshes = load_tip_meshes();
-    renderer.set_tip_meshes(meshes.tip, meshes.cantilever);
-  }
-  renderer.set_height_map(in.map);
-  if (view == "om" || view == "composite") {
-    OmOptions om;
-    if (in.scene.tip) om.tip_m = in.scene.tip->apex_m.head<2>();
-    renderer.set_om_frame(synthesize_om_image(in.om_surface, in.scene.particles, om), render::PixelOrder::rgb);
-  }
-  const double setup_ms = ms_since(t_gl);
+  PictureOptions picture;
+  picture.view = view;
+  picture.width = width;
+  picture.height = height;
+  picture.msaa = msaa;
+  picture.backend = render::parse_headless_backend(args.choice("--gl", "auto", {"auto", "osmesa", "egl"}));
+  const json::Value drawn = render_picture(in, settings, picture, out_path);
 
-  // Draw and read back.
-  const auto t_draw = std::chrono::steady_clock::now();
-  render::Framebuffer target(width, height, msaa);
-  target.bind();
-  render::TerrainDrawStats stats;
-  const render::Viewport all{0, 0, width, height};
-  if (view == "composite") {
-    render::draw_composite(renderer, width, height, settings.view3d, settings.view2d, in.scene);
-  } else {
-    renderer.begin_frame(width, height);
-    if (view == "3d") stats = renderer.draw_3d(all, settings.view3d, in.scene);
-    if (view == "2d") renderer.draw_2d(all, settings.view2d, in.scene);
-    if (view == "om") renderer.draw_om(all);
-  }
-  const render::Image image = target.read_rgba();
-  const double draw_ms = ms_since(t_draw);
-  const std::filesystem::path parent = std::filesystem::path(out_path).parent_path();
-  if (!parent.empty() && !std::filesystem::is_directory(parent))
-    throw FileError(out_path, "the folder " + parent.string() + " does not exist");
-  write_png(image, out_path);
-
-  const render::SceneScale scale = renderer.scene_scale(settings.view3d, in.scene);
   json::Value out;
   out["output"] = out_path;
   out["width"] = width;
   out["height"] = height;
   out["view"] = view;
-  out["renderer"] = render::gl_renderer();
-  out["gl_version"] = render::gl_version();
-  out["gl_context"] = context->backend();
   out["source"] = in.source;
   out["xres"] = in.map.xres;
   out["yres"] = in.map.yres;
-  out["alpha_xy_per_m"] = scale.alpha_xy;
-  out["alpha_z_per_unit"] = scale.alpha_z;
-  out["xy_range"] = scale.xy_range;
-  out["z_range"] = scale.z_range;
-  if (view == "3d") out["triangles"] = static_cast<long long>(stats.triangles);
-  out["setup_ms"] = setup_ms;
-  out["draw_ms"] = draw_ms;
+  for (const auto& [key, value] : drawn.as_object()) out[key] = value;
   out["ms"] = ms_since(t0);
   std::cout << out.dump() << "\n";
   return 0;

@@ -112,7 +112,12 @@ render::Image synthesize_om_image(const physics::HeightMap& map, const std::vect
   // the angle), pointed at its free end, out of focus.
   if (o.cantilever) {
     const Eigen::Vector2d tip = o.tip_m.value_or(Eigen::Vector2d(map.xoff_m + 0.5 * map.xreal_m, map.yoff_m));
-    const double a = o.cantilever_angle_deg * kPi / 180;
+    double a = 0;
+    if (o.cantilever_angle_deg) {
+      a = *o.cantilever_angle_deg * kPi / 180;
+    } else if ((tip - center).norm() > 1e-3 * o.width * o.m_per_px) {
+      a = std::atan2(tip.x() - center.x(), -(tip.y() - center.y()));  // along = (sin a, -cos a)
+    }
     const Eigen::Vector2d along(std::sin(a), -std::cos(a)), side(std::cos(a), std::sin(a));
     const double half = 0.5 * o.cantilever_width_m;
     const Eigen::Vector2d point = tip - along * o.cantilever_setback_m;

@@ -36,7 +36,10 @@ struct OmOptions {
   // top edge, so that the beam covers what lies beyond the map.
   std::optional<Eigen::Vector2d> tip_m;
   bool cantilever = true;
-  double cantilever_angle_deg = 0;  // beam direction from the tip: 0 towards the image top
+  // Beam direction from the tip: 0 towards the image top, 90 to the right.
+  // Default: away from the field centre through the tip (towards the top
+  // when the tip is at the centre), so that the beam hides little of the map.
+  std::optional<double> cantilever_angle_deg;
   double cantilever_width_m = 40e-6;
   double cantilever_setback_m = 5e-6;   // free end's point beyond the tip (assets/meshes)
   double cantilever_point_deg = 35;     // half angle of the pointed free end

@@ -54,9 +54,12 @@ SnapshotInputs file_inputs(const std::string& path, int channel, const std::stri
 }
 
 SnapshotInputs sample_inputs(const std::string& kind, const Args& args) {
-  SimulatedSample s = simulate_sample(kind, args);
+  return sample_inputs(simulate_sample(kind, args), kind);
+}
+
+SnapshotInputs sample_inputs(const SimulatedSample& s, const std::string& kind) {
   SnapshotInputs in;
-  in.map = std::move(s.scan);
+  in.map = s.scan;
   in.om_surface = s.sample.surface;
   for (std::size_t i = 0; i < s.sample.particles.size(); ++i) {
     const auto& p = s.sample.particles[i];

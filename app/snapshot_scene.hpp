@@ -25,6 +25,7 @@ struct SnapshotInputs {
 SnapshotInputs file_inputs(const std::string& path, int channel, const std::string& level);
 // A virtual sample and its simulated scan (app/sample_options.hpp).
 SnapshotInputs sample_inputs(const std::string& kind, const Args& args);
+SnapshotInputs sample_inputs(const struct SimulatedSample& simulated, const std::string& kind);
 
 struct SnapshotSettings {
   render::View3DSettings view3d;

@@ -97,3 +97,30 @@ TEST_F(SnapshotCli, RefusesBadUsage) {
   expect_refused("snapshot missing.gsf -o x.png --count 3", "--count applies to --sample only");
   expect_refused("snapshot --sample flat -o no/such/dir/x.png", "does not exist");
 }
+
+// The same picture through EGL surfaceless and OSMesa (both llvmpipe here):
+// the context is behind an interface and the renderer does not care which.
+// Skipped where EGL's surfaceless platform is missing.
+TEST_F(SnapshotCli, EglAndOsmesaDrawTheSamePicture) {
+  const std::string common = "snapshot --sample particles --pixels 64 --width 160 --height 120 --msaa 0";
+  const CliResult egl = run(common + " -o egl.png --gl egl");
+  if (egl.code != 0) GTEST_SKIP() << "no EGL here: " << egl.err;
+  const CliResult osmesa = run(common + " -o osmesa.png --gl osmesa");
+  ASSERT_EQ(osmesa.code, 0) << osmesa.err;
+  EXPECT_EQ(json::parse(egl.out).find("gl_context")->as_string(), "egl-surfaceless");
+  EXPECT_EQ(json::parse(osmesa.out).find("gl_context")->as_string(), "osmesa");
+  const render::Image a = app::read_png((dir_ / "egl.png").string()), b = app::read_png((dir_ / "osmesa.png").string());
+  EXPECT_LT(render::fraction_differing(a, b, 8), 0.01);
+}
+
+// The demo (the headless main job) also renders its composite view.
+TEST_F(SnapshotCli, DemoWritesItsViews) {
+  const CliResult r = run("demo --out-dir out");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json::Value j = json::parse(r.out);
+  ASSERT_TRUE(j.find("views") && j.find("views")->is_object()) << r.out;
+  EXPECT_EQ(j.find("views")->find("output")->as_string(), "out/demo-views.png");
+  const render::Image img = app::read_png((dir_ / "out" / "demo-views.png").string());
+  EXPECT_EQ(img.width, 1280);
+  EXPECT_EQ(img.height, 800);
+}
