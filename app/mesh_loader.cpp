@@ -1,5 +1,6 @@
 #include "app/mesh_loader.hpp"
 
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -12,6 +13,9 @@ namespace telenano::app {
 
 render::MeshData load_mesh(const std::string& path) {
   Assimp::Importer importer;
+  // Normals are smoothed across edges up to 35°, so a pyramid keeps its
+  // edges while its rounded apex stays smooth.
+  importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 35.f);
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
                 aiProcess_PreTransformVertices);

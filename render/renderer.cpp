@@ -373,7 +373,13 @@ void Renderer::draw_objects(const CameraFrame& frame, const SceneScale& scale, c
     // The meshes keep their true shape: one scale, α_xy, on all three axes.
     const Eigen::Matrix4f model = translate_scale(apex, Eigen::Vector3d::Constant(scale.alpha_xy));
     draw(*tip_mesh_, model, Rgba(0.66f, 0.70f, 0.78f, 1.f), 32.f, 0.35f);
-    draw(*cantilever_mesh_, model, Rgba(0.78f, 0.74f, 0.66f, 1.f), 24.f, 0.3f);
+    // The beam is see-through, or it would hide most of the map behind it.
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    draw(*cantilever_mesh_, model, Rgba(0.80f, 0.76f, 0.68f, 0.35f), 24.f, 0.3f);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
     return;
   }
   const Rgba color = tip.in_contact ? Rgba(1.0f, 0.42f, 0.35f, 1.f) : Rgba(0.62f, 0.78f, 1.0f, 1.f);
@@ -485,7 +491,8 @@ void Renderer::draw_3d_labels(const Viewport& vp, const CameraFrame& frame, cons
     };
     const Eigen::Vector3d x0(-hw, ex.start.y(), 0), x1(hw, ex.start.y(), 0);
     axis(x0, x1, ex.outward, 0, width_m, "m", "x", false);
-    const Eigen::Vector3d y0(ey.start.x(), -hd, 0), y1(ey.start.x(), hd, 0);
+    // Sample y grows down the image rows, i.e. towards graphics -y: y = 0 is the back edge.
+    const Eigen::Vector3d y0(ey.start.x(), hd, 0), y1(ey.start.x(), -hd, 0);
     axis(y0, y1, ey.outward, 0, depth_m, "m", "y", false);
     // z rises at the far end of the x axis from the y axis.
     const Eigen::Vector3d corner(-ey.start.x(), ex.start.y(), 0);
