@@ -1,5 +1,6 @@
 #include "app/snapshot_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -48,7 +49,10 @@ SnapshotInputs file_inputs(const std::string& path, int channel, const std::stri
   in.map = std::move(file.channels[std::size_t(channel)]);
   if (level == "plane") physics::level_plane(in.map);
   if (level == "rows") physics::level_rows_median(in.map);
+  // The microscope sees relief: a channel that is not a height (current,
+  // phase, ...) gives it a flat Si surface.
   in.om_surface = in.map;
+  if (in.map.z_unit != "m") std::fill(in.om_surface.data.begin(), in.om_surface.data.end(), 0.0);
   in.source = path + ":channel " + std::to_string(channel);
   return in;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "physics/error.hpp"
 #include "render/font.hpp"
 #include "render/overlay.hpp"
 #include "render/shader.hpp"
@@ -91,7 +92,14 @@ Renderer::~Renderer() {
 
 void Renderer::set_height_map(const physics::HeightMap& map) {
   map.validate();
-  if (map.xres < 2 || map.yres < 2) throw std::runtime_error("the views need a map of at least 2x2 samples");
+  if (map.xres < 2 || map.yres < 2)
+    throw InputError("the views need a map of at least 2x2 samples, not " + std::to_string(map.xres) + "x" +
+                     std::to_string(map.yres));
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  if (map.xres > max_size || map.yres > max_size)
+    throw InputError("the map's " + std::to_string(map.xres) + "x" + std::to_string(map.yres) +
+                     " samples exceed this GL's texture limit of " + std::to_string(max_size) + " (resample it)");
   range_ = height_range(map);
   const std::vector<float> heights = normalized_heights(map, range_);
   terrain_->upload(heights, map.xres, map.yres);

@@ -124,3 +124,29 @@ TEST_F(SnapshotCli, DemoWritesItsViews) {
   EXPECT_EQ(img.width, 1280);
   EXPECT_EQ(img.height, 800);
 }
+
+// `telenano bench render --quick` runs and reports the figures of the issue
+// (speed itself is a benchmark, not a test: only the picture match and the
+// triangle saving are checked here).
+TEST_F(SnapshotCli, BenchRenderQuickRuns) {
+  const CliResult r = run("bench render --quick");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json::Value all = json::parse(r.out);
+  const json::Value* b = all.find("render");
+  ASSERT_TRUE(b) << r.out;
+  const json::Value* c = b->find("contact_scan_1024");
+  ASSERT_TRUE(c) << r.out;
+  for (const char* key : {"naive_ms_median", "lod_ms_median", "speedup", "pixels_differing_over_8_fraction"})
+    EXPECT_TRUE(c->find(key) && c->find(key)->is_number()) << key;
+  EXPECT_LT(c->find("pixels_differing_over_8_fraction")->as_number(), 0.01);
+  EXPECT_LT(c->find("lod_triangles")->as_number(), 0.2 * c->find("naive_triangles")->as_number());
+  EXPECT_GT(b->find("large_map_load_ms")->as_number(), 0);
+}
+
+TEST_F(SnapshotCli, TooSmallMapIsBadInput) {
+  ASSERT_EQ(run("sample flat --pixels 2 -o tiny.gsf").code, 0);
+  // A 1-sample-wide map as a text matrix: readable, but not drawable.
+  std::ofstream(dir_ / "line.txt") << "# Width: 1 µm\n# Height: 3 µm\n# Value units: m\n1e-9\n2e-9\n3e-9\n";
+  expect_refused("snapshot line.txt -o x.png", "at least 2x2");
+  EXPECT_EQ(run("snapshot tiny.gsf -o x.png --width 64 --height 48").code, 0);
+}
