@@ -2,9 +2,12 @@
 // (llvmpipe in CI): the level-of-detail terrain against the naive
 // full-resolution mesh on the same 1024x1024 map in the same run, the share
 // of pixels that differ by more than 8/255 between the two, and a 4096x4096
-// map's load (upload and LOD tables) and draw times.
+// map's load (upload and LOD tables) and draw times. Frame times are wall
+// clock (the requirement) and CPU time of the process (llvmpipe's threads
+// included), which other jobs on a shared machine disturb less.
 #include <algorithm>
 #include <cmath>
+#include <sys/resource.h>
 
 #include "app/assets.hpp"
 #include "app/bench.hpp"
@@ -32,25 +35,38 @@ physics::HeightMap bench_map(int pixels, bool true_surface, double noise_m) {
   return physics::simulate_scan(sample, scan);
 }
 
+// CPU seconds of this process, llvmpipe's rendering threads included: less
+// sensitive than the wall clock to other jobs on a shared machine.
+double cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 struct Timed {
   double median_ms = 0;
+  double cpu_median_ms = 0;
   render::TerrainDrawStats stats;
   render::Image image;
 };
 
 Timed time_frames(render::Renderer& r, render::Framebuffer& fb, const render::View3DSettings& s, int reps) {
   Timed t;
-  std::vector<double> ms;
+  std::vector<double> ms, cpu_ms;
   const physics::Scene scene;
   for (int i = 0; i < reps + 1; ++i) {  // the first frame compiles shaders: not counted
     fb.bind();
-    const double t0 = now_s();
+    const double t0 = now_s(), c0 = cpu_s();
     r.begin_frame(fb.width(), fb.height());
     t.stats = r.draw_3d({0, 0, fb.width(), fb.height()}, s, scene);
     glFinish();
-    if (i > 0) ms.push_back((now_s() - t0) * 1e3);
+    if (i > 0) {
+      ms.push_back((now_s() - t0) * 1e3);
+      cpu_ms.push_back((cpu_s() - c0) * 1e3);
+    }
   }
   t.median_ms = percentiles(ms).median;
+  t.cpu_median_ms = percentiles(cpu_ms).median;
   t.image = fb.read_rgba();
   return t;
 }
@@ -67,6 +83,9 @@ json::Value compare(render::Renderer& r, render::Framebuffer& fb, const physics:
   out["naive_ms_median"] = naive.median_ms;
   out["lod_ms_median"] = lod.median_ms;
   out["speedup"] = naive.median_ms / std::max(lod.median_ms, 1e-9);
+  out["naive_cpu_ms_median"] = naive.cpu_median_ms;
+  out["lod_cpu_ms_median"] = lod.cpu_median_ms;
+  out["cpu_speedup"] = naive.cpu_median_ms / std::max(lod.cpu_median_ms, 1e-9);
   out["pixels_differing_over_8_fraction"] = render::fraction_differing(naive.image, lod.image, 8);
   out["naive_triangles"] = static_cast<long long>(naive.stats.triangles);
   out["lod_triangles"] = static_cast<long long>(lod.stats.triangles);

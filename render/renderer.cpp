@@ -63,10 +63,11 @@ Renderer::Renderer(const RendererConfig& config) : shaders_dir_(config.shaders_d
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 7 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
   glBindVertexArray(0);
-  // Samplers: the surface reads level 0 bilinearly; the 2-D image shows
-  // samples as squares when magnified and averages them when minified.
+  // Samplers: the surface reads bilinearly, averaging (mipmaps) where
+  // samples are smaller than pixels; the 2-D image shows samples as squares
+  // when magnified and averages them when minified.
   glGenSamplers(1, &surface_sampler_);
-  glSamplerParameteri(surface_sampler_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glSamplerParameteri(surface_sampler_, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
   glSamplerParameteri(surface_sampler_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glGenSamplers(1, &image_sampler_);
   glSamplerParameteri(image_sampler_, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
@@ -322,6 +323,7 @@ TerrainDrawStats Renderer::draw_3d(const Viewport& vp, const View3DSettings& s, 
   glBindTexture(GL_TEXTURE_2D, colormap_texture_);
   glActiveTexture(GL_TEXTURE2);
   glBindTexture(GL_TEXTURE_2D, terrain_->gradient_texture());
+  glBindSampler(2, surface_sampler_);
   glActiveTexture(GL_TEXTURE0);
   p.set("u_gradients", 2);
   p.set("u_eye", Eigen::Vector3f(frame.eye.cast<float>()));
@@ -340,6 +342,7 @@ TerrainDrawStats Renderer::draw_3d(const Viewport& vp, const View3DSettings& s, 
   stats = terrain_->draw(p, tf);
   if (s.walls) terrain_->draw_walls(p);
   glBindSampler(0, 0);
+  glBindSampler(2, 0);
 
   draw_objects(frame, scale, s, scene);
   draw_trail(frame, scale, scene, s.trail_width_px, vp);

@@ -201,6 +201,7 @@ void Terrain::upload_gradients(const std::vector<float>& h) {
   }
   glBindTexture(GL_TEXTURE_2D, gradient_texture_);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RG16F, xres_, yres_, 0, GL_RG, GL_FLOAT, g.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

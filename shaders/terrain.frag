@@ -1,7 +1,9 @@
 #version 330 core
-// Shading of the height map: the normal comes from the central differences
-// of the full-resolution heights at this fragment, so a coarser level of
-// detail changes the silhouette only; the colour is the colour map at ẑ.
+// Shading of the height map: the normal comes from the gradients of the
+// full-resolution heights at this fragment, so a coarser level of detail
+// changes the silhouette only; the colour is the colour map at ẑ. Both are
+// mipmapped: where several samples fall in one pixel (a 4096² map on a
+// screen) they are averaged instead of aliasing into moiré.
 // One light follows the eye (Sec. 4.1: "light source position in accordance
 // with eye position"), offset up and left so that relief reads.
 
@@ -35,14 +37,15 @@ vec3 to_srgb(vec3 c) { return sqrt(clamp(c, 0.0, 1.0)); }
 vec2 to_sample(vec3 p) {
   return vec2(p.x / u_cell.x + 0.5 * float(u_size.x - 1), -p.y / u_cell.y + 0.5 * float(u_size.y - 1));
 }
-float surface_z(vec2 s) { return u_z_offset + u_z_scale * texture(u_heights, (s + 0.5) / vec2(u_size)).r; }
+// Exact heights (level 0) for the ray march.
+float surface_z(vec2 s) { return u_z_offset + u_z_scale * textureLod(u_heights, (s + 0.5) / vec2(u_size), 0.0).r; }
 
 // A coarse patch's triangles lie within v_search_error of the true surface.
 // March the eye ray through that band to where it crosses the full-resolution
 // surface, so colour and normal are those the naive mesh would show here.
 vec2 refine(vec2 s0) {
   vec3 d = normalize(v_world_pos - u_eye);
-  vec2 g = texture(u_gradients, (s0 + 0.5) / vec2(u_size)).rg;
+  vec2 g = textureLod(u_gradients, (s0 + 0.5) / vec2(u_size), 0.0).rg;
   vec3 n = vec3(-g.x * u_z_scale / u_cell.x, g.y * u_z_scale / u_cell.y, 1.0);
   float rate = -dot(d, n);  // how fast the ray sinks into the surface
   float half_span = v_search_error / max(rate, 0.25);
