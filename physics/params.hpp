@@ -124,6 +124,7 @@ struct ParticleParams {
   double poisson_ratio = 0;           // nu_a
   double density_kg_per_m3 = 0;
   double substrate_contact_potential_V = 0;  // U particle-substrate (Sec. 6.3.3)
+  double out_of_roundness = 0;        // epsilon: radius R_a (1 + epsilon cos 2 phi) in the body frame
 };
 
 struct PushingParams {
@@ -134,6 +135,9 @@ struct PushingParams {
   double speed_m_per_s = 0;                        // V = dy_s/dt
   double contact_angle_deg = 0;                    // beta
   DerjaguinGammaRule derjaguin_gamma = DerjaguinGammaRule::keep;
+  double shear_strength_Pa = 0;                    // kappa: f* = kappa pi a*^2 (Eq. 7.20)
+  double slip_weakening_distance_m = 0;            // d_c: static -> kinetic friction over this slip
+  double rolling_resistance_fraction = 0;          // lambda_r: M_r = lambda_r a (P + A)
 };
 
 // Approach-retract force curves (Sec. 6.4.5; physics/force_curve.hpp).

@@ -184,6 +184,9 @@ const std::vector<ParamSpec>& param_schema() {
              "particle density for m_a (polystyrene latex, assumption)"),
       TN_DEF(particle.substrate_contact_potential_V, "particle_substrate_contact_potential_V", "particle", "V", -100,
              100, 0.5, "U between gold-coated particle and Si substrate (0.5 V, Sec. 6.3.3)"),
+      TN_DEF(particle.out_of_roundness, "particle_out_of_roundness", "particle", "1", 0, 0.05, 0,
+             "epsilon: body-frame radius R_a (1 + epsilon cos 2 phi); 0 is a perfect sphere. A rolling "
+             "particle shows it as a sinusoidal deflection (Fig. 7.25c; docs/pushing.md)"),
       // ------------------------------------------------------------ pushing
       TN_DEF(pushing.friction_static_particle_substrate, "friction_static_particle_substrate", "pushing", "1", 0, 10,
              0.3, "mu_as^s (Sec. 7.5.4)"),
@@ -200,6 +203,15 @@ const std::vector<ParamSpec>& param_schema() {
       TN_CHOICE(pushing.derjaguin_gamma, DerjaguinGammaRule, "derjaguin_surface_tension", "pushing", 0,
                 "sphere-sphere capillary force: keep gamma_L (Derjaguin) or halve it as Eq. 7.3 prints (ERRATA)",
                 "keep", "halve"),
+      TN_DEF(pushing.shear_strength_Pa, "shear_strength_Pa", "pushing", "Pa", 1e3, 1e11, 144e6,
+             "kappa, shear strength of the particle-substrate contact: f* = kappa pi a*^2 (Eq. 7.20; "
+             "144 MN/m^2 with a water layer, Sec. 7.6.1)"),
+      TN_DEF(pushing.slip_weakening_distance_m, "friction_slip_weakening_distance_m", "pushing", "m", 1e-12, 1e-6,
+             1e-9, "d_c: a contact that starts to slip goes from static to kinetic friction over this slip "
+             "(linear slip weakening; it heals when it sticks). 1 nm is an assumption; docs/pushing.md"),
+      TN_DEF(pushing.rolling_resistance_fraction, "rolling_resistance_fraction", "pushing", "1", 0, 1, 1,
+             "lambda_r: the particle-substrate contact resists rolling up to M_r = lambda_r a (P + A), a its "
+             "contact radius, P + A its load with adhesion; 1 is the tip-over limit (docs/pushing.md)"),
       // ------------------------------------------------------------ force curve
       TN_DEF(force_curve.speed_m_per_s, "force_curve_speed_m_per_s", "force_curve", "m/s", 1e-10, 1e-2, 1e-6,
              "base speed of an approach-retract curve (Sec. 7.5.4 moves at about 1-2 um/s)"),
