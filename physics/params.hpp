@@ -136,7 +136,7 @@ struct PushingParams {
   double contact_angle_deg = 0;                    // beta
   DerjaguinGammaRule derjaguin_gamma = DerjaguinGammaRule::keep;
   double shear_strength_Pa = 0;                    // kappa: f* = kappa pi a*^2 (Eq. 7.20)
-  double slip_weakening_distance_m = 0;            // d_c: static -> kinetic friction over this slip
+  double slip_weakening_distance_m = 0;            // d_c: static -> kinetic over this slip (0: the contact radius)
   double rolling_resistance_fraction = 0;          // lambda_r: M_r = lambda_r a (P + A)
 };
 

@@ -206,9 +206,10 @@ const std::vector<ParamSpec>& param_schema() {
       TN_DEF(pushing.shear_strength_Pa, "shear_strength_Pa", "pushing", "Pa", 1e3, 1e11, 144e6,
              "kappa, shear strength of the particle-substrate contact: f* = kappa pi a*^2 (Eq. 7.20; "
              "144 MN/m^2 with a water layer, Sec. 7.6.1)"),
-      TN_DEF(pushing.slip_weakening_distance_m, "friction_slip_weakening_distance_m", "pushing", "m", 1e-12, 1e-6,
-             1e-9, "d_c: a contact that starts to slip goes from static to kinetic friction over this slip "
-             "(linear slip weakening; it heals when it sticks). 1 nm is an assumption; docs/pushing.md"),
+      TN_DEF(pushing.slip_weakening_distance_m, "friction_slip_weakening_distance_m", "pushing", "m", 0, 1e-6, 0,
+             "d_c: a contact that starts to slip goes from static to kinetic friction over this slip (linear "
+             "slip weakening; it heals when it sticks). 0: each contact's own radius a, the slip that renews "
+             "the junction (docs/pushing.md)"),
       TN_DEF(pushing.rolling_resistance_fraction, "rolling_resistance_fraction", "pushing", "1", 0, 1, 1,
              "lambda_r: the particle-substrate contact resists rolling up to M_r = lambda_r a (P + A), a its "
              "contact radius, P + A its load with adhesion; 1 is the tip-over limit (docs/pushing.md)"),
