@@ -122,17 +122,41 @@ std::vector<ShearPeak> detect_shear_peaks(const DeflectionTrace& trace, const Pe
   const double threshold = std::max(o.min_drop_fraction * range, o.noise_factor * noise / std::sqrt(double(w)));
   for (std::size_t i = 1; i + 1 < n; ++i) {
     if (!(p[i] >= p[i - 1] && p[i] > p[i + 1])) continue;
+    // The release: the fall after the peak, until the trace is higher again
+    // (its drop, the right-hand prominence) ...
     double low = p[i];
-    std::size_t low_at = i;
-    for (std::size_t j = i + 1; j < n && p[j] <= p[i]; ++j)
-      if (p[j] < low) low = p[j], low_at = j;
+    for (std::size_t j = i + 1; j < n && p[j] <= p[i]; ++j) low = std::min(low, p[j]);
     const double drop = p[i] - low;
     if (drop < threshold) continue;
+    // ... which ends where the trace first climbs back by the threshold.
+    double run_low = p[i];
+    std::size_t low_at = i;
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (p[j] < run_low) run_low = p[j], low_at = j;
+      if (p[j] > run_low + threshold || p[j] > p[i]) break;
+    }
     ShearPeak pk;
     pk.index = i;
     pk.t_s = trace.t_s[i];
     pk.zeta_z_m = zs[i];
     pk.deflection_m = p[i];
+    if (w > 1 && i >= 4 * w) {
+      // Smoothing rounds a loading peak off; a line through the raw loading
+      // ramp just before it, read at the peak, does not.
+      const std::size_t lo = i - 4 * w;
+      double st = 0, sz = 0, stt = 0, stz = 0;
+      const double n_fit = double(i - lo + 1);
+      for (std::size_t j = lo; j <= i; ++j) {
+        const double tj = double(j) - double(i), zj = polarity * (z[j] - base);
+        st += tj, sz += zj, stt += tj * tj, stz += tj * zj;
+      }
+      const double den = n_fit * stt - st * st;
+      if (den > 0) {
+        const double slope = (n_fit * stz - st * sz) / den;
+        const double at_peak = (sz - slope * st) / n_fit;  // the line at tj = 0
+        if (slope > 0) pk.deflection_m = std::max(p[i], at_peak);
+      }
+    }
     pk.drop_m = drop;
     pk.release_index = low_at;
     peaks.push_back(pk);
