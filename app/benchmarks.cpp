@@ -11,6 +11,7 @@ json::Value bench_dynamics(const BenchOptions& options);
 json::Value bench_tick(const BenchOptions& options);
 json::Value bench_realtime(const BenchOptions& options);
 json::Value bench_render(const BenchOptions& options);
+json::Value bench_push(const BenchOptions& options);
 
 const std::vector<Benchmark>& benchmarks() {
   static const std::vector<Benchmark> table = {
@@ -25,6 +26,8 @@ const std::vector<Benchmark>& benchmarks() {
       {"tick", "one teleoperation tick: FRS + safety + Nano Simulator (MD table, stage, cantilever), median/p99", bench_tick},
       {"realtime", "the 1 kHz loop thread on the wall clock for 60 s with a core kept busy: misses, p99 period error",
        bench_realtime},
+      {"push", "the 11 um push at 1 um/s of Sec. 7.6.3 (thesis-7.5.4, and its sliding/stick-slip variants) vs real time",
+       bench_push},
   };
   return table;
 }

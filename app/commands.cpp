@@ -20,6 +20,8 @@ const std::vector<Command>& commands() {
       {"demo", cmd_demo, "headless demo: simulated scan of latex particles -> out/demo-scan.gwy, and its info"},
       {"teleop", cmd_teleop, "scaled bilateral teleoperation scenarios of the thesis (log CSV, JSON summary)"},
       {"replay", cmd_replay, "replay a session recording of the app headless: summary JSON, signals CSV"},
+      {"push", cmd_push, "simulate pushing a particle (Ch. 7): histories CSV, shear point, behaviour, conditions JSON"},
+      {"tribology", cmd_tribology, "tribology from a zeta_z(t) trace: shearing peaks, mu_s, shear force, a*, behaviour"},
       {"scaling", cmd_scaling, "teleoperation scaling factors, step counts and scan-speed limit (JSON)"},
       {"version", cmd_version, "print the version"},
   };

@@ -34,5 +34,7 @@ int cmd_teleop(const Argv& args);
 int cmd_forces(const Argv& args);
 int cmd_contact(const Argv& args);
 int cmd_replay(const Argv& args);
+int cmd_push(const Argv& args);
+int cmd_tribology(const Argv& args);
 
 }  // namespace telenano::app
