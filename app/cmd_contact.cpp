@@ -53,7 +53,7 @@ physics::ContactInputs inputs_from_options(const Args& args, physics::ContactMod
   in.work_J_per_m2 = value("--work-J-per-m2", "work_of_adhesion_J_per_m2", kind != physics::ContactModelKind::hertz, 0);
   in.z0_m = value("--z0-m", "md_z0_m", false, physics::find_param("interatomic_distance_m")->default_value);
   in.sigma0 = static_cast<physics::Sigma0Convention>(static_cast<int>(value("--sigma0", "md_sigma0_convention", false, 0)));
-  in.shape = static_cast<physics::TipShape>(static_cast<int>(value("--shape", "tip_shape", false, 0)));
+  in.shape = static_cast<physics::ContactGeometry>(static_cast<int>(value("--shape", "tip_shape", false, 0)));
   in.half_angle_rad = value("--half-angle-deg", "tip_half_angle_deg", false, 20) * 3.14159265358979323846 / 180;
   return in;
 }

@@ -68,13 +68,13 @@ HeightMap simulate_scan(const HeightMap& surface, const ScanOptions& options, co
   if (options.line_offset_m > 0) {
     SeededRandom rng(derive_seed(options.seed, 1));
     for (int r = 0; r < image.yres; ++r) {
-      const double offset = options.line_offset_m * rng.normal();
+      const double offset = options.line_offset_m * rng.gaussian();
       for (int c = 0; c < image.xres; ++c) image.at(c, r) += offset;
     }
   }
   if (options.noise_m > 0) {
     SeededRandom rng(derive_seed(options.seed, 2));
-    for (double& z : image.data) z += options.noise_m * rng.normal();
+    for (double& z : image.data) z += options.noise_m * rng.gaussian();
   }
 
   const char* mode = scan_mode_name(options.mode);

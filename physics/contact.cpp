@@ -86,7 +86,7 @@ std::vector<ContactPoint> ContactModel::curve(int n, double a_max_m) const {
   std::vector<ContactPoint> out;
   const double denom = std::max(1, n - 1);
   for (int i = 0; i < n; ++i) {
-    if (in_.shape == TipShape::flat_punch)  // constant radius: sample the penetration up to a_max/10
+    if (in_.shape == ContactGeometry::flat_punch)  // constant radius: sample the penetration up to a_max/10
       out.push_back(at_penetration(0.1 * a_max_m * i / denom));
     else
       out.push_back(at_contact_radius(a_max_m * i / denom));
@@ -117,12 +117,12 @@ class Hertz final : public ContactModel {
   ContactPoint at_contact_radius(double a) const override {
     const double E = in_.reduced_modulus_Pa, R = in_.radius_m, tan_psi = std::tan(in_.half_angle_rad);
     switch (in_.shape) {
-      case TipShape::sphere: return {a, 4.0 / 3.0 * E * a * a * a / R, a * a / R, true, 2 * E * a};
-      case TipShape::cone: {
+      case ContactGeometry::sphere: return {a, 4.0 / 3.0 * E * a * a * a / R, a * a / R, true, 2 * E * a};
+      case ContactGeometry::cone: {
         const double delta = pi / 2 * a / tan_psi;
         return {a, 2 / pi * E * tan_psi * delta * delta, delta, true, 4 / pi * E * tan_psi * delta};
       }
-      case TipShape::flat_punch: return {R, 0.0, 0.0, true, 2 * E * R};
+      case ContactGeometry::flat_punch: return {R, 0.0, 0.0, true, 2 * E * R};
     }
     return {};
   }
@@ -130,9 +130,9 @@ class Hertz final : public ContactModel {
     if (delta < 0) return detached();
     const double E = in_.reduced_modulus_Pa, R = in_.radius_m, tan_psi = std::tan(in_.half_angle_rad);
     switch (in_.shape) {
-      case TipShape::sphere: return at_contact_radius(std::sqrt(R * delta));
-      case TipShape::cone: return at_contact_radius(2 / pi * tan_psi * delta);
-      case TipShape::flat_punch: return {R, 2 * E * R * delta, delta, true, 2 * E * R};
+      case ContactGeometry::sphere: return at_contact_radius(std::sqrt(R * delta));
+      case ContactGeometry::cone: return at_contact_radius(2 / pi * tan_psi * delta);
+      case ContactGeometry::flat_punch: return {R, 2 * E * R * delta, delta, true, 2 * E * R};
     }
     return {};
   }
@@ -140,9 +140,9 @@ class Hertz final : public ContactModel {
     if (P < 0) return detached();
     const double E = in_.reduced_modulus_Pa, R = in_.radius_m, tan_psi = std::tan(in_.half_angle_rad);
     switch (in_.shape) {
-      case TipShape::sphere: return at_contact_radius(std::cbrt(3 * P * R / (4 * E)));
-      case TipShape::cone: return at_penetration(std::sqrt(pi * P / (2 * E * tan_psi)));
-      case TipShape::flat_punch: return at_penetration(P / (2 * E * R));
+      case ContactGeometry::sphere: return at_contact_radius(std::cbrt(3 * P * R / (4 * E)));
+      case ContactGeometry::cone: return at_penetration(std::sqrt(pi * P / (2 * E * tan_psi)));
+      case ContactGeometry::flat_punch: return at_penetration(P / (2 * E * R));
     }
     return {};
   }
@@ -286,9 +286,9 @@ void check_inputs(ContactModelKind kind, const ContactInputs& in) {
   if (!(in.reduced_modulus_Pa > 0)) bad("reduced modulus E* must be > 0, got " + std::to_string(in.reduced_modulus_Pa));
   if (!(in.work_J_per_m2 >= 0)) bad("work of adhesion must be >= 0, got " + std::to_string(in.work_J_per_m2));
   if (!(in.z0_m > 0)) bad("z0 must be > 0, got " + std::to_string(in.z0_m));
-  if (kind != ContactModelKind::hertz && in.shape != TipShape::sphere)
+  if (kind != ContactModelKind::hertz && in.shape != ContactGeometry::sphere)
     bad(std::string(contact_model_name(kind)) + " is a sphere model (tip_shape must be sphere)");
-  if (in.shape == TipShape::cone && !(in.half_angle_rad > 0 && in.half_angle_rad < pi / 2))
+  if (in.shape == ContactGeometry::cone && !(in.half_angle_rad > 0 && in.half_angle_rad < pi / 2))
     bad("cone half angle must be in (0, 90) deg");
 }
 

@@ -40,7 +40,7 @@ struct ContactInputs {
   double work_J_per_m2 = 0;           // w (0: every model reduces to Hertz)
   double z0_m = 1.98e-10;             // z0 (MD sigma0, Tabor mu)
   Sigma0Convention sigma0 = Sigma0Convention::thesis;
-  TipShape shape = TipShape::sphere;  // Hertz only; DMT/JKR/MD are sphere models
+  ContactGeometry shape = ContactGeometry::sphere;  // Hertz only; DMT/JKR/MD are sphere models
   double half_angle_rad = 0.3490658503988659;  // cone half angle psi (20 deg)
 };
 // Tip against the sample of a parameter set.

@@ -23,7 +23,7 @@
 
 namespace telenano::physics {
 
-enum class TipShape { sphere, cone, flat_punch };
+enum class ContactGeometry { sphere, cone, flat_punch };
 enum class ContactModelKind { hertz, dmt, jkr, md };
 // Maugis-Dugdale cohesive stress sigma0 (ERRATA "Maugis-Dugdale"):
 // thesis: sigma0 = 1.03 w/z0; johnson_greenwood: sigma0 = 16 w/(9 sqrt(3) z0).
@@ -40,7 +40,7 @@ struct TipParams {
   double radius_m = 0;             // R_t (R_c): apex radius
   double youngs_modulus_Pa = 0;    // E_t
   double poisson_ratio = 0;        // nu_t
-  TipShape shape = TipShape::sphere;
+  ContactGeometry shape = ContactGeometry::sphere;
   double half_angle_deg = 20;      // psi, cone half angle (Eq. 6.13)
 };
 

@@ -58,7 +58,7 @@ const std::vector<ParamSpec>& param_schema() {
       TN_REQ(tip.radius_m, "tip_radius_m", "tip", "m", 1e-10, 1e-4, "tip apex radius R_t (R_c)"),
       TN_REQ(tip.youngs_modulus_Pa, "tip_youngs_modulus_Pa", "tip", "Pa", 1e6, 2e12, "tip Young's modulus E_t"),
       TN_REQ(tip.poisson_ratio, "tip_poisson_ratio", "tip", "1", -0.99, 0.5, "tip Poisson ratio nu_t"),
-      TN_CHOICE(tip.shape, TipShape, "tip_shape", "tip", 0,
+      TN_CHOICE(tip.shape, ContactGeometry, "tip_shape", "tip", 0,
                 "tip geometry for the Hertz model (Eq. 6.11-6.13); the adhesive models assume a sphere", "sphere",
                 "cone", "flat-punch"),
       TN_DEF(tip.half_angle_deg, "tip_half_angle_deg", "tip", "deg", 1, 89, 20,

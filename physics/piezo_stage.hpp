@@ -32,7 +32,7 @@
 #include <cstdint>
 
 #include "physics/piezo_hysteresis.hpp"
-#include "physics/seeded_noise.hpp"
+#include "physics/seeded_random.hpp"
 
 namespace telenano::physics {
 

@@ -18,7 +18,7 @@
 #include "physics/cantilever_dynamics.hpp"
 #include "physics/deflection_electronics.hpp"
 #include "physics/piezo_stage.hpp"
-#include "physics/seeded_noise.hpp"
+#include "physics/seeded_random.hpp"
 #include "physics/tip_sample_law.hpp"
 
 namespace telenano::physics {

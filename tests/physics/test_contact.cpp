@@ -62,7 +62,7 @@ TEST(Contact, HertzSphereConeAndPunchClosedForms) {
   EXPECT_FALSE(sphere->at_penetration(-1e-12).in_contact);
   EXPECT_EQ(sphere->pulloff_N(), 0.0);
 
-  in.shape = TipShape::cone;
+  in.shape = ContactGeometry::cone;
   in.half_angle_rad = 35 * pi / 180;
   auto cone = make_contact_model(ContactModelKind::hertz, in);
   p = cone->at_penetration(d);
@@ -73,7 +73,7 @@ TEST(Contact, HertzSphereConeAndPunchClosedForms) {
   EXPECT_NEAR(p.load_N, E * p.contact_radius_m * d, 1e-12 * p.load_N);
   EXPECT_NEAR(cone->at_load(p.load_N).penetration_m, d, 1e-12 * d);
 
-  in.shape = TipShape::flat_punch;
+  in.shape = ContactGeometry::flat_punch;
   auto punch = make_contact_model(ContactModelKind::hertz, in);
   p = punch->at_penetration(d);
   EXPECT_DOUBLE_EQ(p.contact_radius_m, R);

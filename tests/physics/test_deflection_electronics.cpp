@@ -9,7 +9,7 @@
 
 #include "physics/deflection_electronics.hpp"
 #include "physics/error.hpp"
-#include "physics/seeded_noise.hpp"
+#include "physics/seeded_random.hpp"
 
 using namespace telenano::physics;
 

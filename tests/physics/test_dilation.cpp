@@ -49,7 +49,7 @@ HeightMap rough_surface(int nx, int ny, double xreal, double yreal, std::uint64_
       for (int c = 0; c < nx; ++c)
         m.at(c, r) += h * std::exp(-(std::pow(m.x_of_col(c) - x0, 2) + std::pow(m.y_of_row(r) - y0, 2)) / (w * w));
   }
-  for (double& z : m.data) z += 5e-9 * rng.normal();
+  for (double& z : m.data) z += 5e-9 * rng.gaussian();
   return m;
 }
 
