@@ -37,7 +37,7 @@ DeflectionTrace simulate(const PushModel& m, double distance, std::size_t rows =
 
 DeflectionTrace noisy(DeflectionTrace t, double sigma, std::uint64_t seed) {
   SeededRandom rng(seed);
-  for (double& z : t.zeta_z_m) z += sigma * rng.normal();
+  for (double& z : t.zeta_z_m) z += sigma * rng.gaussian();
   return t;
 }
 
@@ -90,7 +90,7 @@ TEST(TribologyClosedForm, Eq721AndTheWorkedExampleFromTheirInputs) {
 TEST(TribologyNoise, RobustSigmaOfSeededNoiseOnATrend) {
   SeededRandom rng(7);
   std::vector<double> z;
-  for (int i = 0; i < 20000; ++i) z.push_back(1e-9 * i * 1e-3 + 2e-10 * rng.normal());
+  for (int i = 0; i < 20000; ++i) z.push_back(1e-9 * i * 1e-3 + 2e-10 * rng.gaussian());
   // The second-difference MAD is unbiased for Gaussian noise; 3 % covers
   // its sampling spread at 20000 samples.
   EXPECT_NEAR(trace_noise_m(z), 2e-10, 0.03 * 2e-10);
