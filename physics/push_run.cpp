@@ -46,8 +46,10 @@ PushRun run_push(const PushModel& m, const PushRunOptions& o) {
     run.history.push_back(observe(m, s));
   }
   for (long i = 0; i < n; ++i) {
+    // The clock the simulator keeps (clock_target_s) absorbs slip events
+    // that end past a row: ask for the row's time, not its stage position.
     const double target = std::min(o.distance_m, double(i + 1) * step);
-    step_push(m, s, (target - s.stage_m) / v, v);
+    step_push(m, s, target / v - s.clock_target_s, v);
     if (o.record) run.history.push_back(observe(m, s));
   }
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

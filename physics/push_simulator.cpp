@@ -18,7 +18,7 @@ using Mask = std::array<bool, 5>;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr int kMaxNewton = 40;
-constexpr double kResidualTolerance = 1e-7;  // of the force scale A_as + A_ta (~1e-13 N, i.e. ~1e-15 m at 100 N/m)
+constexpr double kResidualTolerance = 1e-6;  // of the force scale A_as + A_ta (~1e-12 N, i.e. ~1e-14 m at 100 N/m)
 constexpr double kStallTolerance = 1e-5;     // ~1e-11 N: where a Newton stall at a kink is accepted
 constexpr int kEventSubstepsPerPeriod = 24;
 constexpr double kEventParticleMassFraction = 0.1;  // m_p / m_c* in slip events
@@ -264,15 +264,16 @@ bool solve_linear(Mat5 a, Vec5 b, Vec5& x) {
 // it, and a change of a contact's state or a slow iteration refreshes it.
 // The inertia of a slip event adds (b dv/du + m da/du) to the tip rows.
 // Returns false when no equilibrium was found.
+// `e` may come in already evaluated at x on these branches (have_eval).
 bool newton(const PushModel& m, PushState& s, Vec5& x, double stage, const Mask& active, const EventDynamics* dyn,
-            const Branches& branches, Eval& e) {
+            const Branches& branches, Eval& e, bool have_eval = false) {
   PushJacobianCache& cache = s.jacobian;
   const std::uint8_t codes[3] = {std::uint8_t(branches.substrate), std::uint8_t(branches.tip),
                                  std::uint8_t(branches.rolling)};
   if (cache.branches[0] != codes[0] || cache.branches[1] != codes[1] || cache.branches[2] != codes[2])
     cache.valid = false;
   Eval trial;
-  evaluate(m, s, x, stage, dyn, branches, e);
+  if (!have_eval) evaluate(m, s, x, stage, dyn, branches, e);
   auto masked_norm = [&](const Eval& ev) {
     double r = 0;
     for (int i = 0; i < 5; ++i)
@@ -365,8 +366,11 @@ bool solve(const PushModel& m, PushState& s, Vec5& x, double stage, const Mask& 
   if (start.tip.natural == Branch::free) branches.tip = Branch::free;
   const Vec5 x0 = x;
   Branches previous = branches;
+  // The start evaluation already is the one on its own natural branches.
+  const bool start_serves = branches == Branches{start.substrate.natural, start.tip.natural, start.rolling.natural};
+  if (start_serves) e = start;
   for (int pass = 0; pass < 8; ++pass) {
-    const bool ok = newton(m, s, x, stage, active, dyn, branches, e);
+    const bool ok = newton(m, s, x, stage, active, dyn, branches, e, pass == 0 && start_serves);
     Branches natural{e.substrate.natural, e.tip.natural, e.rolling.natural};
     if (m.options.lock_rotation) natural.rolling = branches.rolling;
     if (ok && natural == branches) return true;
@@ -607,11 +611,16 @@ PushStepReport step_push(const PushModel& m, PushState& s, double dt_s, double v
   if (!(dt_s > 0)) return report;
   if (velocity == 0.0 || !std::isfinite(velocity)) {
     s.time_s += dt_s;
+    s.clock_target_s = s.time_s;
     s.tip_velocity_m_per_s = Vec2::Zero();
     return report;
   }
   const long faults_before = s.faults;
-  double remaining = dt_s;
+  // The clock runs to a target kept in the state, so that a slip event that
+  // ends past one call's end is paid back by the next (the stage follows
+  // the requested time to within one event, and exactly on the sum).
+  s.clock_target_s = std::max(s.clock_target_s, s.time_s - dt_s) + dt_s;
+  double remaining = s.clock_target_s - s.time_s;
   int guard = 0;
   while (remaining > 0 && guard < 10000000) {
     ++guard;

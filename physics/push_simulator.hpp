@@ -81,6 +81,7 @@ enum class ShearKind : std::uint8_t { none, substrate, rolling };
 
 struct PushState {
   double time_s = 0;
+  double clock_target_s = 0;   // where the running step_push calls have asked the clock to be
   double stage_m = 0;          // y_s: stage travel since contact
   Vec2 tip_m{0, 0};            // u: tip deflection, sample frame
   Vec2 tip_velocity_m_per_s{0, 0};
@@ -125,7 +126,9 @@ struct PushStepReport {
 };
 
 // Advance by dt_s with the stage moving at stage_velocity (signed; 0 holds
-// the stage still). No allocation, no exceptions.
+// the stage still). A slip event is not cut: it may end up to a few
+// microseconds past dt_s, and the next call gives that time back. No
+// allocation, no exceptions.
 PushStepReport step_push(const PushModel& model, PushState& state, double dt_s,
                          double stage_velocity_m_per_s) noexcept;
 

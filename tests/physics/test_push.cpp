@@ -224,7 +224,9 @@ TEST(PushSimulator, SteppingIsStateInStateOutAndSplitInvariant) {
   // One call of 0.2 s against 200 calls of 1 ms (a display's frame rate).
   step_push(m, a, 0.2, m.speed_m_per_s);
   for (int i = 0; i < 200; ++i) step_push(m, b, 1e-3, m.speed_m_per_s);
-  EXPECT_NEAR(a.stage_m, b.stage_m, 1e-12);
+  // A slip event is not cut at a call's end (it lasts < 30 us, 3e-11 m of stage).
+  EXPECT_NEAR(a.stage_m, b.stage_m, 3e-11);
+  EXPECT_NEAR(b.stage_m, 0.2 * m.speed_m_per_s, 3e-11);
   EXPECT_NEAR(observe(m, a).pushed_m, observe(m, b).pushed_m, 2e-9);  // within one stick-slip tooth
   // A still stage changes nothing but the clock.
   const PushState before = b;
