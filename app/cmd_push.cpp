@@ -68,9 +68,9 @@ double late_mean(const std::vector<PushSample>& h, F get) {
 }
 
 void plot_history(const std::vector<PushSample>& h, const std::string& path, const std::string& title) {
-  PlotPanel deflection{title + ": cantilever deflection (Fig. 7.13)", "t [s]", "deflection [nm]", {}};
-  PlotPanel particle{"particle position from its start (Fig. 7.13)", "t [s]", "[nm]", {}};
-  PlotPanel angle{"contact angle beta~ (Fig. 7.14)", "t [s]", "beta~ [deg]", {}};
+  PlotPanel deflection{title + ": cantilever deflection (Fig. 7.13)", "t [s]", "nm", {}};
+  PlotPanel particle{"particle position from its start (Fig. 7.13)", "t [s]", "nm", {}};
+  PlotPanel angle{"contact angle beta~ (Fig. 7.14)", "t [s]", "deg", {}};
   PlotSeries zy{{}, {}, "zeta_y", 0x1f77b4}, zz{{}, {}, "zeta_z", 0xd62728};
   PlotSeries py{{}, {}, "y (lab)", 0x2ca02c}, pz{{}, {}, "z", 0x9467bd};
   PlotSeries b{{}, {}, "beta~", 0xff7f0e};
@@ -124,7 +124,7 @@ int run_sweep(const Args& args, const physics::Params& base, const SweepSpec& sw
   std::ofstream out(path);
   if (!out) throw FileError(path, "cannot open for writing");
   const physics::ParamSpec* spec = physics::find_param(sweep.key);
-  out << sweep.key << ",particle_y_m,zeta_z_m,zeta_y_m,zeta_z_peak_m,shear_point_m,pushed_m,behaviour\n";
+  out << sweep.key << ",particle_y_m,zeta_z_m,zeta_y_m,zeta_z_peak_m,shear_point_m,pushed_m,behaviour,faults\n";
   PlotSeries y{{}, {}, "y (settled)", 0x2ca02c, false, true}, z{{}, {}, "zeta_z (settled)", 0xd62728, false, true};
   json::Value rows = json::Array{};
   for (int i = 0; i < sweep.count; ++i) {
@@ -142,26 +142,28 @@ int run_sweep(const Args& args, const physics::Params& base, const SweepSpec& sw
     const double zz = late_mean(run.history, [](const PushSample& s) { return s.zeta_z_m; });
     const double zy = late_mean(run.history, [](const PushSample& s) { return s.zeta_y_m; });
     const double peak = tri.has_peak ? tri.peaks.front().zeta_z_m : NAN;
-    const double shear =
-        run.final_state.shear == physics::ShearKind::none ? NAN : run.final_state.shear_stage_m;
+    const double shear = run.final_state.substrate_sheared                 ? run.final_state.substrate_shear_stage_m
+                         : run.final_state.shear == physics::ShearKind::none ? NAN
+                                                                             : run.final_state.shear_stage_m;
     const char* behaviour = physics::push_behaviour_name(run.motion.behaviour);
     out << json::format_number(v) << ',' << json::format_number(py) << ',' << json::format_number(zz) << ','
         << json::format_number(zy) << ',' << (std::isfinite(peak) ? json::format_number(peak) : "") << ','
         << (std::isfinite(shear) ? json::format_number(shear) : "") << ',' << json::format_number(run.motion.pushed_m)
-        << ',' << behaviour << '\n';
+        << ',' << behaviour << ',' << run.final_state.faults << '\n';
     y.x.push_back(v), y.y.push_back(py * 1e9);
     z.x.push_back(v), z.y.push_back(zz * 1e9);
     json::Value row;
     row[sweep.key] = v;
     row["behaviour"] = behaviour;
+    row["faults"] = run.final_state.faults;
     rows.push_back(row);
   }
   if (!out) throw FileError(path, "write failed");
   if (auto plot = args.opt_str("--plot")) {
     const std::string x_label = sweep.key + " [" + spec->unit + "]";
     write_plot_png(*plot,
-                   {PlotPanel{"settled particle y ('o' in Figs. 7.16-7.19)", x_label, "y [nm]", {y}},
-                    PlotPanel{"settled zeta_z ('x' in Figs. 7.16-7.19)", x_label, "zeta_z [nm]", {z}}},
+                   {PlotPanel{"settled particle y ('o' in Figs. 7.16-7.19)", x_label, "nm", {y}},
+                    PlotPanel{"settled zeta_z ('x' in Figs. 7.16-7.19)", x_label, "nm", {z}}},
                    900, 260);
   }
   json::Value summary;
@@ -221,7 +223,11 @@ int cmd_push(const Argv& argv) {
 
   const physics::PushState& s = run.final_state;
   json::Value out;
-  out["shear_point_m"] = s.shear == physics::ShearKind::none ? json::Value(nullptr) : json::Value(s.shear_stage_m);
+  // y*: the substrate's shear point when it sheared, else where the rolling
+  // contact gave way (a rolling particle never shears its substrate).
+  out["shear_point_m"] = s.substrate_sheared               ? json::Value(s.substrate_shear_stage_m)
+                         : s.shear == physics::ShearKind::none ? json::Value(nullptr)
+                                                               : json::Value(s.shear_stage_m);
   out["zeta_z_peak_m"] = tri.has_peak ? json::Value(tri.peaks.front().zeta_z_m) : json::Value(nullptr);
   out["behaviour"] = physics::push_behaviour_name(run.motion.behaviour);
   const bool on_curve = tri.model_estimate.valid;
@@ -234,9 +240,11 @@ int cmd_push(const Argv& argv) {
   out["final_particle_xy_m"] = xy;
   out["conditions"] = physics::conditions_json(physics::check_push_conditions(model));
   // Beyond the contract: what else a user wants to know about the push.
-  out["shear_kind"] = s.shear == physics::ShearKind::substrate ? "substrate"
-                      : s.shear == physics::ShearKind::rolling ? "rolling"
-                                                               : "none";
+  out["shear_kind"] = s.substrate_sheared ? "substrate" : s.shear == physics::ShearKind::rolling ? "rolling" : "none";
+  out["first_give_way"] = s.shear == physics::ShearKind::substrate ? "substrate"
+                          : s.shear == physics::ShearKind::rolling ? "rolling"
+                                                                   : "none";
+  out["first_give_way_m"] = s.shear == physics::ShearKind::none ? json::Value(nullptr) : json::Value(s.shear_stage_m);
   out["behaviour_from_trace"] = tri.classification.behaviour;
   const physics::RegimePrediction predicted = physics::predict_regime(model);
   out["predicted_behaviour"] = predicted.behaviour;

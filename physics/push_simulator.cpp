@@ -465,6 +465,15 @@ void commit(const PushModel& m, PushState& s, const Vec5& x, double stage, doubl
       s.shear_forces = before;
     }
   }
+  if (!s.substrate_sheared && substrate_stuck && !s.substrate.sticking) {
+    const double ds_prev = stage_before - s.previous_stage_m, ds = stage - stage_before;
+    const double rate = ds_prev != 0 ? (before.substrate_utilization - s.previous_forces.substrate_utilization) / ds_prev : 0.0;
+    const double frac = std::clamp((rate > 0 && ds != 0) ? (1.0 - before.substrate_utilization) / rate / ds : 1.0, 0.0, 1.0);
+    s.substrate_sheared = true;
+    s.substrate_shear_stage_m = stage_before + frac * ds;
+    s.substrate_shear_zeta_z_m = zeta_before + frac * (m.normal_axis.dot(s.tip_m) - zeta_before);
+    s.substrate_shear_forces = before;
+  }
   s.previous_forces = before;
   s.previous_stage_m = stage_before;
 }

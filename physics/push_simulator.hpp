@@ -104,6 +104,11 @@ struct PushState {
   ShearKind shear = ShearKind::none;
   double shear_stage_m = 0, shear_time_s = 0, shear_zeta_z_m = 0;
   PushForces shear_forces;     // at the step before the contact gave way
+  // The substrate's own shear point (Eq. 7.9's y*), also when the rolling
+  // contact gave way first.
+  bool substrate_sheared = false;
+  double substrate_shear_stage_m = 0, substrate_shear_zeta_z_m = 0;
+  PushForces substrate_shear_forces;
 
   // Counters (for tests, benchmarks and faults).
   long quasi_static_steps = 0;

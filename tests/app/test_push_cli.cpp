@@ -122,7 +122,7 @@ TEST_F(PushCli, SweepWritesOneRowPerValue) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto csv = lines("sweep.csv");
   ASSERT_EQ(csv.size(), 4u);
-  EXPECT_EQ(csv[0], "cantilever_tilt_deg,particle_y_m,zeta_z_m,zeta_y_m,zeta_z_peak_m,shear_point_m,pushed_m,behaviour");
+  EXPECT_EQ(csv[0], "cantilever_tilt_deg,particle_y_m,zeta_z_m,zeta_y_m,zeta_z_peak_m,shear_point_m,pushed_m,behaviour,faults");
   EXPECT_EQ(csv[2].substr(0, 3), "15,");
 }
 

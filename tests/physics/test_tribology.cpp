@@ -85,6 +85,14 @@ TEST(TribologyClosedForm, Eq721AndTheWorkedExampleFromTheirInputs) {
   EXPECT_GT(std::abs(e.shear_force_N - 265e-9), 100e-9);
   EXPECT_GT(std::abs(e.mu_s - 0.05), 0.1);
   EXPECT_NEAR(std::sqrt(265e-9 / (std::numbers::pi * 144e6)), 24.2e-9, 0.05e-9);
+  // With the tip friction ratio of the particle's moment balance,
+  // tau(30 deg) = cos b/(1 + sin b) = 0.577, instead of mu_ta^s, the printed
+  // f* = 265 nN and a* = 24.2 nm do follow (the printed mu = 0.05 still not:
+  // f*/(A_as + F_ta) = 0.195).
+  const TribologyEstimate t = estimate_from_peak(m, 50e-9, TipFrictionRatio::torque_balance);
+  EXPECT_NEAR(t.shear_force_N, 265e-9, 2e-9);
+  EXPECT_NEAR(t.contact_radius_m, 24.2e-9, 0.1e-9);
+  EXPECT_NEAR(t.mu_s, 0.195, 0.002);
 }
 
 TEST(TribologyNoise, RobustSigmaOfSeededNoiseOnATrend) {
