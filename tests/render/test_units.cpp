@@ -6,6 +6,7 @@
 
 #include "physics/error.hpp"
 #include "physics/height_map_ops.hpp"
+#include "render/camera.hpp"
 #include "render/colormap.hpp"
 #include "render/layout.hpp"
 #include "render/scene_scale.hpp"
@@ -134,4 +135,43 @@ TEST(Layout, CompositePanelsTileTheTarget) {
   EXPECT_EQ(l.om.y + l.om.height, 800);
   EXPECT_LT(l.view3d.x + l.view3d.width, l.view2d.x);  // a gutter
   EXPECT_LT(l.view2d.y + l.view2d.height, l.om.y);
+}
+
+// The orbit camera's controls: rotate (elevation clamped), zoom (distance
+// divided), pan (target moves in the view plane by the dragged pixels),
+// reset; and the light-from-the-eye frame: the eye looks at the target.
+TEST(Camera, OrbitControls) {
+  const std::vector<Eigen::Vector3d> box = {{-1.5, -1.5, 0}, {1.5, 1.5, 1}, {-1.5, 1.5, 0}, {1.5, -1.5, 1}};
+  const Eigen::Vector3d centre(0, 0, 0.5);
+  render::OrbitCamera cam;
+  const auto f0 = render::camera_frame(cam, centre, box, 800, 600);
+  const double d0 = (f0.eye - f0.target).norm();
+  cam.zoom_by(2.0);
+  const auto f1 = render::camera_frame(cam, centre, box, 800, 600);
+  EXPECT_NEAR((f1.eye - f1.target).norm(), d0 / 2, 1e-9);
+  cam.rotate(0, 100);
+  EXPECT_DOUBLE_EQ(cam.elevation_deg, 90.0);
+  cam.rotate(400, -500);
+  EXPECT_DOUBLE_EQ(cam.elevation_deg, -89.0);
+  EXPECT_NEAR(cam.azimuth_deg, 70.0, 1e-9);  // 30 + 400 wrapped
+  cam.reset();
+  EXPECT_DOUBLE_EQ(cam.zoom, 1.0);
+  // Panning by 100 px moves the target 100 px across the screen: the old
+  // target now projects 100 px to the right of the centre.
+  const auto before = render::camera_frame(cam, centre, box, 800, 600);
+  cam.pan_pixels(100, 0, before);
+  const auto after = render::camera_frame(cam, centre, box, 800, 600);
+  Eigen::Vector3d p;
+  ASSERT_TRUE(render::project_to_pixel(after, before.target, 800, 600, p));
+  EXPECT_NEAR(p.x() - 400, 100, 1.0);
+  EXPECT_NEAR(p.y() - 300, 0, 1.0);
+  // Elevation 90 looks straight down with the map's far edge (+y) up.
+  cam.reset();
+  cam.elevation_deg = 90;
+  cam.azimuth_deg = 0;
+  const auto top = render::camera_frame(cam, centre, box, 800, 600);
+  Eigen::Vector3d far_edge, near_edge;
+  ASSERT_TRUE(render::project_to_pixel(top, {0, 1.5, 0}, 800, 600, far_edge));
+  ASSERT_TRUE(render::project_to_pixel(top, {0, -1.5, 0}, 800, 600, near_edge));
+  EXPECT_LT(far_edge.y(), near_edge.y());
 }
