@@ -68,6 +68,8 @@ void add_sample_options(Args& args) {
       .option("--radius-m", "R", "radius of the random particles (dots: base radius)")
       .option("--noise-m", "S", "Gaussian scan noise, standard deviation in metres (default 0)")
       .option("--tilt-deg", "X,Y", "sample tilt in degrees along x and y (default 0,0)")
+      .option("--drift-m", "X,Y[,Z]", "piezo drift of the sample over the whole frame, metres (default 0,0,0)")
+      .option("--line-offset-m", "S", "per-scan-line Gaussian offset, standard deviation in metres (default 0)")
       .option("--seed", "N", "seed of the random layout and noise (default 1)");
 }
 
@@ -139,6 +141,13 @@ SampleRequest sample_request(const std::string& kind_text, const Args& args) {
   else
     scan.tip = physics::TipShape::sphere(radius);
   scan.noise_m = args.number("--noise-m", 0, 0, 1e-6);
+  scan.line_offset_m = args.number("--line-offset-m", 0, 0, 1e-6);
+  const auto drift = args.numbers("--drift-m", 2, 3, -1e-5, 1e-5);
+  if (!drift.empty()) {
+    scan.drift_x_m = drift[0];
+    scan.drift_y_m = drift[1];
+    scan.drift_z_m = drift.size() > 2 ? drift[2] : 0.0;
+  }
   scan.seed = spec.seed;
   return req;
 }
@@ -180,6 +189,8 @@ json::Value sample_summary(const SimulatedSample& s) {
     out["tip"] = tip;
   }
   out["noise_m"] = scan.noise_m;
+  out["line_offset_m"] = scan.line_offset_m;
+  out["drift_m"] = json::Array{scan.drift_x_m, scan.drift_y_m, scan.drift_z_m};
   out["tilt_deg"] = json::Array{spec.tilt_x_deg, spec.tilt_y_deg};
   out["seed"] = static_cast<unsigned long long>(spec.seed);
   const physics::HeightStats st = physics::stats(s.scan);

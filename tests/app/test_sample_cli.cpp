@@ -2,6 +2,8 @@
 // of the contract, their validation (exit 2 and one line on stderr), the
 // JSON summary and the files written.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -120,6 +122,33 @@ TEST_F(SampleCli, ExplicitParticlesAndTipOptions) {
   EXPECT_EQ(j.find("tip")->find("half_angle_deg")->as_number(), 15);
   EXPECT_EQ(j.find("tilt_deg")->as_array()[1].as_number(), -0.5);
   EXPECT_EQ(j.find("noise_m")->as_number(), 1e-10);
+}
+
+TEST_F(SampleCli, DriftAndLineOffsetOptionsReachTheScan) {
+  // Flat sample: vertical drift of 6 nm over the frame is linear in the scan
+  // time fraction, so the last row sits (yres-1)/yres of 6 nm above the first
+  // (1e-12 m slack for float rounding in the .gsf file).
+  const CliResult d = run("sample flat -o d.gsf --pixels 32 --drift-m 0,0,6e-9");
+  ASSERT_EQ(d.code, 0) << d.err;
+  EXPECT_EQ(json::parse(d.out).find("drift_m")->as_array()[2].as_number(), 6e-9);
+  const auto drift = io::read_native((dir_ / "d.gsf").string()).channels.at(0);
+  EXPECT_NEAR(drift.at(0, 31) - drift.at(0, 0), 6e-9 * 31.0 / 32.0, 1e-12);
+  // Line offsets: every row shifted as a whole; rows differ, pixels in a row don't.
+  const CliResult l = run("sample flat -o l.gsf --pixels 64 --line-offset-m 2e-9");
+  ASSERT_EQ(l.code, 0) << l.err;
+  const auto lines = io::read_native((dir_ / "l.gsf").string()).channels.at(0);
+  double sum = 0, sum2 = 0;
+  for (int r = 0; r < lines.yres; ++r) {
+    EXPECT_NEAR(lines.at(63, r), lines.at(0, r), 1e-15) << "row " << r;
+    sum += lines.at(0, r);
+    sum2 += lines.at(0, r) * lines.at(0, r);
+  }
+  // Sample standard deviation of 64 Gaussian offsets: within 35 % of sigma
+  // (more than 3 standard errors of the estimate, 1/sqrt(2*63) = 9 %).
+  const double sd = std::sqrt((sum2 - sum * sum / 64) / 63);
+  EXPECT_NEAR(sd, 2e-9, 0.7e-9);
+  expect_refused("sample flat -o p.gwy --drift-m 1e-9", "--drift-m");
+  expect_refused("sample flat -o p.gwy --line-offset-m -1e-9", "--line-offset-m");
 }
 
 TEST_F(SampleCli, BadValuesAreRefusedWithOneLine) {
