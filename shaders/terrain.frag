@@ -49,12 +49,18 @@ vec2 refine(vec2 s0) {
   vec3 n = vec3(-g.x * u_z_scale / u_cell.x, g.y * u_z_scale / u_cell.y, 1.0);
   float rate = -dot(d, n);  // how fast the ray sinks into the surface
   float half_span = v_search_error / max(rate, 0.25);
+  // How far the ray moves across the map within the band, in samples: below
+  // a quarter sample the coarse hit is as good; otherwise steps of at most
+  // half a sample (up to u_search_steps).
+  float travel = 2.0 * half_span * length(d.xy) / min(u_cell.x, u_cell.y);
+  if (travel < 0.25) return s0;
+  int steps = min(int(ceil(travel / 0.5)), u_search_steps);
   float t = -half_span;
-  float step_t = 2.0 * half_span / float(u_search_steps);
+  float step_t = 2.0 * half_span / float(steps);
   vec3 p = v_world_pos + t * d;
   float f_prev = p.z - surface_z(to_sample(p));
   if (f_prev <= 0.0) return s0;
-  for (int i = 1; i <= u_search_steps; ++i) {
+  for (int i = 1; i <= steps; ++i) {
     float tn = -half_span + step_t * float(i);
     vec3 q = v_world_pos + tn * d;
     float f = q.z - surface_z(to_sample(q));
