@@ -46,9 +46,14 @@ build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
 # The main job: the desktop app when there is a display, the headless demo
-# otherwise (the binary itself decides and says which).
+# otherwise (`telenano` alone would only say that there is no display).
 run: build
-	./$(BUILD)/bin/telenano
+	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then \
+	  ./$(BUILD)/bin/telenano gui; \
+	else \
+	  echo "telenano: no display, so the headless demo (telenano demo); with a display make run opens the desktop app"; \
+	  ./$(BUILD)/bin/telenano demo; \
+	fi
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -8,6 +8,7 @@ namespace telenano::app {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
+      {"gui", cmd_gui, "the desktop app (also `telenano` alone): 3-D/2-D/OM views, virtual master, live plots"},
       {"info", cmd_info, "describe a height-map file (.gwy .gsf .txt .png .tif, vendor formats via Gwyddion)"},
       {"convert", cmd_convert, "convert a height-map file between formats, optionally levelled"},
       {"force-curve", cmd_force_curve, "approach-retract force curve of a parameter set and contact model (CSV + JSON)"},

@@ -36,5 +36,6 @@ int cmd_contact(const Argv& args);
 int cmd_replay(const Argv& args);
 int cmd_push(const Argv& args);
 int cmd_tribology(const Argv& args);
+int cmd_gui(const Argv& args);
 
 }  // namespace telenano::app

@@ -32,6 +32,8 @@ LiveSession::LiveSession(const physics::Params& params, const haptics::SessionCo
     : rows_queue_(std::make_unique<haptics::RecordQueue>()),
       session_(std::make_unique<haptics::TeleopSession>(params, config)) {
   history_.resize(kHistoryRows);
+  spring_N_per_m_ = config.spring_N_per_m;
+  spring_max_N_ = config.spring_max_force_N;
   batch_.reserve(haptics::RecordQueue::capacity());
   session_->set_record_queue(rows_queue_.get());
   session_->start();
@@ -57,6 +59,20 @@ void LiveSession::post(const haptics::LoopCommand& command) {
 void LiveSession::event(const json::Value& data) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (writer_) pending_events_.push_back(data);
+}
+
+void LiveSession::set_finger_force(double F_N) {
+  if (std::isfinite(F_N)) F_N = std::clamp(F_N, -spring_max_N_, spring_max_N_);
+  const double previous = finger_N_.exchange(F_N, std::memory_order_acq_rel);
+  const bool changed = std::isnan(previous) != std::isnan(F_N) || (std::isfinite(F_N) && std::abs(F_N - previous) > 1e-4);
+  if (!changed) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (writer_) {
+    json::Value e;
+    e["kind"] = "finger_force";
+    e["F_N"] = std::isfinite(F_N) ? json::Value(F_N) : json::Value(nullptr);
+    pending_events_.push_back(std::move(e));
+  }
 }
 
 void LiveSession::follow_path(std::vector<Eigen::Vector2d> path_m, double speed_m_per_s) {
@@ -128,6 +144,9 @@ void LiveSession::link_main() {
     drain_rows();
     forward_commands(last_t_s_);
     drive_path(now);
+    // The finger: cursor = x_m + F/k (the spring hand of haptics/operators.hpp).
+    if (const double F = finger_N_.load(std::memory_order_acquire); std::isfinite(F))
+      session_->send({haptics::LoopCommand::Kind::SetCursor, last_x_m_ + F / spring_N_per_m_});
     next_wake += std::chrono::microseconds(static_cast<long>(kLinkPeriod_s * 1e6));
     const auto late = std::chrono::steady_clock::now();
     if (next_wake < late) next_wake = late;  // no catch-up bursts
@@ -201,7 +220,7 @@ void LiveSession::drain_rows() {
     ++history_count_;
     if (writer_) writer_->add_sample(r);
   }
-  if (!batch_.empty()) last_t_s_ = batch_.back().t_s;
+  if (!batch_.empty()) last_t_s_ = batch_.back().t_s, last_x_m_ = batch_.back().x_m_m;
   rows_received_.store(history_count_, std::memory_order_release);
   if (writer_ && now - last_flush_wall_s_ >= kFlushPeriod_s) {
     try {

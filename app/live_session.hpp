@@ -14,6 +14,7 @@
 #include <atomic>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -49,6 +50,12 @@ class LiveSession {
   void post(const haptics::LoopCommand& command);
   // Record a UI event ({"kind": ..., ...}) at the current loop time.
   void event(const json::Value& data);
+
+  // The operator's finger as a force [N] (positive toward the sample): the
+  // link keeps the spring hand's cursor at x_m + F/k every pass, so the hand
+  // pushes with F whatever the arm does. NaN hands the cursor back to post().
+  void set_finger_force(double F_N);
+  double finger_force() const { return finger_N_.load(std::memory_order_acquire); }
 
   // Tactile mode: move the tip along `path_m` (sample x, y in metres) at
   // `speed_m_per_s`, starting now. An empty path stops.
@@ -105,6 +112,8 @@ class LiveSession {
   std::thread link_;
   std::atomic<bool> stop_{false}, following_{false};
   std::atomic<double> path_progress_{0}, max_link_gap_s_{0};
+  std::atomic<double> finger_N_{std::numeric_limits<double>::quiet_NaN()};
+  double spring_N_per_m_ = 500, spring_max_N_ = 18, last_x_m_ = 0;
   std::atomic<std::uint64_t> rows_received_{0};
 };
 

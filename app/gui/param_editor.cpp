@@ -47,10 +47,10 @@ std::string ParamEditor::load_preset(const std::string& name) {
   return why;
 }
 
-std::string ParamEditor::load_file(const std::string& path) {
+std::string ParamEditor::load_file(const std::string& path, const physics::ParamOverrides& overrides) {
   try {
     const json::Value doc = json::parse_file(path);
-    std::string why = reload(doc, path, {});
+    std::string why = reload(doc, path, overrides);
     if (why.empty()) {
       source_name_ = fs::path(path).filename().string();
       editing_.clear();

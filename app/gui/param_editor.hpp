@@ -24,7 +24,8 @@ class ParamEditor {
 
   // Replace the set. Return "" or the reason it was refused (then nothing changes).
   std::string load_preset(const std::string& name);
-  std::string load_file(const std::string& path);
+  // `overrides` start as edits on top of the file (a scenario's own changes).
+  std::string load_file(const std::string& path, const physics::ParamOverrides& overrides = {});
   // One value as text (as the editor's field gives it): "" when accepted,
   // else the reason (the loader's message: key, value, allowed range).
   std::string set_value(const std::string& key, const std::string& text);

@@ -99,7 +99,9 @@ AxisTicks axis_ticks(const PlotRange& range, const std::string& unit, int target
   AxisTicks t;
   if (!(range.span() > 0) || !finite(range.span())) return t;
   const double step = render::nice_step(range.span(), std::max(target_ticks, 1));
-  const Prefix p = si_prefix(std::max(std::abs(range.min), std::abs(range.max)));
+  // Units that take no SI prefix (percent, angles, plain numbers).
+  const bool plain = unit.empty() || unit == "%" || unit == "1" || unit == "deg" || unit == "°";
+  const Prefix p = plain ? Prefix{1, ""} : si_prefix(std::max(std::abs(range.min), std::abs(range.max)));
   const int decimals = std::clamp(int(-std::floor(std::log10(step / p.scale) + 1e-9)), 0, 9);
   const double first = std::ceil(range.min / step - 1e-9) * step;
   for (int i = 0; i < 200; ++i) {
@@ -107,7 +109,7 @@ AxisTicks axis_ticks(const PlotRange& range, const std::string& unit, int target
     if (v > range.max + 1e-9 * step) break;
     if (std::abs(v) < 1e-9 * step) v = 0;
     t.values.push_back(v);
-    t.labels.push_back(fixed(v / p.scale, decimals) + " " + p.symbol + unit);
+    t.labels.push_back(fixed(v / p.scale, decimals) + (unit.empty() || unit == "1" ? "" : " " + std::string(p.symbol) + unit));
   }
   return t;
 }
@@ -134,8 +136,13 @@ void Plot::fit(bool fit_x, bool fit_y) {
     for (const auto& s : series)
       for (double x : s.x)
         if (finite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
-    if (lo > hi) lo = 0, hi = 1;
-    if (follow && follow_window > 0) lo = hi - follow_window;
+    if (lo > hi) lo = 0, hi = follow_window > 0 ? follow_window : 1;
+    // Following: the last window of the data; until the data fill one, the
+    // window starts with the data and they grow to the right.
+    if (follow && follow_window > 0) {
+      if (hi - lo > follow_window) lo = hi - follow_window;
+      else hi = lo + follow_window;
+    }
     if (!(hi > lo)) lo -= 0.5, hi += 0.5;
     x_view_ = {lo, hi};
   }
@@ -320,17 +327,40 @@ void Plot::draw(const char* id, ImVec2 size) {
     dl->AddLine({x, p0.y}, {x, data_rect_.w}, with_alpha(m.color, 0.85f), 1.5f);
     if (!m.label.empty()) dl->AddText({x + 3, p0.y + 2}, m.color, m.label.c_str());
   }
-  for (const auto& s : series) draw_series(dl, s);
+  std::size_t points = 0;
+  for (const auto& s : series) {
+    draw_series(dl, s);
+    points += std::min(s.x.size(), s.y.size());
+  }
+  if (points == 0) {
+    const char* none = "no data yet";
+    const ImVec2 ts = ImGui::CalcTextSize(none);
+    dl->AddText({(p0.x + data_rect_.z - ts.x) / 2, (p0.y + data_rect_.w - ts.y) / 2}, dim, none);
+  }
   dl->PopClipRect();
 
-  // Legend: the series names along the top right.
-  float lx = data_rect_.z;
-  for (auto it = series.rbegin(); it != series.rend(); ++it) {
-    const ImVec2 ts = ImGui::CalcTextSize(it->name.c_str());
-    lx -= ts.x + 30;
-    const float ly = rect_.y + 3 + ts.y / 2;
-    stroke(dl, {{lx, ly}, {lx + 20, ly}}, it->color, 2.f, it->dashed);
-    dl->AddText({lx + 24, rect_.y + 3}, text, it->name.c_str());
+  // Legend: inside the data area's top-right corner, on a dark box; one row
+  // when it fits, else one entry a line.
+  if (!series.empty()) {
+    float row_w = 0, max_w = 0;
+    for (const auto& sr : series) {
+      const float w = ImGui::CalcTextSize(sr.name.c_str()).x + 30;
+      row_w += w, max_w = std::max(max_w, w);
+    }
+    const float avail = data_rect_.z - p0.x - 12;
+    const bool one_row = row_w <= avail;
+    const float box_w = one_row ? row_w + 6 : max_w + 6;
+    const float box_h = one_row ? line_h + 6 : float(series.size()) * (line_h + 2) + 4;
+    const ImVec2 b0{data_rect_.z - box_w - 4, p0.y + 4};
+    dl->AddRectFilled(b0, {data_rect_.z - 4, b0.y + box_h}, IM_COL32(12, 14, 17, 200), 3);
+    float lx = b0.x + 4, ly = b0.y + 3;
+    for (const auto& sr : series) {
+      const float cy = ly + line_h / 2;
+      stroke(dl, {{lx, cy}, {lx + 20, cy}}, sr.color, 2.f, sr.dashed);
+      dl->AddText({lx + 24, ly}, text, sr.name.c_str());
+      if (one_row) lx += ImGui::CalcTextSize(sr.name.c_str()).x + 30;
+      else ly += line_h + 2;
+    }
   }
 
   // Hover read-out.

@@ -84,6 +84,9 @@ class Plot {
   PlotRange y_view() const { return y_view_; }
   void set_view(const PlotRange& x, const PlotRange& y);
   const std::string& title() const { return title_; }
+  void set_labels(std::string title, PlotAxis x_axis, PlotAxis y_axis) {
+    title_ = std::move(title), x_axis_ = std::move(x_axis), y_axis_ = std::move(y_axis);
+  }
   // Where exports go (folder); file names come from the title.
   std::string export_dir = "out";
 

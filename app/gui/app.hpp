@@ -1,0 +1,213 @@
+// The telenano desktop app (issue 6): one window, the Nano Visulator's three
+// views side by side (render/layout.hpp), controls on the left, live plots
+// below, status and faults always on top. Training mode by default: the
+// virtual master, the Nano Simulator slave and a virtual sample.
+//
+// Threads: the loop (haptics::TeleopSession) and the link (app/live_session)
+// run the teleoperation; this class runs on the UI thread only. Each frame it
+// copies the newest snapshot and the new log rows, then draws from its own
+// copies (STYLE.md, MuJoCo's habit): nothing it draws is shared.
+//
+// Files: app.cpp (frame, top bar, banner, screenshots, script actions),
+// app_session.cpp (sessions, signal history, recording, replay),
+// app_touch.cpp, app_tactile.cpp, app_viewer.cpp (the three modes).
+#pragma once
+
+#include <Eigen/Core>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/gui/file_browser.hpp"
+#include "app/gui/master_widget.hpp"
+#include "app/gui/param_editor.hpp"
+#include "app/gui/plot.hpp"
+#include "app/gui/probe.hpp"
+#include "app/gui/script.hpp"
+#include "app/gui/training.hpp"
+#include "app/gui/views.hpp"
+#include "app/live_session.hpp"
+#include "app/recording.hpp"
+#include "haptics/teleop_snapshot.hpp"
+#include "physics/height_map.hpp"
+
+namespace telenano::app::gui {
+
+class GuiWindow;
+
+enum class Mode { touch, tactile, viewer };
+const char* mode_name(Mode mode);  // "tele-touch" | "tactile" | "viewer"
+std::optional<Mode> parse_mode(const std::string& name);
+
+struct GuiOptions {
+  std::string file;             // open in the file viewer
+  std::string mode = "tele-touch";
+  std::string scenario;         // "" = the mode's default
+  std::string record;           // record the session from the start to this file
+  std::string replay;           // open this recording
+  double replay_speed = 1;
+  std::string out_dir = "out";  // screenshots, recordings, exports
+  bool realtime_priority = true;
+};
+
+// The loop's log rows as columns (SI), for plots and views.
+struct SignalHistory {
+  std::vector<double> t, x_m, x_s_over_alpha_p, F_m, alpha_f_F_s, F_s, gap, tip_x, tip_y, surface, stage_z,
+      alpha_p_x_m;
+  std::vector<unsigned char> contact;
+  std::vector<double> contact_times;  // starts of contact (the plots' markers)
+  double alpha_p = 1;                 // to express x_s in master units
+  void clear();
+  void append(const haptics::TeleopRecord& r);
+  // Keep at most `keep` rows (drops the oldest in blocks).
+  void trim(std::size_t keep);
+  std::size_t size() const { return t.size(); }
+};
+
+// Rows along a followed tactile path, against the distance travelled.
+struct PathHistory {
+  std::vector<double> s, surface, alpha_p_x_m, stage_z, alpha_f_F_s, F_m;
+  bool started = false;
+  double last_x = 0, last_y = 0;
+  void clear() { *this = PathHistory{}; }
+  void append(const haptics::TeleopRecord& r);
+};
+
+class GuiApp {
+ public:
+  GuiApp(GuiWindow& window, const GuiOptions& options);
+  ~GuiApp();
+
+  // Build this frame's UI (between ImGui::NewFrame and the render).
+  void frame(double now_s);
+  // After the UI is drawn into the back buffer: pending screenshots.
+  void after_render();
+  bool quit_requested() const { return quit_; }
+  ScriptHooks script_hooks();
+  const std::string& status_line() const { return status_; }
+  // The numbers a test or report wants at the end: fps, loop rate, misses.
+  json::Value summary() const;
+
+ private:
+  // app.cpp
+  void top_bar(float height);
+  void fault_banner(float y, float height);
+  void status_readouts();
+  void request_screenshot(const std::string& path, std::optional<ImVec4> crop = std::nullopt);
+  std::string script_action(const std::string& name, const std::vector<std::string>& args);
+  void toast(const std::string& text, bool error = false);
+  void draw_toasts();
+  std::string out_path(const std::string& stem, const std::string& extension) const;
+  void handle_plot_exports(Plot& plot);
+
+  // app_session.cpp
+  void start_session();
+  void stop_session();
+  void pull_signals();
+  void set_mode(Mode mode);
+  void load_scenario(const std::string& scenario, bool start = true);
+  void show_training_views();
+  physics::Scene live_scene() const;
+  void start_recording(const std::string& path);
+  void stop_recording();
+  std::string open_replay(const std::string& path);
+  void close_replay();
+  void advance_replay(double now_s);
+  void replay_controls();
+  json::Value recording_meta() const;
+  void update_loop_rates(double now_s);
+
+  // app_touch.cpp
+  void touch_controls();
+  void session_controls();
+  void touch_plots(ImVec2 size);
+  void fill_time_plots();
+  // app_tactile.cpp
+  void tactile_controls();
+  void tactile_plots(ImVec2 size);
+  void tactile_views_input(const ViewInput2D& input);
+  // app_viewer.cpp
+  void viewer_controls();
+  void viewer_plots(ImVec2 size);
+  void viewer_views_input(const ViewInput2D& input);
+  std::string open_file(const std::string& path);
+  void show_viewer_channel();
+
+  GuiWindow& window_;
+  GuiOptions options_;
+  Mode mode_ = Mode::touch;
+  bool quit_ = false;
+  UiProbe probe_;
+
+  // Training session.
+  TrainingChoices choices_;
+  ParamEditor params_;
+  std::unique_ptr<TrainingSetup> setup_;
+  std::unique_ptr<LiveSession> live_;
+  std::string session_error_;
+  haptics::TeleopSnapshot snap_{};
+  bool have_snap_ = false;
+  std::uint64_t next_row_ = 0;
+  SignalHistory history_;
+  PathHistory path_history_;
+  render::Image training_om_;
+  double surface_z_min_ = 0, surface_z_max_ = 0;  // the sample's height range (tip display clamp)
+  bool training_views_shown_ = false;
+
+  // Replay.
+  std::unique_ptr<Recording> replay_;
+  std::string replay_path_;
+  double replay_speed_ = 1, replay_t_ = 0, replay_wall_ = 0;
+  std::size_t replay_index_ = 0;
+  bool replay_paused_ = false;
+
+  // Views and widgets.
+  std::unique_ptr<ViewPanel> views_;
+  MasterWidget master_;
+  FileBrowser browser_;
+  enum class BrowserUse { none, open_file, replay, save_export } browser_use_ = BrowserUse::none;
+  bool show_params_ = false;
+  Plot plot_positions_, plot_forces_, plot_curve_;
+  Plot plot_path_height_, plot_path_force_;
+  Plot plot_profile_;
+
+  // Tactile path (sample metres) and speed.
+  std::vector<Eigen::Vector2d> path_m_;
+  bool drawing_path_ = false;
+  double path_speed_m_per_s_ = 0;
+  double held_force_N_ = 0.2;
+
+  // File viewer.
+  physics::AfmFile file_;
+  std::string file_error_;
+  int channel_ = 0, level_ = 0;
+  physics::HeightMap viewer_map_;
+  std::optional<std::array<Eigen::Vector2d, 2>> profile_m_;
+
+  // Rates and readouts.
+  double fps_ = 0, frame_ms_ = 0, last_frame_s_ = 0;
+  std::deque<double> frame_times_;
+  double loop_rate_measured_hz_ = 0;
+  std::deque<std::pair<double, std::uint64_t>> tick_samples_;  // (wall s, ticks)
+  std::uint64_t frames_ = 0;
+  double started_s_ = -1;
+  std::string status_;
+
+  // Screenshots and messages.
+  struct Shot {
+    std::string path;
+    std::optional<ImVec4> crop;
+  };
+  std::vector<Shot> shots_;
+  struct Toast {
+    std::string text;
+    bool error;
+    double until_s;
+  };
+  std::vector<Toast> toasts_;
+  double now_s_ = 0;
+};
+
+}  // namespace telenano::app::gui

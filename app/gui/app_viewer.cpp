@@ -1,0 +1,177 @@
+// [SECTION] File viewer: open an AFM file with the browser, pick a channel,
+// level it, draw a line profile on the 2-D view, export the channel or the
+// profile.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "app/gui/app.hpp"
+#include "app/gui/style.hpp"
+#include "app/gui/window.hpp"
+#include "app/height_file.hpp"
+#include "app/om_synthetic.hpp"
+#include "physics/error.hpp"
+#include "physics/height_map_ops.hpp"
+#include "render/units.hpp"
+
+namespace telenano::app::gui {
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::vector<std::string>& afm_extensions() {
+  static const std::vector<std::string> e = {".gwy", ".gsf", ".txt", ".csv", ".png", ".tif", ".tiff", ".spm", ".sxm",
+                                             ".nid", ".ibw", ".mi",  ".jpk", ".000", ".001", ".afm", ".stp", ".sdf"};
+  return e;
+}
+const char* kLevels[] = {"none", "plane", "rows (median)"};
+}  // namespace
+
+std::string GuiApp::open_file(const std::string& path) {
+  try {
+    physics::AfmFile f = load_height_file(path);
+    if (f.channels.empty()) return path + ": no channels";
+    file_ = std::move(f);
+    file_.path = path;
+    channel_ = 0;
+    profile_m_.reset();
+    if (!file_.warnings.empty()) toast(file_.warnings.front(), true);
+    show_viewer_channel();
+    return "";
+  } catch (const FileError& e) {
+    return e.what();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+}
+
+void GuiApp::show_viewer_channel() {
+  if (file_.channels.empty() || mode_ != Mode::viewer) return;
+  channel_ = std::clamp(channel_, 0, int(file_.channels.size()) - 1);
+  viewer_map_ = file_.channels[std::size_t(channel_)];
+  if (level_ == 1) physics::level_plane(viewer_map_);
+  if (level_ == 2) physics::level_rows_median(viewer_map_);
+  OmOptions om;
+  om.cantilever = false;
+  views_->set_map(viewer_map_, synthesize_om_image(viewer_map_, {}, om));
+  training_views_shown_ = false;
+}
+
+void GuiApp::viewer_controls() {
+  ImGui::PushFont(window_.fonts().large);
+  ImGui::TextUnformatted("File viewer");
+  ImGui::PopFont();
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextDisabled("AFM files: .gwy .gsf .txt .png/.tif, vendor formats via Gwyddion");
+  ImGui::PopTextWrapPos();
+  if (ImGui::Button("Open file...", {-1, 0})) {
+    const fs::path start = file_.path.empty() ? fs::current_path() : fs::path(file_.path).parent_path();
+    browser_.open(FileBrowser::Mode::open, "Open an AFM file", start, afm_extensions());
+    browser_use_ = BrowserUse::open_file;
+  }
+  probe_.item("open_file");
+  if (file_.channels.empty()) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("No file open. `telenano demo` writes out/demo-scan.gwy to try; `telenano gui FILE` opens one at start.");
+    ImGui::PopTextWrapPos();
+    return;
+  }
+  ImGui::TextWrapped("%s", fs::path(file_.path).filename().string().c_str());
+  ImGui::TextDisabled("format %s, %zu channel(s)", file_.format.c_str(), file_.channels.size());
+  // Channel and levelling.
+  ImGui::TextDisabled("channel");
+  ImGui::SameLine(110);
+  ImGui::SetNextItemWidth(-1);
+  const auto title = [&](int i) {
+    const auto& c = file_.channels[std::size_t(i)];
+    return std::to_string(i) + ": " + (c.title.empty() ? "untitled" : c.title) + " [" + c.z_unit + "]";
+  };
+  if (ImGui::BeginCombo("##channel", title(channel_).c_str())) {
+    for (int i = 0; i < int(file_.channels.size()); ++i)
+      if (ImGui::Selectable(title(i).c_str(), i == channel_)) channel_ = i, show_viewer_channel();
+    ImGui::EndCombo();
+  }
+  ImGui::TextDisabled("level");
+  ImGui::SameLine(110);
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::Combo("##level", &level_, kLevels, 3)) show_viewer_channel();
+  ImGui::TextDisabled("colour");
+  ImGui::SameLine(110);
+  int cmap = int(views_->view2d.colormap);
+  ImGui::SetNextItemWidth(-1);
+  const char* maps[] = {"gray", "gold", "uniform"};
+  if (ImGui::Combo("##colormap", &cmap, maps, 3)) views_->view2d.colormap = views_->view3d.colormap = render::Colormap(cmap);
+  // What the map is.
+  const physics::HeightMap& m = viewer_map_;
+  if (!m.empty()) {
+    const auto [lo, hi] = std::minmax_element(m.data.begin(), m.data.end());
+    ImGui::Separator();
+    ImGui::Text("%d × %d px, %s × %s", m.xres, m.yres, render::format_si(m.xreal_m, "m").c_str(),
+                render::format_si(m.yreal_m, "m").c_str());
+    ImGui::Text("z: %s .. %s", render::format_si(*lo, m.z_unit).c_str(), render::format_si(*hi, m.z_unit).c_str());
+  }
+  // 3-D exaggeration (Eq. 4.3).
+  float z_range = float(views_->view3d.z_range);
+  ImGui::TextDisabled("z range");
+  ImGui::SameLine(110);
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::SliderFloat("##zrange", &z_range, 0.1f, 4.f, "%.2f (Eq. 4.3)")) views_->view3d.z_range = z_range;
+  ImGui::Separator();
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextDisabled("Drag on the 2-D view to draw a profile; right-click the plot to export it.");
+  ImGui::PopTextWrapPos();
+  if (ImGui::Button("Export channel...", {-1, 0})) {
+    browser_.open(FileBrowser::Mode::save, "Export the channel", options_.out_dir, {".gsf", ".gwy", ".txt", ".png", ".tif"},
+                  fs::path(file_.path).stem().string() + "-ch" + std::to_string(channel_) + ".gsf");
+    browser_use_ = BrowserUse::save_export;
+  }
+  probe_.item("export_channel");
+}
+
+void GuiApp::viewer_views_input(const ViewInput2D& input) {
+  if (input.drag_started && input.drag_m) profile_m_ = std::array<Eigen::Vector2d, 2>{*input.drag_m, *input.drag_m};
+  else if (input.drag_m && profile_m_) (*profile_m_)[1] = *input.drag_m;
+  if (input.drag_ended && profile_m_ && ((*profile_m_)[1] - (*profile_m_)[0]).norm() <= 0) profile_m_.reset();
+}
+
+void GuiApp::viewer_plots(ImVec2 size) {
+  const physics::HeightMap& m = viewer_map_;
+  const float gap = ImGui::GetStyle().ItemSpacing.x;
+  const float w1 = std::floor((size.x - gap) * 0.64f);
+  // The profile.
+  PlotSeries profile{"profile", "z", colors::surface, {}, {}};
+  if (profile_m_ && !m.empty()) {
+    const auto& a = (*profile_m_)[0];
+    const auto& b = (*profile_m_)[1];
+    const int samples = std::clamp(int(std::max(m.xres, m.yres) * 1.5), 2, 4096);
+    for (const auto& p : physics::line_profile(m, a.x(), a.y(), b.x(), b.y(), samples)) {
+      profile.x.push_back(p.s_m);
+      profile.y.push_back(p.z);
+    }
+    profile.csv_name = "z_" + m.z_unit;
+  }
+  plot_profile_.set_labels(file_.channels.empty() ? "profile" : "profile of " + fs::path(file_.path).filename().string(),
+                           {"s", "m"}, {"z", m.z_unit.empty() ? "m" : m.z_unit});
+  plot_profile_.series = {profile};
+  plot_profile_.draw("##profile", {w1, size.y});
+  probe_.rect("plot_profile", plot_profile_.rect());
+  handle_plot_exports(plot_profile_);
+  ImGui::SameLine();
+  // The height distribution.
+  Plot hist("height distribution", {"z", m.z_unit.empty() ? "m" : m.z_unit}, {"share", "%"});
+  hist.export_dir = options_.out_dir;
+  if (!m.empty()) {
+    const auto [lo, hi] = std::minmax_element(m.data.begin(), m.data.end());
+    constexpr int bins = 128;
+    std::vector<double> counts(bins, 0), centres(bins);
+    const double span = std::max(*hi - *lo, 1e-300);
+    for (double z : m.data)
+      if (std::isfinite(z)) counts[std::size_t(std::clamp(int((z - *lo) / span * bins), 0, bins - 1))] += 1;
+    for (int i = 0; i < bins; ++i) centres[std::size_t(i)] = *lo + (i + 0.5) * span / bins, counts[std::size_t(i)] *= 100.0 / double(m.data.size());
+    hist.series = {{"pixels", "share_percent", colors::extra, centres, counts}};
+  }
+  hist.draw("##hist", {size.x - w1 - gap, size.y});
+  handle_plot_exports(hist);
+}
+
+}  // namespace telenano::app::gui

@@ -1,0 +1,178 @@
+#include "app/gui/views.hpp"
+
+#include "render/gl.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "app/assets.hpp"
+#include "render/camera.hpp"
+
+namespace telenano::app::gui {
+
+// [SECTION] TextureTarget ----------------------------------------------------------
+
+TextureTarget::~TextureTarget() { release(); }
+
+void TextureTarget::release() {
+  if (depth_) glDeleteRenderbuffers(1, &depth_);
+  if (texture_) glDeleteTextures(1, &texture_);
+  if (fbo_) glDeleteFramebuffers(1, &fbo_);
+  fbo_ = texture_ = depth_ = 0;
+  width_ = height_ = 0;
+}
+
+void TextureTarget::bind(int width, int height) {
+  width = std::max(width, 1), height = std::max(height, 1);
+  if (width != width_ || height != height_) {
+    release();
+    glGenTextures(1, &texture_);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glGenRenderbuffers(1, &depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+    glGenFramebuffers(1, &fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("the views' framebuffer is incomplete");
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    width_ = width, height_ = height;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, width_, height_);
+}
+
+// [SECTION] ViewPanel --------------------------------------------------------------
+
+ViewPanel::ViewPanel() : renderer_(std::make_unique<render::Renderer>(render::RendererConfig{shaders_dir(), ""})) {
+  view3d.colormap = render::Colormap::gold;
+  view2d.colormap = render::Colormap::gray;
+}
+
+ViewPanel::~ViewPanel() = default;
+
+void ViewPanel::set_map(const physics::HeightMap& map, const render::Image& om_frame) {
+  renderer_->set_height_map(map);
+  if (!om_frame.empty()) renderer_->set_om_frame(om_frame, render::PixelOrder::rgb);
+  last_key_.clear();
+}
+
+namespace {
+
+// Everything that changes the picture, to skip renders of identical frames.
+std::vector<double> picture_key(int w, int h, const render::View3DSettings& v3, const render::View2DSettings& v2,
+                                const physics::Scene& scene) {
+  std::vector<double> k = {double(w), double(h), v3.xy_range, v3.z_range, double(int(v3.colormap)),
+                           v3.camera.azimuth_deg, v3.camera.elevation_deg, v3.camera.zoom, v3.camera.pan.x(),
+                           v3.camera.pan.y(), v3.camera.pan.z(), double(v3.camera.orthographic), double(int(v2.colormap)),
+                           double(v3.axes), double(v3.tip_model == render::TipModel::mesh)};
+  if (scene.tip) {
+    k.insert(k.end(), {scene.tip->apex_m.x(), scene.tip->apex_m.y(), scene.tip->apex_m.z(), double(scene.tip->in_contact)});
+  }
+  k.push_back(double(scene.trail.size()));
+  if (!scene.trail.empty()) k.insert(k.end(), {scene.trail.back().position_m.x(), scene.trail.back().position_m.y()});
+  for (const auto& t : v2.traces_m) k.push_back(double(t.size()));
+  if (v2.profile_m) k.insert(k.end(), {(*v2.profile_m)[0].x(), (*v2.profile_m)[0].y(), (*v2.profile_m)[1].x(), (*v2.profile_m)[1].y()});
+  return k;
+}
+
+}  // namespace
+
+ViewInput2D ViewPanel::draw(ImVec2 size, const physics::Scene& scene) {
+  ViewInput2D input;
+  const int w = std::max(int(size.x), 16), h = std::max(int(size.y), 16);
+  origin_ = ImGui::GetCursorScreenPos();
+  layout_ = render::composite_layout(w, h);
+
+  // Render into the texture only when the picture changes.
+  std::vector<double> key = picture_key(w, h, view3d, view2d, scene);
+  if (key != last_key_) {
+    const auto t0 = std::chrono::steady_clock::now();
+    GLint previous = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+    target_.bind(w, h);
+    render::draw_composite(*renderer_, w, h, view3d, view2d, scene);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+    last_key_ = std::move(key);
+    last_render_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ++renders_;
+  }
+  // The input area, then the picture (GL textures start at the bottom row: flip v).
+  ImGui::InvisibleButton("##views", {float(w), float(h)}, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+  const bool hovered = ImGui::IsItemHovered();
+  ImGui::GetWindowDrawList()->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(target_.texture())),
+                                       origin_, {origin_.x + float(w), origin_.y + float(h)}, {0, 1}, {1, 0});
+  ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 mouse = io.MousePos;
+  const auto inside = [&](const ImVec4& r) { return mouse.x >= r.x && mouse.x < r.z && mouse.y >= r.y && mouse.y < r.w; };
+
+  // Where the tip is drawn (for overlays and the window tests).
+  tip_pixel_3d_.reset();
+  tip_pixel_2d_.reset();
+  if (scene.tip && renderer_->has_height_map()) {
+    const render::SceneScale sc = renderer_->scene_scale(view3d, scene);
+    const render::CameraFrame frame = renderer_->camera(layout_.view3d, view3d, scene);
+    const double R = std::max(view3d.enlarged_tip_radius * view3d.xy_range / 3.0, scene.tip->radius_m * sc.alpha_xy);
+    const Eigen::Vector3d centre = sc.to_graphics(scene.tip->apex_m) + Eigen::Vector3d(0, 0, R);
+    Eigen::Vector3d px;
+    if (render::project_to_pixel(frame, centre, layout_.view3d.width, layout_.view3d.height, px))
+      tip_pixel_3d_ = ImVec2{origin_.x + float(layout_.view3d.x + px.x()), origin_.y + float(layout_.view3d.y + px.y())};
+    const render::PixelRect image = renderer_->image_rect_2d(layout_.view2d, view2d);
+    const physics::HeightMap& m = renderer_->map_info();
+    if (m.xreal_m > 0 && m.yreal_m > 0) {
+      const double u = (scene.tip->apex_m.x() - m.xoff_m) / m.xreal_m, v = (scene.tip->apex_m.y() - m.yoff_m) / m.yreal_m;
+      tip_pixel_2d_ = ImVec2{origin_.x + float(image.x0 + u * image.width()), origin_.y + float(image.y0 + v * image.height())};
+    }
+  }
+
+  // 3-D: orbit, pan, zoom, reset.
+  const ImVec4 r3 = rect_3d(), r2 = rect_2d();
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && inside(r3)) dragging_3d_ = true;
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && inside(r3)) dragging_3d_ = true;
+  if (dragging_3d_) {
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      view3d.camera.rotate(-0.4 * io.MouseDelta.x, 0.3 * io.MouseDelta.y);
+    } else if (ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+      const render::CameraFrame frame = renderer_->camera(layout_.view3d, view3d, scene);
+      view3d.camera.pan_pixels(io.MouseDelta.x, io.MouseDelta.y, frame);
+    } else {
+      dragging_3d_ = false;
+    }
+  }
+  if (hovered && inside(r3) && io.MouseWheel != 0) view3d.camera.zoom_by(std::pow(1.15, double(io.MouseWheel)));
+  if (hovered && inside(r3) && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) view3d.camera.reset();
+
+  // 2-D: clicks and drags in sample metres.
+  const auto pick = [&](ImVec2 p) {
+    return renderer_->pick_2d(layout_.view2d, view2d, Eigen::Vector2d(p.x - origin_.x, p.y - origin_.y));
+  };
+  if (hovered && inside(r2)) input.hover_m = pick(mouse);
+  if (hovered && inside(r2) && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    if (input.hover_m) {
+      dragging_2d_ = true;
+      input.drag_started = true;
+      input.drag_m = input.hover_m;
+    }
+  } else if (dragging_2d_) {
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      if (auto p = pick(mouse)) input.drag_m = p;
+    } else {
+      dragging_2d_ = false;
+      input.drag_ended = true;
+      const ImVec2 d = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.f);
+      if (std::abs(d.x) + std::abs(d.y) < 4 && input.hover_m) input.clicked_m = input.hover_m;
+      if (auto p = pick(mouse)) input.drag_m = p;
+    }
+  }
+  return input;
+}
+
+}  // namespace telenano::app::gui

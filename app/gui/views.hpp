@@ -1,0 +1,97 @@
+// The Nano Visulator inside the app: the 3-D view, the 2-D view and the OM
+// panel rendered by render::Renderer into one framebuffer texture, laid out
+// by render::composite_layout (the same arithmetic `telenano snapshot --view
+// composite` uses, so the app and the snapshot agree), and shown as one
+// ImGui image. Mouse input on the image: the 3-D view orbits (left drag),
+// pans (right drag) and zooms (wheel; double-click resets); the 2-D view
+// reports clicks and drags in sample metres (the owner decides what they
+// mean: a tip position, a path, a profile).
+#pragma once
+
+#include <imgui.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "physics/height_map.hpp"
+#include "physics/scene.hpp"
+#include "render/layout.hpp"
+#include "render/image.hpp"
+#include "render/renderer.hpp"
+
+namespace telenano::app::gui {
+
+// A colour texture (RGBA8) with a depth/stencil buffer, for the renderer.
+class TextureTarget {
+ public:
+  TextureTarget() = default;
+  ~TextureTarget();
+  TextureTarget(const TextureTarget&) = delete;
+  TextureTarget& operator=(const TextureTarget&) = delete;
+  // (Re)allocate when the size changes; binds the framebuffer for drawing.
+  void bind(int width, int height);
+  unsigned texture() const { return texture_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  void release();
+  unsigned fbo_ = 0, texture_ = 0, depth_ = 0;
+  int width_ = 0, height_ = 0;
+};
+
+struct ViewInput2D {
+  std::optional<Eigen::Vector2d> clicked_m;   // left click (no drag) on the map
+  std::optional<Eigen::Vector2d> drag_m;      // while dragging: the current point
+  bool drag_started = false, drag_ended = false;
+  std::optional<Eigen::Vector2d> hover_m;     // under the mouse
+};
+
+class ViewPanel {
+ public:
+  ViewPanel();  // needs a current GL context
+  ~ViewPanel();
+
+  // What the views show: the map (3-D and 2-D) and the OM panel's frame
+  // (RGB; see app/om_synthetic.hpp for a synthetic one).
+  void set_map(const physics::HeightMap& map, const render::Image& om_frame);
+  bool has_map() const { return renderer_->has_height_map(); }
+  const physics::HeightMap& map_info() const { return renderer_->map_info(); }
+
+  // Render (when something changed) and show the views filling `size` at
+  // the cursor. Returns the 2-D view's mouse input.
+  ViewInput2D draw(ImVec2 size, const physics::Scene& scene);
+
+  render::View3DSettings view3d;
+  render::View2DSettings view2d;
+
+  // Screen rectangles of the three panels (last draw), and where the tip's
+  // ball is drawn in the 3-D view (screen pixels), for probes and overlays.
+  ImVec4 rect_3d() const { return rect(layout_.view3d); }
+  ImVec4 rect_2d() const { return rect(layout_.view2d); }
+  ImVec4 rect_om() const { return rect(layout_.om); }
+  std::optional<ImVec2> tip_pixel_3d() const { return tip_pixel_3d_; }
+  std::optional<ImVec2> tip_pixel_2d() const { return tip_pixel_2d_; }
+  double last_render_ms() const { return last_render_ms_; }
+  std::uint64_t renders() const { return renders_; }
+  const std::string& renderer_note() const { return renderer_->font_error(); }
+
+ private:
+  ImVec4 rect(const render::Viewport& v) const {
+    return {origin_.x + float(v.x), origin_.y + float(v.y), origin_.x + float(v.x + v.width),
+            origin_.y + float(v.y + v.height)};
+  }
+  std::unique_ptr<render::Renderer> renderer_;
+  TextureTarget target_;
+  render::CompositeLayout layout_{};
+  ImVec2 origin_{0, 0};
+  std::optional<ImVec2> tip_pixel_3d_, tip_pixel_2d_;
+  std::vector<double> last_key_;
+  double last_render_ms_ = 0;
+  std::uint64_t renders_ = 0;
+  bool dragging_2d_ = false, dragging_3d_ = false;
+};
+
+}  // namespace telenano::app::gui

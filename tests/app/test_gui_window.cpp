@@ -1,0 +1,214 @@
+// The desktop app in a real window under Xvfb (llvmpipe), driven by a
+// scripted input sequence (`telenano gui --script`), with assertions on its
+// screenshots, on the widget/readout JSON written beside each screenshot and
+// on the loop statistics of its summary. One test runs the app twice (a
+// live session, then the app replaying its recording) and checks each
+// property in its own section: ctest runs every TEST in its own process, and
+// the CI machine has 2 cores, so the window runs are shared, not repeated.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/png_file.hpp"
+#include "cli_capture.hpp"
+#include "physics/json.hpp"
+
+using namespace telenano;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kXvfb = "xvfb-run -a -s '-screen 0 1600x1000x24'";
+
+bool have_xvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
+
+json::Value read_json(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return json::parse(ss.str(), p.string());
+}
+
+struct Rect {
+  int x0, y0, x1, y1;
+};
+
+Rect widget(const json::Value& doc, const std::string& name) {
+  const json::Value* w = doc.find("widgets")->find(name);
+  if (!w) throw std::runtime_error("no widget " + name + " in the screenshot JSON");
+  const auto& a = w->as_array();
+  return {int(a[0].as_number()), int(a[1].as_number()), int(a[2].as_number()), int(a[3].as_number())};
+}
+
+double value(const json::Value& doc, const std::string& name) {
+  const json::Value* v = doc.find("values")->find(name);
+  if (!v) throw std::runtime_error("no value " + name);
+  return v->is_bool() ? double(v->as_bool()) : v->as_number();
+}
+
+// Pixels of `r` for which `pred(r, g, b)` holds.
+template <class Pred>
+int count(const render::Image& img, Rect r, Pred pred) {
+  int n = 0;
+  for (int y = std::max(r.y0, 0); y < std::min(r.y1, img.height); ++y)
+    for (int x = std::max(r.x0, 0); x < std::min(r.x1, img.width); ++x) {
+      const std::uint8_t* p = img.at(x, y);
+      if (pred(int(p[0]), int(p[1]), int(p[2]))) ++n;
+    }
+  return n;
+}
+
+// The contact markers' amber (style.hpp colors::contact = 250,176,50), with
+// a margin for the markers' 85 % alpha over the plot's dark background.
+bool amber(int r, int g, int b) { return r > 200 && g > 130 && g < 200 && b < 90; }
+
+// One scripted session: idle, then a press on the virtual master while
+// recording, then a replay of that recording in the app.
+struct GuiSession {
+  void run() {
+    dir_ = fs::temp_directory_path() / "telenano-test-gui";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const fs::path script = dir_ / "touch.txt";
+    std::ofstream(script) << "# idle: the tip hovers 0.6 um above the grating\n"
+                             "wait 2.0\n"
+                             "screenshot " << (dir_ / "idle.png").string() << "\n"
+                             "do record " << (dir_ / "session.tnrec").string() << "\n"
+                             "# press: drag down on the master (finger force up to 1.5 N)\n"
+                             "drag @master 0.5 0.3 0.5 0.8 2.5\n"
+                             "wait 1.0\n"
+                             "screenshot " << (dir_ / "pressed.png").string() << "\n"
+                             "do record stop\n"
+                             "quit\n";
+    run_ = (test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir_ / "out").string()}, kXvfb));
+    const fs::path replay = dir_ / "replay.txt";
+    std::ofstream(replay) << "wait 2.0\nscreenshot " << (dir_ / "replay.png").string() << "\nquit\n";
+    replay_run_ = (test_cli::run({"gui", "--replay", (dir_ / "session.tnrec").string(), "--replay-speed",
+                                                      "5", "--script", replay.string(), "--out-dir", (dir_ / "out").string()},
+                                                     kXvfb));
+  }
+  fs::path dir_;
+  test_cli::Result run_, replay_run_;
+};
+
+}  // namespace
+
+// The 3-D panel shows the surface (the gold colour map over most of it) and
+// the tip's ball (light blue out of contact) where the app says it is.
+void surface_and_tip_are_in_the_3d_panel(const fs::path& dir_) {
+  const json::Value doc = read_json(dir_ / "idle.json");
+  const render::Image img = app::read_png((dir_ / "idle.png").string());
+  ASSERT_EQ(img.width, 1600);
+  const Rect view = widget(doc, "view3d");
+  const int area = (view.x1 - view.x0) * (view.y1 - view.y0);
+  ASSERT_GT(area, 200 * 200);
+  // Gold: red well above blue (the background gradient is blue-grey).
+  const int gold = count(img, view, [](int r, int, int b) { return r > b + 40; });
+  EXPECT_GT(gold, area / 10) << "the surface should cover a good part of the 3-D panel";
+  const auto& tip = doc.find("values")->find("tip_pixel_3d")->as_array();
+  const int tx = int(tip[0].as_number()), ty = int(tip[1].as_number());
+  EXPECT_TRUE(tx > view.x0 && tx < view.x1 && ty > view.y0 && ty < view.y1);
+  const int blue = count(img, {tx - 8, ty - 8, tx + 9, ty + 9}, [](int r, int, int b) { return b > 170 && b > r + 40; });
+  EXPECT_GT(blue, 10) << "the tip's light-blue ball should be drawn at (" << tx << ", " << ty << ")";
+}
+
+// A press on the virtual master brings the tip into contact: the force plot
+// shows the contact event (amber marker lines) that the idle frame did not.
+void press_on_the_master_shows_a_contact_event(const fs::path& dir_) {
+  const json::Value idle = read_json(dir_ / "idle.json"), pressed = read_json(dir_ / "pressed.json");
+  EXPECT_EQ(value(idle, "contact_events"), 0);
+  EXPECT_GE(value(pressed, "contact_events"), 1);
+  const render::Image before = app::read_png((dir_ / "idle.png").string());
+  const render::Image after = app::read_png((dir_ / "pressed.png").string());
+  EXPECT_EQ(count(before, widget(idle, "plot_forces_data"), amber), 0);
+  EXPECT_GT(count(after, widget(pressed, "plot_forces_data"), amber), 30);
+  // The recording of the press replays headless with its contact.
+  const auto replay = test_cli::run({"replay", (dir_ / "session.tnrec").string()});
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  const json::Value summary = json::parse(replay.out);
+  EXPECT_GT(summary.find("samples")->as_number(), 1500);  // >= 1.5 s at 1 kHz
+  EXPECT_TRUE(summary.find("complete")->as_bool());
+  EXPECT_GE(summary.find("contact_events")->as_number(), 1);
+}
+
+// The graphics and loop readouts are on screen (text pixels in their
+// rectangles in the top bar) with sensible values.
+void fps_and_loop_rate_readouts_are_present(const fs::path& dir_) {
+  const json::Value doc = read_json(dir_ / "pressed.json");
+  const render::Image img = app::read_png((dir_ / "pressed.png").string());
+  for (const char* name : {"fps", "loop_rate", "jitter", "misses", "faults"}) {
+    const Rect r = widget(doc, name);
+    EXPECT_LT(r.y1, 45) << name << " should be in the top bar";
+    EXPECT_GT(count(img, r, [](int r_, int g, int b) { return r_ + g + b > 400; }), 15) << name << " shows no text";
+  }
+  EXPECT_GT(value(doc, "fps"), 1.0);
+  EXPECT_EQ(value(doc, "loop_rate_hz"), 1000);
+}
+
+// While the UI drew, the loop kept its rate: ticks over its own clock and
+// over the wall clock are the nominal rate, and deadline misses are rare
+// (skipped periods after a miss would lower the tick count).
+void loop_ran_at_its_rate_while_the_ui_drew(const test_cli::Result& run) {
+  const json::Value s = json::parse(run.out);
+  const json::Value& loop = *s.find("loop");
+  const double ticks = loop.find("ticks")->as_number(), t = loop.find("loop_time_s")->as_number();
+  EXPECT_GT(s.find("frames")->as_number(), 20) << "the UI should have drawn all along";
+  ASSERT_GT(t, 4.0);
+  // 2 % below nominal allows ~1 skipped period in 50, far more than a
+  // healthy loop loses; the machine is shared, so no tighter.
+  EXPECT_GT(ticks / t, 980) << loop.dump();
+  EXPECT_GT(loop.find("measured_rate_hz")->as_number(), 950) << loop.dump();
+  EXPECT_LT(loop.find("deadline_misses")->as_number(), 0.02 * ticks) << loop.dump();
+  EXPECT_EQ(loop.find("watchdog_trips")->as_number(), 0) << loop.dump();
+}
+
+// The app replays the recording in its views (here at 5x): the contact
+// event comes back in the plots.
+void app_replays_the_recording(const fs::path& dir_, const test_cli::Result& replay_run) {
+  ASSERT_EQ(replay_run.status, 0) << replay_run.err;
+  const json::Value doc = read_json(dir_ / "replay.json");
+  EXPECT_EQ(value(doc, "replaying"), 1);
+  EXPECT_GE(value(doc, "contact_events"), 1);
+}
+
+TEST(GuiWindow, ScriptedSessionUnderXvfb) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
+  GuiSession session;
+  session.run();
+  ASSERT_EQ(session.run_.status, 0) << session.run_.err;
+  {
+    SCOPED_TRACE("the surface and the tip are in the 3-D panel");
+    surface_and_tip_are_in_the_3d_panel(session.dir_);
+  }
+  {
+    SCOPED_TRACE("a press on the virtual master shows a contact event in the plot");
+    press_on_the_master_shows_a_contact_event(session.dir_);
+  }
+  {
+    SCOPED_TRACE("the fps and loop-rate readouts are present");
+    fps_and_loop_rate_readouts_are_present(session.dir_);
+  }
+  {
+    SCOPED_TRACE("the loop ran at its rate while the UI drew");
+    loop_ran_at_its_rate_while_the_ui_drew(session.run_);
+  }
+  {
+    SCOPED_TRACE("the app replays the recording");
+    app_replays_the_recording(session.dir_, session.replay_run_);
+  }
+}
+
+TEST(GuiNoDisplay, SaysSoInOneLineAndNamesTheHeadlessCommands) {
+  const auto r = test_cli::run({"gui"}, "", "env -u DISPLAY -u WAYLAND_DISPLAY");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("telenano demo"), std::string::npos) << r.err;
+  // `telenano` alone is the same app.
+  const auto bare = test_cli::run({}, "", "env -u DISPLAY -u WAYLAND_DISPLAY");
+  EXPECT_EQ(bare.status, 2);
+  EXPECT_NE(bare.err.find("no display"), std::string::npos) << bare.err;
+}
