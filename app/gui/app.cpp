@@ -484,7 +484,18 @@ ScriptHooks GuiApp::script_hooks() {
   h.action = [this](const std::string& name, const std::vector<std::string>& args) { return script_action(name, args); };
   h.screenshot = [this](const std::string& path) { request_screenshot(path); };
   h.quit = [this] { quit_ = true; };
+  h.condition = [this](const std::string& name) { return readout_true(name); };
   return h;
+}
+
+bool GuiApp::readout_true(const std::string& name) const {
+  const json::Value doc = probe_.to_json();
+  const json::Value* v = doc.find("values")->find(name);
+  if (!v) return false;
+  if (v->is_bool()) return v->as_bool();
+  if (v->is_number()) return v->as_number() != 0;
+  if (v->is_string()) return !v->as_string().empty();
+  return false;
 }
 
 std::string GuiApp::script_action(const std::string& name, const std::vector<std::string>& args) {

@@ -98,6 +98,7 @@ class GuiApp {
   void request_screenshot(const std::string& path, std::optional<ImVec4> crop = std::nullopt);
   std::string script_action(const std::string& name, const std::vector<std::string>& args);
   void toast(const std::string& text, bool error = false);
+  bool readout_true(const std::string& name) const;
   void draw_toasts();
   std::string out_path(const std::string& stem, const std::string& extension) const;
   void handle_plot_exports(Plot& plot);

@@ -323,8 +323,8 @@ void Plot::draw(const char* id, ImVec2 size) {
   dl->PushClipRect(p0, {data_rect_.z, data_rect_.w}, true);
   for (const auto& m : markers) {
     if (m.x < x_view_.min || m.x > x_view_.max) continue;
-    const float x = to_screen(m.x, 0).x;
-    dl->AddLine({x, p0.y}, {x, data_rect_.w}, with_alpha(m.color, 0.85f), 1.5f);
+    const float x = std::floor(to_screen(m.x, 0).x) + 0.5f;  // on a pixel: crisp
+    dl->AddLine({x, p0.y}, {x, data_rect_.w}, with_alpha(m.color, 0.85f), 2.f);
     if (!m.label.empty()) dl->AddText({x + 3, p0.y + 2}, m.color, m.label.c_str());
   }
   std::size_t points = 0;

@@ -33,7 +33,7 @@ bool is_button(const std::string& s) { return s == "left" || s == "right"; }
 const std::map<std::string, std::pair<std::size_t, std::size_t>>& arity() {
   static const std::map<std::string, std::pair<std::size_t, std::size_t>> a = {
       {"wait", {1, 1}},  {"frames", {1, 1}}, {"move", {1, 3}},       {"click", {1, 4}}, {"down", {0, 1}},
-      {"up", {0, 1}},    {"drag", {6, 7}},   {"wheel", {1, 4}},      {"key", {1, 2}},   {"do", {1, 8}},
+      {"up", {0, 1}},    {"drag", {6, 7}},   {"until", {2, 2}},   {"wheel", {1, 4}},      {"key", {1, 2}},   {"do", {1, 8}},
       {"screenshot", {1, 1}}, {"quit", {0, 0}}};
   return a;
 }
@@ -55,7 +55,7 @@ std::vector<ScriptStep> parse_script(const std::string& text, const std::string&
     const auto rule = arity().find(step.op);
     if (rule == arity().end())
       throw InputError(where + "unknown command '" + step.op +
-                       "' (wait, frames, move, click, down, up, drag, wheel, key, do, screenshot, quit)");
+                       "' (wait, frames, move, click, down, up, drag, wheel, key, until, do, screenshot, quit)");
     if (step.args.size() < rule->second.first || step.args.size() > rule->second.second)
       throw InputError(where + "'" + step.op + "' takes " + std::to_string(rule->second.first) + " to " +
                        std::to_string(rule->second.second) + " arguments");
@@ -78,6 +78,7 @@ std::vector<ScriptStep> parse_script(const std::string& text, const std::string&
       for (std::size_t i = 1; i <= 5; ++i) need_number(i);
     }
     if (step.op == "wheel") need_number(0);
+    if (step.op == "until") need_number(1);
     if (step.op == "key") {
       if (key_code(step.args[0]) < 0) throw InputError(where + "unknown key '" + step.args[0] + "'");
       need_number(1);
@@ -158,6 +159,8 @@ bool ScriptPlayer::start(const ScriptStep& s, double now, ImGuiIO& io, const Scr
     busy_ = true, busy_op_ = "key";
     if (a.size() > 1) until_s_ = now + *parse_double(a[1]), frames_left_ = 0;
     else until_s_ = now, frames_left_ = 1;
+  } else if (s.op == "until") {
+    busy_ = true, busy_op_ = "until", until_name_ = a[0], until_s_ = now + *parse_double(a[1]);
   } else if (s.op == "do") {
     const std::vector<std::string> rest(a.begin() + 1, a.end());
     const std::string why = hooks.action ? hooks.action(a[0], rest) : "no actions";
@@ -193,6 +196,14 @@ bool ScriptPlayer::apply(double now, ImGuiIO& io, const ScriptHooks& hooks) {
       if (frames_left_-- <= 0) mouse_down_[button_] = false, busy_ = false;
     } else if (busy_op_ == "click") {
       if (frames_left_-- <= 0) mouse_down_[button_] = false, busy_ = false;
+    } else if (busy_op_ == "until") {
+      if (hooks.condition && hooks.condition(until_name_)) {
+        busy_ = false;
+      } else if (now >= until_s_) {
+        fail(s, "'" + until_name_ + "' did not come within " + s.args[1] + " s");
+        busy_op_.clear();
+        return false;
+      }
     } else if (busy_op_ == "key") {
       if (frames_left_ > 0) --frames_left_;
       else if (now >= until_s_) io.KeysDown[key_] = false, busy_ = false;

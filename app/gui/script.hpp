@@ -14,6 +14,8 @@
 //   wheel DY [@W [FX FY]]      scroll (positive: away from the user)
 //   key NAME [S]               hold a key (up, down, left, right, space, enter,
 //                              escape, tab, a-z, 0-9) for S seconds (default one frame)
+//   until NAME S               wait until the app's readout NAME is true or
+//                              non-zero (e.g. contact), failing after S seconds
 //   do ACTION [ARGS...]        an app action (mode, scenario, record, replay,
 //                              open, follow, finger, reset-faults, set ...)
 //   screenshot FILE.png        the window as PNG, plus FILE.json (widgets, readouts)
@@ -46,6 +48,8 @@ struct ScriptHooks {
   // `do ACTION ARGS...` and `screenshot FILE`; return "" or why it failed.
   std::function<std::string(const std::string&, const std::vector<std::string>&)> action;
   std::function<void(const std::string& path)> screenshot;
+  // `until NAME`: whether the readout NAME is true (or non-zero) now.
+  std::function<bool(const std::string&)> condition;
   std::function<void()> quit;
 };
 
@@ -70,7 +74,7 @@ class ScriptPlayer {
   std::size_t next_ = 0;
   // The running step (waits, drags, held keys, clicks over two frames).
   bool busy_ = false;
-  std::string busy_op_;
+  std::string busy_op_, until_name_;
   double until_s_ = 0, begin_s_ = 0;
   int frames_left_ = 0, button_ = 0, key_ = -1;
   ImVec2 mouse_{0, 0}, from_{0, 0}, to_{0, 0};

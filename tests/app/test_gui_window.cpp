@@ -61,9 +61,10 @@ int count(const render::Image& img, Rect r, Pred pred) {
   return n;
 }
 
-// The contact markers' amber (style.hpp colors::contact = 250,176,50), with
-// a margin for the markers' 85 % alpha over the plot's dark background.
-bool amber(int r, int g, int b) { return r > 200 && g > 130 && g < 200 && b < 90; }
+// The contact markers' amber (style.hpp colors::contact = 250,176,50) by its
+// hue, so that the markers' 85 % alpha and edge blending over the dark plot
+// still count; the series' red (g/r = 0.41), blue and the text do not.
+bool amber(int r, int g, int b) { return r > 140 && g > 0.55 * r && g < 0.85 * r && b < 0.45 * r; }
 
 // One scripted session: idle, then a press on the virtual master while
 // recording, then a replay of that recording in the app.
@@ -77,9 +78,16 @@ struct GuiSession {
                              "wait 2.0\n"
                              "screenshot " << (dir_ / "idle.png").string() << "\n"
                              "do record " << (dir_ / "session.tnrec").string() << "\n"
-                             "# press: drag down on the master (finger force up to 1.5 N)\n"
-                             "drag @master 0.5 0.3 0.5 0.8 2.5\n"
+                             "# press: push down on the master (150 px: a 1.5 N finger) and hold\n"
+                             "move @master 0.5 0.3\n"
+                             "frames 1\n"
+                             "down\n"
+                             "frames 2\n"
+                             "move @master 0.5 0.8\n"
+                             "until contact 20\n"
                              "wait 1.0\n"
+                             "up\n"
+                             "wait 0.5\n"
                              "screenshot " << (dir_ / "pressed.png").string() << "\n"
                              "do record stop\n"
                              "quit\n";
