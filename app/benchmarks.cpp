@@ -12,6 +12,7 @@ json::Value bench_tick(const BenchOptions& options);
 json::Value bench_realtime(const BenchOptions& options);
 json::Value bench_render(const BenchOptions& options);
 json::Value bench_push(const BenchOptions& options);
+json::Value bench_detect(const BenchOptions& options);
 
 const std::vector<Benchmark>& benchmarks() {
   static const std::vector<Benchmark> table = {
@@ -28,6 +29,8 @@ const std::vector<Benchmark>& benchmarks() {
        bench_realtime},
       {"push", "the 11 um push at 1 um/s of Sec. 7.6.3 (thesis-7.5.4, and its sliding/stick-slip variants) vs real time",
        bench_push},
+      {"detect", "OM particle detectors at a click on the synthetic view: error vs the true centre, ms per detection",
+       bench_detect},
   };
   return table;
 }

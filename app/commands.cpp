@@ -22,6 +22,8 @@ const std::vector<Command>& commands() {
       {"teleop", cmd_teleop, "scaled bilateral teleoperation scenarios of the thesis (log CSV, JSON summary)"},
       {"replay", cmd_replay, "replay a session recording of the app headless: summary JSON, signals CSV"},
       {"push", cmd_push, "simulate pushing a particle (Ch. 7): histories CSV, shear point, behaviour, conditions JSON"},
+      {"assemble", cmd_assemble,
+       "task-based pushing on the virtual rig (Sec. 7.5.2): calibrations, T1-T3, planner, predictive display; errors"},
       {"tribology", cmd_tribology, "tribology from a zeta_z(t) trace: shearing peaks, mu_s, shear force, a*, behaviour"},
       {"scaling", cmd_scaling, "teleoperation scaling factors, step counts and scan-speed limit (JSON)"},
       {"version", cmd_version, "print the version"},

@@ -36,6 +36,7 @@ int cmd_contact(const Argv& args);
 int cmd_replay(const Argv& args);
 int cmd_push(const Argv& args);
 int cmd_tribology(const Argv& args);
+int cmd_assemble(const Argv& args);
 int cmd_gui(const Argv& args);
 
 }  // namespace telenano::app

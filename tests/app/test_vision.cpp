@@ -1,0 +1,170 @@
+// The OM panel's vision (app/vision_*.hpp): particle detectors against the
+// true centres of the synthetic view, the simulated camera's frame, and the
+// frame sources.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "app/vision_accuracy.hpp"
+#include "app/vision_detect.hpp"
+#include "app/vision_om_camera.hpp"
+#include "physics/error.hpp"
+
+namespace ta = telenano::app;
+using Eigen::Vector2d;
+
+namespace {
+
+const ta::DetectorAccuracy& row(const std::vector<ta::DetectorAccuracy>& rows, const std::string& method,
+                                const std::string& condition, double radius) {
+  for (const auto& r : rows)
+    if (r.method == method && r.condition == condition && r.radius_m == radius) return r;
+  throw std::runtime_error("no row " + method + " " + condition);
+}
+
+}  // namespace
+
+TEST(Detectors, ErrorsAgainstTheTrueCentreOnTheSyntheticView) {
+  // 12 particles per case at random sub-pixel places, clicked within half a
+  // radius of their centre (bench detect runs 40 and prints the table).
+  const auto rows = ta::measure_detector_accuracy(12, 5, 0.5);
+  for (double r : {1e-6, 0.5e-6}) {
+    for (const char* m : {"components", "ellipse"}) {
+      // Without noise the robust detectors are sub-pixel to better than
+      // 0.1 px (measured ~0.04 px at worst: the camera warp and the
+      // vignetting gradient across the particle).
+      EXPECT_EQ(row(rows, m, "clean", r).found, 12);
+      EXPECT_LT(row(rows, m, "clean", r).max_error_px, 0.1) << m << " " << r;
+      // The synthetic view's own camera noise (1.5/255) changes little.
+      EXPECT_LT(row(rows, m, "camera", r).max_error_px, 0.1) << m << " " << r;
+      // Four times the noise and a 0.9 um PSF: still a fraction of a pixel.
+      EXPECT_LT(row(rows, m, "noisy-blurred", r).max_error_px, 0.6) << m << " " << r;
+    }
+    // The thesis' threshold centroid: fine on clean images, but worse than
+    // the components detector in every condition.
+    for (const char* c : {"clean", "camera", "noisy-blurred"}) {
+      EXPECT_EQ(row(rows, "threshold", c, r).found, 12);
+      EXPECT_LT(row(rows, "threshold", c, r).max_error_px, 0.8);
+      EXPECT_GT(row(rows, "threshold", c, r).rms_error_px, row(rows, "components", c, r).rms_error_px) << c;
+    }
+  }
+}
+
+TEST(Detectors, TheThesisWindowClippedByAnOffCentreClickBiasesTheCentroid) {
+  // A click at the particle's edge: the thesis' window (2.5 r around the
+  // click) cuts part of the particle away; the robust detector re-centres.
+  ta::OmCamera cam = ta::thesis_camera();
+  cam.cantilever = false;
+  cam.noise = 0;
+  const Vector2d truth(321.37, 240.81);
+  const Vector2d q = cam.sample_of(truth, Vector2d::Zero());
+  telenano::physics::ParticleState p;
+  p.center_m = Eigen::Vector3d(q.x(), q.y(), 1e-6);
+  p.radius_m = 1e-6;
+  const telenano::render::Image img = ta::render_om_frame(cam, Vector2d::Zero(), {p});
+  ta::DetectOptions o;
+  o.expected_radius_px = 1e-6 / 95e-9;
+  o.window_px = 12;  // tight: the thesis' L about one particle diameter
+  const Vector2d click = truth + Vector2d(9.0, 0.0);
+  o.method = ta::DetectMethod::threshold;
+  const ta::Detection t = ta::detect_particle(img, click, o);
+  o.method = ta::DetectMethod::components;
+  const ta::Detection c = ta::detect_particle(img, click, o);
+  ASSERT_TRUE(t.found);
+  ASSERT_TRUE(c.found);
+  EXPECT_GT((t.center_px - truth).norm(), 1.0);
+  EXPECT_LT((c.center_px - truth).norm(), 0.1);
+}
+
+TEST(Detectors, BadClicksAndEmptyImagesAreReportedNotThrown) {
+  telenano::render::Image empty;
+  EXPECT_FALSE(ta::detect_particle(empty, Vector2d(1, 1)).found);
+  telenano::render::Image flat(64, 48, 3);
+  std::fill(flat.pixels.begin(), flat.pixels.end(), 200);
+  const ta::Detection outside = ta::detect_particle(flat, Vector2d(-3, 10));
+  EXPECT_FALSE(outside.found);
+  EXPECT_FALSE(outside.why.empty());
+  const ta::Detection nothing = ta::detect_particle(flat, Vector2d(30, 20));
+  EXPECT_FALSE(nothing.found);
+  EXPECT_NE(nothing.why.find("contrast"), std::string::npos) << nothing.why;
+  EXPECT_EQ(ta::parse_detect_method("ellipse"), ta::DetectMethod::ellipse);
+  EXPECT_FALSE(ta::parse_detect_method("blob").has_value());
+}
+
+TEST(Detectors, BrightParticlesWithThePrintedPolarity) {
+  // The thesis' test "three channels above T_p" on a bright disc.
+  telenano::render::Image img(80, 80, 3);
+  std::fill(img.pixels.begin(), img.pixels.end(), 60);
+  const Vector2d centre(40.3, 37.6);
+  for (int r = 0; r < 80; ++r)
+    for (int c = 0; c < 80; ++c)
+      if ((Vector2d(c + 0.5, r + 0.5) - centre).norm() < 8) std::fill_n(img.at(c, r), 3, 230);
+  ta::DetectOptions o;
+  o.method = ta::DetectMethod::threshold;
+  o.polarity = ta::Polarity::bright;
+  o.threshold = 150;
+  o.window_px = 20;
+  const ta::Detection d = ta::detect_particle(img, Vector2d(42, 36), o);
+  ASSERT_TRUE(d.found);
+  // A hard-edged disc of ~200 pixels: its pixel centroid is within ~0.1 px.
+  EXPECT_LT((d.center_px - centre).norm(), 0.15);
+  EXPECT_NEAR(d.radius_px, 8.0, 0.3);
+}
+
+TEST(OmCamera, FrameMapsTheTipAndRegionsAgreeWithTheWholeFrame) {
+  ta::OmCamera cam = ta::thesis_camera(3.0, 4.0, Vector2d(300, 80));
+  EXPECT_LT((cam.tip_pixel() - Vector2d(300, 80)).norm(), 1e-9);
+  const Vector2d tip(12e-6, -2e-6), q(15e-6, 9e-6);
+  EXPECT_LT((cam.sample_of(cam.pixel_of(q, tip), tip) - q).norm(), 1e-15);
+  // The mirrored camera: sample +x goes to image -x (phi small).
+  EXPECT_LT(cam.pixel_of(tip + Vector2d(1e-6, 0), tip).x(), cam.tip_pixel().x());
+  cam.cantilever = false;
+  cam.noise = 0;
+  telenano::physics::ParticleState p;
+  p.center_m = Eigen::Vector3d(q.x(), q.y(), 0.5e-6);
+  p.radius_m = 0.5e-6;
+  const Vector2d truth = cam.pixel_of(q, tip);
+  const telenano::render::Image full = ta::render_om_frame(cam, tip, {p});
+  const ta::Roi roi{int(truth.x()) - 30, int(truth.y()) - 30, 60, 60};
+  const telenano::render::Image part = ta::render_om_frame(cam, tip, {p}, roi);
+  ASSERT_EQ(part.width, 60);
+  const ta::Detection a = ta::detect_particle(full, truth);
+  const ta::Detection b = ta::detect_particle(part, truth - Vector2d(roi.x0, roi.y0));
+  ASSERT_TRUE(a.found && b.found);
+  EXPECT_LT((a.center_px - truth).norm(), 0.1);
+  EXPECT_LT((b.center_px + Vector2d(roi.x0, roi.y0) - a.center_px).norm(), 0.05);
+}
+
+TEST(FrameSources, VideoFileRoundTripAndBadSpecs) {
+  const auto path = std::filesystem::temp_directory_path() / ("telenano-om-" + std::to_string(::getpid()) + ".avi");
+  std::vector<telenano::render::Image> frames;
+  for (int k = 0; k < 3; ++k) {
+    telenano::render::Image f(64, 48, 3);
+    for (int r = 0; r < 48; ++r)
+      for (int c = 0; c < 64; ++c) {
+        f.at(c, r)[0] = std::uint8_t(40 + 60 * k);  // red level tells the frame
+        f.at(c, r)[1] = 100;
+        f.at(c, r)[2] = 30;
+      }
+    frames.push_back(f);
+  }
+  ta::write_video(path.string(), frames, 5);
+  auto src = ta::open_frame_source("file:" + path.string());
+  telenano::render::Image got;
+  for (int k = 0; k < 4; ++k) {  // the fourth read loops back to the first frame
+    ASSERT_TRUE(src->read(got)) << k;
+    ASSERT_EQ(got.width, 64);
+    ASSERT_EQ(got.height, 48);
+    // MJPG is lossy: a few grey levels; the channel order must be RGB.
+    EXPECT_NEAR(got.at(32, 24)[0], 40 + 60 * (k % 3), 8) << k;
+    EXPECT_NEAR(got.at(32, 24)[2], 30, 8);
+  }
+  std::filesystem::remove(path);
+  EXPECT_THROW(ta::open_frame_source("file:/nonexistent/om.avi"), telenano::FileError);
+  EXPECT_THROW(ta::open_frame_source("camera:x"), telenano::InputError);
+  EXPECT_THROW(ta::open_frame_source("synthetic"), telenano::InputError);
+  EXPECT_THROW(ta::open_frame_source("webcam"), telenano::InputError);
+  auto synth = ta::open_frame_source("synthetic", [] { return telenano::render::Image(8, 8, 3); });
+  EXPECT_TRUE(synth->read(got));
+  EXPECT_EQ(got.width, 8);
+}
