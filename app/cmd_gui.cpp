@@ -40,6 +40,7 @@ int cmd_gui(const Argv& argv) {
       .option("--height", "H", "window height in pixels (default 1000)")
       .option("--out-dir", "DIR", "screenshots, recordings and exports (default out)")
       .option("--max-fps", "F", "frame-rate cap, 1 to 240 (default 60)")
+      .option("--watchdog-periods", "N", "latch the watchdog fault when the loop wakes N periods late (default 5)")
       .flag("--no-realtime", "run the loop thread without asking for SCHED_FIFO");
   if (!args.parse(argv)) return 0;
 
@@ -52,6 +53,7 @@ int cmd_gui(const Argv& argv) {
   options.replay_speed = args.number("--replay-speed", 1, 0.1, 100);
   options.out_dir = args.str("--out-dir", "out");
   options.realtime_priority = !args.has("--no-realtime");
+  options.watchdog_periods = int(args.integer("--watchdog-periods", 5, 1, 1000));
   const int width = int(args.integer("--width", 1600, 640, 8192));
   const int height = int(args.integer("--height", 1000, 480, 8192));
   const double max_fps = args.number("--max-fps", 60, 1, 240);
@@ -92,8 +94,8 @@ int cmd_gui(const Argv& argv) {
     std::this_thread::sleep_until(next_frame);
   }
   if (script) {
-    if (!script->error().empty()) throw InputError(script->error());
     std::cout << app.summary().dump() << "\n";
+    if (!script->error().empty()) throw InputError(script->error());
   }
   return 0;
 }

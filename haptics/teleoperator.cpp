@@ -112,9 +112,13 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
   double z_command = s.z_m;
   if (safety_.force_zeroed()) {
     master_.zero_output();
-    slave_.hold();
+    // Hold where the fault found the stage: once, not from the moving stage
+    // every tick (that would keep its momentum and its controller's drive).
+    if (!holding_) slave_.hold();
+    holding_ = true;
     controller_.reset(std::isfinite(x_m) ? x_m : 0.0);
   } else {
+    holding_ = false;
     const double max_force = master_.specs().max_force_N;
     if (out.master_position_mode) {
       master_.command_position(x_m0_ + out.master_position_ref_m);

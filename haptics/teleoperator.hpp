@@ -85,7 +85,7 @@ class Teleoperator final : public LoopTarget {
   RecordQueue* records_ = nullptr;
   SpringOperator* spring_ = nullptr;
   ScanPath scan_;
-  bool started_ = false, manual_xy_ = false, truth_started_ = false;
+  bool started_ = false, manual_xy_ = false, truth_started_ = false, holding_ = false;
   double truth_z0_ = 0;
   double x_m0_ = 0, z0_ = 0, tip_x_ = 0, tip_y_ = 0, damping_ = 0;
   std::uint64_t dropped_records_ = 0;

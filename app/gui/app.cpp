@@ -24,7 +24,7 @@ namespace telenano::app::gui {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr float kTopBarHeight = 42, kBannerHeight = 36, kLeftWidth = 360;
+constexpr float kTopBarHeight = 42, kBannerHeight = 36, kLeftWidth = 360, kStatusHeight = 28;
 constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                                          ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
                                          ImGuiWindowFlags_NoBringToFrontOnFocus;
@@ -105,7 +105,10 @@ std::string GuiApp::out_path(const std::string& stem, const std::string& extensi
   return (fs::path(options_.out_dir) / (stem + "-" + stamp + "." + extension)).string();
 }
 
-void GuiApp::toast(const std::string& text, bool error) { toasts_.push_back({text, error, now_s_ + (error ? 8.0 : 4.0)}); }
+void GuiApp::toast(const std::string& text, bool error) {
+  if (in_script_action_ && !error) return;
+  toasts_.push_back({text, error, now_s_ + (error ? 8.0 : 4.0)});
+}
 
 // [SECTION] Frame ------------------------------------------------------------------
 
@@ -126,8 +129,9 @@ void GuiApp::frame(double now_s) {
   update_loop_rates(now_s);
 
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  const float W = vp->Size.x, H = vp->Size.y;
+  const float W = vp->Size.x, H = vp->Size.y - kStatusHeight;
   top_bar(kTopBarHeight);
+  status_bar(H, kStatusHeight);
   float y = kTopBarHeight;
   const std::uint32_t latched = have_snap_ && !replay_ ? snap_.latched_faults : 0;
   if (latched || !session_error_.empty()) {
@@ -176,6 +180,8 @@ void GuiApp::frame(double now_s) {
     const double gap = history_.gap.empty() ? 0.0 : history_.gap.back();
     const bool touching = !history_.contact.empty() && history_.contact.back();
     const std::string g = touching ? "in contact" : "gap " + render::format_si(gap, "m", 3);
+    const ImVec2 ts = ImGui::CalcTextSize(g.c_str());
+    dl->AddRectFilled({tip->x + 12, tip->y - 10}, {tip->x + 20 + ts.x, tip->y - 6 + ts.y}, IM_COL32(0, 0, 0, 150), 3);
     dl->AddText({tip->x + 16, tip->y - 8}, IM_COL32(235, 240, 245, 255), g.c_str());
   }
   probe_.rect("view3d", views_->rect_3d());
@@ -303,14 +309,24 @@ void GuiApp::top_bar(float height) {
   ImGui::SameLine();
   if (ImGui::Button("Parameters")) show_params_ = !show_params_;
   probe_.item("parameters");
-  ImGui::SameLine(0, 24);
-  status_readouts();
   ImGui::End();
   ImGui::PopStyleColor();
 }
 
+void GuiApp::status_bar(float y, float height) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  place(0, y, vp->Size.x, height);
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(20, 23, 27, 255));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {10, 3});
+  ImGui::Begin("##status", nullptr, kPanelFlags);
+  status_readouts();
+  ImGui::End();
+  ImGui::PopStyleVar();
+  ImGui::PopStyleColor();
+}
+
 void GuiApp::status_readouts() {
-  // Right-aligned: graphics rate, loop rate, jitter, misses, faults.
+  // Graphics rate, loop rate, jitter, misses, faults; the scheduling on the right.
   char fps[48], loop[64], jitter[48], misses[48];
   std::snprintf(fps, sizeof fps, "GUI %.1f fps", fps_);
   if (replay_) {
@@ -329,11 +345,7 @@ void GuiApp::status_readouts() {
   const std::uint32_t faults = have_snap_ && !replay_ ? (snap_.latched_faults | snap_.faults) : 0;
   const std::string fault_text = faults ? "faults: " + fault_list(faults) : "faults: none";
   ImGui::PushFont(window_.fonts().mono);
-  const float spacing = 22;
-  float width = ImGui::CalcTextSize(fps).x + ImGui::CalcTextSize(loop).x + ImGui::CalcTextSize(jitter).x +
-                ImGui::CalcTextSize(misses).x + ImGui::CalcTextSize(fault_text.c_str()).x + 4 * spacing;
-  const float right = ImGui::GetWindowContentRegionMax().x;
-  ImGui::SameLine(std::max(ImGui::GetCursorPosX(), right - width));
+  const float spacing = 26;
   ImGui::AlignTextToFramePadding();
   ImGui::TextUnformatted(fps);
   probe_.item("fps");
@@ -349,6 +361,16 @@ void GuiApp::status_readouts() {
   ImGui::SameLine(0, spacing);
   ImGui::TextColored(faults ? ImVec4(1.f, 0.45f, 0.35f, 1.f) : ImVec4(0.45f, 0.8f, 0.5f, 1.f), "%s", fault_text.c_str());
   probe_.item("faults");
+  // Right: what runs the loop, and the recording.
+  std::string right;
+  if (live_ && !replay_) right = live_->session().scheduling();
+  if (live_ && live_->recording()) right = "● REC " + live_->recording_path() + "   " + right;
+  if (!right.empty()) {
+    const float w = ImGui::CalcTextSize(right.c_str()).x;
+    ImGui::SameLine(0, spacing);
+    ImGui::SetCursorPosX(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - w));
+    ImGui::TextDisabled("%s", right.c_str());
+  }
   ImGui::PopFont();
 }
 
@@ -379,7 +401,7 @@ void GuiApp::draw_toasts() {
   toasts_.erase(std::remove_if(toasts_.begin(), toasts_.end(), [&](const Toast& t) { return t.until_s < now_s_; }),
                 toasts_.end());
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  float y = vp->Size.y - 12;
+  float y = vp->Size.y - kStatusHeight - 10;
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   for (auto it = toasts_.rbegin(); it != toasts_.rend(); ++it) {
     const ImVec2 ts = ImGui::CalcTextSize(it->text.c_str(), nullptr, false, 520);
@@ -392,7 +414,9 @@ void GuiApp::draw_toasts() {
 
 // [SECTION] Screenshots ---------------------------------------------------------------
 
-void GuiApp::request_screenshot(const std::string& path, std::optional<ImVec4> crop) { shots_.push_back({path, crop}); }
+void GuiApp::request_screenshot(const std::string& path, std::optional<ImVec4> crop, bool quiet) {
+  shots_.push_back({path, crop, quiet});
+}
 
 void GuiApp::after_render() {
   if (shots_.empty()) return;
@@ -422,7 +446,7 @@ void GuiApp::after_render() {
         json_path.replace_extension(".json");
         std::ofstream(json_path) << doc.dump_pretty() << "\n";
       }
-      toast("wrote " + shot.path);
+      if (!shot.quiet) toast("wrote " + shot.path);
     } catch (const std::exception& e) {
       toast(std::string("screenshot failed: ") + e.what(), true);
     }
@@ -481,8 +505,13 @@ json::Value GuiApp::summary() const {
 ScriptHooks GuiApp::script_hooks() {
   ScriptHooks h;
   h.find_widget = [this](const std::string& name) { return probe_.find(name); };
-  h.action = [this](const std::string& name, const std::vector<std::string>& args) { return script_action(name, args); };
-  h.screenshot = [this](const std::string& path) { request_screenshot(path); };
+  h.action = [this](const std::string& name, const std::vector<std::string>& args) {
+    in_script_action_ = true;
+    const std::string why = script_action(name, args);
+    in_script_action_ = false;
+    return why;
+  };
+  h.screenshot = [this](const std::string& path) { request_screenshot(path, std::nullopt, true); };
   h.quit = [this] { quit_ = true; };
   h.condition = [this](const std::string& name) { return readout_true(name); };
   return h;
@@ -546,7 +575,7 @@ std::string GuiApp::script_action(const std::string& name, const std::vector<std
   } else if (name == "follow") {
     if (path_m_.size() < 2 || !live_) return "no path to follow (draw one, or `do path ...`)";
     if (args.size() > 0) path_speed_m_per_s_ = number(0, path_speed_m_per_s_);
-    path_history_.clear();
+    path_history_.clear(path_m_.front());
     live_->follow_path(path_m_, path_speed_m_per_s_);
   } else if (name == "profile") {
     if (args.size() != 4) return "profile needs x0 y0 x1 y1 as map fractions";
@@ -572,9 +601,14 @@ std::string GuiApp::script_action(const std::string& name, const std::vector<std
     start_session();
   } else if (name == "params") {
     show_params_ = args.empty() || args[0] != "hide";
+  } else if (name == "param") {
+    // As if typed into the editor: a refusal shows on its row (not a script error).
+    if (args.size() != 2) return "param needs KEY VALUE";
+    show_params_ = true;
+    params_.edit(args[0], args[1]);
   } else {
     return "unknown action '" + name + "' (mode, scenario, finger, release, reset-faults, record, replay, live, open, "
-                                       "path, follow, profile, camera, controller, set, params)";
+                                       "path, follow, profile, camera, controller, set, params, param)";
   }
   return "";
 }

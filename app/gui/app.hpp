@@ -50,6 +50,7 @@ struct GuiOptions {
   double replay_speed = 1;
   std::string out_dir = "out";  // screenshots, recordings, exports
   bool realtime_priority = true;
+  int watchdog_periods = 5;     // the loop's watchdog (haptics/fixed_rate_loop.hpp)
 };
 
 // The loop's log rows as columns (SI), for plots and views.
@@ -71,7 +72,12 @@ struct PathHistory {
   std::vector<double> s, surface, alpha_p_x_m, stage_z, alpha_f_F_s, F_m;
   bool started = false;
   double last_x = 0, last_y = 0;
-  void clear() { *this = PathHistory{}; }
+  // Rows count from the first one at the path's start (the tip jumps there).
+  std::optional<Eigen::Vector2d> start_m;
+  void clear(std::optional<Eigen::Vector2d> start = std::nullopt) {
+    *this = PathHistory{};
+    start_m = start;
+  }
   void append(const haptics::TeleopRecord& r);
 };
 
@@ -93,9 +99,10 @@ class GuiApp {
  private:
   // app.cpp
   void top_bar(float height);
+  void status_bar(float y, float height);
   void fault_banner(float y, float height);
   void status_readouts();
-  void request_screenshot(const std::string& path, std::optional<ImVec4> crop = std::nullopt);
+  void request_screenshot(const std::string& path, std::optional<ImVec4> crop = std::nullopt, bool quiet = false);
   std::string script_action(const std::string& name, const std::vector<std::string>& args);
   void toast(const std::string& text, bool error = false);
   bool readout_true(const std::string& name) const;
@@ -200,6 +207,7 @@ class GuiApp {
   struct Shot {
     std::string path;
     std::optional<ImVec4> crop;
+    bool quiet = false;  // scripted: no toast (it would show in the next picture)
   };
   std::vector<Shot> shots_;
   struct Toast {
@@ -209,6 +217,7 @@ class GuiApp {
   };
   std::vector<Toast> toasts_;
   double now_s_ = 0;
+  bool in_script_action_ = false;  // script actions show only error toasts
 };
 
 }  // namespace telenano::app::gui

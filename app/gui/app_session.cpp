@@ -25,7 +25,10 @@ void SignalHistory::append(const haptics::TeleopRecord& r) {
   if (contact.empty() && r.contact) contact_times.push_back(r.t_s);
   t.push_back(r.t_s);
   x_m.push_back(r.x_m_m);
-  x_s_over_alpha_p.push_back(alpha_p > 0 ? r.x_s_m / alpha_p : NAN);
+  // The stage's own position (the simulator's truth; a rig reports its
+  // sensor): the LVDT reading x_s carries 10 nm steps and 20 nm of noise,
+  // 5 um each at alpha_p = 4e-3, which would bury the plot.
+  x_s_over_alpha_p.push_back(alpha_p > 0 ? r.stage_z_m / alpha_p : NAN);
   F_m.push_back(r.F_m_N);
   alpha_f_F_s.push_back(r.alpha_f_F_s_N);
   F_s.push_back(r.F_s_N);
@@ -51,6 +54,7 @@ void SignalHistory::trim(std::size_t keep) {
 }
 
 void PathHistory::append(const haptics::TeleopRecord& r) {
+  if (!started && start_m && std::hypot(r.tip_x_m - start_m->x(), r.tip_y_m - start_m->y()) > 1e-12) return;
   const double ds = started ? std::hypot(r.tip_x_m - last_x, r.tip_y_m - last_y) : 0.0;
   started = true;
   last_x = r.tip_x_m, last_y = r.tip_y_m;
@@ -85,11 +89,13 @@ void GuiApp::start_session() {
   try {
     auto setup = std::make_unique<TrainingSetup>(make_training_setup(choices_, params_.params()));
     setup->config.loop.request_fifo = options_.realtime_priority;
+    setup->config.loop.watchdog_periods = options_.watchdog_periods;
     const bool new_sample = !setup_ || setup_->scenario.name != setup->scenario.name;
     setup_ = std::move(setup);
     if (new_sample) training_om_ = render::Image{}, training_views_shown_ = false;
     history_.alpha_p = setup_->scaling.alpha_p;
-    if (path_speed_m_per_s_ <= 0 || path_speed_m_per_s_ > setup_->speed_limit_m_per_s)
+    // A new sample starts at its Eq. 5.6 limit; a restart keeps a slower choice.
+    if (new_sample || path_speed_m_per_s_ <= 0 || path_speed_m_per_s_ > setup_->speed_limit_m_per_s)
       path_speed_m_per_s_ = setup_->speed_limit_m_per_s;
     if (setup_->tactile) master_.set_held_force(held_force_N_);
     live_ = std::make_unique<LiveSession>(setup_->params, setup_->config);

@@ -38,7 +38,7 @@ void GuiApp::tactile_controls() {
   const bool can_follow = path_m_.size() >= 2 && live_ && !replay_;
   if (!can_follow) ImGui::BeginDisabled();
   if (ImGui::Button(following ? "Restart path" : "Follow path", {150, 0})) {
-    path_history_.clear();
+    path_history_.clear(path_m_.front());
     live_->follow_path(path_m_, path_speed_m_per_s_);
   }
   if (!can_follow) ImGui::EndDisabled();

@@ -186,7 +186,7 @@ void GuiApp::touch_controls() {
 void GuiApp::fill_time_plots() {
   plot_positions_.series.resize(2);
   plot_positions_.series[0] = {"x_m", "x_m_m", colors::master, history_.t, history_.x_m, true};
-  plot_positions_.series[1] = {"x_s/α_p", "x_s_over_alpha_p_m", colors::slave, history_.t, history_.x_s_over_alpha_p};
+  plot_positions_.series[1] = {"x_s/α_p", "stage_z_over_alpha_p_m", colors::slave, history_.t, history_.x_s_over_alpha_p};
   plot_forces_.series.resize(2);
   plot_forces_.series[0] = {"F_m", "F_m_N", colors::master, history_.t, history_.F_m, true};
   plot_forces_.series[1] = {"α_f·F_s", "alpha_f_F_s_N", colors::slave, history_.t, history_.alpha_f_F_s};

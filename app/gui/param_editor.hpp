@@ -29,6 +29,13 @@ class ParamEditor {
   // One value as text (as the editor's field gives it): "" when accepted,
   // else the reason (the loader's message: key, value, allowed range).
   std::string set_value(const std::string& key, const std::string& text);
+  // set_value, and a refusal is shown on the key's row as the field does.
+  std::string edit(const std::string& key, const std::string& text) {
+    std::string why = set_value(key, text);
+    if (why.empty()) errors_.erase(key);
+    else errors_[key] = why;
+    return why;
+  }
   // Write the resolved set; "" or the reason.
   std::string save(const std::string& path) const;
 

@@ -325,7 +325,7 @@ void Plot::draw(const char* id, ImVec2 size) {
     if (m.x < x_view_.min || m.x > x_view_.max) continue;
     const float x = std::floor(to_screen(m.x, 0).x) + 0.5f;  // on a pixel: crisp
     dl->AddLine({x, p0.y}, {x, data_rect_.w}, with_alpha(m.color, 0.85f), 2.f);
-    if (!m.label.empty()) dl->AddText({x + 3, p0.y + 2}, m.color, m.label.c_str());
+    if (!m.label.empty()) dl->AddText({x + 3, data_rect_.w - line_h - 2}, m.color, m.label.c_str());
   }
   std::size_t points = 0;
   for (const auto& s : series) {
@@ -339,21 +339,27 @@ void Plot::draw(const char* id, ImVec2 size) {
   }
   dl->PopClipRect();
 
-  // Legend: inside the data area's top-right corner, on a dark box; one row
-  // when it fits, else one entry a line.
+  // Legend: on the title's row when it fits there, else inside the data
+  // area's top-right corner on a translucent box (one entry a line if needed).
   if (!series.empty()) {
     float row_w = 0, max_w = 0;
     for (const auto& sr : series) {
       const float w = ImGui::CalcTextSize(sr.name.c_str()).x + 30;
       row_w += w, max_w = std::max(max_w, w);
     }
-    const float avail = data_rect_.z - p0.x - 12;
-    const bool one_row = row_w <= avail;
-    const float box_w = one_row ? row_w + 6 : max_w + 6;
-    const float box_h = one_row ? line_h + 6 : float(series.size()) * (line_h + 2) + 4;
-    const ImVec2 b0{data_rect_.z - box_w - 4, p0.y + 4};
-    dl->AddRectFilled(b0, {data_rect_.z - 4, b0.y + box_h}, IM_COL32(12, 14, 17, 200), 3);
-    float lx = b0.x + 4, ly = b0.y + 3;
+    const float title_w = ImGui::CalcTextSize(title_.c_str()).x;
+    const bool in_title_row = rect_.x + 6 + title_w + 16 + row_w <= data_rect_.z;
+    const bool one_row = in_title_row || row_w <= data_rect_.z - p0.x - 12;
+    float lx, ly;
+    if (in_title_row) {
+      lx = data_rect_.z - row_w, ly = rect_.y + 3;
+    } else {
+      const float box_w = one_row ? row_w + 6 : max_w + 6;
+      const float box_h = one_row ? line_h + 6 : float(series.size()) * (line_h + 2) + 4;
+      const ImVec2 b0{data_rect_.z - box_w - 4, p0.y + 4};
+      dl->AddRectFilled(b0, {data_rect_.z - 4, b0.y + box_h}, IM_COL32(12, 14, 17, 150), 3);
+      lx = b0.x + 4, ly = b0.y + 3;
+    }
     for (const auto& sr : series) {
       const float cy = ly + line_h / 2;
       stroke(dl, {{lx, cy}, {lx + 20, cy}}, sr.color, 2.f, sr.dashed);

@@ -68,8 +68,10 @@ namespace {
 physics::SampleSpec view_sample(const haptics::ScenarioSetup& s, double& x0, double& y0, double& feature_m) {
   physics::SampleSpec spec;
   if (s.name == "touch-mica") {
+    // Wider than the default 8 nm: the 10 nm tip of Table 6.2 should not fill it.
     spec = physics::default_spec(physics::SampleKind::mica);
-    spec.xres = spec.yres = 128;
+    spec.xreal_m = spec.yreal_m = 20e-9;
+    spec.xres = spec.yres = 200;
     feature_m = spec.mica_period_m;
   } else if (s.name == "tactile-qdots") {
     spec = s.sample;

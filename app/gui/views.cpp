@@ -54,6 +54,7 @@ void TextureTarget::bind(int width, int height) {
 
 ViewPanel::ViewPanel() : renderer_(std::make_unique<render::Renderer>(render::RendererConfig{shaders_dir(), ""})) {
   view3d.colormap = render::Colormap::gold;
+  view3d.enlarged_tip_radius = 0.05;  // a ball that stays visible over a whole map
   view2d.colormap = render::Colormap::gray;
 }
 

@@ -1,0 +1,27 @@
+#!/bin/sh
+# The screenshots of docs/user-guide.md, made by the app itself under Xvfb
+# with the scripts of docs/scripts/gui/ (telenano gui --script):
+#   docs/scripts/user_guide_images.sh build/bin/telenano
+set -e
+telenano=$(realpath "${1:-build/bin/telenano}")
+scripts=$(realpath docs/scripts/gui)
+images=$(realpath docs/images)
+work=$(mktemp -d "${TMPDIR:-/tmp}/telenano-guide.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+mkdir -p shots
+"$telenano" demo --out-dir out > /dev/null 2>&1
+# The watchdog at 100 periods: on a shared build machine a few-ms preemption
+# would latch it (as it should on a rig) and put a fault banner in the pictures.
+gui() { xvfb-run -a -s "-screen 0 1600x1000x24" "$telenano" gui --width 1280 --height 800 --out-dir out \
+          --watchdog-periods 100 "$@" > /dev/null; }
+gui --script "$scripts/touch.txt"
+gui --replay shots/touch.tnrec --replay-speed 2 --script "$scripts/replay.txt"
+gui --script "$scripts/tactile.txt"
+gui --script "$scripts/viewer.txt"
+gui --script "$scripts/params.txt"
+for f in shots/*.png; do cp "$f" "$images/"; done
+# The replay example of the guide's "Recording and replay".
+"$telenano" replay shots/touch.tnrec -o shots/touch.csv
+head -2 shots/touch.csv
+ls -l shots/*.png | awk '{print $5, $9}'
