@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/line_plot.hpp"
+#include "app/assembly_pictures.hpp"
 #include "app/png_file.hpp"
 #include "app/vision_overlay.hpp"
 #include "physics/error.hpp"
@@ -357,6 +357,10 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
   json::Value& rep = result.report;
   const bool pictures = !setup_.images_dir.empty();
   if (pictures) std::filesystem::create_directories(setup_.images_dir);
+  auto save = [&](const render::Image& img, const std::string& name) {
+    write_png(img, setup_.images_dir + "/" + name);
+    impl_->pictures.push_back(name);
+  };
 
   rep["frame_calibration"] = calibrate_frame();
   rep["tilt_calibration"] = calibrate_tilt();
@@ -371,6 +375,7 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
   json::Array detections;
   DetectOptions o;
   o.method = setup_.method;
+  std::vector<Vector2d> region_points{tip_px_};
   for (std::size_t i = 0; i < ps.size(); ++i) {
     o.expected_radius_px = ps[i].radius_m / frame_.scale_m_per_px;
     const Vector2d click = simulated_click(ps[i].center_m, ps[i].radius_m);
@@ -379,6 +384,21 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
     dj["particle"] = int(i);
     dj["found"] = d.found;
     const Vector2d truth_px = setup_.camera.pixel_of(ps[i].center_m, rig_->tip_over_sample_m());
+    region_points.push_back(truth_px);
+    if (pictures && i == 0) {
+      // The three detectors at the same click, close up.
+      std::vector<DetectorMark> marks;
+      for (DetectMethod m : {DetectMethod::threshold, DetectMethod::components, DetectMethod::ellipse}) {
+        DetectOptions om = o;
+        om.method = m;
+        const Detection dm = detect_particle(frozen, click, om);
+        std::ostringstream name;
+        name.precision(3);
+        name << detect_method_name(m) << ": " << (dm.found ? (dm.center_px - truth_px).norm() : -1.0) << " px";
+        marks.push_back({name.str(), dm.center_px, dm.found});
+      }
+      save(picture_detection(frozen, truth_px, click, marks), "om-detect.png");
+    }
     if (d.found) {
       dj["pixel"] = vec(d.center_px);
       dj["pixel_error_px"] = (d.center_px - truth_px).norm();
@@ -392,9 +412,12 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
     detections.push_back(dj);
   }
   rep["detections"] = detections;
-  std::vector<Vector2d> targets_world;
-  for (const Vector2d& t : setup_.targets_m)
-    targets_world.push_back(world_of_pixel(setup_.camera.pixel_of(t, rig_->tip_over_sample_m())));
+  std::vector<Vector2d> targets_world, targets_px;
+  for (const Vector2d& t : setup_.targets_m) {
+    targets_px.push_back(setup_.camera.pixel_of(t, rig_->tip_over_sample_m()));
+    targets_world.push_back(world_of_pixel(targets_px.back()));
+    region_points.push_back(targets_px.back());
+  }
   physics::PlannerOptions po;
   po.tip_radius_m = setup_.params.tip.radius_m;
   const physics::AssemblyPlan plan = physics::plan_assembly(planner, targets_world, po);
@@ -405,53 +428,40 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
   pj["clearance_m"] = plan.clearance_m;
   pj["total_push_m"] = plan.total_push_m;
   json::Array moves;
+  std::vector<PictureLeg> picture_legs;
+  int order = 0;
   for (const auto& m : plan.moves) {
     json::Value mj;
     mj["particle"] = planner_to_rig[std::size_t(m.particle)];
     mj["target"] = m.target;
     mj["length_m"] = m.length_m;
     json::Array legs;
-    for (const auto& l : m.legs) {
+    if (!m.legs.empty()) ++order;
+    for (std::size_t li = 0; li < m.legs.size(); ++li) {
+      const auto& l = m.legs[li];
       json::Value lj;
       lj["from_m"] = vec(sample_of_world(l.from_m));
       lj["to_m"] = vec(sample_of_world(l.to_m));
       lj["approach_deg"] = l.approach_angle_rad * 180 / kPi;
       legs.push_back(lj);
+      picture_legs.push_back({pixel_of_world(l.from_m), pixel_of_world(l.to_m), pixel_of_world(l.landing_point_m),
+                              li == 0 ? order : 0});
     }
     mj["legs"] = legs;
     moves.push_back(mj);
   }
   pj["moves"] = moves;
   rep["plan"] = pj;
-
+  const PictureRegion region = region_around(region_points, 56, setup_.camera.width, setup_.camera.height);
   if (pictures) {
-    render::Image img = frozen;
-    for (std::size_t k = 0; k < planner.size(); ++k) {
-      const Vector2d px = pixel_of_world(planner[k].center_m);
-      draw_circle(img, px, planner[k].radius_m / frame_.scale_m_per_px + 3, kMarkDetected, 1);
-      draw_label(img, px + Vector2d(12, -10), std::to_string(planner_to_rig[k]), kMarkDetected);
-    }
-    for (std::size_t t = 0; t < targets_world.size(); ++t) {
-      draw_x(img, pixel_of_world(targets_world[t]), 5, kMarkTarget, 2);
-      draw_label(img, pixel_of_world(targets_world[t]) + Vector2d(7, 14), "T" + std::to_string(t), kMarkTarget);
-    }
-    int order = 1;
-    for (const auto& m : plan.moves) {
-      for (const auto& l : m.legs) {
-        draw_arrow(img, pixel_of_world(l.from_m), pixel_of_world(l.to_m), kMarkPlan, 1);
-        draw_circle(img, pixel_of_world(l.landing_point_m), 2.5, kMarkPlan, 1);
-      }
-      if (!m.legs.empty())
-        draw_label(img, pixel_of_world(m.legs.front().from_m) + Vector2d(-22, 18), "#" + std::to_string(order++),
-                   kMarkPlan);
-    }
-    draw_cross(img, tip_px_, 7, kMarkTip, 1);
-    draw_label(img, tip_px_ + Vector2d(9, -6), "tip M", kMarkTip);
-    write_png(img, setup_.images_dir + "/om-plan.png");
-    impl_->pictures.push_back("om-plan.png");
+    std::vector<PictureParticle> shown;
+    for (std::size_t k = 0; k < planner.size(); ++k)
+      shown.push_back({planner_to_rig[k], pixel_of_world(planner[k].center_m), planner[k].radius_m / frame_.scale_m_per_px});
+    save(picture_plan(frozen, shown, targets_px, picture_legs, tip_px_, region), "om-plan.png");
   }
 
   // 6. T3 for every leg.
+  double trace_touch_s = -1;
   for (const auto& m : plan.moves) {
     const int rig_index = planner_to_rig[std::size_t(m.particle)];
     const double ra = ps[std::size_t(rig_index)].radius_m;
@@ -463,8 +473,7 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
       const render::Image before = frame();
       DetectOptions od = o;
       od.expected_radius_px = ra / frame_.scale_m_per_px;
-      const Vector2d expect_px = pixel_of_world(leg.from_m);
-      const Detection d = detect_particle(before, expect_px, od);
+      const Detection d = detect_particle(before, pixel_of_world(leg.from_m), od);
       const Vector2d from_w = d.found ? world_of_pixel(d.center_px) : leg.from_m;
       lr.from_world_m = from_w;
       lr.to_world_m = leg.to_m;
@@ -486,7 +495,8 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
       const double t0 = rig_->read().time_s;
       const bool picture_this = pictures && result.legs.empty() && setup_.predictive_frames > 0;
       int pictures_taken = 0;
-      double push_t0 = -1, push_len_s = leg.length_m / s.push_speed_m_per_s;
+      double push_t0 = -1;
+      const double push_len_s = leg.length_m / s.push_speed_m_per_s;
       std::string activity;
       long guard = 0;
       while (!t3.finished() && !aborted_ && guard++ < 3000000) {
@@ -496,34 +506,28 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
         a << "T3 particle " << rig_index << ": step " << t3.step() << ", " << t3.phase_name();
         if (a.str() != activity) activity = a.str();
         publish(activity.c_str(), rig_index, &predictor);
-        if (picture_this && t3.pushing()) {
-          impl_->trace_t.push_back(rig_->read().time_s - t0);
-          impl_->trace_V.push_back(rig_->read().deflection_V);
-          impl_->trace_model_V.push_back(predictor.started() ? predictor.model_zeta_z_m() / s.scale_m_per_V : 0.0);
-        }
-        if (picture_this && t3.step() == 10) {
-          if (push_t0 < 0) push_t0 = rig_->read().time_s;
-          const double frac = (rig_->read().time_s - push_t0) / push_len_s;
-          if (pictures_taken < setup_.predictive_frames &&
-              frac >= (pictures_taken + 0.5) / double(setup_.predictive_frames)) {
-            // The live OM view: what the camera sees, and the display's prediction.
-            render::Image live = frame();
-            const Vector2d shift = frame_.pixel_delta(Vector2d(ref_.x(), ref_.y()) - frozen_stage_);
-            const double rp = ra / frame_.scale_m_per_px;
-            draw_circle(live, pixel_of_world(predictor.model_position_m()) + shift, rp, kMarkPredicted, 2, true);
-            draw_cross(live, pixel_of_world(predictor.hxy_position_m()) + shift, 4, kMarkHxy, 1);
-            draw_x(live, pixel_of_world(leg.to_m) + shift, 5, kMarkTarget, 2);
-            draw_cross(live, tip_px_, 5, kMarkTip, 1);
-            std::ostringstream l;
-            l.precision(2);
-            l << std::fixed << "push " << (rig_->read().time_s - push_t0) << " s: model " << predictor.model_pushed_m() * 1e6
-              << " um, H_xy " << predictor.hxy_pushed_m() * 1e6 << " um";
-            draw_label(live, Vector2d(10, setup_.camera.height - 12), l.str(), kMarkPredicted);
-            const std::string name = "om-predictive-" + std::to_string(pictures_taken + 1) + ".png";
-            write_png(live, setup_.images_dir + "/" + name);
-            impl_->pictures.push_back(name);
-            ++pictures_taken;
-          }
+        if (!picture_this || !t3.pushing()) continue;
+        const double now = rig_->read().time_s - t0;
+        impl_->trace_t.push_back(now);
+        impl_->trace_V.push_back(rig_->read().deflection_V);
+        impl_->trace_model_V.push_back(predictor.started() ? predictor.model_zeta_z_m() / s.scale_m_per_V : 0.0);
+        if (predictor.started() && trace_touch_s < 0) trace_touch_s = now;
+        if (t3.step() != 10) continue;
+        if (push_t0 < 0) push_t0 = rig_->read().time_s;
+        const double frac = (rig_->read().time_s - push_t0) / push_len_s;
+        if (pictures_taken < setup_.predictive_frames &&
+            frac >= (pictures_taken + 0.5) / double(setup_.predictive_frames)) {
+          // The live OM view: what the camera sees, and the display's prediction.
+          const Vector2d shift = frame_.pixel_delta(Vector2d(ref_.x(), ref_.y()) - frozen_stage_);
+          std::ostringstream l;
+          l.precision(2);
+          l << std::fixed << "t = " << (rig_->read().time_s - push_t0) << " s   model " << predictor.model_pushed_m() * 1e6
+            << " um   H_xy " << predictor.hxy_pushed_m() * 1e6 << " um";
+          save(picture_predictive(frame(), pixel_of_world(predictor.model_position_m()) + shift,
+                                  pixel_of_world(predictor.hxy_position_m()) + shift, pixel_of_world(leg.to_m) + shift,
+                                  tip_px_, ra / frame_.scale_m_per_px, l.str()),
+               "om-predictive-" + std::to_string(pictures_taken + 1) + ".png");
+          ++pictures_taken;
         }
       }
       if (aborted_) throw InputError("assembly aborted");
@@ -588,6 +592,7 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
         lj["detected_m"] = vec(lr.detected_m);
         lj["detection_error_m"] = (lr.detected_m - lr.true_m).norm();
         lj["model_vs_image_m"] = (lr.predicted_model_m - lr.detected_m).norm();
+        lj["hxy_vs_image_m"] = (lr.predicted_hxy_m - lr.detected_m).norm();
       }
       lj["simulated_s"] = lr.simulated_s;
       legs.push_back(lj);
@@ -606,48 +611,20 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
   rep["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   if (pictures) {
-    // The final image with the targets, and the calibration plots.
-    render::Image img = frame();
-    for (std::size_t t = 0; t < targets_world.size(); ++t) draw_x(img, pixel_of_world(targets_world[t]), 5, kMarkTarget, 2);
+    std::vector<Vector2d> seen;
     for (const LegResult& lr : result.legs)
-      if (lr.detected) draw_circle(img, setup_.camera.pixel_of(lr.detected_m, rig_->tip_over_sample_m()), 2, kMarkDetected, 1);
-    draw_cross(img, tip_px_, 7, kMarkTip, 1);
-    write_png(img, setup_.images_dir + "/om-final.png");
-    write_png(frozen, setup_.images_dir + "/om-start.png");
-    impl_->pictures.push_back("om-final.png");
-    impl_->pictures.push_back("om-start.png");
-    PlotSeries seen{{}, {}, "detected centre", 0x1f77b4, false, true}, fit{{}, {}, "fitted frame (Eq. 7.14)", 0xd62728, false, true};
-    const physics::FrameCalibration cal = physics::calibrate_om_frame(impl_->scan_obs);
-    for (const auto& ob : impl_->scan_obs) {
-      seen.x.push_back(ob.pixel.x()), seen.y.push_back(-ob.pixel.y());
-      const Vector2d p = cal.frame.to_pixel(ob.stage_m);
-      fit.x.push_back(p.x()), fit.y.push_back(-p.y());
-    }
-    PlotSeries lines[2], fits[2];
-    const char* axis[2] = {"x", "y"};
-    for (int k = 0; k < 2; ++k) {
-      lines[k] = PlotSeries{{}, {}, std::string("line along ") + axis[k], k == 0 ? 0x1f77b4u : 0x2ca02cu, false, true};
-      fits[k] = PlotSeries{{}, {}, "fit", 0xd62728, true, false};
-      const physics::LineFit lf = physics::fit_scan_line(impl_->tilt_s[k], impl_->tilt_z[k]);
-      for (std::size_t i = 0; i < impl_->tilt_s[k].size(); ++i) {
-        lines[k].x.push_back(impl_->tilt_s[k][i] * 1e6);
-        lines[k].y.push_back((impl_->tilt_z[k][i] - lf.intercept_m) * 1e9);
-        fits[k].x.push_back(impl_->tilt_s[k][i] * 1e6);
-        fits[k].y.push_back(lf.slope * impl_->tilt_s[k][i] * 1e9);
-      }
-    }
-    write_plot_png(setup_.images_dir + "/calibration.png",
-                   {PlotPanel{"particle tracked in the controlled xy scan (Fig. 7.7)", "x_p [px]", "-y_p [px]", {seen, fit}},
-                    PlotPanel{"contact-mode lines (Fig. 7.10)", "tip travel over the sample [um]", "height [nm]",
-                              {lines[0], fits[0], lines[1], fits[1]}}},
-                   900, 280);
+      if (lr.detected) seen.push_back(setup_.camera.pixel_of(lr.detected_m, rig_->tip_over_sample_m()));
+    const double rp = settings_.park_height_m / frame_.scale_m_per_px;
+    save(picture_final(frame(), targets_px, seen, rp, tip_px_, region), "om-final.png");
+    save(crop_image(frozen, region.x0, region.y0, region.width, region.height), "om-start.png");
+    std::vector<ScanObservation> scan;
+    for (const auto& ob : impl_->scan_obs) scan.push_back({ob.stage_m, ob.pixel});
+    plot_calibration(setup_.images_dir + "/calibration.png", scan, physics::calibrate_om_frame(impl_->scan_obs).frame,
+                     impl_->tilt_s, impl_->tilt_z);
     impl_->pictures.push_back("calibration.png");
     if (!impl_->trace_t.empty()) {
-      PlotSeries meas{impl_->trace_t, impl_->trace_V, "measured deflection", 0x1f77b4};
-      PlotSeries model{impl_->trace_t, impl_->trace_model_V, "predictive model", 0xff7f0e, true};
-      write_plot_png(setup_.images_dir + "/push-deflection.png",
-                     {PlotPanel{"first push: deflection during Steps 8-10", "t [s]", "deflection [V]", {meas, model}}},
-                     900, 260);
+      plot_push_trace(setup_.images_dir + "/push-deflection.png", impl_->trace_t, impl_->trace_V, impl_->trace_model_V,
+                      trace_touch_s);
       impl_->pictures.push_back("push-deflection.png");
     }
     json::Array names;

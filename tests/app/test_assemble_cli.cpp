@@ -66,7 +66,7 @@ TEST(AssembleCli, PushesTwoParticlesIntoALineInTheRightOrder) {
                   {"x_m": 8e-6, "y_m": 25e-6, "radius_m": 1e-6}]})");
   const std::string targets = write(d / "line.json", R"({"line_m": [[18e-6, 12.5e-6], [22e-6, 12.5e-6]], "count": 2})");
   const std::string out = (d / "result.json").string();
-  const auto r = run({"assemble", sample, "--targets", targets, "--seed", "4", "-o", out});
+  const auto r = run({"assemble", sample, "--targets", targets, "--seed", "4", "--images", (d / "img").string(), "-o", out});
   ASSERT_EQ(r.status, 0) << r.err;
   const telenano::json::Value summary = telenano::json::parse(r.out);
   EXPECT_TRUE(summary.find("feasible")->as_bool());
@@ -112,5 +112,17 @@ TEST(AssembleCli, PushesTwoParticlesIntoALineInTheRightOrder) {
     }
   }
   EXPECT_LT(res.find("max_error_m")->as_number(), 150e-9);
+  // --images: the walk-through pictures are listed and written as PNG files.
+  const auto& images = res.find("images")->as_array();
+  for (const char* name : {"om-start.png", "om-detect.png", "om-plan.png", "om-predictive-1.png", "om-final.png",
+                           "calibration.png", "push-deflection.png"}) {
+    bool listed = false;
+    for (const auto& n : images) listed = listed || n.as_string() == name;
+    EXPECT_TRUE(listed) << name;
+    std::ifstream png(d / "img" / name, std::ios::binary);
+    char magic[4] = {};
+    png.read(magic, 4);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG") << name;
+  }
   fs::remove_all(d);
 }

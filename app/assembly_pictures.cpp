@@ -1,0 +1,170 @@
+#include "app/assembly_pictures.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/line_plot.hpp"
+#include "app/vision_overlay.hpp"
+#include "physics/surface_tilt.hpp"
+
+namespace telenano::app {
+
+using Eigen::Vector2d;
+
+PictureRegion region_around(const std::vector<Vector2d>& points, double pad, int w, int h) {
+  Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const Vector2d& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  if (points.empty()) return {0, 0, w, h};
+  PictureRegion r;
+  r.x0 = std::clamp(int(std::floor(lo.x() - pad)), 0, w - 1);
+  r.y0 = std::clamp(int(std::floor(lo.y() - pad)), 0, h - 1);
+  r.width = std::clamp(int(std::ceil(hi.x() + pad)) - r.x0, 1, w - r.x0);
+  r.height = std::clamp(int(std::ceil(hi.y() + pad)) - r.y0, 1, h - r.y0);
+  return r;
+}
+
+namespace {
+
+render::Image cropped(const render::Image& img, const PictureRegion& r) {
+  return crop_image(img, r.x0, r.y0, r.width, r.height);
+}
+
+}  // namespace
+
+render::Image picture_plan(const render::Image& frozen, const std::vector<PictureParticle>& detected,
+                           const std::vector<Vector2d>& targets, const std::vector<PictureLeg>& legs, const Vector2d& tip,
+                           const PictureRegion& region) {
+  render::Image img = frozen;
+  for (const auto& p : detected) {
+    draw_circle(img, p.pixel, p.radius_px + 3, kMarkDetected, 1);
+    draw_label(img, p.pixel + Vector2d(p.radius_px + 3, -p.radius_px), std::to_string(p.id), kMarkDetected);
+  }
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    draw_x(img, targets[t], 4, kMarkTarget, 2);
+    draw_label(img, targets[t] + Vector2d(6, 16), "T" + std::to_string(t), kMarkTarget);
+  }
+  for (const auto& l : legs) {
+    draw_arrow(img, l.from, l.to, kMarkPlan, 1);
+    draw_line(img, l.landing, l.from, kMarkPlan, 1);
+    draw_circle(img, l.landing, 2.5, kMarkPlan, 1);
+    if (l.order > 0) draw_label(img, l.landing + Vector2d(-14, 16), "#" + std::to_string(l.order), kMarkPlan);
+  }
+  draw_cross(img, tip, 7, kMarkTip, 1);
+  draw_label(img, tip + Vector2d(9, -6), "tip M", kMarkTip);
+  return cropped(img, region);
+}
+
+render::Image picture_predictive(const render::Image& live, const Vector2d& model, const Vector2d& hxy,
+                                 const Vector2d& target, const Vector2d& tip, double radius_px, const std::string& label) {
+  // Around the tip, 2x: 220 x 150 px of the frame.
+  const PictureRegion r = region_around({tip + Vector2d(-110, -45), tip + Vector2d(110, 105)}, 0, live.width, live.height);
+  render::Image big = enlarge(cropped(live, r), 2);
+  const Vector2d o(r.x0, r.y0);
+  auto at = [&](const Vector2d& p) { return 2.0 * (p - o); };
+  draw_circle(big, at(model), 2 * radius_px, kMarkPredicted, 2, true);
+  draw_cross(big, at(hxy), 6, kMarkHxy, 1);
+  draw_x(big, at(target), 7, kMarkTarget, 2);
+  draw_cross(big, at(tip), 8, kMarkTip, 1);
+  draw_label(big, Vector2d(8, big.height - 10), label, kMarkPredicted, 0.5);
+  // The legend.
+  draw_label(big, Vector2d(8, 18), "dashed: model particle", kMarkPredicted, 0.45);
+  draw_label(big, Vector2d(8, 36), "+ H_xy estimate (Eq. 7.13)", kMarkHxy, 0.45);
+  draw_label(big, Vector2d(8, 54), "x target", kMarkTarget, 0.45);
+  draw_label(big, Vector2d(8, 72), "+ tip", kMarkTip, 0.45);
+  return big;
+}
+
+render::Image picture_final(const render::Image& frame, const std::vector<Vector2d>& targets,
+                            const std::vector<Vector2d>& detected, double radius_px, const Vector2d& tip,
+                            const PictureRegion& region) {
+  render::Image img = frame;
+  for (const Vector2d& t : targets) draw_circle(img, t, radius_px + 5, kMarkTarget, 1);
+  for (const Vector2d& d : detected) draw_circle(img, d, 1.5, kMarkDetected, 2);
+  draw_cross(img, tip, 7, kMarkTip, 1);
+  render::Image out = cropped(img, region);
+  draw_label(out, Vector2d(6, out.height - 26), "o target", kMarkTarget, 0.45);
+  draw_label(out, Vector2d(6, out.height - 8), "* detected after the pushes", kMarkDetected, 0.45);
+  return out;
+}
+
+render::Image picture_detection(const render::Image& frame, const Vector2d& truth, const Vector2d& click,
+                                const std::vector<DetectorMark>& marks, int half, int factor) {
+  const int x0 = int(std::floor(truth.x())) - half, y0 = int(std::floor(truth.y())) - half;
+  render::Image big = enlarge(crop_image(frame, x0, y0, 2 * half, 2 * half), factor);
+  const Vector2d o(x0, y0);
+  auto at = [&](const Vector2d& p) { return double(factor) * (p - o); };
+  draw_x(big, at(click), 6, kMarkTip, 2);
+  draw_label(big, at(click) + Vector2d(8, -6), "click", kMarkTip);
+  const Rgb colours[] = {kMarkPredicted, kMarkDetected, kMarkHxy};
+  int k = 0;
+  for (const auto& m : marks) {
+    if (!m.found) continue;
+    const Rgb c = colours[k % 3];
+    draw_cross(big, at(m.centre), 10, c, 2);
+    draw_label(big, Vector2d(8, 18 + 18 * k), m.name, c, 0.5);
+    ++k;
+  }
+  draw_circle(big, at(truth), 3, kMarkTarget, 2);
+  draw_label(big, Vector2d(8, big.height - 10), "red: true centre", kMarkTarget, 0.5);
+  return big;
+}
+
+void plot_calibration(const std::string& path, const std::vector<ScanObservation>& scan, const physics::OmFrame& fit,
+                      const std::vector<double> line_s[2], const std::vector<double> line_z[2]) {
+  PlotSeries seen{{}, {}, "detected centre", 0x1f77b4, false, true};
+  PlotSeries model{{}, {}, "Eq. 7.14 fit", 0xd62728, false, false};
+  PlotSeries rx{{}, {}, "x residual", 0x1f77b4, false, true}, ry{{}, {}, "y residual", 0x2ca02c, false, true};
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    seen.x.push_back(scan[i].pixel.x()), seen.y.push_back(-scan[i].pixel.y());
+    const Vector2d p = fit.to_pixel(scan[i].stage_m);
+    model.x.push_back(p.x()), model.y.push_back(-p.y());
+    rx.x.push_back(double(i)), rx.y.push_back(scan[i].pixel.x() - p.x());
+    ry.x.push_back(double(i)), ry.y.push_back(scan[i].pixel.y() - p.y());
+  }
+  std::vector<PlotSeries> lines;
+  const char* axis[2] = {"x", "y"};
+  for (int k = 0; k < 2; ++k) {
+    if (line_s[k].size() < 3) continue;
+    const physics::LineFit lf = physics::fit_scan_line(line_s[k], line_z[k]);
+    PlotSeries pts{{}, {}, std::string("line along ") + axis[k], k == 0 ? 0x1f77b4u : 0x2ca02cu, false, true};
+    PlotSeries f{{}, {}, std::string("fit ") + axis[k], k == 0 ? 0xd62728u : 0x9467bdu, true, false};
+    for (std::size_t i = 0; i < line_s[k].size(); ++i) {
+      pts.x.push_back(line_s[k][i] * 1e6), pts.y.push_back((line_z[k][i] - lf.intercept_m) * 1e9);
+      f.x.push_back(line_s[k][i] * 1e6), f.y.push_back(lf.slope * line_s[k][i] * 1e9);
+    }
+    lines.push_back(pts);
+    lines.push_back(f);
+  }
+  write_plot_png(path,
+                 {PlotPanel{"tracked particle, 5x5 scan (Fig. 7.7)", "x_p [px]", "-y_p [px]", {model, seen}},
+                  PlotPanel{"residuals of the Eq. 7.14 fit", "scan point", "[px]", {rx, ry}},
+                  PlotPanel{"contact-mode lines (Fig. 7.10)", "tip travel over the sample [um]", "height [nm]", lines}},
+                 900, 250);
+}
+
+void plot_push_trace(const std::string& path, const std::vector<double>& t, const std::vector<double>& v,
+                     const std::vector<double>& model, double touch_s) {
+  PlotSeries mean_meas{{}, {}, "measured (20 ms means)", 0x1f77b4}, mean_model{{}, {}, "predictive model", 0xff7f0e, true};
+  PlotSeries raw_meas{{}, {}, "measured", 0x1f77b4}, raw_model{{}, {}, "predictive model", 0xff7f0e, true};
+  const double bin = 0.02;
+  double s1 = 0, s2 = 0, t0 = t.empty() ? 0 : t.front();
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    s1 += v[i], s2 += model[i], ++n;
+    if (t[i] - t0 >= bin || i + 1 == t.size()) {
+      mean_meas.x.push_back(t0 + 0.5 * bin), mean_meas.y.push_back(s1 / n);
+      mean_model.x.push_back(t0 + 0.5 * bin), mean_model.y.push_back(s2 / n);
+      s1 = s2 = 0, n = 0, t0 = t[i];
+    }
+    if (t[i] >= touch_s - 0.05 && t[i] <= touch_s + 0.4) {
+      raw_meas.x.push_back(t[i]), raw_meas.y.push_back(v[i]);
+      raw_model.x.push_back(t[i]), raw_model.y.push_back(model[i]);
+    }
+  }
+  write_plot_png(path,
+                 {PlotPanel{"deflection during a push (Steps 8-10)", "t [s]", "[V]", {mean_meas, mean_model}},
+                  PlotPanel{"the first 0.4 s after the touch, every 1 ms sample", "t [s]", "[V]", {raw_meas, raw_model}}},
+                 900, 240);
+}
+
+}  // namespace telenano::app
