@@ -35,9 +35,21 @@ render::Image picture_plan(const render::Image& frozen, const std::vector<Pictur
                            const std::vector<Vector2d>& targets, const std::vector<PictureLeg>& legs, const Vector2d& tip,
                            const PictureRegion& region) {
   render::Image img = frozen;
+  // Labels beside the marks, clear of the push through them: a particle's
+  // number across its first push, the push number beyond the landing point.
+  auto label_at = [&](const Vector2d& centre, const std::string& text, Rgb colour) {
+    draw_label(img, centre + Vector2d(-4.5 * double(text.size()), 5), text, colour);
+  };
   for (const auto& p : detected) {
     draw_circle(img, p.pixel, p.radius_px + 3, kMarkDetected, 1);
-    draw_label(img, p.pixel + Vector2d(p.radius_px + 3, -p.radius_px), std::to_string(p.id), kMarkDetected);
+    Vector2d side(0.7, -0.7);
+    for (const auto& l : legs)
+      if (l.order > 0 && (l.from - p.pixel).norm() < p.radius_px + 1 && (l.to - l.from).norm() > 1) {
+        const Vector2d d = (l.to - l.from).normalized();
+        side = Vector2d(-d.y(), d.x());
+        if (side.y() > 0) side = -side;
+      }
+    label_at(p.pixel + (p.radius_px + 10) * side, std::to_string(p.id), kMarkDetected);
   }
   for (std::size_t t = 0; t < targets.size(); ++t) {
     draw_x(img, targets[t], 4, kMarkTarget, 2);
@@ -47,7 +59,8 @@ render::Image picture_plan(const render::Image& frozen, const std::vector<Pictur
     draw_arrow(img, l.from, l.to, kMarkPlan, 1);
     draw_line(img, l.landing, l.from, kMarkPlan, 1);
     draw_circle(img, l.landing, 2.5, kMarkPlan, 1);
-    if (l.order > 0) draw_label(img, l.landing + Vector2d(-14, 16), "#" + std::to_string(l.order), kMarkPlan);
+    if (l.order > 0 && (l.landing - l.from).norm() > 1)
+      label_at(l.landing + 13 * (l.landing - l.from).normalized(), "#" + std::to_string(l.order), kMarkPlan);
   }
   draw_cross(img, tip, 7, kMarkTip, 1);
   draw_label(img, tip + Vector2d(9, -6), "tip M", kMarkTip);
