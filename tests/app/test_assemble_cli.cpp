@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cli_capture.hpp"
 #include "physics/json.hpp"
+#include "tests/common/cli_run.hpp"
 
 namespace fs = std::filesystem;
 using telenano::test_cli::run;

@@ -1,15 +1,14 @@
 // `telenano info` and `telenano convert` through the built binary: the JSON
 // contract, exit codes, and one-line errors for bad files.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
-#include <fstream>
+#include <algorithm>
 #include <random>
-#include <sstream>
+#include <string>
 
 #include "physics/io/gwy.hpp"
 #include "physics/json.hpp"
+#include "tests/common/cli_run.hpp"
 #include "tests/io/io_test_util.hpp"
 
 using namespace telenano;
@@ -17,35 +16,7 @@ using telenano::test_util::make_map;
 
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-CliRun telenano_cli(const test_util::ScratchDir& dir, const std::vector<std::string>& args) {
-  std::string cmd = quote(TELENANO_BINARY);
-  for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " >" + quote(dir.file("stdout")) + " 2>" + quote(dir.file("stderr"));
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = slurp(dir.file("stdout"));
-  r.err = slurp(dir.file("stderr"));
-  return r;
-}
+using test_cli::slurp;
 
 std::size_t lines(const std::string& s) { return std::size_t(std::count(s.begin(), s.end(), '\n')); }
 
@@ -57,8 +28,8 @@ TEST(CliFiles, InfoPrintsTheContractedJson) {
   file.channels = {make_map(8, 6, 1), make_map(8, 6, 2)};
   file.channels[1].z_unit = "V";
   io::write_gwy(file, dir.file("two.gwy"));
-  const CliRun r = telenano_cli(dir, {"info", dir.file("two.gwy")});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const test_cli::Result r = test_cli::run({"info", dir.file("two.gwy")});
+  ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const json::Value v = json::parse(r.out);
   std::vector<std::string> keys;
@@ -80,9 +51,8 @@ TEST(CliFiles, InfoPrintsTheContractedJson) {
 
 TEST(CliFiles, ChipGwyAndChipGsfGiveTheSameInfo) {
   TELENANO_REQUIRE_SAMPLES();
-  test_util::ScratchDir dir;
-  const auto a = json::parse(telenano_cli(dir, {"info", test_util::samples_dir() + "/chip.gwy"}).out);
-  const auto b = json::parse(telenano_cli(dir, {"info", test_util::samples_dir() + "/chip.gsf"}).out);
+  const auto a = json::parse(test_cli::run({"info", test_util::samples_dir() + "/chip.gwy"}).out);
+  const auto b = json::parse(test_cli::run({"info", test_util::samples_dir() + "/chip.gsf"}).out);
   const auto& ca = a.find("channels")->as_array().at(0);
   const auto& cb = b.find("channels")->as_array().at(0);
   for (const char* key : {"xres", "yres", "xreal_m", "yreal_m", "xoff_m", "yoff_m", "z_min", "z_max", "z_mean",
@@ -95,18 +65,18 @@ TEST(CliFiles, ChipGwyAndChipGsfGiveTheSameInfo) {
 TEST(CliFiles, ConvertWritesEveryFormatAndInfoReadsItBack) {
   test_util::ScratchDir dir;
   io::write_gwy(make_map(10, 4), dir.file("in.gwy"));
-  const auto ref = json::parse(telenano_cli(dir, {"info", dir.file("in.gwy")}).out).find("channels")->as_array()[0];
+  const auto ref = json::parse(test_cli::run({"info", dir.file("in.gwy")}).out).find("channels")->as_array()[0];
   for (const char* ext : {".gwy", ".gsf", ".txt", ".png", ".tif", ".tiff", ".csv"}) {
     const std::string out = dir.file(std::string("out") + ext);
-    const CliRun c = telenano_cli(dir, {"convert", dir.file("in.gwy"), out});
-    ASSERT_EQ(c.exit_code, 0) << ext << ": " << c.err;
+    const test_cli::Result c = test_cli::run({"convert", dir.file("in.gwy"), out});
+    ASSERT_EQ(c.status, 0) << ext << ": " << c.err;
     EXPECT_EQ(json::parse(c.out).find("output")->as_string(), out);
     if (std::string(ext) == ".csv") {
       EXPECT_EQ(slurp(out).substr(0, 20), "col,row,x_m,y_m,z_m\n");
       continue;
     }
-    const CliRun i = telenano_cli(dir, {"info", out});
-    ASSERT_EQ(i.exit_code, 0) << ext << ": " << i.err;
+    const test_cli::Result i = test_cli::run({"info", out});
+    ASSERT_EQ(i.status, 0) << ext << ": " << i.err;
     const auto got = json::parse(i.out).find("channels")->as_array()[0];
     for (const char* key : {"xres", "yres", "xreal_m", "yreal_m", "xoff_m", "yoff_m"})
       EXPECT_DOUBLE_EQ(got.find(key)->as_number(), ref.find(key)->as_number()) << ext << " " << key;
@@ -123,19 +93,19 @@ TEST(CliFiles, ConvertLevelsAndPicksChannels) {
   for (int r = 0; r < 16; ++r)
     for (int c = 0; c < 16; ++c) file.channels[1].at(c, r) += 1e-8 * c + 3e-9 * r + 5e-8;  // a tilted plane
   io::write_gwy(file, dir.file("in.gwy"));
-  const CliRun c = telenano_cli(dir, {"convert", dir.file("in.gwy"), dir.file("lev.gsf"), "--channel", "1", "--level",
+  const test_cli::Result c = test_cli::run({"convert", dir.file("in.gwy"), dir.file("lev.gsf"), "--channel", "1", "--level",
                                    "plane"});
-  ASSERT_EQ(c.exit_code, 0) << c.err;
-  const auto lev = json::parse(telenano_cli(dir, {"info", dir.file("lev.gsf")}).out).find("channels")->as_array()[0];
+  ASSERT_EQ(c.status, 0) << c.err;
+  const auto lev = json::parse(test_cli::run({"info", dir.file("lev.gsf")}).out).find("channels")->as_array()[0];
   EXPECT_NEAR(lev.find("z_mean")->as_number(), 0.0, 1e-15);  // the plane fit removes the mean too
   EXPECT_LT(lev.find("z_max")->as_number(), 1e-8);           // and the 1.5e-7 tilt
   // Without --channel a single-channel format gets channel 0, with a note.
-  const CliRun d = telenano_cli(dir, {"convert", dir.file("in.gwy"), dir.file("first.txt")});
-  EXPECT_EQ(d.exit_code, 0);
+  const test_cli::Result d = test_cli::run({"convert", dir.file("in.gwy"), dir.file("first.txt")});
+  EXPECT_EQ(d.status, 0);
   EXPECT_NE(d.err.find("has 2 channels; writing channel 0"), std::string::npos) << d.err;
   // .gwy keeps both.
-  telenano_cli(dir, {"convert", dir.file("in.gwy"), dir.file("both.gwy"), "--level", "rows"});
-  EXPECT_EQ(json::parse(telenano_cli(dir, {"info", dir.file("both.gwy")}).out).find("channels")->as_array().size(), 2u);
+  test_cli::run({"convert", dir.file("in.gwy"), dir.file("both.gwy"), "--level", "rows"});
+  EXPECT_EQ(json::parse(test_cli::run({"info", dir.file("both.gwy")}).out).find("channels")->as_array().size(), 2u);
 }
 
 TEST(CliFiles, UsageErrorsExitTwoWithOneLine) {
@@ -147,20 +117,20 @@ TEST(CliFiles, UsageErrorsExitTwoWithOneLine) {
            {"convert", dir.file("in.gwy"), dir.file("out.gwy"), "--level", "sphere"},
            {"info"},
            {"info", dir.file("missing.gwy")}}) {
-    const CliRun r = telenano_cli(dir, args);
-    EXPECT_EQ(r.exit_code, 2) << args[0] << " " << r.err;
+    const test_cli::Result r = test_cli::run(args);
+    EXPECT_EQ(r.status, 2) << args[0] << " " << r.err;
     EXPECT_EQ(lines(r.err), 1u) << r.err;
     EXPECT_EQ(r.out, "");
   }
-  EXPECT_EQ(telenano_cli(dir, {"info", "--help"}).exit_code, 0);
-  EXPECT_EQ(telenano_cli(dir, {"convert", "--help"}).exit_code, 0);
+  EXPECT_EQ(test_cli::run({"info", "--help"}).status, 0);
+  EXPECT_EQ(test_cli::run({"convert", "--help"}).status, 0);
 }
 
 TEST(CliFiles, CorruptFilesGiveOneLineWithFileOffsetAndReason) {
   test_util::ScratchDir dir;
   io::write_gwy(make_map(6, 5), dir.file("good.gwy"));
   for (const char* ext : {".gwy", ".gsf", ".txt", ".png", ".tif"})
-    telenano_cli(dir, {"convert", dir.file("good.gwy"), dir.file(std::string("good") + ext)});
+    test_cli::run({"convert", dir.file("good.gwy"), dir.file(std::string("good") + ext)});
   // Truncated copies: each must exit 2 with a single line naming the file.
   for (const char* ext : {".gwy", ".gsf", ".png", ".tif"}) {
     auto bytes = test_util::read_bytes(dir.file(std::string("good") + ext));
@@ -169,8 +139,8 @@ TEST(CliFiles, CorruptFilesGiveOneLineWithFileOffsetAndReason) {
     test_util::write_bytes(bad, bytes);
     if (std::string(ext) == ".png" || std::string(ext) == ".tif")
       std::filesystem::copy_file(dir.file(std::string("good") + ext + ".json"), bad + ".json");
-    const CliRun r = telenano_cli(dir, {"info", bad});
-    EXPECT_EQ(r.exit_code, 2) << ext << ": " << r.err;
+    const test_cli::Result r = test_cli::run({"info", bad});
+    EXPECT_EQ(r.status, 2) << ext << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1u) << ext << ": " << r.err;
     EXPECT_EQ(r.err.rfind("telenano info: " + bad + ": ", 0), 0u) << r.err;
     if (std::string(ext) == ".gwy" || std::string(ext) == ".gsf") {
@@ -186,9 +156,9 @@ TEST(CliFiles, CorruptFilesGiveOneLineWithFileOffsetAndReason) {
       for (int n = 0; n < 3; ++n) mutant[rng() % mutant.size()] = std::uint8_t(rng());
       const std::string bad = dir.file(std::string("mut") + ext);
       test_util::write_bytes(bad, mutant);
-      const CliRun r = telenano_cli(dir, {"info", bad});
-      EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2) << ext << " exit " << r.exit_code << ": " << r.err;
-      if (r.exit_code == 2) {
+      const test_cli::Result r = test_cli::run({"info", bad});
+      EXPECT_TRUE(r.status == 0 || r.status == 2) << ext << " exit " << r.status << ": " << r.err;
+      if (r.status == 2) {
         EXPECT_EQ(lines(r.err), 1u) << r.err;
       }
     }

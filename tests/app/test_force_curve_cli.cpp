@@ -2,60 +2,28 @@
 // the CSV columns and JSON keys of the contract, command-line overrides, and
 // bad input (exit 2 with one line on stderr).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "physics/json.hpp"
+#include "tests/common/cli_run.hpp"
 
 using namespace telenano;
-namespace fs = std::filesystem;
 
 namespace {
 
-struct CliResult {
-  int code = -1;
-  std::string out, err;
-};
+using test_cli::Result;
 
-class ForceCurveCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("telenano_force_curve_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  static std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
-  CliResult run(const std::string& args) {
-    const std::string cmd = "cd '" + dir_.string() + "' && '" TELENANO_BINARY "' " + args +
-                            " >stdout.txt 2>stderr.txt";
-    const int status = std::system(cmd.c_str());
-    CliResult r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir_ / "stdout.txt");
-    r.err = slurp(dir_ / "stderr.txt");
-    return r;
-  }
-  fs::path dir_;
-};
+class ForceCurveCli : public test_cli::FolderTest {};
 
 }  // namespace
 
 TEST_F(ForceCurveCli, WritesTheContractCsvAndJson) {
-  const CliResult r = run("force-curve --preset thesis-si-si --model jkr -o curve.csv");
-  ASSERT_EQ(r.code, 0) << r.err;
+  const Result r = run("force-curve --preset thesis-si-si --model jkr -o curve.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
   const json::Value v = json::parse(r.out);
   for (const char* key : {"jump_in_z_m", "pulloff_N", "contact_slope_N_per_m", "hysteresis_J"})
     ASSERT_NE(v.find(key), nullptr) << key;
@@ -81,10 +49,10 @@ TEST_F(ForceCurveCli, WritesTheContractCsvAndJson) {
 }
 
 TEST_F(ForceCurveCli, CommandLineValuesOverrideThePreset) {
-  const CliResult a = run("force-curve --preset thesis-table-6.2 --model dmt --max-load-N 20e-9 -o a.csv");
-  const CliResult b = run("force-curve --preset thesis-table-6.2 --model dmt --max-load-N 20e-9 --set cantilever_stiffness_N_per_m=10 -o b.csv");
-  ASSERT_EQ(a.code, 0) << a.err;
-  ASSERT_EQ(b.code, 0) << b.err;
+  const Result a = run("force-curve --preset thesis-table-6.2 --model dmt --max-load-N 20e-9 -o a.csv");
+  const Result b = run("force-curve --preset thesis-table-6.2 --model dmt --max-load-N 20e-9 --set cantilever_stiffness_N_per_m=10 -o b.csv");
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
   const json::Value va = json::parse(a.out), vb = json::parse(b.out);
   EXPECT_NEAR(va.find("max_load_N")->as_number(), 20e-9, 0.5e-9);
   // A softer cantilever jumps in from further out and unloads less steeply.
@@ -93,10 +61,10 @@ TEST_F(ForceCurveCli, CommandLineValuesOverrideThePreset) {
 }
 
 TEST_F(ForceCurveCli, DynamicModeAgreesWithQuasiStatic) {
-  const CliResult q = run("force-curve --preset thesis-table-6.2 --model md --max-load-N 20e-9 -o q.csv");
-  const CliResult d = run("force-curve --preset thesis-table-6.2 --model md --max-load-N 20e-9 --mode dynamic -o d.csv");
-  ASSERT_EQ(q.code, 0) << q.err;
-  ASSERT_EQ(d.code, 0) << d.err;
+  const Result q = run("force-curve --preset thesis-table-6.2 --model md --max-load-N 20e-9 -o q.csv");
+  const Result d = run("force-curve --preset thesis-table-6.2 --model md --max-load-N 20e-9 --mode dynamic -o d.csv");
+  ASSERT_EQ(q.status, 0) << q.err;
+  ASSERT_EQ(d.status, 0) << d.err;
   const json::Value vq = json::parse(q.out), vd = json::parse(d.out);
   EXPECT_EQ(vd.find("mode")->as_string(), "dynamic");
   const double pq = vq.find("pulloff_N")->as_number(), pd = vd.find("pulloff_N")->as_number();
@@ -110,18 +78,18 @@ TEST_F(ForceCurveCli, BadInputExitsTwoWithOneLine) {
                            "force-curve --preset thesis-si-si --model md --mode fast -o c.csv",
                            "force-curve --preset thesis-si-si --model md -o /no/such/dir/c.csv",
                            "stage-step --preset thesis-6.7.1 --axis w -o s.csv", "stage-step --preset thesis-6.7.1"}) {
-    const CliResult r = run(args);
-    EXPECT_EQ(r.code, 2) << args;
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 2) << args;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
   }
-  EXPECT_EQ(run("force-curve --help").code, 0);
-  EXPECT_EQ(run("stage-step --help").code, 0);
+  EXPECT_EQ(run("force-curve --help").status, 0);
+  EXPECT_EQ(run("stage-step --help").status, 0);
 }
 
 TEST_F(ForceCurveCli, StageStepSettlesNearTheThesisTime) {
   // Fig. 3.17: a 0.5 um x step settles in about 25 ms (noise on).
-  const CliResult r = run("stage-step --preset thesis-6.7.1 --axis x -o step.csv");
-  ASSERT_EQ(r.code, 0) << r.err;
+  const Result r = run("stage-step --preset thesis-6.7.1 --axis x -o step.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
   const json::Value v = json::parse(r.out);
   EXPECT_NEAR(v.find("settling_time_s")->as_number(), 25e-3, 0.15 * 25e-3);
   EXPECT_NEAR(v.find("measured_pp_m")->as_number(), 20e-9, 10e-9 + 1e-12);

@@ -2,34 +2,24 @@
 // CSV columns and JSON keys of the contract, values that follow from the
 // preset, overrides, and refusals (exit 2, one line on stderr).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "physics/json.hpp"
+#include "tests/common/cli_run.hpp"
 
 using namespace telenano;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliResult {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_cli::Result;
 
 std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
   std::vector<std::vector<std::string>> rows;
@@ -45,36 +35,13 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
   return rows;
 }
 
-class ForcesContactCli : public ::testing::Test {
+class ForcesContactCli : public test_cli::FolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("telenano_forces_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  CliResult run(const std::string& args) {
-    const std::string cmd = "cd '" + dir_.string() + "' && '" TELENANO_BINARY "' " + args + " >stdout.txt 2>stderr.txt";
-    const int status = std::system(cmd.c_str());
-    CliResult r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir_ / "stdout.txt");
-    r.err = slurp(dir_ / "stderr.txt");
-    return r;
-  }
-  void expect_refused(const std::string& args, const std::string& needle) {
-    const CliResult r = run(args);
-    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << args << ": '" << r.err << "' lacks '" << needle << "'";
-    EXPECT_TRUE(r.out.empty()) << args;
-  }
   json::Value run_json(const std::string& args) {
-    const CliResult r = run(args);
-    EXPECT_EQ(r.code, 0) << args << "\n" << r.err;
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 0) << args << "\n" << r.err;
     return json::parse(r.out, args);
   }
-  fs::path dir_;
 };
 
 constexpr double pi = std::numbers::pi;
@@ -82,8 +49,8 @@ constexpr double pi = std::numbers::pi;
 }  // namespace
 
 TEST_F(ForcesContactCli, ForcesCsvColumnsAndHysteresis) {
-  const CliResult a = run("forces --preset thesis-6.3.4 --h-m 5e-9,11e-9,200e-9");
-  ASSERT_EQ(a.code, 0) << a.err;
+  const Result a = run("forces --preset thesis-6.3.4 --h-m 5e-9,11e-9,200e-9");
+  ASSERT_EQ(a.status, 0) << a.err;
   const auto rows = csv_rows(a.out);
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(a.out.substr(0, a.out.find('\n')), "h_m,F_vdw_N,F_cap_N,F_el_N,F_total_N");
@@ -113,7 +80,7 @@ TEST_F(ForcesContactCli, ForcesOverridesAndRefusals) {
   fs::path bad = dir_ / "bad.json";
   std::ofstream(bad) << R"({"source": "t", "values": {"tip_radius_m": 1}})";
   expect_refused("forces --params bad.json", "bad.json");
-  EXPECT_EQ(run("forces --help").code, 0);
+  EXPECT_EQ(run("forces --help").status, 0);
 }
 
 TEST_F(ForcesContactCli, ContactJsonHasExactlyTheContractKeys) {
@@ -153,8 +120,8 @@ TEST_F(ForcesContactCli, ContactNamedOptionsWithAndWithoutPreset) {
 }
 
 TEST_F(ForcesContactCli, ContactTableIsTheCurve) {
-  const CliResult r = run("contact --preset thesis-si-si --model jkr --table --points 11");
-  ASSERT_EQ(r.code, 0) << r.err;
+  const Result r = run("contact --preset thesis-si-si --model jkr --table --points 11");
+  ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = csv_rows(r.out);
   ASSERT_EQ(rows.size(), 12u);
   EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "a_m,P_N,delta_m");

@@ -13,8 +13,8 @@
 #include <sstream>
 
 #include "app/png_file.hpp"
-#include "cli_capture.hpp"
 #include "physics/json.hpp"
+#include "tests/common/cli_run.hpp"
 
 using namespace telenano;
 namespace fs = std::filesystem;

@@ -2,66 +2,31 @@
 // options, JSON keys and CSV columns of the contract (issue 7), validation
 // (exit 2, one line on stderr) and the round trip push -> tribology.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "physics/json.hpp"
+#include "tests/common/cli_run.hpp"
 
 using namespace telenano;
-namespace fs = std::filesystem;
 
 namespace {
 
-struct CliResult {
-  int code = -1;
-  std::string out, err;
-};
+using test_cli::Result;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-class PushCli : public ::testing::Test {
+class PushCli : public test_cli::FolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("telenano_push_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  CliResult run(const std::string& args) {
-    const std::string cmd = "cd '" + dir_.string() + "' && '" TELENANO_BINARY "' " + args + " >stdout.txt 2>stderr.txt";
-    const int status = std::system(cmd.c_str());
-    CliResult r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir_ / "stdout.txt");
-    r.err = slurp(dir_ / "stderr.txt");
-    return r;
-  }
-  void expect_refused(const std::string& args, const std::string& needle) {
-    const CliResult r = run(args);
-    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << args << ": '" << r.err << "' lacks '" << needle << "'";
-    EXPECT_TRUE(r.out.empty()) << args;
-  }
   std::vector<std::string> lines(const std::string& file) {
     std::vector<std::string> out;
-    std::stringstream ss(slurp(dir_ / file));
+    std::stringstream ss(test_cli::slurp(dir_ / file));
     std::string l;
     while (std::getline(ss, l)) out.push_back(l);
     return out;
   }
-  fs::path dir_;
 };
 
 const char* kSliding =
@@ -71,8 +36,8 @@ const char* kSliding =
 }  // namespace
 
 TEST_F(PushCli, PushWritesHistoriesAndTheContractSummary) {
-  const CliResult r = run("push --preset thesis-7.5.4 --distance-m 1e-6 --speed-m-per-s 1e-6 --rows 500 -o push.csv");
-  ASSERT_EQ(r.code, 0) << r.err;
+  const Result r = run("push --preset thesis-7.5.4 --distance-m 1e-6 --speed-m-per-s 1e-6 --rows 500 -o push.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
   const json::Value j = json::parse(r.out);
   for (const char* key : {"shear_point_m", "zeta_z_peak_m", "behaviour", "mu_s_estimate", "contact_radius_m",
                           "final_particle_xy_m", "conditions"})
@@ -99,13 +64,13 @@ TEST_F(PushCli, PushWritesHistoriesAndTheContractSummary) {
 }
 
 TEST_F(PushCli, SlidingPushAndItsTribologyRoundTrip) {
-  const CliResult r = run(std::string("push --preset thesis-7.5.4 ") + kSliding + " --distance-m 1e-6 --rows 2000 -o push.csv");
-  ASSERT_EQ(r.code, 0) << r.err;
+  const Result r = run(std::string("push --preset thesis-7.5.4 ") + kSliding + " --distance-m 1e-6 --rows 2000 -o push.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
   const json::Value j = json::parse(r.out);
   EXPECT_EQ(j.find("behaviour")->as_string(), "sliding");
   EXPECT_NEAR(j.find("mu_s_estimate")->as_number(), 0.1, 0.005);
-  const CliResult t = run(std::string("tribology push.csv --preset thesis-7.5.4 ") + kSliding);
-  ASSERT_EQ(t.code, 0) << t.err;
+  const Result t = run(std::string("tribology push.csv --preset thesis-7.5.4 ") + kSliding);
+  ASSERT_EQ(t.status, 0) << t.err;
   const json::Value k = json::parse(t.out);
   for (const char* key : {"peaks", "mu_s_estimate", "shear_force_N", "contact_radius_m", "behaviour"})
     EXPECT_NE(k.find(key), nullptr) << key;
@@ -118,8 +83,8 @@ TEST_F(PushCli, SlidingPushAndItsTribologyRoundTrip) {
 }
 
 TEST_F(PushCli, SweepWritesOneRowPerValue) {
-  const CliResult r = run("push --preset thesis-7.5.4 --distance-m 2e-7 --sweep cantilever_tilt_deg=5:25:3 -o sweep.csv");
-  ASSERT_EQ(r.code, 0) << r.err;
+  const Result r = run("push --preset thesis-7.5.4 --distance-m 2e-7 --sweep cantilever_tilt_deg=5:25:3 -o sweep.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
   const auto csv = lines("sweep.csv");
   ASSERT_EQ(csv.size(), 4u);
   EXPECT_EQ(csv[0], "cantilever_tilt_deg,particle_y_m,zeta_z_m,zeta_y_m,zeta_z_peak_m,shear_point_m,pushed_m,behaviour,faults");
@@ -142,6 +107,6 @@ TEST_F(PushCli, BadInputIsRefusedWithOneLine) {
     std::ofstream(dir_ / "text.csv") << "t_s,zeta_z_m\n0,1\n1,x\n2,3\n";
     expect_refused("tribology text.csv", "row 3");
   }
-  EXPECT_EQ(run("push --help").code, 0);
-  EXPECT_EQ(run("tribology --help").code, 0);
+  EXPECT_EQ(run("push --help").status, 0);
+  EXPECT_EQ(run("tribology --help").status, 0);
 }

@@ -17,7 +17,7 @@
 #include "haptics/teleop_session.hpp"
 #include "physics/error.hpp"
 #include "physics/params.hpp"
-#include "cli_capture.hpp"
+#include "tests/common/cli_run.hpp"
 
 using namespace telenano;
 using haptics::TeleopRecord;

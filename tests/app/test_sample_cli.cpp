@@ -4,69 +4,27 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <string>
 
 #include "physics/io/native.hpp"
 #include "physics/json.hpp"
+#include "tests/common/cli_run.hpp"
 
 using namespace telenano;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliResult {
-  int code = -1;
-  std::string out, err;
-};
+using test_cli::Result;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-class SampleCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("telenano_sample_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // Runs `telenano ARGS` in the test's folder (arguments are passed to sh as written).
-  CliResult run(const std::string& args) {
-    const std::string cmd = "cd '" + dir_.string() + "' && '" TELENANO_BINARY "' " + args + " >stdout.txt 2>stderr.txt";
-    const int status = std::system(cmd.c_str());
-    CliResult r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir_ / "stdout.txt");
-    r.err = slurp(dir_ / "stderr.txt");
-    return r;
-  }
-  // Expects exit 2 with exactly one line on stderr that contains `needle`.
-  void expect_refused(const std::string& args, const std::string& needle) {
-    const CliResult r = run(args);
-    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << args << ": '" << r.err << "' lacks '" << needle << "'";
-    EXPECT_TRUE(r.out.empty()) << args;
-  }
-  fs::path dir_;
-};
+class SampleCli : public test_cli::FolderTest {};
 
 }  // namespace
 
 TEST_F(SampleCli, WritesTheScanAndPrintsTheSummary) {
-  const CliResult r = run("sample particles -o p.gwy --pixels 64,48 --size-m 5e-6,4e-6 --count 4 --radius-m 0.4e-6 --seed 3");
-  ASSERT_EQ(r.code, 0) << r.err;
+  const Result r = run("sample particles -o p.gwy --pixels 64,48 --size-m 5e-6,4e-6 --count 4 --radius-m 0.4e-6 --seed 3");
+  ASSERT_EQ(r.status, 0) << r.err;
   const json::Value j = json::parse(r.out);
   EXPECT_EQ(j.find("output")->as_string(), "p.gwy");
   EXPECT_EQ(j.find("format")->as_string(), "gwy");
@@ -95,22 +53,22 @@ TEST_F(SampleCli, WritesTheScanAndPrintsTheSummary) {
 
 TEST_F(SampleCli, EveryKindAndFormat) {
   for (const char* kind : {"flat", "particles", "grating", "digit", "digit:3", "qdots", "mica"}) {
-    const CliResult r = run(std::string("sample ") + kind + " -o k.gsf --pixels 32");
-    ASSERT_EQ(r.code, 0) << kind << ": " << r.err;
+    const Result r = run(std::string("sample ") + kind + " -o k.gsf --pixels 32");
+    ASSERT_EQ(r.status, 0) << kind << ": " << r.err;
     EXPECT_EQ(io::read_native((dir_ / "k.gsf").string()).channels.at(0).xres, 32) << kind;
   }
   EXPECT_EQ(json::parse(run("sample digit:3 -o d.txt --pixels 32").out).find("digit")->as_number(), 3);
-  const CliResult csv = run("sample grating -o g.csv --pixels 8 --mode true");
-  ASSERT_EQ(csv.code, 0) << csv.err;
-  EXPECT_EQ(slurp(dir_ / "g.csv").substr(0, 20), "col,row,x_m,y_m,z_m\n");
+  const Result csv = run("sample grating -o g.csv --pixels 8 --mode true");
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  EXPECT_EQ(test_cli::slurp(dir_ / "g.csv").substr(0, 20), "col,row,x_m,y_m,z_m\n");
   EXPECT_EQ(json::parse(csv.out).find("tip"), nullptr);  // no tip in mode true
 }
 
 TEST_F(SampleCli, ExplicitParticlesAndTipOptions) {
-  const CliResult r = run(
+  const Result r = run(
       "sample particles -o p.gsf --pixels 64 --size-m 4e-6 --particles-m '1e-6,1e-6,0.5e-6;3e-6,2.5e-6,0.25e-6' "
       "--mode tapping --tip-radius-m 20e-9 --tip-half-angle-deg 15 --noise-m 1e-10 --tilt-deg 1,-0.5");
-  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
   const json::Value j = json::parse(r.out);
   const auto& ps = j.find("particles")->as_array();
   ASSERT_EQ(ps.size(), 2u);
@@ -128,14 +86,14 @@ TEST_F(SampleCli, DriftAndLineOffsetOptionsReachTheScan) {
   // Flat sample: vertical drift of 6 nm over the frame is linear in the scan
   // time fraction, so the last row sits (yres-1)/yres of 6 nm above the first
   // (1e-12 m slack for float rounding in the .gsf file).
-  const CliResult d = run("sample flat -o d.gsf --pixels 32 --drift-m 0,0,6e-9");
-  ASSERT_EQ(d.code, 0) << d.err;
+  const Result d = run("sample flat -o d.gsf --pixels 32 --drift-m 0,0,6e-9");
+  ASSERT_EQ(d.status, 0) << d.err;
   EXPECT_EQ(json::parse(d.out).find("drift_m")->as_array()[2].as_number(), 6e-9);
   const auto drift = io::read_native((dir_ / "d.gsf").string()).channels.at(0);
   EXPECT_NEAR(drift.at(0, 31) - drift.at(0, 0), 6e-9 * 31.0 / 32.0, 1e-12);
   // Line offsets: every row shifted as a whole; rows differ, pixels in a row don't.
-  const CliResult l = run("sample flat -o l.gsf --pixels 64 --line-offset-m 2e-9");
-  ASSERT_EQ(l.code, 0) << l.err;
+  const Result l = run("sample flat -o l.gsf --pixels 64 --line-offset-m 2e-9");
+  ASSERT_EQ(l.status, 0) << l.err;
   const auto lines = io::read_native((dir_ / "l.gsf").string()).channels.at(0);
   double sum = 0, sum2 = 0;
   for (int r = 0; r < lines.yres; ++r) {
@@ -185,23 +143,23 @@ TEST_F(SampleCli, BadValuesAreRefusedWithOneLine) {
 }
 
 TEST_F(SampleCli, HelpListsTheOptions) {
-  const CliResult r = run("sample --help");
-  EXPECT_EQ(r.code, 0);
+  const Result r = run("sample --help");
+  EXPECT_EQ(r.status, 0);
   for (const char* opt : {"--size-m", "--pixels", "--mode", "--tip-radius-m", "--tip-half-angle-deg", "--particles-m",
                           "--count", "--radius-m", "--noise-m", "--tilt-deg", "--seed", "-o"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 
 TEST_F(SampleCli, ImagesGetTheirSidecar) {
-  const CliResult r = run("sample grating -o g.png --pixels 32");
-  ASSERT_EQ(r.code, 0) << r.err;
+  const Result r = run("sample grating -o g.png --pixels 32");
+  ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(json::parse(r.out).find("format")->as_string(), "png");
   EXPECT_TRUE(fs::exists(dir_ / "g.png.json"));
 }
 
 TEST_F(SampleCli, DemoWritesTheScanAndPrintsItsInfo) {
-  const CliResult r = run("demo --out-dir results");
-  ASSERT_EQ(r.code, 0) << r.err;
+  const Result r = run("demo --out-dir results");
+  ASSERT_EQ(r.status, 0) << r.err;
   const json::Value j = json::parse(r.out);
   EXPECT_EQ(j.find("scan")->as_string(), "results/demo-scan.gwy");
   EXPECT_TRUE(fs::exists(dir_ / "results" / "demo-scan.gwy"));
@@ -209,12 +167,12 @@ TEST_F(SampleCli, DemoWritesTheScanAndPrintsItsInfo) {
   ASSERT_EQ(channels.size(), 2u);
   EXPECT_EQ(channels[0].find("title")->as_string(), "Topography (simulated contact scan)");
   EXPECT_NEAR(channels[0].find("z_max")->as_number(), 2e-6, 1e-9);  // the 1 µm particles' tops
-  EXPECT_EQ(run("demo --bogus").code, 2);
+  EXPECT_EQ(run("demo --bogus").status, 2);
 }
 
 TEST_F(SampleCli, DilationBenchmarkRuns) {
-  const CliResult r = run("bench dilation --quick");
-  ASSERT_EQ(r.code, 0) << r.err;
+  const Result r = run("bench dilation --quick");
+  ASSERT_EQ(r.status, 0) << r.err;
   const json::Value j = json::parse(r.out);
   const json::Value* d = j.find("dilation");
   ASSERT_NE(d, nullptr);

@@ -3,16 +3,16 @@
 
 #include <fstream>
 
-#include "cli_run.hpp"
 #include "physics/json.hpp"
+#include "tests/common/cli_run.hpp"
 
 using namespace telenano;
-using telenano::haptics::testing::run_cli;
+using telenano::test_cli::run_line;
 
 TEST(CliTeleop, LogColumnsAndSummaryKeys) {
   const std::string log = ::testing::TempDir() + "teleop_mica.csv";
-  const auto r = run_cli("teleop --scenario touch-mica --controller vi --duration-s 2.5 -o " + log);
-  ASSERT_EQ(r.rc, 0);
+  const auto r = run_line("teleop --scenario touch-mica --controller vi --duration-s 2.5 -o " + log);
+  ASSERT_EQ(r.status, 0);
   std::ifstream in(log);
   std::string header;
   std::getline(in, header);
@@ -32,8 +32,8 @@ TEST(CliTeleop, LogColumnsAndSummaryKeys) {
 TEST(CliTeleop, OperatorFromCsvAndRealtime) {
   const std::string op = ::testing::TempDir() + "operator.csv";
   std::ofstream(op) << "t_s,F_N\n0,0\n0.1,1\n0.3,1\n";
-  const auto r = run_cli("teleop --scenario touch-si --operator " + op + " --duration-s 0.3 --realtime --rate-hz 500");
-  ASSERT_EQ(r.rc, 0);
+  const auto r = run_line("teleop --scenario touch-si --operator " + op + " --duration-s 0.3 --realtime --rate-hz 500");
+  ASSERT_EQ(r.status, 0);
   const json::Value v = json::parse(r.out);
   EXPECT_EQ(v.find("loop")->find("rate_hz")->as_number(), 500);
   const std::string sched = v.find("loop")->find("scheduling")->as_string();
@@ -41,12 +41,12 @@ TEST(CliTeleop, OperatorFromCsvAndRealtime) {
 }
 
 TEST(CliTeleop, BadInputExitsTwo) {
-  EXPECT_EQ(run_cli("teleop --scenario touch-gold").rc, 2);
-  EXPECT_EQ(run_cli("teleop").rc, 2);
-  EXPECT_EQ(run_cli("teleop --scenario touch-si --controller pid").rc, 2);
-  EXPECT_EQ(run_cli("teleop --scenario touch-si --operator builtin:wiggle").rc, 2);
-  EXPECT_EQ(run_cli("teleop --scenario touch-si --operator /no/such/file.csv").rc, 2);
-  EXPECT_EQ(run_cli("teleop --scenario touch-si --rate-hz 50").rc, 2);
-  EXPECT_EQ(run_cli("teleop --scenario touch-si --set tip_radius_m=-1").rc, 2);
-  EXPECT_EQ(run_cli("teleop --help").rc, 0);
+  EXPECT_EQ(run_line("teleop --scenario touch-gold").status, 2);
+  EXPECT_EQ(run_line("teleop").status, 2);
+  EXPECT_EQ(run_line("teleop --scenario touch-si --controller pid").status, 2);
+  EXPECT_EQ(run_line("teleop --scenario touch-si --operator builtin:wiggle").status, 2);
+  EXPECT_EQ(run_line("teleop --scenario touch-si --operator /no/such/file.csv").status, 2);
+  EXPECT_EQ(run_line("teleop --scenario touch-si --rate-hz 50").status, 2);
+  EXPECT_EQ(run_line("teleop --scenario touch-si --set tip_radius_m=-1").status, 2);
+  EXPECT_EQ(run_line("teleop --help").status, 0);
 }

@@ -1,67 +1,38 @@
 // `telenano snapshot` through the built binary: the JSON line, the PNG it
 // writes, and refusals with exit 2 and one line on stderr. Runs headless.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <string>
 
 #include "app/png_file.hpp"
 #include "physics/json.hpp"
+#include "tests/common/cli_run.hpp"
 
 using namespace telenano;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliResult {
-  int code = -1;
-  std::string out, err;
-};
+using test_cli::Result;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-class SnapshotCli : public ::testing::Test {
+// No DISPLAY: the command must not need one.
+class SnapshotCli : public test_cli::FolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("telenano_snapshot_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  // No DISPLAY: the command must not need one.
-  CliResult run(const std::string& args) {
-    const std::string cmd = "cd '" + dir_.string() + "' && env -u DISPLAY '" TELENANO_BINARY "' " + args +
-                            " >stdout.txt 2>stderr.txt";
-    const int status = std::system(cmd.c_str());
-    CliResult r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir_ / "stdout.txt");
-    r.err = slurp(dir_ / "stderr.txt");
-    return r;
-  }
+  SnapshotCli() { env_ = "env -u DISPLAY"; }
+  // Exit status and stderr only; stdout is not looked at.
   void expect_refused(const std::string& args, const std::string& needle) {
-    const CliResult r = run(args);
-    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << args << ": '" << r.err << "' lacks '" << needle << "'";
+    test_cli::expect_one_line_refusal(run(args), args, needle);
   }
-  fs::path dir_;
 };
 
 }  // namespace
 
 TEST_F(SnapshotCli, SampleToPngWithJsonLine) {
-  const CliResult r = run("snapshot --sample particles --pixels 96 -o p.png --width 200 --height 150 --tip-m 5e-6,5e-6");
-  ASSERT_EQ(r.code, 0) << r.err;
+  const Result r = run("snapshot --sample particles --pixels 96 -o p.png --width 200 --height 150 --tip-m 5e-6,5e-6");
+  ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
   const json::Value j = json::parse(r.out);
   EXPECT_EQ(j.find("output")->as_string(), "p.png");
@@ -76,11 +47,11 @@ TEST_F(SnapshotCli, SampleToPngWithJsonLine) {
 }
 
 TEST_F(SnapshotCli, EveryViewOfAFile) {
-  ASSERT_EQ(run("sample grating --pixels 64 -o g.gsf").code, 0);
+  ASSERT_EQ(run("sample grating --pixels 64 -o g.gsf").status, 0);
   for (const char* view : {"2d", "om", "composite"}) {
-    const CliResult r = run(std::string("snapshot g.gsf -o ") + view + ".png --view " + view +
+    const Result r = run(std::string("snapshot g.gsf -o ") + view + ".png --view " + view +
                             " --width 240 --height 160 --colormap uniform --level plane");
-    ASSERT_EQ(r.code, 0) << view << ": " << r.err;
+    ASSERT_EQ(r.status, 0) << view << ": " << r.err;
     EXPECT_EQ(json::parse(r.out).find("view")->as_string(), view);
     EXPECT_TRUE(fs::exists(dir_ / (std::string(view) + ".png")));
   }
@@ -103,10 +74,10 @@ TEST_F(SnapshotCli, RefusesBadUsage) {
 // Skipped where EGL's surfaceless platform is missing.
 TEST_F(SnapshotCli, EglAndOsmesaDrawTheSamePicture) {
   const std::string common = "snapshot --sample particles --pixels 64 --width 160 --height 120 --msaa 0";
-  const CliResult egl = run(common + " -o egl.png --gl egl");
-  if (egl.code != 0) GTEST_SKIP() << "no EGL here: " << egl.err;
-  const CliResult osmesa = run(common + " -o osmesa.png --gl osmesa");
-  ASSERT_EQ(osmesa.code, 0) << osmesa.err;
+  const Result egl = run(common + " -o egl.png --gl egl");
+  if (egl.status != 0) GTEST_SKIP() << "no EGL here: " << egl.err;
+  const Result osmesa = run(common + " -o osmesa.png --gl osmesa");
+  ASSERT_EQ(osmesa.status, 0) << osmesa.err;
   EXPECT_EQ(json::parse(egl.out).find("gl_context")->as_string(), "egl-surfaceless");
   EXPECT_EQ(json::parse(osmesa.out).find("gl_context")->as_string(), "osmesa");
   const render::Image a = app::read_png((dir_ / "egl.png").string()), b = app::read_png((dir_ / "osmesa.png").string());
@@ -115,8 +86,8 @@ TEST_F(SnapshotCli, EglAndOsmesaDrawTheSamePicture) {
 
 // The demo (the headless main job) also renders its composite view.
 TEST_F(SnapshotCli, DemoWritesItsViews) {
-  const CliResult r = run("demo --out-dir out");
-  ASSERT_EQ(r.code, 0) << r.err;
+  const Result r = run("demo --out-dir out");
+  ASSERT_EQ(r.status, 0) << r.err;
   const json::Value j = json::parse(r.out);
   ASSERT_TRUE(j.find("views") && j.find("views")->is_object()) << r.out;
   EXPECT_EQ(j.find("views")->find("output")->as_string(), "out/demo-views.png");
@@ -129,8 +100,8 @@ TEST_F(SnapshotCli, DemoWritesItsViews) {
 // (speed itself is a benchmark, not a test: only the picture match and the
 // triangle saving are checked here).
 TEST_F(SnapshotCli, BenchRenderQuickRuns) {
-  const CliResult r = run("bench render --quick");
-  ASSERT_EQ(r.code, 0) << r.err;
+  const Result r = run("bench render --quick");
+  ASSERT_EQ(r.status, 0) << r.err;
   const json::Value all = json::parse(r.out);
   const json::Value* b = all.find("render");
   ASSERT_TRUE(b) << r.out;
@@ -144,9 +115,9 @@ TEST_F(SnapshotCli, BenchRenderQuickRuns) {
 }
 
 TEST_F(SnapshotCli, TooSmallMapIsBadInput) {
-  ASSERT_EQ(run("sample flat --pixels 2 -o tiny.gsf").code, 0);
+  ASSERT_EQ(run("sample flat --pixels 2 -o tiny.gsf").status, 0);
   // A 1-sample-wide map as a text matrix: readable, but not drawable.
   std::ofstream(dir_ / "line.txt") << "# Width: 1 µm\n# Height: 3 µm\n# Value units: m\n1e-9\n2e-9\n3e-9\n";
   expect_refused("snapshot line.txt -o x.png", "at least 2x2");
-  EXPECT_EQ(run("snapshot tiny.gsf -o x.png --width 64 --height 48").code, 0);
+  EXPECT_EQ(run("snapshot tiny.gsf -o x.png --width 64 --height 48").status, 0);
 }
