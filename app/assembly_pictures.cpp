@@ -94,7 +94,10 @@ render::Image picture_final(const render::Image& frame, const std::vector<Vector
   for (const Vector2d& t : targets) draw_circle(img, t, radius_px + 5, kMarkTarget, 1);
   for (const Vector2d& d : detected) draw_circle(img, d, 1.5, kMarkDetected, 2);
   draw_cross(img, tip, 7, kMarkTip, 1);
-  render::Image out = cropped(img, region);
+  // Room for the legend below the marks, where the frame allows.
+  PictureRegion r = region;
+  r.height = std::min(r.height + 40, frame.height - r.y0);
+  render::Image out = cropped(img, r);
   draw_label(out, Vector2d(6, out.height - 26), "o target", kMarkTarget, 0.45);
   draw_label(out, Vector2d(6, out.height - 8), "* detected after the pushes", kMarkDetected, 0.45);
   return out;

@@ -452,7 +452,8 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
   }
   pj["moves"] = moves;
   rep["plan"] = pj;
-  const PictureRegion region = region_around(region_points, 56, setup_.camera.width, setup_.camera.height);
+  for (const PictureLeg& l : picture_legs) region_points.insert(region_points.end(), {l.from, l.to, l.landing});
+  const PictureRegion region = region_around(region_points, 30, setup_.camera.width, setup_.camera.height);
   if (pictures) {
     std::vector<PictureParticle> shown;
     for (std::size_t k = 0; k < planner.size(); ++k)
@@ -611,9 +612,13 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
   rep["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   if (pictures) {
+    // Where each pushed particle was seen after its last leg.
     std::vector<Vector2d> seen;
-    for (const LegResult& lr : result.legs)
-      if (lr.detected) seen.push_back(setup_.camera.pixel_of(lr.detected_m, rig_->tip_over_sample_m()));
+    for (std::size_t k = 0; k < result.legs.size(); ++k) {
+      const LegResult& lr = result.legs[k];
+      const bool last = k + 1 == result.legs.size() || result.legs[k + 1].particle != lr.particle;
+      if (last && lr.detected) seen.push_back(setup_.camera.pixel_of(lr.detected_m, rig_->tip_over_sample_m()));
+    }
     const double rp = settings_.park_height_m / frame_.scale_m_per_px;
     save(picture_final(frame(), targets_px, seen, rp, tip_px_, region), "om-final.png");
     save(crop_image(frozen, region.x0, region.y0, region.width, region.height), "om-start.png");

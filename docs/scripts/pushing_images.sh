@@ -21,4 +21,11 @@ echo '{"polyline_m": [[9e-6, 13e-6], [9e-6, 22e-6], [21e-6, 22e-6]], "count": 6}
 "$telenano" assemble --sample particles --count 6 --targets pattern.json --images pattern -o pattern-result.json
 cp pattern/om-plan.png "$images/assembly-pattern-plan.png"
 cp pattern/om-final.png "$images/assembly-pattern-final.png"
+# 3. Avoidance: particle 1 sits where the tip would land behind particle 0,
+#    so the planner pushes 0 in two legs around it.
+echo '{"targets_m": [[14e-6, 18e-6]]}' > detour.json
+"$telenano" assemble --sample particles --targets detour.json --images detour -o detour-result.json \
+  --particles-m "8e-6,20e-6,1e-6;5.5e-6,20.9e-6,1e-6;22e-6,12e-6,1e-6;20e-6,27e-6,1e-6"
+cp detour/om-plan.png "$images/assembly-detour-plan.png"
+cp detour/om-final.png "$images/assembly-detour-final.png"
 ls -l "$images"/assembly-*.png | awk '{print $5, $9}'
