@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "app/gui/app.hpp"
+#include "app/gui/mode_panel.hpp"
 #include "app/gui/style.hpp"
 #include "app/gui/window.hpp"
 #include "render/units.hpp"
@@ -22,13 +23,8 @@ double path_length(const std::vector<Eigen::Vector2d>& p) {
 }  // namespace
 
 void GuiApp::tactile_controls() {
-  ImGui::PushFont(window_.fonts().large);
-  ImGui::TextUnformatted("Surface tactile feedback");
-  ImGui::PopFont();
-  ImGui::TextDisabled("Sec. 6.7.2: feel the topography along a path");
-  ImGui::PushTextWrapPos(0);
-  ImGui::TextUnformatted("The tip starts in contact. Drag on the 2-D view to draw a path, then follow it.");
-  ImGui::PopTextWrapPos();
+  mode_heading(window_.fonts(), "Surface tactile feedback", "Sec. 6.7.2: feel the topography along a path",
+               "The tip starts in contact. Drag on the 2-D view to draw a path, then follow it.");
   ImGui::Spacing();
 
   // The path.
@@ -94,16 +90,8 @@ void GuiApp::tactile_controls() {
     master_.set_held_force(held);
     held_force_N_ = held;
   }
-  MasterView v;
-  if (!history_.t.empty()) {
-    const std::size_t i = history_.size() - 1;
-    v.x_m_m = history_.x_m[i];
-    v.F_m_N = history_.F_m[i];
-    v.alpha_f_F_s_N = history_.alpha_f_F_s[i];
-    v.contact = history_.contact[i] != 0;
-  }
+  MasterView v = latest_master_view(history_, setup_.get());
   v.cursor_m = have_snap_ ? snap_.cursor_m : v.x_m_m;
-  if (setup_) v.travel_m = 0.5 * (setup_->config.master.max_position_m - setup_->config.master.min_position_m);
   const bool keys = !ImGui::GetIO().WantTextInput && !replay_;
   master_.draw(v, {ImGui::GetContentRegionAvail().x, 230}, keys, window_.fonts().large);
   probe_.rect("master", master_.rect());

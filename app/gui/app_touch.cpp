@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "app/gui/app.hpp"
+#include "app/gui/mode_panel.hpp"
 #include "app/gui/style.hpp"
 #include "app/gui/window.hpp"
 #include "render/units.hpp"
@@ -156,23 +157,10 @@ void GuiApp::session_controls() {
 }
 
 void GuiApp::touch_controls() {
-  ImGui::PushFont(window_.fonts().large);
-  ImGui::TextUnformatted("Tele-touch");
-  ImGui::PopFont();
-  ImGui::TextDisabled("Sec. 6.7.1: feel the tip touch the sample");
-  ImGui::PushTextWrapPos(0);
-  ImGui::TextUnformatted("Push the finger (drag down on the master, wheel, or Up/Down; Space lets go).");
-  ImGui::PopTextWrapPos();
-  MasterView v;
-  if (!history_.t.empty()) {
-    const std::size_t i = history_.size() - 1;
-    v.x_m_m = history_.x_m[i];
-    v.F_m_N = history_.F_m[i];
-    v.alpha_f_F_s_N = history_.alpha_f_F_s[i];
-    v.contact = history_.contact[i] != 0;
-  }
+  mode_heading(window_.fonts(), "Tele-touch", "Sec. 6.7.1: feel the tip touch the sample",
+               "Push the finger (drag down on the master, wheel, or Up/Down; Space lets go).");
+  MasterView v = latest_master_view(history_, setup_.get());
   v.cursor_m = have_snap_ ? snap_.cursor_m : v.x_m_m + v.F_m_N / 500.0;
-  if (setup_) v.travel_m = 0.5 * (setup_->config.master.max_position_m - setup_->config.master.min_position_m);
   const bool keys = !ImGui::GetIO().WantTextInput && !replay_;
   if (replay_) ImGui::BeginDisabled();
   master_.draw(v, {ImGui::GetContentRegionAvail().x, 300}, keys, window_.fonts().large);
