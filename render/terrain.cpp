@@ -179,26 +179,67 @@ void Terrain::build_naive_mesh() {
   naive_index_count_ = static_cast<long long>(idx.size());
 }
 
-// Gradients of ẑ along columns and rows: central differences smoothed over
-// the three neighbouring rows (columns) with weights 1-2-1 (a Sobel
-// operator), one-sided at the borders. Steep flanks sampled on a grid are
-// staircases; the smoothing keeps their shading from breaking into stripes.
-// The fragment shader gets the full-resolution normal from one look-up
-// whatever grid the geometry uses.
-void Terrain::upload_gradients(const std::vector<float>& h) {
+// Sobel gradients of ẑ along columns and rows: central differences
+// smoothed over the three neighbouring rows (columns) with weights 1-2-1,
+// one-sided at the borders.
+static std::vector<float> sobel_gradients(const std::vector<float>& h, int xres, int yres) {
   std::vector<float> g(h.size() * 2);
-  const auto z = [&](int c, int r) { return h[std::size_t(r) * std::size_t(xres_) + std::size_t(c)]; };
-  for (int r = 0; r < yres_; ++r) {
-    const int ru = std::max(r - 1, 0), rd = std::min(r + 1, yres_ - 1);
-    for (int c = 0; c < xres_; ++c) {
-      const int cl = std::max(c - 1, 0), cr = std::min(c + 1, xres_ - 1);
+  const auto z = [&](int c, int r) { return h[std::size_t(r) * std::size_t(xres) + std::size_t(c)]; };
+  for (int r = 0; r < yres; ++r) {
+    const int ru = std::max(r - 1, 0), rd = std::min(r + 1, yres - 1);
+    for (int c = 0; c < xres; ++c) {
+      const int cl = std::max(c - 1, 0), cr = std::min(c + 1, xres - 1);
       const float dx_u = z(cr, ru) - z(cl, ru), dx_m = z(cr, r) - z(cl, r), dx_d = z(cr, rd) - z(cl, rd);
       const float dy_l = z(cl, rd) - z(cl, ru), dy_m = z(c, rd) - z(c, ru), dy_r = z(cr, rd) - z(cr, ru);
-      const std::size_t k = (std::size_t(r) * std::size_t(xres_) + std::size_t(c)) * 2;
-      g[k] = (0.25f * dx_u + 0.5f * dx_m + 0.25f * dx_d) / float(cr - cl);
-      g[k + 1] = (0.25f * dy_l + 0.5f * dy_m + 0.25f * dy_r) / float(rd - ru);
+      const std::size_t k = (std::size_t(r) * std::size_t(xres) + std::size_t(c)) * 2;
+      g[k] = (0.25f * dx_u + 0.5f * dx_m + 0.25f * dx_d) / float(std::max(cr - cl, 1));
+      g[k + 1] = (0.25f * dy_l + 0.5f * dy_m + 0.25f * dy_r) / float(std::max(rd - ru, 1));
     }
   }
+  return g;
+}
+
+// The gradients the fragment shader reads (one look-up gives the
+// full-resolution normal whatever grid the geometry uses). Steep flanks
+// sampled on a grid are staircases: a particle's circular wall steps from
+// row to row, and the Sobel gradient there turns from sample to sample, so
+// the wall's shading breaks into stripes. Where the slope is steep (from
+// 0.02 to 0.1 of the height range per sample, blended in) the gradient is
+// averaged with binomial weights over 17x17 samples (a Gaussian of two
+// samples); gentle ground keeps its own. Only steep samples pay for the
+// average, so a 4096² map of mostly flat ground loads about as fast.
+void Terrain::upload_gradients(const std::vector<float>& heights) {
+  const std::vector<float> local = sobel_gradients(heights, xres_, yres_);
+  std::vector<float> g = local;
+  constexpr int kRadius = 8;
+  float weight[2 * kRadius + 1];
+  for (int k = 0; k <= 2 * kRadius; ++k) {  // C(16, k) / 2^16
+    double c = 1;
+    for (int j = 0; j < k; ++j) c = c * double(2 * kRadius - j) / double(j + 1);
+    weight[k] = float(c / 65536.0);
+  }
+  const auto at = [&](int c, int r) { return (std::size_t(r) * std::size_t(xres_) + std::size_t(c)) * 2; };
+  for (int r = 0; r < yres_; ++r)
+    for (int c = 0; c < xres_; ++c) {
+      const std::size_t k = at(c, r);
+      const float t = std::clamp((std::hypot(local[k], local[k + 1]) - 0.02f) / 0.08f, 0.f, 1.f);
+      if (t <= 0.f) continue;
+      float sx = 0, sy = 0;
+      for (int dr = -kRadius; dr <= kRadius; ++dr) {
+        const int rr = std::clamp(r + dr, 0, yres_ - 1);
+        float rx = 0, ry = 0;
+        for (int dc = -kRadius; dc <= kRadius; ++dc) {
+          const std::size_t q = at(std::clamp(c + dc, 0, xres_ - 1), rr);
+          rx += weight[dc + kRadius] * local[q];
+          ry += weight[dc + kRadius] * local[q + 1];
+        }
+        sx += weight[dr + kRadius] * rx;
+        sy += weight[dr + kRadius] * ry;
+      }
+      const float w = t * t * (3.f - 2.f * t);
+      g[k] = (1.f - w) * local[k] + w * sx;
+      g[k + 1] = (1.f - w) * local[k + 1] + w * sy;
+    }
   glBindTexture(GL_TEXTURE_2D, gradient_texture_);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RG16F, xres_, yres_, 0, GL_RG, GL_FLOAT, g.data());
   glGenerateMipmap(GL_TEXTURE_2D);

@@ -85,7 +85,11 @@ void main() {
     // Rows grow down the image while graphics y grows up.
     vec2 g = texture(u_gradients, uv).rg;
     n_world = normalize(vec3(-g.x * u_z_scale / u_cell.x, g.y * u_z_scale / u_cell.y, 1.0));
-    h = texture(u_heights, uv).r;
+    // Colour at the height of the drawn point: on a triangle that spans a
+    // cliff the bilinear texture height differs from the triangle's own, and
+    // the colour would stripe along a staircased wall. Only where the ray
+    // march moved the point is the texture (the surface it marched) right.
+    h = sample_at == v_sample ? v_height : texture(u_heights, uv).r;
   } else {
     n_world = v_side == 0 ? vec3(-1, 0, 0) : v_side == 1 ? vec3(1, 0, 0) : v_side == 2 ? vec3(0, 1, 0) : vec3(0, -1, 0);
     h = v_height;

@@ -8,8 +8,8 @@ out=docs/images
 snap() { "$telenano" snapshot "$@" > /dev/null; }
 # The default 3-D view of the particles sample, the tip resting beside the
 # largest particle (Fig. 4.6) at the end of its recent path.
-snap --sample particles -o $out/visulator-3d.png --width 960 --height 600 --tip-m 6.8e-6,8.9e-6 \
-  --trail-m "9.2e-6,9.6e-6;8.8e-6,9.7e-6;8.3e-6,9.5e-6;7.9e-6,9.2e-6;7.4e-6,9.15e-6;7.0e-6,9.0e-6;6.8e-6,8.9e-6"
+snap --sample particles -o $out/visulator-3d.png --width 960 --height 600 --tip-m 7.2e-6,7.75e-6 \
+  --trail-m "5.0e-6,9.6e-6;5.5e-6,9.3e-6;6.0e-6,8.9e-6;6.4e-6,8.5e-6;6.8e-6,8.1e-6;7.2e-6,7.75e-6"
 # The same with z flattened to 0.4 of Eq. 4.3 and the tip and cantilever meshes.
 snap --sample particles -o $out/visulator-3d-mesh.png --width 960 --height 600 --tip-m 3.9e-6,8e-6 \
   --tip-model mesh --alpha-z 0.4 --azimuth-deg 20 --elevation-deg 30
