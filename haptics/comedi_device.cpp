@@ -73,16 +73,7 @@ class ComediMasterDevice final : public MasterDevice {
  public:
   ComediMasterDevice(comedi_t* dev, const ComediMasterConfig& config, Channel position, Channel force, Channel motor)
       : dev_(dev), config_(config), position_(position), force_(force), motor_(motor) {
-    const LinearMotorParams& arm = config_.arm;
-    specs_.name = "linear-motor (comedi " + config_.device + ")";
-    specs_.min_position_m = arm.min_position_m;
-    specs_.max_position_m = arm.max_position_m;
-    specs_.max_force_N = arm.max_force_N();
-    specs_.force_sensor_range_N = arm.force_sensor_range_N;
-    specs_.bandwidth_Hz = position_loop(arm).bandwidth_Hz();
-    specs_.position_resolution_m = arm.position_resolution_m;
-    specs_.force_resolution_N = arm.force_resolution_N;
-    specs_.simulated = false;
+    specs_ = linear_motor_specs(config_.arm, "linear-motor (comedi " + config_.device + ")", false);
     zero_output();
   }
   ~ComediMasterDevice() override {

@@ -88,6 +88,20 @@ double PositionLoop::bandwidth_Hz() const {
   return std::sqrt(w2) / (2.0 * std::numbers::pi);
 }
 
+MasterSpecs linear_motor_specs(const LinearMotorParams& p, const std::string& name, bool simulated) {
+  MasterSpecs s;
+  s.name = name;
+  s.min_position_m = p.min_position_m;
+  s.max_position_m = p.max_position_m;
+  s.max_force_N = p.max_force_N();
+  s.force_sensor_range_N = p.force_sensor_range_N;
+  s.bandwidth_Hz = position_loop(p).bandwidth_Hz();
+  s.position_resolution_m = p.position_resolution_m;
+  s.force_resolution_N = p.force_resolution_N;
+  s.simulated = simulated;
+  return s;
+}
+
 // ---- The virtual device ---------------------------------------------------
 
 VirtualMasterDevice::VirtualMasterDevice(const LinearMotorParams& params, Operator* hand, double x0_m)
@@ -95,15 +109,7 @@ VirtualMasterDevice::VirtualMasterDevice(const LinearMotorParams& params, Operat
   validate(params_);
   mass_kg_ = params_.mass_kg();
   damping_N_s_per_m_ = params_.damping_N_s_per_m();
-  specs_.name = "linear-motor (virtual)";
-  specs_.min_position_m = params_.min_position_m;
-  specs_.max_position_m = params_.max_position_m;
-  specs_.max_force_N = params_.max_force_N();
-  specs_.force_sensor_range_N = params_.force_sensor_range_N;
-  specs_.bandwidth_Hz = position_loop(params_).bandwidth_Hz();
-  specs_.position_resolution_m = params_.position_resolution_m;
-  specs_.force_resolution_N = params_.force_resolution_N;
-  specs_.simulated = true;
+  specs_ = linear_motor_specs(params_, "linear-motor (virtual)", true);
   x_ref_m_ = x_m_;
 }
 

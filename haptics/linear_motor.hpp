@@ -59,6 +59,11 @@ struct PositionLoop {
 };
 PositionLoop position_loop(const LinearMotorParams& p);
 
+// What a linear-motor master with these parameters can do (travel, forces,
+// the Eq. 4.5 bandwidth, sensor steps); the virtual one and the Comedi rig
+// differ only in `name` and `simulated`.
+MasterSpecs linear_motor_specs(const LinearMotorParams& p, const std::string& name, bool simulated);
+
 // The linear-motor arm simulated, with an operator's hand on it: the master
 // of training mode. Torque mode applies K_e * sat(f/K_e); position mode runs
 // the analog P loop of Eq. 4.5 with the amplifier saturation, integrated in
