@@ -21,8 +21,9 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 // The options of `telenano sample` that only make sense with --sample.
-const char* const kSampleOnly[] = {"--size-m",    "--pixels",   "--mode",    "--tip-half-angle-deg", "--particles-m",
-                                   "--count",     "--radius-m", "--noise-m", "--tilt-deg",           "--seed"};
+const char* const kSampleOnly[] = {"--size-m",   "--pixels",  "--mode",     "--tip-half-angle-deg",
+                                   "--particles-m", "--count", "--radius-m", "--noise-m",
+                                   "--tilt-deg", "--drift-m", "--line-offset-m", "--seed"};
 
 }  // namespace
 
