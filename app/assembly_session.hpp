@@ -123,6 +123,22 @@ class AssemblySession {
   json::Value calibrate_tip();
   json::Value park();
 
+  // For a caller that runs its own T3 legs stepwise (the desktop app's
+  // pushing mode, app/push_workbench.hpp): the rig, the stage reference it
+  // holds, the task settings (with the calibrated tilt) and T1's result.
+  haptics::VirtualTaskRig& rig_mutable() { return *rig_; }
+  Eigen::Vector3d& reference() { return ref_; }
+  const haptics::TaskSettings& task_settings() const { return settings_; }
+  Eigen::Vector2d frozen_stage_m() const { return frozen_stage_; }
+  bool parked() const { return parked_; }
+  double parked_z_m() const { return parked_z_; }
+  Eigen::Vector2d parked_at_m() const { return parked_at_; }
+  // Snapshots during the calibrations and T1 (run() sets its own).
+  void set_snapshot_callback(SnapshotCallback cb, double interval_s = 0.05) {
+    on_snapshot_ = std::move(cb);
+    snapshot_interval_s_ = interval_s;
+  }
+
  private:
   struct Impl;
   template <class Task>

@@ -1,6 +1,7 @@
 // [SECTION] The frame: layout, top bar, fault banner, readouts, screenshots,
 // toasts and the script's actions. The modes live in app_touch.cpp,
-// app_tactile.cpp and app_viewer.cpp; sessions and replay in app_session.cpp.
+// app_tactile.cpp, app_viewer.cpp and app_push.cpp; sessions and replay in
+// app_session.cpp.
 #include "app/gui/app.hpp"
 
 #include <algorithm>
@@ -47,6 +48,7 @@ const char* mode_name(Mode mode) {
     case Mode::touch: return "tele-touch";
     case Mode::tactile: return "tactile";
     case Mode::viewer: return "viewer";
+    case Mode::push: return "push";
   }
   return "?";
 }
@@ -55,6 +57,7 @@ std::optional<Mode> parse_mode(const std::string& name) {
   if (name == "tele-touch" || name == "touch") return Mode::touch;
   if (name == "tactile") return Mode::tactile;
   if (name == "viewer" || name == "file-viewer") return Mode::viewer;
+  if (name == "push" || name == "pushing") return Mode::push;
   return std::nullopt;
 }
 
@@ -67,10 +70,11 @@ GuiApp::GuiApp(GuiWindow& window, const GuiOptions& options)
       plot_curve_("F_s(h) near the sample", {"h", "m"}, {"F_s", "N"}),
       plot_path_height_("heights along the path", {"s", "m"}, {"z", "m"}),
       plot_path_force_("force along the path", {"s", "m"}, {"F", "N"}),
-      plot_profile_("profile", {"s", "m"}, {"z", "m"}) {
+      plot_profile_("profile", {"s", "m"}, {"z", "m"}),
+      plot_push_("deflection during the push (Steps 8-10)", {"t", "s"}, {"ζ_z", "V"}) {
   std::error_code ec;
   fs::create_directories(options_.out_dir, ec);
-  for (Plot* p : {&plot_positions_, &plot_forces_, &plot_curve_, &plot_path_height_, &plot_path_force_, &plot_profile_})
+  for (Plot* p : {&plot_positions_, &plot_forces_, &plot_curve_, &plot_path_height_, &plot_path_force_, &plot_profile_, &plot_push_})
     p->export_dir = options_.out_dir;
   plot_positions_.follow_window = plot_forces_.follow_window = 10;
   views_ = std::make_unique<ViewPanel>();
@@ -79,14 +83,14 @@ GuiApp::GuiApp(GuiWindow& window, const GuiOptions& options)
   const Mode mode = parse_mode(options_.mode).value_or(Mode::touch);
   const std::string scenario =
       !options_.scenario.empty() ? options_.scenario : (mode == Mode::tactile ? "tactile-grating" : "touch-si");
-  mode_ = mode;
+  mode_ = mode == Mode::push ? Mode::touch : mode;  // the training session exists for the other modes
   load_scenario(scenario);
   if (!options_.file.empty()) {
     const std::string why = open_file(options_.file);
     if (!why.empty()) toast(why, true);
     mode_ = Mode::viewer;
   }
-  set_mode(mode_);
+  set_mode(options_.file.empty() ? mode : mode_);
   if (!options_.record.empty()) start_recording(options_.record);
   if (!options_.replay.empty()) {
     const std::string why = open_replay(options_.replay);
@@ -126,6 +130,7 @@ void GuiApp::frame(double now_s) {
 
   if (replay_) advance_replay(now_s);
   else pull_signals();
+  if (mode_ == Mode::push) push_pull();
   update_loop_rates(now_s);
 
   const ImGuiViewport* vp = ImGui::GetMainViewport();
@@ -138,7 +143,8 @@ void GuiApp::frame(double now_s) {
     fault_banner(y, kBannerHeight);
     y += kBannerHeight;
   }
-  const float views_h = std::floor((H - y) * 0.58f);
+  // Pushing: the OM panel is the touch panel, so the views take more room.
+  const float views_h = std::floor((H - y) * (mode_ == Mode::push ? 0.72f : 0.58f));
 
   // Left: the mode's controls.
   place(0, y, kLeftWidth, H - y);
@@ -148,6 +154,7 @@ void GuiApp::frame(double now_s) {
     case Mode::touch: touch_controls(); break;
     case Mode::tactile: tactile_controls(); break;
     case Mode::viewer: viewer_controls(); break;
+    case Mode::push: push_controls(); break;
   }
   ImGui::End();
 
@@ -156,13 +163,14 @@ void GuiApp::frame(double now_s) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {0, 0});
   ImGui::Begin("##views", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollWithMouse);
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  physics::Scene scene = mode_ == Mode::viewer ? physics::Scene{} : live_scene();
+  physics::Scene scene = mode_ == Mode::viewer ? physics::Scene{} : mode_ == Mode::push ? push_scene() : live_scene();
   views_->view2d.profile_m = mode_ == Mode::viewer ? profile_m_ : std::nullopt;
   views_->view2d.traces_m.clear();
   if (mode_ == Mode::tactile && path_m_.size() >= 2) views_->view2d.traces_m.push_back(path_m_);
   const ViewInput2D input = views_->draw(avail, scene);
   if (mode_ == Mode::tactile) tactile_views_input(input);
   if (mode_ == Mode::viewer) viewer_views_input(input);
+  if (mode_ == Mode::push) push_views_input(input);
   if (mode_ == Mode::touch && input.clicked_m && live_ && !replay_)
     live_->post({haptics::LoopCommand::Kind::SetTipXY, input.clicked_m->x(), input.clicked_m->y()});
   // Panel names and the tip's gap (the z exaggeration of Eq. 4.3 would put a
@@ -174,9 +182,15 @@ void GuiApp::frame(double now_s) {
     dl->AddText({r.x + 10, r.y + 8}, IM_COL32(220, 225, 230, 255), text);
   };
   label(views_->rect_3d(), "3-D  Nano Visulator");
-  label(views_->rect_2d(), mode_ == Mode::tactile ? "2-D  (drag to draw the path)" : mode_ == Mode::viewer ? "2-D  (drag: profile)" : "2-D  (click: move the tip)");
-  label(views_->rect_om(), "OM  optical microscope");
-  if (auto tip = views_->tip_pixel_3d(); tip && scene.tip && mode_ != Mode::viewer && (have_snap_ || replay_)) {
+  label(views_->rect_2d(), mode_ == Mode::tactile  ? "2-D  (drag to draw the path)"
+                          : mode_ == Mode::viewer ? "2-D  (drag: profile)"
+                          : mode_ == Mode::push   ? "2-D  (particles: image and model)"
+                                                  : "2-D  (click: move the tip)");
+  if (mode_ == Mode::push) push_overlay(dl);
+  label(views_->rect_om(), mode_ == Mode::push ? (push_line_targets_ ? "OM  click particles, drag the target line"
+                                                                     : "OM  click a particle, then its target")
+                                               : "OM  optical microscope");
+  if (auto tip = views_->tip_pixel_3d(); tip && scene.tip && mode_ != Mode::viewer && mode_ != Mode::push && (have_snap_ || replay_)) {
     const double gap = history_.gap.empty() ? 0.0 : history_.gap.back();
     const bool touching = !history_.contact.empty() && history_.contact.back();
     const std::string g = touching ? "in contact" : "gap " + render::format_si(gap, "m", 3);
@@ -187,6 +201,7 @@ void GuiApp::frame(double now_s) {
   probe_.rect("view3d", views_->rect_3d());
   probe_.rect("view2d", views_->rect_2d());
   probe_.rect("om", views_->rect_om());
+  probe_.rect("om_image", views_->om_image_rect());
   if (auto t = views_->tip_pixel_3d()) probe_.value("tip_pixel_3d", json::Array{double(t->x), double(t->y)});
   if (auto t = views_->tip_pixel_2d()) probe_.value("tip_pixel_2d", json::Array{double(t->x), double(t->y)});
   ImGui::End();
@@ -200,6 +215,7 @@ void GuiApp::frame(double now_s) {
     case Mode::touch: touch_plots(plots); break;
     case Mode::tactile: tactile_plots(plots); break;
     case Mode::viewer: viewer_plots(plots); break;
+    case Mode::push: push_plots(plots); break;
   }
   ImGui::End();
 
@@ -256,6 +272,7 @@ void GuiApp::frame(double now_s) {
     probe_.value("gap_m", snap_.gap_m);
   }
   if (live_) probe_.value("recording", live_->recording());
+  if (mode_ == Mode::push) push_readouts();
 }
 
 // [SECTION] Top bar ----------------------------------------------------------------
@@ -270,8 +287,11 @@ void GuiApp::top_bar(float height) {
   ImGui::PopFont();
   ImGui::SameLine(0, 18);
   // Modes.
-  for (Mode m : {Mode::touch, Mode::tactile, Mode::viewer}) {
-    const char* label = m == Mode::touch ? "Tele-touch" : m == Mode::tactile ? "Surface tactile" : "File viewer";
+  for (Mode m : {Mode::touch, Mode::tactile, Mode::viewer, Mode::push}) {
+    const char* label = m == Mode::touch     ? "Tele-touch"
+                        : m == Mode::tactile ? "Surface tactile"
+                        : m == Mode::viewer  ? "File viewer"
+                                             : "Pushing";
     const bool active = mode_ == m;
     if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_TabActive));
     if (ImGui::Button(label)) set_mode(m);
@@ -329,7 +349,12 @@ void GuiApp::status_readouts() {
   // Graphics rate, loop rate, jitter, misses, faults; the scheduling on the right.
   char fps[48], loop[64], jitter[48], misses[48];
   std::snprintf(fps, sizeof fps, "GUI %.1f fps", fps_);
-  if (replay_) {
+  if (mode_ == Mode::push && !replay_) {
+    const std::string s = push_status();
+    std::snprintf(loop, sizeof loop, "%s", s.c_str());
+    std::snprintf(jitter, sizeof jitter, "rig t = %.2f s", push_live_.sim_time_s);
+    misses[0] = 0;
+  } else if (replay_) {
     std::snprintf(loop, sizeof loop, "loop: replay %.3g×", replay_speed_);
     std::snprintf(jitter, sizeof jitter, "t = %.2f s", replay_t_);
     misses[0] = 0;
@@ -342,7 +367,7 @@ void GuiApp::status_readouts() {
     std::snprintf(loop, sizeof loop, "loop: not running");
     jitter[0] = misses[0] = 0;
   }
-  const std::uint32_t faults = have_snap_ && !replay_ ? (snap_.latched_faults | snap_.faults) : 0;
+  const std::uint32_t faults = have_snap_ && !replay_ && mode_ != Mode::push ? (snap_.latched_faults | snap_.faults) : 0;
   const std::string fault_text = faults ? "faults: " + fault_list(faults) : "faults: none";
   ImGui::PushFont(window_.fonts().mono);
   const float spacing = 26;
@@ -536,7 +561,7 @@ std::string GuiApp::script_action(const std::string& name, const std::vector<std
   };
   if (name == "mode") {
     auto m = args.empty() ? std::nullopt : parse_mode(args[0]);
-    if (!m) return "mode needs tele-touch, tactile or viewer";
+    if (!m) return "mode needs tele-touch, tactile, viewer or push";
     set_mode(*m);
   } else if (name == "scenario") {
     if (args.empty()) return "scenario needs a name";
@@ -599,6 +624,8 @@ std::string GuiApp::script_action(const std::string& name, const std::vector<std
       if (!why.empty()) return why;
     }
     start_session();
+  } else if (name == "push") {
+    return push_action(args);
   } else if (name == "params") {
     show_params_ = args.empty() || args[0] != "hide";
   } else if (name == "param") {
@@ -608,7 +635,7 @@ std::string GuiApp::script_action(const std::string& name, const std::vector<std
     params_.edit(args[0], args[1]);
   } else {
     return "unknown action '" + name + "' (mode, scenario, finger, release, reset-faults, record, replay, live, open, "
-                                       "path, follow, profile, camera, controller, set, params, param)";
+                                       "path, follow, profile, camera, controller, set, push, params, param)";
   }
   return "";
 }

@@ -10,10 +10,11 @@
 //
 // Files: app.cpp (frame, top bar, banner, screenshots, script actions),
 // app_session.cpp (sessions, signal history, recording, replay),
-// app_touch.cpp, app_tactile.cpp, app_viewer.cpp (the three modes).
+// app_touch.cpp, app_tactile.cpp, app_viewer.cpp, app_push.cpp (the four modes).
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -29,6 +30,8 @@
 #include "app/gui/training.hpp"
 #include "app/gui/views.hpp"
 #include "app/live_session.hpp"
+#include "app/push_workbench.hpp"
+#include "app/vision_om_camera.hpp"
 #include "app/recording.hpp"
 #include "haptics/teleop_snapshot.hpp"
 #include "physics/height_map.hpp"
@@ -37,8 +40,8 @@ namespace telenano::app::gui {
 
 class GuiWindow;
 
-enum class Mode { touch, tactile, viewer };
-const char* mode_name(Mode mode);  // "tele-touch" | "tactile" | "viewer"
+enum class Mode { touch, tactile, viewer, push };
+const char* mode_name(Mode mode);  // "tele-touch" | "tactile" | "viewer" | "push"
 std::optional<Mode> parse_mode(const std::string& name);
 
 struct GuiOptions {
@@ -142,6 +145,23 @@ class GuiApp {
   void viewer_views_input(const ViewInput2D& input);
   std::string open_file(const std::string& path);
   void show_viewer_channel();
+  // app_push.cpp
+  void push_enter();
+  void push_leave();
+  void push_restart();
+  void push_pull();
+  void push_controls();
+  void push_calibration_table();
+  void push_plots(ImVec2 size);
+  void push_views_input(const ViewInput2D& input);
+  void push_overlay(ImDrawList* dl);
+  physics::Scene push_scene() const;
+  void push_replan();
+  void push_click(const Eigen::Vector2d& px);
+  std::string push_open_source(const std::string& spec);
+  std::string push_action(const std::vector<std::string>& args);
+  std::string push_status() const;
+  void push_readouts();
 
   GuiWindow& window_;
   GuiOptions options_;
@@ -193,6 +213,43 @@ class GuiApp {
   int channel_ = 0, level_ = 0;
   physics::HeightMap viewer_map_;
   std::optional<std::array<Eigen::Vector2d, 2>> profile_m_;
+
+  // Pushing mode (task-based, Sec. 7.5.2).
+  std::unique_ptr<PushWorkbench> push_;
+  PushLive push_live_;
+  std::uint64_t push_frame_serial_ = 0;
+  render::Image push_frame_;             // what the OM panel shows
+  std::vector<PushPick> push_picks_;
+  std::optional<PushPlanView> push_plan_;
+  std::string push_plan_why_, push_message_;
+  bool push_message_error_ = false;
+  // The plan in frozen-image pixels (drawn while the worker owns the session).
+  struct PlanLegPx {
+    Eigen::Vector2d from, to, landing;
+    int order = 0, leg = 0, legs = 1;
+    double approach_deg = 0, length_m = 0;
+  };
+  std::vector<PlanLegPx> push_plan_px_;
+  DetectMethod push_method_ = DetectMethod::components;
+  bool push_line_targets_ = false;
+  std::optional<std::array<Eigen::Vector2d, 2>> push_line_px_;
+  double push_speed_ = 5;
+  std::size_t push_legs_seen_ = 0;
+  bool push_ran_ = false, push_was_busy_ = false;
+  std::optional<Detection> push_last_detection_;
+  std::optional<Eigen::Vector2d> push_last_click_px_;
+  physics::HeightMap push_map_;          // the substrate the 3-D and 2-D views show
+  std::string push_source_ = "synthetic";  // "synthetic" | "camera:N" | "file:PATH"
+  std::unique_ptr<FrameSource> push_camera_;
+  double push_camera_next_s_ = 0;
+  int push_camera_index_ = 0;
+  char push_video_path_[512] = {};
+  int push_pending_ = -1;                // the pick waiting for its target click
+  std::vector<Eigen::Vector2d> push_pick_m_;  // the picks in the sample frame (the 3-D and 2-D views)
+  double push_fps_sum_ = 0;
+  std::uint64_t push_fps_frames_ = 0;
+  int push_overlay_items_ = 0;
+  Plot plot_push_;
 
   // Rates and readouts.
   double fps_ = 0, frame_ms_ = 0, last_frame_s_ = 0;

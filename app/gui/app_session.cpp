@@ -164,7 +164,12 @@ void GuiApp::update_loop_rates(double now_s) {
 
 void GuiApp::set_mode(Mode mode) {
   const bool tactile_scenario = setup_ && setup_->tactile;
+  if (mode_ == Mode::push && mode != Mode::push) push_leave();
   mode_ = mode;
+  if (mode == Mode::push) {
+    push_enter();
+    return;
+  }
   if (mode == Mode::viewer) {
     show_viewer_channel();
     return;

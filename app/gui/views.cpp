@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 #include "app/assets.hpp"
 #include "render/camera.hpp"
@@ -62,15 +63,33 @@ ViewPanel::~ViewPanel() = default;
 
 void ViewPanel::set_map(const physics::HeightMap& map, const render::Image& om_frame) {
   renderer_->set_height_map(map);
-  if (!om_frame.empty()) renderer_->set_om_frame(om_frame, render::PixelOrder::rgb);
+  if (!om_frame.empty()) set_om_frame(om_frame);
   last_key_.clear();
+}
+
+void ViewPanel::set_om_frame(const render::Image& om_frame) {
+  if (om_frame.empty()) return;
+  renderer_->set_om_frame(om_frame, render::PixelOrder::rgb);
+  om_width_ = om_frame.width, om_height_ = om_frame.height;
+  ++om_serial_;
+}
+
+ImVec4 ViewPanel::om_image_rect() const {
+  // As the renderer fits the frame into its panel (centred, aspect kept).
+  const ImVec4 r = rect_om();
+  const double w = r.z - r.x, h = r.w - r.y;
+  const double aspect = om_height_ > 0 ? double(om_width_) / om_height_ : 4.0 / 3.0;
+  double fw = w, fh = w / aspect;
+  if (fh > h) fh = h, fw = h * aspect;
+  const double x0 = r.x + 0.5 * (w - fw), y0 = r.y + 0.5 * (h - fh);
+  return {float(x0), float(y0), float(x0 + fw), float(y0 + fh)};
 }
 
 namespace {
 
 // Everything that changes the picture, to skip renders of identical frames.
 std::vector<double> picture_key(int w, int h, const render::View3DSettings& v3, const render::View2DSettings& v2,
-                                const physics::Scene& scene) {
+                                const physics::Scene& scene, std::uint64_t om_serial) {
   std::vector<double> k = {double(w), double(h), v3.xy_range, v3.z_range, double(int(v3.colormap)),
                            v3.camera.azimuth_deg, v3.camera.elevation_deg, v3.camera.zoom, v3.camera.pan.x(),
                            v3.camera.pan.y(), v3.camera.pan.z(), double(v3.camera.orthographic), double(int(v2.colormap)),
@@ -78,6 +97,9 @@ std::vector<double> picture_key(int w, int h, const render::View3DSettings& v3, 
   if (scene.tip) {
     k.insert(k.end(), {scene.tip->apex_m.x(), scene.tip->apex_m.y(), scene.tip->apex_m.z(), double(scene.tip->in_contact)});
   }
+  k.push_back(double(om_serial));
+  for (const auto& p : scene.particles)
+    k.insert(k.end(), {p.center_m.x(), p.center_m.y(), p.center_m.z(), p.radius_m, double(p.selected)});
   k.push_back(double(scene.trail.size()));
   if (!scene.trail.empty()) k.insert(k.end(), {scene.trail.back().position_m.x(), scene.trail.back().position_m.y()});
   for (const auto& t : v2.traces_m) k.push_back(double(t.size()));
@@ -92,15 +114,24 @@ ViewInput2D ViewPanel::draw(ImVec2 size, const physics::Scene& scene) {
   const int w = std::max(int(size.x), 16), h = std::max(int(size.y), 16);
   origin_ = ImGui::GetCursorScreenPos();
   layout_ = render::composite_layout(w, h);
+  if (om_large) std::swap(layout_.view3d, layout_.om);
 
   // Render into the texture only when the picture changes.
-  std::vector<double> key = picture_key(w, h, view3d, view2d, scene);
+  std::vector<double> key = picture_key(w, h, view3d, view2d, scene, om_serial_);
+  key.push_back(double(om_large));
   if (key != last_key_) {
     const auto t0 = std::chrono::steady_clock::now();
     GLint previous = 0;
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
     target_.bind(w, h);
-    render::draw_composite(*renderer_, w, h, view3d, view2d, scene);
+    if (om_large) {
+      renderer_->begin_frame(w, h);
+      renderer_->draw_3d(layout_.view3d, view3d, scene);
+      renderer_->draw_2d(layout_.view2d, view2d, scene);
+      renderer_->draw_om(layout_.om);
+    } else {
+      render::draw_composite(*renderer_, w, h, view3d, view2d, scene);
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
     last_key_ = std::move(key);
     last_render_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -171,6 +202,27 @@ ViewInput2D ViewPanel::draw(ImVec2 size, const physics::Scene& scene) {
       const ImVec2 d = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.f);
       if (std::abs(d.x) + std::abs(d.y) < 4 && input.hover_m) input.clicked_m = input.hover_m;
       if (auto p = pick(mouse)) input.drag_m = p;
+    }
+  }
+  // OM: clicks and drags in frame pixels (on the frame's image only).
+  const ImVec4 ri = om_image_rect();
+  const auto om_pixel = [&](ImVec2 p) -> std::optional<Eigen::Vector2d> {
+    if (om_width_ <= 0 || ri.z <= ri.x || p.x < ri.x || p.x >= ri.z || p.y < ri.y || p.y >= ri.w) return std::nullopt;
+    return Eigen::Vector2d((p.x - ri.x) * om_width_ / (ri.z - ri.x), (p.y - ri.y) * om_height_ / (ri.w - ri.y));
+  };
+  if (hovered) input.om_hover_px = om_pixel(mouse);
+  if (hovered && input.om_hover_px && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) input.om_right_click_px = input.om_hover_px;
+  if (hovered && input.om_hover_px && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    dragging_om_ = true;
+    om_drag_from_ = input.om_hover_px;
+  } else if (dragging_om_) {
+    const ImVec2 d = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.f);
+    const bool moved = std::abs(d.x) + std::abs(d.y) >= 4;
+    if (auto p = om_pixel(mouse); p && moved) input.om_drag_from_px = om_drag_from_, input.om_drag_px = p;
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      dragging_om_ = false;
+      if (!moved) input.om_click_px = om_drag_from_;
+      else input.om_drag_ended = true;
     }
   }
   return input;

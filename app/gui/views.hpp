@@ -47,6 +47,12 @@ struct ViewInput2D {
   std::optional<Eigen::Vector2d> drag_m;      // while dragging: the current point
   bool drag_started = false, drag_ended = false;
   std::optional<Eigen::Vector2d> hover_m;     // under the mouse
+  // The OM panel, in pixels of its frame (origin at the frame's top-left).
+  std::optional<Eigen::Vector2d> om_click_px;        // left click (no drag)
+  std::optional<Eigen::Vector2d> om_right_click_px;  // right click
+  std::optional<Eigen::Vector2d> om_hover_px;
+  std::optional<Eigen::Vector2d> om_drag_from_px, om_drag_px;  // a left drag: start, now
+  bool om_drag_ended = false;
 };
 
 class ViewPanel {
@@ -58,6 +64,8 @@ class ViewPanel {
   // (RGB; see app/om_synthetic.hpp for a synthetic one).
   void set_map(const physics::HeightMap& map, const render::Image& om_frame);
   bool has_map() const { return renderer_->has_height_map(); }
+  // A new OM frame only (a live camera, the pushing mode's view).
+  void set_om_frame(const render::Image& om_frame);
   const physics::HeightMap& map_info() const { return renderer_->map_info(); }
 
   // Render (when something changed) and show the views filling `size` at
@@ -66,12 +74,19 @@ class ViewPanel {
 
   render::View3DSettings view3d;
   render::View2DSettings view2d;
+  // The OM panel in the large slot and the 3-D view in its place (the
+  // pushing mode, where the OM panel is the touch panel).
+  bool om_large = false;
 
   // Screen rectangles of the three panels (last draw), and where the tip's
   // ball is drawn in the 3-D view (screen pixels), for probes and overlays.
   ImVec4 rect_3d() const { return rect(layout_.view3d); }
   ImVec4 rect_2d() const { return rect(layout_.view2d); }
   ImVec4 rect_om() const { return rect(layout_.om); }
+  // Where the OM frame lies inside its panel (screen), and its size in pixels.
+  ImVec4 om_image_rect() const;
+  int om_width() const { return om_width_; }
+  int om_height() const { return om_height_; }
   std::optional<ImVec2> tip_pixel_3d() const { return tip_pixel_3d_; }
   std::optional<ImVec2> tip_pixel_2d() const { return tip_pixel_2d_; }
   double last_render_ms() const { return last_render_ms_; }
@@ -91,7 +106,10 @@ class ViewPanel {
   std::vector<double> last_key_;
   double last_render_ms_ = 0;
   std::uint64_t renders_ = 0;
-  bool dragging_2d_ = false, dragging_3d_ = false;
+  bool dragging_2d_ = false, dragging_3d_ = false, dragging_om_ = false;
+  std::optional<Eigen::Vector2d> om_drag_from_;
+  int om_width_ = 0, om_height_ = 0;
+  std::uint64_t om_serial_ = 0;
 };
 
 }  // namespace telenano::app::gui

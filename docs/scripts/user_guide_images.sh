@@ -5,6 +5,7 @@
 set -e
 telenano=$(realpath "${1:-build/bin/telenano}")
 scripts=$(realpath docs/scripts/gui)
+shrink=$(realpath docs/scripts/shrink_png.py)
 images=$(realpath docs/images)
 work=$(mktemp -d "${TMPDIR:-/tmp}/telenano-guide.XXXXXX")
 trap 'rm -rf "$work"' EXIT
@@ -20,6 +21,9 @@ gui --replay shots/touch.tnrec --replay-speed 2 --script "$scripts/replay.txt"
 gui --script "$scripts/tactile.txt"
 gui --script "$scripts/viewer.txt"
 gui --script "$scripts/params.txt"
+gui --script "$scripts/push.txt"
+# The OM camera's noise makes these large: 256-colour palettes.
+/usr/bin/python3 "$shrink" shots/guide-push-*.png
 for f in shots/*.png; do cp "$f" "$images/"; done
 # The replay example of the guide's "Recording and replay".
 "$telenano" replay shots/touch.tnrec -o shots/touch.csv

@@ -223,3 +223,82 @@ TEST(GuiNoDisplay, SaysSoInOneLineAndNamesTheHeadlessCommands) {
   EXPECT_EQ(bare.status, 2);
   EXPECT_NE(bare.err.find("no display"), std::string::npos) << bare.err;
 }
+
+// The pushing mode (issue 7, App): calibrate, click a particle, click its
+// target 4 um below it on the OM panel, run T3 at 5x real time; the plan and
+// the live predictive display are drawn over the OM panel and the 3-D view,
+// and the particle ends near the clicked target.
+TEST(GuiWindow, PushingModeClickParticleClickTargetRun) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = fs::temp_directory_path() / "telenano-test-gui-push";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path script = dir / "push.txt";
+  // Particle 3 of the pushing mode's sample (seed 3) has a clear way down:
+  // its screen rectangle is one diameter (2 um) wide, so fraction 2.5 is
+  // 4 um below its centre. The clicks are real clicks on the OM panel.
+  std::ofstream(script) << "do mode push\n"
+                           "wait 0.5\n"
+                           "click @push_calibrate\n"
+                           "until push_calibrated 200\n"
+                           "click @om_particle_3 0.7 0.35\n"
+                           "wait 0.3\n"
+                           "click @om_particle_3 0.5 2.5\n"
+                           "wait 0.5\n"
+                           "screenshot " << (dir / "planned.png").string() << "\n"
+                           "do push speed 5\n"
+                           "click @push_run\n"
+                           "until push_predicted 100\n"
+                           "wait 0.2\n"
+                           "screenshot " << (dir / "pushing.png").string() << "\n"
+                           "until push_done 200\n"
+                           "wait 0.5\n"
+                           "screenshot " << (dir / "pushed.png").string() << "\n"
+                           "quit\n";
+  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string()}, kXvfb);
+  ASSERT_EQ(run.status, 0) << run.err;
+
+  // The plan: the click found the particle, the target is set, one move;
+  // the overlay (tip, pick, target, plan arrow) is drawn: green plan and
+  // red target pixels inside the OM image.
+  const json::Value planned = read_json(dir / "planned.json");
+  EXPECT_EQ(value(planned, "push_picks"), 1);
+  EXPECT_EQ(value(planned, "push_plan_feasible"), 1);
+  EXPECT_EQ(value(planned, "push_plan_moves"), 1);
+  EXPECT_GE(value(planned, "push_overlay_items"), 4);
+  const render::Image plan_img = app::read_png((dir / "planned.png").string());
+  const Rect om = widget(planned, "om_image");
+  EXPECT_GT(count(plan_img, om, [](int r, int g, int b) { return g > 200 && r < 150 && b < 150; }), 20);
+  EXPECT_GT(count(plan_img, om, [](int r, int g, int b) { return r > 200 && g < 120 && b < 120; }), 15);
+  // The calibrations' figures are shown (Eq. 7.14 residuals well under a pixel).
+  const json::Value* cal = planned.find("values")->find("push_calibration");
+  ASSERT_NE(cal, nullptr);
+  EXPECT_LT(cal->find("frame")->find("rms_residual_px")->as_number(), 0.3);
+
+  // Live: the predictive display's particle (orange) on the OM panel, the
+  // pushed particle highlighted (green) in the 3-D view, the UI drawing.
+  const json::Value pushing = read_json(dir / "pushing.json");
+  EXPECT_EQ(value(pushing, "push_predicted"), 1);
+  EXPECT_GT(value(pushing, "fps"), 1.0);
+  const render::Image live = app::read_png((dir / "pushing.png").string());
+  EXPECT_GT(count(live, widget(pushing, "om_image"),
+                  [](int r, int g, int b) { return r > 200 && g > 100 && g < 180 && b < 70; }),
+            20);
+  EXPECT_GT(count(live, widget(pushing, "view3d"), [](int r, int g, int b) { return g > 150 && g > r + 40 && g > b + 40; }),
+            30);
+
+  // After: the post-push image found it within 150 nm of the clicked target
+  // (as `telenano assemble`: measured ~20-80 nm), and within 2 px on screen.
+  const json::Value pushed = read_json(dir / "pushed.json");
+  EXPECT_EQ(value(pushed, "push_done"), 1);
+  EXPECT_EQ(value(pushed, "push_last_failed"), 0);
+  EXPECT_EQ(value(pushed, "push_last_detected"), 1);
+  EXPECT_LT(value(pushed, "push_last_error_m"), 150e-9);
+  EXPECT_LT(value(pushed, "push_last_true_error_m"), 150e-9);
+  EXPECT_LT(value(pushed, "push_last_model_vs_image_m"), 150e-9);
+  const auto& goal = pushed.find("values")->find("push_last_goal_px")->as_array();
+  const auto& seen = pushed.find("values")->find("push_last_detected_px")->as_array();
+  EXPECT_LT(std::hypot(goal[0].as_number() - seen[0].as_number(), goal[1].as_number() - seen[1].as_number()), 2.0);
+  EXPECT_GT(value(pushed, "push_fps_while_pushing"), 1.0);
+  fs::remove_all(dir);
+}
