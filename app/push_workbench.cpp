@@ -345,7 +345,11 @@ void PushWorkbench::run_job(PushPlanView view, std::vector<PushPick> picks, Dete
         live_.real_time_factor = sim / std::max(seconds_since(wall0), 1e-6);
         live_.truth = rig.particles();
         live_.model_started = predictor.started();
-        if (predictor.started()) live_.predicted_m = session_->sample_of_world(predictor.model_position_m());
+        live_.shift_now_px = frame.pixel_delta(Vector2d(ref.x(), ref.y()) - frozen_stage);
+        if (predictor.started()) {
+          live_.predicted_m = session_->sample_of_world(predictor.model_position_m());
+          live_.predicted_now_px = session_->pixel_of_world(predictor.model_position_m());
+        }
         live_.trace_t_s.insert(live_.trace_t_s.end(), tt.begin() + long(published_trace), tt.end());
         live_.trace_measured_V.insert(live_.trace_measured_V.end(), tv.begin() + long(published_trace), tv.end());
         live_.trace_model_V.insert(live_.trace_model_V.end(), tm.begin() + long(published_trace), tm.end());

@@ -72,6 +72,9 @@ struct PushLive {
   Eigen::Vector2d predicted_m{0, 0}, predicted_px{0, 0}, hxy_px{0, 0};
   double predicted_pushed_m = 0;
   double frame_cost_s = 0;           // the last live frame's render time
+  // The model in the camera now (30 Hz): the frozen-image pixel and the
+  // sample's shift now; the OM panel's disc moves with these between frames.
+  Eigen::Vector2d predicted_now_px{0, 0}, shift_now_px{0, 0};
   std::vector<double> trace_t_s, trace_measured_V, trace_model_V;
   std::vector<PushLegReport> legs;   // done so far in this run
   bool calibrated = false;

@@ -660,13 +660,18 @@ void GuiApp::push_overlay(ImDrawList* dl) {
         text({at(l.detected_px).x + r_screen + 5, at(l.detected_px).y + 2}, kDetected,
              "error " + std::to_string(int(std::lround(l.error_m * 1e9))) + " nm");
     }
-    // The live predictive display: the modelled particle and H_xy.
-    if (push_live_.busy && push_live_.predicted) {
-      dl->AddCircleFilled(at(push_live_.predicted_px), r_screen, IM_COL32(255, 140, 0, 90), 32);
-      dl->AddCircle(at(push_live_.predicted_px), r_screen, kPredicted, 32, 2.f);
-      plus(at(push_live_.hxy_px), 4, kHxy, 1.5f);
-      text({at(push_live_.predicted_px).x + r_screen + 4, at(push_live_.predicted_px).y - 8}, kPredicted,
-           "model: pushed " + nm(push_live_.predicted_pushed_m));
+    // The live predictive display: the modelled particle where the camera
+    // would see it now (it moves at the UI's rate; the frame behind it and
+    // the H_xy cross and label are of the frame's instant).
+    if (push_live_.busy && push_live_.model_started) {
+      const Vector2d now_px = push_live_.predicted_now_px + push_live_.shift_now_px - shift;
+      dl->AddCircleFilled(at(now_px), r_screen, IM_COL32(255, 140, 0, 90), 32);
+      dl->AddCircle(at(now_px), r_screen, kPredicted, 32, 2.f);
+      ++push_overlay_items_;
+      if (push_live_.predicted) {
+        plus(at(push_live_.hxy_px), 4, kHxy, 1.5f);
+        text({at(now_px).x + r_screen + 4, at(now_px).y + 4}, kPredicted, "model: pushed " + nm(push_live_.predicted_pushed_m));
+      }
     }
     // The last click's detection (camera or file sources, failed clicks).
     if (push_last_detection_ && push_last_click_px_ && (push_source_ != "synthetic" || !push_last_detection_->found)) {
@@ -749,7 +754,7 @@ void GuiApp::push_readouts() {
   probe_.value("push_plan_feasible", push_plan_ && push_plan_->plan.feasible);
   probe_.value("push_plan_moves", static_cast<unsigned long long>(push_plan_ ? push_plan_->plan.moves.size() : 0));
   probe_.value("push_overlay_items", push_overlay_items_);
-  probe_.value("push_predicted", push_live_.busy && push_live_.predicted);
+  probe_.value("push_predicted", push_live_.busy && push_live_.model_started);
   probe_.value("push_om_frame_ms", 1e3 * push_live_.frame_cost_s);
   if (push_live_.busy && push_live_.model_started) {
     // The live model against the simulation's truth (the nearest particle).

@@ -302,3 +302,49 @@ TEST(GuiWindow, PushingModeClickParticleClickTargetRun) {
   EXPECT_GT(value(pushed, "push_fps_while_pushing"), 1.0);
   fs::remove_all(dir);
 }
+
+// Targets as a drawn line (Fig. 7.24): two particles clicked, a line dragged
+// on the OM panel, the planner's two pushes run as fast as the rig goes.
+TEST(GuiWindow, PushingModeTwoParticlesIntoADraggedLine) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = fs::temp_directory_path() / "telenano-test-gui-push-line";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path script = dir / "line.txt";
+  std::ofstream(script) << "do mode push\n"
+                           "do push speed 0\n"
+                           "do push targets line\n"
+                           "wait 0.3\n"
+                           "click @push_calibrate\n"
+                           "until push_calibrated 200\n"
+                           "click @om_particle_3 0.6 0.4\n"
+                           "wait 0.2\n"
+                           "click @om_particle_1 0.5 0.5\n"
+                           "wait 0.2\n"
+                           "drag @om_particle_3 -2 2.5 3 2.5 0.5\n"
+                           "wait 0.5\n"
+                           "screenshot " << (dir / "line.png").string() << "\n"
+                           "click @push_run\n"
+                           "until push_done 200\n"
+                           "wait 0.3\n"
+                           "screenshot " << (dir / "done.png").string() << "\n"
+                           "quit\n";
+  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string()}, kXvfb);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json::Value line = read_json(dir / "line.json");
+  EXPECT_EQ(value(line, "push_picks"), 2);
+  EXPECT_EQ(value(line, "push_plan_feasible"), 1);
+  EXPECT_EQ(value(line, "push_plan_moves"), 2);
+  // The dragged line (red) and the plan (green) over the OM image.
+  const render::Image img = app::read_png((dir / "line.png").string());
+  const Rect om = widget(line, "om_image");
+  EXPECT_GT(count(img, om, [](int r, int g, int b) { return r > 200 && g < 120 && b < 120; }), 60);
+  EXPECT_GT(count(img, om, [](int r, int g, int b) { return g > 200 && r < 150 && b < 150; }), 60);
+  const json::Value done = read_json(dir / "done.json");
+  EXPECT_EQ(value(done, "push_done"), 1);
+  EXPECT_EQ(value(done, "push_legs_done"), 2);
+  EXPECT_EQ(value(done, "push_last_failed"), 0);
+  EXPECT_LT(value(done, "push_last_error_m"), 150e-9);
+  EXPECT_LT(value(done, "push_last_true_error_m"), 150e-9);
+  fs::remove_all(dir);
+}
