@@ -18,7 +18,6 @@ namespace {
 
 constexpr double kDt_s = 1e-3;          // the task loop's tick, as AssemblySession's
 constexpr double kPublishWall_s = 1.0 / 30;  // live data to the UI
-constexpr double kFrameWall_s = 1.0 / 15;    // a new OM frame
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -33,14 +32,6 @@ std::vector<physics::ParticleState> states_of(const haptics::VirtualTaskRig& rig
     out.push_back(s);
   }
   return out;
-}
-
-// The live view's frames: every 1/15 s, but at most a quarter of the
-// worker's time (a full synthetic frame costs tens of milliseconds).
-Clock::time_point next_frame_time(Clock::time_point render_started) {
-  const double cost_s = seconds_since(render_started);
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>(std::max(kFrameWall_s - cost_s, 3 * cost_s)));
 }
 
 }  // namespace
@@ -77,11 +68,63 @@ PushWorkbench::PushWorkbench(const AssemblySetup& setup) : setup_(setup) {
   live_.frame_serial = 1;
   live_.tip_over_sample_m = session_->rig().tip_over_sample_m();
   live_.truth = session_->rig().particles();
+  camera_seed_ = setup_.seed * 7919 + 100;
+  camera_ = std::thread([this] { camera_loop(); });
 }
 
 PushWorkbench::~PushWorkbench() {
   abort_.store(true);
   if (worker_.joinable()) worker_.join();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    camera_stop_ = true;
+  }
+  camera_cv_.notify_all();
+  camera_.join();
+}
+
+void PushWorkbench::post_frame(CameraPost post) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    camera_post_ = std::move(post);  // a post not yet taken is replaced: the newest wins
+  }
+  camera_cv_.notify_all();
+}
+
+void PushWorkbench::flush_camera() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  camera_post_.reset();
+  camera_cv_.wait(lock, [this] { return !camera_rendering_; });
+}
+
+void PushWorkbench::camera_loop() {
+  const OmCamera cam = live_camera();
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    camera_cv_.wait(lock, [this] { return camera_stop_ || camera_post_.has_value(); });
+    if (camera_stop_) return;
+    CameraPost post = std::move(*camera_post_);
+    camera_post_.reset();
+    camera_rendering_ = true;
+    const std::uint64_t seed = camera_seed_++;
+    lock.unlock();
+    const auto t0 = Clock::now();
+    render::Image img = render_om_frame(cam, post.tip_over_sample_m, post.particles, std::nullopt, seed);
+    lock.lock();
+    // The frame and the OM overlay's marks of the same instant.
+    live_frame_ = std::move(img);
+    ++live_.frame_serial;
+    live_.shift_px = post.shift_px;
+    live_.predicted = post.predicted;
+    if (post.predicted) {
+      live_.predicted_px = post.predicted_px;
+      live_.hxy_px = post.hxy_px;
+      live_.predicted_pushed_m = post.predicted_pushed_m;
+    }
+    live_.frame_cost_s = seconds_since(t0);
+    camera_rendering_ = false;
+    camera_cv_.notify_all();
+  }
 }
 
 PushLive PushWorkbench::live() const {
@@ -121,6 +164,7 @@ void PushWorkbench::start_job(const char* job, std::function<void()> work) {
     } catch (const std::exception& e) {
       error = e.what();
     }
+    flush_camera();  // no frame of this job after its end
     if (abort_.load()) spent_.store(true), error = "aborted: start again to use the rig";
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -154,7 +198,6 @@ bool PushWorkbench::run(const PushPlanView& plan, const std::vector<PushPick>& p
 // ------------------------------------------------ calibrations and T1
 void PushWorkbench::calibrate_job() {
   auto wall_frame = Clock::now();
-  std::uint64_t frames = 0;
   const auto t0 = Clock::now();
   // The session publishes its tasks' state; the OM view follows at 15 Hz.
   session_->set_snapshot_callback(
@@ -170,11 +213,11 @@ void PushWorkbench::calibrate_job() {
           live_.real_time_factor = s.time_s / std::max(seconds_since(t0), 1e-6);
         }
         if (Clock::now() >= wall_frame) {
-          const auto r0 = Clock::now();
-          publish_frame(render_om_frame(live_camera(), s.tip_over_sample_m, states_of(session_->rig()), std::nullopt,
-                                        setup_.seed * 7919 + 100 + frames++),
-                        Vector2d::Zero());
-          wall_frame = next_frame_time(r0);
+          CameraPost post;
+          post.tip_over_sample_m = s.tip_over_sample_m;
+          post.particles = states_of(session_->rig());
+          post_frame(std::move(post));
+          wall_frame = Clock::now() + std::chrono::milliseconds(66);
         }
         return !abort_.load();
       },
@@ -185,6 +228,7 @@ void PushWorkbench::calibrate_job() {
   cal["tip"] = session_->calibrate_tip();
   cal["park"] = session_->park();
   session_->set_snapshot_callback(nullptr);
+  flush_camera();
   frozen_ = render_om_frame(setup_.camera, session_->rig().tip_over_sample_m(), states_of(session_->rig()),
                             std::nullopt, setup_.seed * 7919 + 2);
   publish_frame(frozen_, Vector2d::Zero());
@@ -315,22 +359,20 @@ void PushWorkbench::run_job(PushPlanView view, std::vector<PushPick> picks, Dete
             std::this_thread::sleep_for(std::chrono::milliseconds(2));
         const auto now = Clock::now();
         if (now >= next_frame) {
-          // The frame and the OM overlay's marks of the same instant (a
-          // frame costs tens of ms: the 3-D view's model moves more often).
-          const Vector2d shift = frame.pixel_delta(Vector2d(ref.x(), ref.y()) - frozen_stage);
-          render::Image img = render_om_frame(live_camera(), rig.tip_over_sample_m(), states_of(rig), std::nullopt, frame_seed++);
-          std::lock_guard<std::mutex> lock(mutex_);
-          live_frame_ = std::move(img);
-          ++live_.frame_serial;
-          live_.shift_px = shift;
-          live_.predicted = predictor.started();
+          // To the camera thread, with the marks of this instant (a frame
+          // costs tens of ms; the 3-D view's model moves at 30 Hz).
+          CameraPost post;
+          post.tip_over_sample_m = rig.tip_over_sample_m();
+          post.particles = states_of(rig);
+          post.shift_px = frame.pixel_delta(Vector2d(ref.x(), ref.y()) - frozen_stage);
+          post.predicted = predictor.started();
           if (predictor.started()) {
-            live_.predicted_px = session_->pixel_of_world(predictor.model_position_m());
-            live_.hxy_px = session_->pixel_of_world(predictor.hxy_position_m());
-            live_.predicted_pushed_m = predictor.model_pushed_m();
+            post.predicted_px = session_->pixel_of_world(predictor.model_position_m());
+            post.hxy_px = session_->pixel_of_world(predictor.hxy_position_m());
+            post.predicted_pushed_m = predictor.model_pushed_m();
           }
-          live_.frame_cost_s = seconds_since(now);
-          next_frame = next_frame_time(now);
+          post_frame(std::move(post));
+          next_frame = now + std::chrono::milliseconds(66);
         }
         if (std::chrono::duration<double>(now - last_publish).count() < kPublishWall_s) continue;
         last_publish = now;
@@ -381,6 +423,7 @@ void PushWorkbench::run_job(PushPlanView view, std::vector<PushPick> picks, Dete
         rep.why = "not found in the post-push image (" + da.why + ")";
       }
       frozen_ = after;
+      flush_camera();
       publish_frame(after, Vector2d::Zero());
       {
         std::lock_guard<std::mutex> lock(mutex_);

@@ -21,6 +21,7 @@
 
 #include <Eigen/Core>
 #include <atomic>
+#include <condition_variable>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -141,6 +142,19 @@ class PushWorkbench {
   void start_job(const char* job, std::function<void()> work);
   void publish_frame(render::Image frame, const Eigen::Vector2d& shift_px);
   OmCamera live_camera() const;
+  // The live view's camera thread: the worker posts the rig's state (and
+  // the marks of that instant) without waiting; the camera renders the
+  // newest post and publishes the frame with its marks.
+  struct CameraPost {
+    Eigen::Vector2d tip_over_sample_m{0, 0}, shift_px{0, 0};
+    std::vector<physics::ParticleState> particles;
+    bool predicted = false;
+    Eigen::Vector2d predicted_px{0, 0}, hxy_px{0, 0};
+    double predicted_pushed_m = 0;
+  };
+  void post_frame(CameraPost post);
+  void flush_camera();  // drop a pending post, wait for the one rendering
+  void camera_loop();
   void calibrate_job();
   void run_job(PushPlanView plan, std::vector<PushPick> picks, DetectMethod method);
 
@@ -151,7 +165,11 @@ class PushWorkbench {
   mutable std::mutex mutex_;
   PushLive live_;
   render::Image live_frame_;  // the OM camera now (RGB), frame_serial in live_
-  std::thread worker_;
+  std::thread worker_, camera_;
+  std::condition_variable camera_cv_;
+  std::optional<CameraPost> camera_post_;  // under mutex_
+  bool camera_rendering_ = false, camera_stop_ = false;
+  std::uint64_t camera_seed_ = 0;
   std::atomic<bool> busy_{false}, abort_{false}, spent_{false}, calibrated_{false};
   std::atomic<double> speed_{5.0};
 };

@@ -247,7 +247,8 @@ class GuiApp {
   int push_pending_ = -1;                // the pick waiting for its target click
   std::vector<Eigen::Vector2d> push_pick_m_;  // the picks in the sample frame (the 3-D and 2-D views)
   double push_fps_sum_ = 0;
-  std::uint64_t push_fps_frames_ = 0;
+  std::uint64_t push_fps_frames_ = 0, push_om_frames_ = 0;
+  double push_om_seconds_ = 0;  // UI time while pushing (the OM panel's frame rate)
   int push_overlay_items_ = 0;
   Plot plot_push_;
 

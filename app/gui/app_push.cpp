@@ -81,7 +81,7 @@ void GuiApp::push_restart() {
   push_last_detection_.reset();
   push_line_px_.reset();
   push_frame_serial_ = 0;
-  push_fps_sum_ = 0, push_fps_frames_ = 0;
+  push_fps_sum_ = 0, push_fps_frames_ = 0, push_om_frames_ = 0, push_om_seconds_ = 0;
   try {
     push_ = std::make_unique<PushWorkbench>(pushing_mode_setup());
     push_->set_speed(push_speed_);
@@ -132,6 +132,7 @@ void GuiApp::push_pull() {
       push_frame_ = std::move(f);
       push_frame_serial_ = serial;
       views_->set_om_frame(push_frame_);
+      if (push_live_.busy && push_live_.job == "push") ++push_om_frames_;
     }
   } else if (push_camera_ && now_s_ >= push_camera_next_s_) {
     push_camera_next_s_ = now_s_ + 1.0 / 15;
@@ -154,7 +155,10 @@ void GuiApp::push_pull() {
       push_picks_[std::size_t(r.pick)].placed = !r.failed && r.detected;
     }
   }
-  if (push_live_.busy && push_live_.job == "push") push_fps_sum_ += fps_, ++push_fps_frames_;
+  if (push_live_.busy && push_live_.job == "push") {
+    push_fps_sum_ += fps_, ++push_fps_frames_;
+    push_om_seconds_ += frame_ms_ * 1e-3;
+  }
   // A job ended: say how, and plan what is left.
   if (push_was_busy_ && !push_live_.busy) {
     if (!push_live_.error.empty()) {
@@ -446,7 +450,7 @@ void GuiApp::push_controls() {
     if (push_->run(*push_plan_, push_picks_, push_method_)) {
       push_ran_ = true, push_was_busy_ = true;
       push_legs_seen_ = 0;
-      push_fps_sum_ = 0, push_fps_frames_ = 0;
+      push_fps_sum_ = 0, push_fps_frames_ = 0, push_om_frames_ = 0, push_om_seconds_ = 0;
     }
   }
   if (!can_run) ImGui::EndDisabled();
@@ -711,7 +715,7 @@ std::string GuiApp::push_action(const std::vector<std::string>& args) {
     if (!push_->run(*push_plan_, push_picks_, push_method_)) return "the rig is busy or not calibrated";
     push_ran_ = push_was_busy_ = true;
     push_legs_seen_ = 0;
-    push_fps_sum_ = 0, push_fps_frames_ = 0;
+    push_fps_sum_ = 0, push_fps_frames_ = 0, push_om_frames_ = 0, push_om_seconds_ = 0;
   } else if (a == "abort") {
     push_->abort();
   } else if (a == "clear") {
@@ -768,6 +772,7 @@ void GuiApp::push_readouts() {
   const bool done = push_ran_ && !push_live_.busy && !push_live_.legs.empty();
   probe_.value("push_done", done);
   if (push_fps_frames_ > 0) probe_.value("push_fps_while_pushing", push_fps_sum_ / double(push_fps_frames_));
+  if (push_om_seconds_ > 0) probe_.value("push_om_fps_while_pushing", double(push_om_frames_) / push_om_seconds_);
   if (!push_live_.legs.empty()) {
     const PushLegReport& l = push_live_.legs.back();
     probe_.value("push_last_failed", l.failed);
@@ -779,6 +784,12 @@ void GuiApp::push_readouts() {
     probe_.value("push_last_detected_px", json::Array{l.detected_px.x(), l.detected_px.y()});
   }
   if (push_live_.calibrated) probe_.value("push_calibration", push_live_.calibration);
+  probe_.value("push_source", push_source_);
+  if (push_last_detection_) {
+    probe_.value("push_last_detection_found", push_last_detection_->found);
+    probe_.value("push_last_detection_px",
+                 json::Array{push_last_detection_->center_px.x(), push_last_detection_->center_px.y()});
+  }
   if (!push_picks_.empty()) {
     json::Array picks;
     for (const auto& p : push_picks_) picks.push_back(json::Array{p.center_px.x(), p.center_px.y()});

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "app/png_file.hpp"
+#include "app/vision_om_camera.hpp"
 #include "physics/json.hpp"
 #include "tests/common/cli_run.hpp"
 
@@ -346,5 +347,41 @@ TEST(GuiWindow, PushingModeTwoParticlesIntoADraggedLine) {
   EXPECT_EQ(value(done, "push_last_failed"), 0);
   EXPECT_LT(value(done, "push_last_error_m"), 150e-9);
   EXPECT_LT(value(done, "push_last_true_error_m"), 150e-9);
+  fs::remove_all(dir);
+}
+
+// Another source (issue 7: "frames from a camera ... or from a video file"):
+// a video of the synthetic camera opened in the pushing mode; a click
+// detects the particle on its frames (detection only: no rig behind it).
+TEST(GuiWindow, PushingModeDetectsOnAVideoFile) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = fs::temp_directory_path() / "telenano-test-gui-push-video";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const app::OmCamera cam = app::thesis_camera();
+  const Eigen::Vector2d tip(15e-6, -3e-6), particle(14e-6, 12e-6);
+  const std::vector<physics::ParticleState> ps = {{{particle.x(), particle.y(), 1e-6}, 1e-6, 0, false}};
+  const std::vector<render::Image> frames(3, app::render_om_frame(cam, tip, ps));
+  const fs::path video = dir / "om.avi";
+  app::write_video(video.string(), frames, 5);
+  const Eigen::Vector2d truth = cam.pixel_of(particle, tip);
+  const fs::path script = dir / "video.txt";
+  std::ofstream(script) << "do mode push\n"
+                           "do push source file:" << video.string() << "\n"
+                           "wait 0.5\n"
+                           "click @om_image " << (truth.x() + 4) / cam.width << " " << (truth.y() - 3) / cam.height << "\n"
+                           "wait 0.3\n"
+                           "screenshot " << (dir / "video.png").string() << "\n"
+                           "quit\n";
+  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string()}, kXvfb);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json::Value doc = read_json(dir / "video.json");
+  EXPECT_EQ(doc.find("values")->find("push_source")->as_string(), "file:" + video.string());
+  EXPECT_EQ(value(doc, "push_last_detection_found"), 1);
+  const auto& px = doc.find("values")->find("push_last_detection_px")->as_array();
+  // MJPG's blocks move the centre a little: within a pixel of the truth.
+  EXPECT_LT(std::hypot(px[0].as_number() - truth.x(), px[1].as_number() - truth.y()), 1.0);
+  EXPECT_NE(doc.find("values")->find("push_message")->as_string().find("detection only"), std::string::npos);
+  EXPECT_EQ(value(doc, "push_picks"), 0);  // nothing to push with
   fs::remove_all(dir);
 }
