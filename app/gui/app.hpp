@@ -238,6 +238,7 @@ class GuiApp {
   bool push_ran_ = false, push_was_busy_ = false;
   std::optional<Detection> push_last_detection_;
   std::optional<Eigen::Vector2d> push_last_click_px_;
+  Eigen::Vector2d push_tip_px_{0, 0};    // the calibrated tip pixel (read while idle)
   physics::HeightMap push_map_;          // the substrate the 3-D and 2-D views show
   std::string push_source_ = "synthetic";  // "synthetic" | "camera:N" | "file:PATH"
   std::unique_ptr<FrameSource> push_camera_;

@@ -87,6 +87,8 @@ void GuiApp::push_restart() {
     push_->set_speed(push_speed_);
     push_map_ = substrate_map(push_->setup().sample);
     push_live_ = push_->live();
+  // Only the UI starts jobs, after this: idle now means idle until then.
+  if (!push_live_.busy && push_live_.calibrated) push_tip_px_ = push_->tip_pixel();
     std::uint64_t serial = 0;
     if (push_->frame_if_new(0, push_frame_, serial)) push_frame_serial_ = serial;
     push_message_ = "Calibrate the rig, then click a particle on the OM panel.";
@@ -622,7 +624,7 @@ void GuiApp::push_overlay(ImDrawList* dl) {
 
   if (rig) {
     // The tip (fixed in the camera).
-    const Vector2d tip = push_live_.calibrated && !calibrating ? push_->tip_pixel() : push_->setup().camera.tip_pixel();
+    const Vector2d tip = push_live_.calibrated && !calibrating ? push_tip_px_ : push_->setup().camera.tip_pixel();
     plus(at(tip, false), 6, kTip, 1.5f);
     text({at(tip, false).x + 9, at(tip, false).y + 2}, kTip, push_live_.calibrated ? "tip M" : "tip (guess)");
   }
