@@ -49,6 +49,7 @@ physics::HeightMap substrate_map(const physics::VirtualSample& sample) {
 // [SECTION] Entering, leaving, restarting ---------------------------------------------
 
 void GuiApp::push_enter() {
+  replay_.reset();  // a recording replays a teleoperation mode, not this one
   stop_session();  // the teleoperation loop has nothing to do here
   have_snap_ = false;
   training_views_shown_ = false;

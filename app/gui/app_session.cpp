@@ -264,6 +264,10 @@ std::string GuiApp::open_replay(const std::string& path) {
   // The views of the recorded scenario; the live session stops meanwhile.
   const json::Value* scenario = rec->header.find("scenario");
   const json::Value* mode = rec->header.find("mode");
+  if (mode_ == Mode::push) {
+    push_leave();
+    mode_ = Mode::touch;  // a recording replays a teleoperation mode
+  }
   stop_session();
   if (scenario && scenario->is_string()) {
     const auto& all = training_scenarios();
@@ -277,7 +281,7 @@ std::string GuiApp::open_replay(const std::string& path) {
     }
   }
   if (mode && mode->is_string())
-    if (auto m = parse_mode(mode->as_string()); m && *m != Mode::viewer) mode_ = *m;
+    if (auto m = parse_mode(mode->as_string()); m && *m != Mode::viewer && *m != Mode::push) mode_ = *m;
   if (const json::Value* a = rec->header.find("alpha_p"); a && a->is_number()) history_.alpha_p = a->as_number();
   if (!rec->tail.empty()) toast("recording ends early: " + rec->tail, true);
   replay_ = std::move(rec);
