@@ -88,8 +88,6 @@ void GuiApp::push_restart() {
     push_->set_speed(push_speed_);
     push_map_ = substrate_map(push_->setup().sample);
     push_live_ = push_->live();
-  // Only the UI starts jobs, after this: idle now means idle until then.
-  if (!push_live_.busy && push_live_.calibrated) push_tip_px_ = push_->tip_pixel();
     std::uint64_t serial = 0;
     if (push_->frame_if_new(0, push_frame_, serial)) push_frame_serial_ = serial;
     push_message_ = "Calibrate the rig, then click a particle on the OM panel.";
@@ -128,6 +126,8 @@ std::string GuiApp::push_open_source(const std::string& spec) {
 void GuiApp::push_pull() {
   if (!push_) return;
   push_live_ = push_->live();
+  // Only the UI starts jobs, after this: idle now means idle until then.
+  if (!push_live_.busy && push_live_.calibrated) push_tip_px_ = push_->tip_pixel();
   if (push_source_ == "synthetic") {
     render::Image f;
     std::uint64_t serial = 0;
@@ -241,6 +241,13 @@ void GuiApp::push_click(const Vector2d& px) {
   if (!push_line_targets_ && push_pending_ >= 0 && std::size_t(push_pending_) < push_picks_.size()) {
     push_picks_[std::size_t(push_pending_)].target_px = px;
     push_pending_ = -1;
+    // A target on a particle not picked yet: the planner must know it is there.
+    if (const auto d = push_->detect(px, push_method_); d && d->found) {
+      const double r = push_->setup().params.particle.radius_m / push_->scale_m_per_px();
+      bool known = false;
+      for (const auto& p : push_picks_) known = known || (p.center_px - d->center_px).norm() < 1.5 * r;
+      if (!known && (d->center_px - px).norm() < 2 * r) push_picks_.push_back({d->center_px, d->radius_px, std::nullopt});
+    }
     push_replan();
     push_message_ = push_plan_ && push_plan_->plan.feasible ? "Plan ready: Run, or click another particle."
                                                             : "No feasible plan: " + push_plan_why_;
@@ -788,6 +795,7 @@ void GuiApp::push_readouts() {
   }
   if (push_live_.calibrated) probe_.value("push_calibration", push_live_.calibration);
   probe_.value("push_source", push_source_);
+  if (push_live_.calibrated) probe_.value("push_tip_px", json::Array{push_tip_px_.x(), push_tip_px_.y()});
   if (push_last_detection_) {
     probe_.value("push_last_detection_found", push_last_detection_->found);
     probe_.value("push_last_detection_px",

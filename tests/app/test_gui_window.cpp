@@ -275,6 +275,9 @@ TEST(GuiWindow, PushingModeClickParticleClickTargetRun) {
   const json::Value* cal = planned.find("values")->find("push_calibration");
   ASSERT_NE(cal, nullptr);
   EXPECT_LT(cal->find("frame")->find("rms_residual_px")->as_number(), 0.3);
+  // The tip mark at the calibrated tip pixel (the thesis camera's tip at (320, 60)).
+  const auto& tip = planned.find("values")->find("push_tip_px")->as_array();
+  EXPECT_LT(std::hypot(tip[0].as_number() - 320, tip[1].as_number() - 60), 2.0);
 
   // Live: the predictive display's particle (orange) on the OM panel, the
   // pushed particle highlighted (green) in the 3-D view, the UI drawing.
@@ -383,5 +386,46 @@ TEST(GuiWindow, PushingModeDetectsOnAVideoFile) {
   EXPECT_LT(std::hypot(px[0].as_number() - truth.x(), px[1].as_number() - truth.y()), 1.0);
   EXPECT_NE(doc.find("values")->find("push_message")->as_string().find("detection only"), std::string::npos);
   EXPECT_EQ(value(doc, "push_picks"), 0);  // nothing to push with
+  fs::remove_all(dir);
+}
+
+// A particle marked as an obstacle (right click) in the way: the plan is a
+// detour of two legs around it, and both run.
+TEST(GuiWindow, PushingModeDetoursAroundAnObstacle) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = fs::temp_directory_path() / "telenano-test-gui-push-detour";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path script = dir / "detour.txt";
+  // Particle 4 lies about 3.4 diameters to the right of particle 0 on screen;
+  // the target is 6 diameters to the right, behind it.
+  std::ofstream(script) << "do mode push\n"
+                           "do push speed 0\n"
+                           "wait 0.3\n"
+                           "click @push_calibrate\n"
+                           "until push_calibrated 200\n"
+                           "click @om_particle_4 0.5 0.5 right\n"
+                           "wait 0.2\n"
+                           "click @om_particle_0 0.5 0.5\n"
+                           "wait 0.2\n"
+                           "click @om_particle_0 6.5 0.5\n"
+                           "wait 0.5\n"
+                           "screenshot " << (dir / "plan.png").string() << "\n"
+                           "click @push_run\n"
+                           "until push_done 200\n"
+                           "wait 0.3\n"
+                           "screenshot " << (dir / "done.png").string() << "\n"
+                           "quit\n";
+  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string()}, kXvfb);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json::Value plan = read_json(dir / "plan.json");
+  EXPECT_EQ(value(plan, "push_picks"), 2);  // the obstacle and the particle
+  EXPECT_EQ(value(plan, "push_plan_feasible"), 1);
+  EXPECT_EQ(value(plan, "push_plan_moves"), 1);
+  const json::Value done = read_json(dir / "done.json");
+  EXPECT_EQ(value(done, "push_legs_done"), 2);  // the detour's two legs
+  EXPECT_EQ(value(done, "push_last_failed"), 0);
+  EXPECT_LT(value(done, "push_last_error_m"), 150e-9);
+  EXPECT_LT(value(done, "push_last_true_error_m"), 150e-9);
   fs::remove_all(dir);
 }
