@@ -257,7 +257,16 @@ std::optional<Vector2d> PushWorkbench::sample_of_pixel(const Vector2d& px) const
   return session_->sample_of_world(session_->world_of_pixel(px));
 }
 
-std::optional<PushPlanView> PushWorkbench::plan(const std::vector<PushPick>& picks, std::string& why) const {
+std::vector<Detection> PushWorkbench::detect_all(DetectMethod method) const {
+  if (busy_.load() || !calibrated_.load()) return {};
+  DetectOptions o;
+  o.method = method;
+  o.expected_radius_px = setup_.params.particle.radius_m / scale_m_per_px();
+  return app::detect_all(frozen_, o);
+}
+
+std::optional<PushPlanView> PushWorkbench::plan(const std::vector<PushPick>& picks, std::string& why,
+                                                const std::vector<Vector2d>& obstacles_px) const {
   if (busy_.load()) {
     why = "busy";
     return std::nullopt;
@@ -270,6 +279,9 @@ std::optional<PushPlanView> PushWorkbench::plan(const std::vector<PushPick>& pic
     v.pick_of_particle.push_back(int(i));
     if (picks[i].target_px) v.targets_px.push_back(*picks[i].target_px);
   }
+  // Obstacles only: no planner particle maps to a pick (no move is theirs).
+  for (const Vector2d& o : obstacles_px)
+    particles.push_back({session_->world_of_pixel(o), setup_.params.particle.radius_m, false});
   if (v.targets_px.empty()) {
     why = "no target yet: click a particle, then where it should go";
     return std::nullopt;

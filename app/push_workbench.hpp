@@ -128,8 +128,14 @@ class PushWorkbench {
 
   // Idle only (nullopt/empty while busy or before the calibration).
   std::optional<Detection> detect(const Eigen::Vector2d& click_px, DetectMethod method) const;
-  // Plan the picks with targets (the others are obstacles); `why` on failure.
-  std::optional<PushPlanView> plan(const std::vector<PushPick>& picks, std::string& why) const;
+  // Every particle on the frozen image (app/vision_detect.hpp detect_all,
+  // the expected radius R_a); idle and calibrated only, else empty.
+  std::vector<Detection> detect_all(DetectMethod method) const;
+  // Plan the picks with targets; the picks without and `obstacles_px`
+  // (frozen-image pixels, e.g. the particles detected but not picked) are
+  // obstacles the pushes keep clear of; `why` on failure.
+  std::optional<PushPlanView> plan(const std::vector<PushPick>& picks, std::string& why,
+                                   const std::vector<Eigen::Vector2d>& obstacles_px = {}) const;
   // Frozen-image pixel <-> sample frame (the views' 3-D and 2-D frame).
   std::optional<Eigen::Vector2d> sample_of_pixel(const Eigen::Vector2d& px) const;
   Eigen::Vector2d pixel_of_world(const Eigen::Vector2d& w) const { return session_->pixel_of_world(w); }

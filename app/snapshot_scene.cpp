@@ -67,7 +67,7 @@ SnapshotInputs sample_inputs(const SimulatedSample& s, const std::string& kind) 
   in.om_surface = s.sample.surface;
   for (std::size_t i = 0; i < s.sample.particles.size(); ++i) {
     const auto& p = s.sample.particles[i];
-    in.scene.particles.push_back({{p.x_m, p.y_m, p.z_m}, p.radius_m, int(i), false});
+    in.scene.particles.push_back({{p.x_m, p.y_m, p.z_m}, p.radius_m, int(i), false, false});
   }
   in.tip_radius_m = s.request.scan.tip.apex_radius_m;
   in.source = "sample " + kind;

@@ -276,4 +276,42 @@ Detection detect_particle(const render::Image& frame, const Eigen::Vector2d& cli
   return d;
 }
 
+std::vector<Detection> detect_all(const render::Image& frame, const DetectOptions& o) {
+  std::vector<Detection> out;
+  if (frame.empty() || frame.channels < 1 || frame.width < 5 || frame.height < 5) return out;
+  const Window whole{0, 0, frame.width, frame.height};
+  const cv::Mat g = gray_window(frame, whole);
+  // The background and its noise over the whole frame (particles are few).
+  std::vector<float> all(g.begin<float>(), g.end<float>());
+  const double bg = median(all);
+  for (float& v : all) v = float(std::abs(v - bg));
+  const double sigma = std::max(1.4826 * median(all), 0.5);
+  const cv::Mat mask = cv::abs(g - bg) > 6 * sigma + 1.0;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  const double r0 = o.expected_radius_px;
+  const double r_lo = r0 > 0 ? 0.4 * r0 : 2.0, r_hi = r0 > 0 ? 2.5 * r0 : 60.0;
+  DetectOptions each = o;
+  if (each.method == DetectMethod::threshold) each.method = DetectMethod::components;
+  for (int k = 1; k < n; ++k) {
+    const int x = stats.at<int>(k, cv::CC_STAT_LEFT), y = stats.at<int>(k, cv::CC_STAT_TOP);
+    const int w = stats.at<int>(k, cv::CC_STAT_WIDTH), h = stats.at<int>(k, cv::CC_STAT_HEIGHT);
+    if (x == 0 || y == 0 || x + w >= frame.width || y + h >= frame.height) continue;  // cut by the edge
+    // The bounding box's size, not the area: a bright cap inside a dark rim
+    // leaves the region a ring.
+    const double r_box = 0.25 * (w + h);
+    if (r_box < r_lo || r_box > r_hi) continue;
+    const Eigen::Vector2d c(x + 0.5 * w, y + 0.5 * h);
+    const Detection d = detect_particle(frame, c, each);
+    if (!d.found) continue;
+    bool duplicate = false;
+    for (const Detection& e : out) duplicate = duplicate || (e.center_px - d.center_px).norm() < std::max(e.radius_px, 2.0);
+    if (!duplicate) out.push_back(d);
+  }
+  std::sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) {
+    return a.center_px.y() != b.center_px.y() ? a.center_px.y() < b.center_px.y() : a.center_px.x() < b.center_px.x();
+  });
+  return out;
+}
+
 }  // namespace telenano::app

@@ -32,6 +32,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "render/image.hpp"
 
@@ -71,5 +72,16 @@ struct Detection {
 // the image: found = false with the reason.
 Detection detect_particle(const render::Image& frame, const Eigen::Vector2d& click_px,
                           const DetectOptions& options = {});
+
+// Every particle in the frame, as if each had been clicked: the pixels that
+// differ from the frame's background (its median) by more than 6 robust
+// sigma (MAD), grouped into 8-connected regions; each region of a particle's
+// size (with an expected radius: equivalent radius 0.4 to 2.5 times it, so
+// the cantilever's silhouette is not one; without: 2 to 60 px) that does
+// not touch the frame's edge is handed to detect_particle at its centroid
+// (options.method; threshold is taken as components, the thesis' window
+// needs a click). Duplicates (centres within a radius) are dropped; sorted
+// by row, then column. Found ones only.
+std::vector<Detection> detect_all(const render::Image& frame, const DetectOptions& options = {});
 
 }  // namespace telenano::app

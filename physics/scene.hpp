@@ -28,6 +28,9 @@ struct ParticleState {
   double radius_m = 0.0;
   int id = 0;
   bool selected = false;  // e.g. the particle being pushed
+  // Drawn in a neutral grey: known to the system but not the operator's
+  // (e.g. the pushing mode's particles detected on the image, not picked).
+  bool neutral = false;
 };
 
 struct Scene {

@@ -374,7 +374,9 @@ void Renderer::draw_objects(const CameraFrame& frame, const SceneScale& scale, c
   for (const auto& particle : s.show_particles ? scene.particles : std::vector<physics::ParticleState>{}) {
     const Eigen::Vector3d c = scale.to_graphics(particle.center_m);
     const double r = particle.radius_m;
-    const Rgba color = particle.selected ? Rgba(0.55f, 1.0f, 0.6f, 1.f) : Rgba(1.0f, 0.78f, 0.32f, 1.f);
+    const Rgba color = particle.selected  ? Rgba(0.55f, 1.0f, 0.6f, 1.f)
+                       : particle.neutral ? Rgba(0.66f, 0.68f, 0.72f, 1.f)
+                                          : Rgba(1.0f, 0.78f, 0.32f, 1.f);
     draw(*sphere_, translate_scale(c, {r * scale.alpha_xy, r * scale.alpha_xy, r * scale.alpha_z}), color, 60.f, 0.5f);
   }
   if (!scene.tip) return;
@@ -556,6 +558,7 @@ void Renderer::draw_2d(const Viewport& vp, const View2DSettings& s, const physic
   image_program_->set("u_target", Eigen::Vector2f(float(target_width_), float(target_height_)));
   image_program_->set("u_rect", Eigen::Vector4f(r.x0, r.y0, r.x1, r.y1));
   image_program_->set("u_mode", 0);
+  image_program_->set("u_flat", range_.flat ? 1 : 0);  // no height range: the colour map's middle
   image_program_->set("u_image", 0);
   image_program_->set("u_colormap", 1);
   glActiveTexture(GL_TEXTURE0);
@@ -601,7 +604,7 @@ void Renderer::draw_2d(const Viewport& vp, const View2DSettings& s, const physic
     for (const auto& p : scene.particles) {
       const Eigen::Vector2f c = to_px(p.center_m.x(), p.center_m.y());
       const float rad = std::max(float(p.radius_m) * px_per_m, 3.f);
-      const Rgba col = p.selected ? kSelectedColor2d : kParticleColor2d;
+      const Rgba col = p.selected ? kSelectedColor2d : p.neutral ? Rgba(0.82f, 0.84f, 0.88f, 1.f) : kParticleColor2d;
       overlay_->circle(c, rad, 3.f, outline);
       overlay_->circle(c, rad, 1.5f, col);
       if (p.selected) overlay_->disc(c, rad, Rgba(col.x(), col.y(), col.z(), 0.25f));

@@ -247,6 +247,10 @@ class GuiApp {
   char push_video_path_[512] = {};
   int push_pending_ = -1;                // the pick waiting for its target click
   std::vector<Eigen::Vector2d> push_pick_m_;  // the picks in the sample frame (the 3-D and 2-D views)
+  // Every particle detected on the frozen image (after each job), and those
+  // of them not picked: frozen-image pixels (the planner's obstacles) and
+  // the sample frame (drawn neutral in the 3-D and 2-D views).
+  std::vector<Eigen::Vector2d> push_seen_px_, push_other_px_, push_other_m_;
   double push_fps_sum_ = 0;
   std::uint64_t push_fps_frames_ = 0, push_om_frames_ = 0;
   double push_om_seconds_ = 0;  // UI time while pushing (the OM panel's frame rate)

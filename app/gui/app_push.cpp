@@ -74,6 +74,7 @@ void GuiApp::push_restart() {
   push_.reset();
   push_picks_.clear();
   push_pick_m_.clear();
+  push_seen_px_.clear(), push_other_px_.clear(), push_other_m_.clear();
   push_plan_.reset();
   push_plan_px_.clear();
   push_pending_ = -1;
@@ -179,6 +180,9 @@ void GuiApp::push_pull() {
       push_message_ = "Calibrated and parked. Click a particle on the OM panel.";
       push_message_error_ = false;
     }
+    // Every particle on the new frozen image: the unpicked ones are drawn and avoided.
+    push_seen_px_.clear();
+    for (const Detection& d : push_->detect_all(push_method_)) push_seen_px_.push_back(d.center_px);
     push_plan_.reset();
     push_plan_px_.clear();
     push_replan();
@@ -196,10 +200,20 @@ void GuiApp::push_replan() {
   // The picks in the sample frame, for the 3-D and 2-D views.
   push_pick_m_.clear();
   for (const auto& p : push_picks_) push_pick_m_.push_back(push_->sample_of_pixel(p.center_px).value_or(Vector2d::Zero()));
+  // The particles seen but not picked (a pick is within 1.5 R_a of its detection).
+  push_other_px_.clear(), push_other_m_.clear();
+  const double r_px = push_->setup().params.particle.radius_m / push_->scale_m_per_px();
+  for (const Vector2d& s : push_seen_px_) {
+    bool picked = false;
+    for (const auto& p : push_picks_) picked = picked || (p.center_px - s).norm() < 1.5 * r_px;
+    if (picked) continue;
+    push_other_px_.push_back(s);
+    push_other_m_.push_back(push_->sample_of_pixel(s).value_or(Vector2d::Zero()));
+  }
   const bool any_target = std::any_of(push_picks_.begin(), push_picks_.end(), [](const PushPick& p) { return p.target_px.has_value(); });
   if (!any_target) return;
   std::string why;
-  push_plan_ = push_->plan(push_picks_, why);
+  push_plan_ = push_->plan(push_picks_, why, push_other_px_);
   push_plan_why_ = why;
   if (!push_plan_) return;
   int order = 1;
@@ -578,7 +592,12 @@ physics::Scene GuiApp::push_scene() const {
     Vector2d q = push_pick_m_[i];
     const bool moving = push_live_.busy && push_live_.pushing_pick == int(i) && push_live_.model_started;
     if (moving) q = push_live_.predicted_m;
-    scene.particles.push_back({{q.x(), q.y(), z_of(q) + ra}, ra, int(i), moving});
+    scene.particles.push_back({{q.x(), q.y(), z_of(q) + ra}, ra, int(i), moving, false});
+  }
+  // The others the image shows (not picked), in a neutral colour.
+  for (std::size_t i = 0; i < push_other_m_.size(); ++i) {
+    const Vector2d& q = push_other_m_[i];
+    scene.particles.push_back({{q.x(), q.y(), z_of(q) + ra}, ra, int(push_pick_m_.size() + i), false, true});
   }
   physics::TipState tip;
   tip.apex_m = {push_live_.tip_over_sample_m.x(), push_live_.tip_over_sample_m.y(),
@@ -719,6 +738,7 @@ std::string GuiApp::push_action(const std::vector<std::string>& args) {
   if (a == "calibrate") {
     if (!push_->calibrate()) return "the rig is busy";
     push_picks_.clear(), push_pick_m_.clear(), push_plan_.reset(), push_plan_px_.clear(), push_pending_ = -1;
+    push_seen_px_.clear(), push_other_px_.clear(), push_other_m_.clear();
     push_was_busy_ = true;
   } else if (a == "run") {
     if (!push_plan_ || !push_plan_->plan.feasible) return "no feasible plan to run" + (push_plan_why_.empty() ? "" : ": " + push_plan_why_);
@@ -765,6 +785,8 @@ void GuiApp::push_readouts() {
   probe_.value("push_message", push_message_);
   probe_.value("push_calibrated", push_live_.calibrated && !push_live_.busy);
   probe_.value("push_picks", static_cast<unsigned long long>(push_picks_.size()));
+  probe_.value("push_seen", static_cast<unsigned long long>(push_seen_px_.size()));
+  probe_.value("push_others", static_cast<unsigned long long>(push_other_px_.size()));
   probe_.value("push_plan_feasible", push_plan_ && push_plan_->plan.feasible);
   probe_.value("push_plan_moves", static_cast<unsigned long long>(push_plan_ ? push_plan_->plan.moves.size() : 0));
   probe_.value("push_overlay_items", push_overlay_items_);

@@ -122,7 +122,7 @@ void GuiApp::show_training_views() {
     std::vector<physics::ParticleState> particles;
     for (std::size_t i = 0; i < setup_->sample.particles.size(); ++i) {
       const auto& p = setup_->sample.particles[i];
-      particles.push_back({{p.x_m, p.y_m, p.z_m}, p.radius_m, int(i), false});
+      particles.push_back({{p.x_m, p.y_m, p.z_m}, p.radius_m, int(i), false, false});
     }
     OmOptions om;
     om.tip_m = Eigen::Vector2d(setup_->tip_x0_m, setup_->tip_y0_m);

@@ -271,6 +271,22 @@ TEST(GuiWindow, PushingModeClickParticleClickTargetRun) {
   const Rect om = widget(planned, "om_image");
   EXPECT_GT(count(plan_img, om, [](int r, int g, int b) { return g > 200 && r < 150 && b < 150; }), 20);
   EXPECT_GT(count(plan_img, om, [](int r, int g, int b) { return r > 200 && g < 120 && b < 120; }), 15);
+  // Every particle of the frozen image is known (the sample has five), the
+  // four not picked drawn neutral in the 3-D and 2-D views and avoided.
+  EXPECT_EQ(value(planned, "push_seen"), 5);
+  EXPECT_EQ(value(planned, "push_others"), 4);
+  // The 2-D view of the flat, levelled substrate is the colour map's middle
+  // (mid grey), not black: most of its image (about 236 px square here).
+  const Rect v2 = widget(planned, "view2d");
+  EXPECT_GT(count(plan_img, v2, [](int r, int g, int b) {
+              return r > 90 && r < 170 && std::abs(r - g) <= 8 && std::abs(g - b) <= 8;
+            }),
+            20000);
+  // The neutral rings (light grey, brighter than the substrate) on it.
+  EXPECT_GT(count(plan_img, v2, [](int r, int g, int b) {
+              return r > 190 && std::abs(r - g) <= 12 && std::abs(g - b) <= 16;
+            }),
+            40);
   // The calibrations' figures are shown (Eq. 7.14 residuals well under a pixel).
   const json::Value* cal = planned.find("values")->find("push_calibration");
   ASSERT_NE(cal, nullptr);

@@ -4,6 +4,8 @@
 // with the post-push image.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <chrono>
 #include <thread>
 
@@ -67,6 +69,16 @@ TEST(PushWorkbench, ClickedParticleIsPushedToItsClickedTarget) {
   EXPECT_LT(std::abs(live.calibration.find("tilt")->find("phi_x_error_deg")->as_number()), 0.03);
   EXPECT_LT(live.calibration.find("tip")->find("tip_pixel_error_px")->as_number(), 2.0);
 
+  // Every particle of the frozen image, each within a pixel of the truth
+  // (the five of the sample; none under the cantilever here).
+  const auto all = wb.detect_all(app::DetectMethod::components);
+  ASSERT_EQ(all.size(), live.truth.size());
+  for (const auto& p : live.truth) {
+    const Vector2d t = setup.camera.pixel_of(p.center_m, live.tip_over_sample_m);
+    double best = 1e300;
+    for (const auto& d : all) best = std::min(best, (d.center_px - t).norm());
+    EXPECT_LT(best, 1.0);
+  }
   // Click 3 px off particle 0's centre: both detectors find it within a pixel.
   const Vector2d truth_px = setup.camera.pixel_of(live.truth[0].center_m, live.tip_over_sample_m);
   for (auto method : {app::DetectMethod::threshold, app::DetectMethod::components}) {
@@ -82,7 +94,12 @@ TEST(PushWorkbench, ClickedParticleIsPushedToItsClickedTarget) {
   // A target 4 um away, clear of the others.
   const Vector2d target_px = clear_target_px(setup, live, 0, 4e-6);
   const std::vector<app::PushPick> picks = {{d->center_px, d->radius_px, target_px}};
-  const auto plan = wb.plan(picks, why);
+  // The other four as obstacles (the GUI passes them): still one clear move.
+  std::vector<Vector2d> others;
+  for (const auto& a : all)
+    if ((a.center_px - d->center_px).norm() > 3) others.push_back(a.center_px);
+  EXPECT_EQ(others.size(), live.truth.size() - 1);
+  const auto plan = wb.plan(picks, why, others);
   ASSERT_TRUE(plan && plan->plan.feasible) << why;
   ASSERT_EQ(plan->plan.moves.size(), 1u);
   ASSERT_TRUE(wb.run(*plan, picks, app::DetectMethod::components));

@@ -135,6 +135,42 @@ TEST(OmCamera, FrameMapsTheTipAndRegionsAgreeWithTheWholeFrame) {
   EXPECT_LT((b.center_px + Vector2d(roi.x0, roi.y0) - a.center_px).norm(), 0.05);
 }
 
+TEST(Detectors, DetectAllFindsEveryParticleOfTheSyntheticFrame) {
+  // Seven particles (two sizes) on the thesis camera's frame, with its
+  // cantilever silhouette and camera noise: every one found, none extra,
+  // each centre within 0.1 px of the truth (the click detector's accuracy).
+  const ta::OmCamera cam = ta::thesis_camera();
+  const Vector2d tip(15e-6, 5e-6);
+  const std::vector<Vector2d> px = {{80.3, 210.7},  {200.6, 300.2}, {330.1, 250.5}, {460.8, 380.4},
+                                    {560.2, 200.9}, {150.5, 420.3}, {400.4, 150.6}};
+  std::vector<telenano::physics::ParticleState> ps;
+  for (std::size_t i = 0; i < px.size(); ++i) {
+    telenano::physics::ParticleState p;
+    p.radius_m = i % 2 ? 0.5e-6 : 1e-6;
+    const Vector2d q = cam.sample_of(px[i], tip);
+    p.center_m = Eigen::Vector3d(q.x(), q.y(), p.radius_m);
+    ps.push_back(p);
+  }
+  const telenano::render::Image frame = ta::render_om_frame(cam, tip, ps, std::nullopt, 11);
+  for (double expected_px : {0.0, 1e-6 / cam.frame.scale_m_per_px}) {
+    ta::DetectOptions o;
+    o.expected_radius_px = expected_px;
+    const auto found = ta::detect_all(frame, o);
+    // With the large ones' radius expected, the small (half of it) still
+    // pass the 0.4 lower bound; the cantilever's silhouette is none.
+    ASSERT_EQ(found.size(), px.size()) << "expected radius " << expected_px;
+    for (const Vector2d& truth : px) {
+      double best = 1e300;
+      for (const auto& d : found) best = std::min(best, (d.center_px - truth).norm());
+      EXPECT_LT(best, 0.1) << truth.transpose() << " expected radius " << expected_px;
+    }
+    for (std::size_t i = 1; i < found.size(); ++i) EXPECT_LE(found[i - 1].center_px.y(), found[i].center_px.y());
+  }
+  // A frame with nothing on it, and an empty one.
+  EXPECT_TRUE(ta::detect_all(ta::render_om_frame(cam, tip, {}, std::nullopt, 12)).empty());
+  EXPECT_TRUE(ta::detect_all(telenano::render::Image{}).empty());
+}
+
 TEST(FrameSources, VideoFileRoundTripAndBadSpecs) {
   const auto path = std::filesystem::temp_directory_path() / ("telenano-om-" + std::to_string(::getpid()) + ".avi");
   std::vector<telenano::render::Image> frames;

@@ -58,8 +58,8 @@ physics::Scene golden_scene() {
   s.trail_duration_s = 1.0;
   for (int i = 0; i < 20; ++i)
     s.trail.push_back({{0.6e-6 + 0.07e-6 * i, 0.8e-6 + 0.25e-6 * std::sin(0.4 * i), 4e-9}, 1.0 - i / 20.0});
-  s.particles.push_back({{1.2e-6, 1.1e-6, 0.35e-6}, 0.35e-6, 0, false});
-  s.particles.push_back({{2.8e-6, 1.9e-6, 0.5e-6}, 0.5e-6, 1, true});
+  s.particles.push_back({{1.2e-6, 1.1e-6, 0.35e-6}, 0.35e-6, 0, false, false});
+  s.particles.push_back({{2.8e-6, 1.9e-6, 0.5e-6}, 0.5e-6, 1, true, false});
   return s;
 }
 
