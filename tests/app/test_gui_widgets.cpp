@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <imgui.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -138,7 +139,7 @@ TEST(PlotWidget, CsvNamesColumnsWithUnits) {
 
 TEST(FileBrowserList, FoldersFirstThenFilteredFiles) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "telenano-test-browser";
+  const fs::path dir = fs::temp_directory_path() / ("telenano-test-browser-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir / "b-folder");
   fs::create_directories(dir / "A-folder");
@@ -161,7 +162,7 @@ TEST(FileBrowserList, FoldersFirstThenFilteredFiles) {
 
 TEST(FileBrowserWindow, DrawsAndNavigates) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "telenano-test-browser2";
+  const fs::path dir = fs::temp_directory_path() / ("telenano-test-browser2-" + std::to_string(::getpid()));
   fs::create_directories(dir / "sub");
   ImGuiFrames f;
   FileBrowser b;
@@ -193,7 +194,7 @@ TEST(ParamEditorModel, RefusesOutOfRangeValuesWithTheReason) {
   ASSERT_EQ(e.overrides().size(), 2u);
   (void)kelvin0;
   // Save and load round-trip.
-  const std::string path = (std::filesystem::temp_directory_path() / "telenano-test-params.json").string();
+  const std::string path = (std::filesystem::temp_directory_path() / ("telenano-test-params-" + std::to_string(::getpid()) + ".json")).string();
   ASSERT_EQ(e.save(path), "");
   ParamEditor back(TELENANO_SOURCE_DIR "/assets/params");
   ASSERT_EQ(back.load_file(path), "");

@@ -71,9 +71,7 @@ bool amber(int r, int g, int b) { return r > 140 && g > 0.55 * r && g < 0.85 * r
 // recording, then a replay of that recording in the app.
 struct GuiSession {
   void run() {
-    dir_ = fs::temp_directory_path() / "telenano-test-gui";
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = test_cli::scratch_dir("telenano-test-gui");
     const fs::path script = dir_ / "touch.txt";
     std::ofstream(script) << "# idle: the tip hovers 0.6 um above the grating\n"
                              "wait 2.0\n"
@@ -231,9 +229,7 @@ TEST(GuiNoDisplay, SaysSoInOneLineAndNamesTheHeadlessCommands) {
 // and the particle ends near the clicked target.
 TEST(GuiWindow, PushingModeClickParticleClickTargetRun) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
-  const fs::path dir = fs::temp_directory_path() / "telenano-test-gui-push";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push");
   const fs::path script = dir / "push.txt";
   // Particle 3 of the pushing mode's sample (seed 3) has a clear way down:
   // its screen rectangle is one diameter (2 um) wide, so fraction 2.5 is
@@ -327,9 +323,7 @@ TEST(GuiWindow, PushingModeClickParticleClickTargetRun) {
 // on the OM panel, the planner's two pushes run as fast as the rig goes.
 TEST(GuiWindow, PushingModeTwoParticlesIntoADraggedLine) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
-  const fs::path dir = fs::temp_directory_path() / "telenano-test-gui-push-line";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push-line");
   const fs::path script = dir / "line.txt";
   std::ofstream(script) << "do mode push\n"
                            "do push speed 0\n"
@@ -374,9 +368,7 @@ TEST(GuiWindow, PushingModeTwoParticlesIntoADraggedLine) {
 // detects the particle on its frames (detection only: no rig behind it).
 TEST(GuiWindow, PushingModeDetectsOnAVideoFile) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
-  const fs::path dir = fs::temp_directory_path() / "telenano-test-gui-push-video";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push-video");
   const app::OmCamera cam = app::thesis_camera();
   const Eigen::Vector2d tip(15e-6, -3e-6), particle(14e-6, 12e-6);
   const std::vector<physics::ParticleState> ps = {{{particle.x(), particle.y(), 1e-6}, 1e-6, 0, false}};
@@ -409,9 +401,7 @@ TEST(GuiWindow, PushingModeDetectsOnAVideoFile) {
 // detour of two legs around it, and both run.
 TEST(GuiWindow, PushingModeDetoursAroundAnObstacle) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
-  const fs::path dir = fs::temp_directory_path() / "telenano-test-gui-push-detour";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push-detour");
   const fs::path script = dir / "detour.txt";
   // Particle 4 lies about 3.4 diameters to the right of particle 0 on screen;
   // the target is 6 diameters to the right, behind it.

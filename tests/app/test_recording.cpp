@@ -27,7 +27,7 @@ namespace {
 physics::Params si() { return physics::load_params(TELENANO_SOURCE_DIR "/assets/params/thesis-6.7.1.json"); }
 
 std::string temp_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "telenano-test-recording";
+  const auto dir = std::filesystem::temp_directory_path() / ("telenano-test-recording-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

@@ -57,6 +57,15 @@ inline Result run_shell(const std::string& command_line) {
   return r;
 }
 
+// A fresh scratch folder NAME-PID under the temp dir (emptied if it exists):
+// the pid keeps two suites running side by side on one machine apart.
+inline std::filesystem::path scratch_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 // `telenano ARGS...`, every argument one word. `prefix` goes before the
 // binary (e.g. "xvfb-run -a -s '...'"), `env` before that.
 inline Result run(const std::vector<std::string>& args, const std::string& prefix = "", const std::string& env = "") {
