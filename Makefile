@@ -76,6 +76,7 @@ docs-images: build
 	/usr/bin/python3 docs/scripts/plot_dynamics.py ./$(BUILD)/bin/telenano
 	sh docs/scripts/visulator_images.sh ./$(BUILD)/bin/telenano
 	sh docs/scripts/user_guide_images.sh ./$(BUILD)/bin/telenano
+	sh docs/scripts/sample_images.sh ./$(BUILD)/bin/telenano
 	sh docs/scripts/push_images.sh ./$(BUILD)/bin/telenano
 	sh docs/scripts/pushing_images.sh ./$(BUILD)/bin/telenano
 
