@@ -171,8 +171,13 @@ void GuiApp::frame(double now_s) {
   if (mode_ == Mode::tactile) tactile_views_input(input);
   if (mode_ == Mode::viewer) viewer_views_input(input);
   if (mode_ == Mode::push) push_views_input(input);
-  if (mode_ == Mode::touch && input.clicked_m && live_ && !replay_)
-    live_->post({haptics::LoopCommand::Kind::SetTipXY, input.clicked_m->x(), input.clicked_m->y()});
+  // A click on the 2-D view, or on the surface in the 3-D view, moves the
+  // tip there (tele-touch; tactile while no path is being followed).
+  std::optional<Eigen::Vector2d> tip_target_m = mode_ == Mode::touch ? input.clicked_m : std::nullopt;
+  if (input.clicked_3d && (mode_ == Mode::touch || (mode_ == Mode::tactile && !(live_ && live_->following_path()))))
+    tip_target_m = input.clicked_3d->position_m.head<2>();
+  if (tip_target_m && live_ && !replay_)
+    live_->post({haptics::LoopCommand::Kind::SetTipXY, tip_target_m->x(), tip_target_m->y()});
   // Panel names and the tip's gap (the z exaggeration of Eq. 4.3 would put a
   // far tip off screen: it is drawn at most a little above the surface).
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -204,6 +209,15 @@ void GuiApp::frame(double now_s) {
   probe_.rect("om_image", views_->om_image_rect());
   if (auto t = views_->tip_pixel_3d()) probe_.value("tip_pixel_3d", json::Array{double(t->x), double(t->y)});
   if (auto t = views_->tip_pixel_2d()) probe_.value("tip_pixel_2d", json::Array{double(t->x), double(t->y)});
+  if (scene.tip) probe_.value("tip_m", json::Array{scene.tip->apex_m.x(), scene.tip->apex_m.y(), scene.tip->apex_m.z()});
+  if (const auto& h = input.hover_3d) {
+    probe_.value("pick_3d_m", json::Array{h->position_m.x(), h->position_m.y(), h->position_m.z()});
+    probe_.value("pick_3d_sample", json::Array{h->sample.x(), h->sample.y()});
+    probe_.value("pick_3d_on_wall", h->on_wall);
+  }
+  if (views_->has_map()) probe_.value("map_pitch_m", json::Array{views_->map_info().dx_m(), views_->map_info().dy_m()});
+  probe_.value("camera_azimuth_deg", views_->view3d.camera.azimuth_deg);
+  probe_.value("camera_elevation_deg", views_->view3d.camera.elevation_deg);
   ImGui::End();
   ImGui::PopStyleVar();
 

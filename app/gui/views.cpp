@@ -8,6 +8,7 @@
 
 #include "app/assets.hpp"
 #include "render/camera.hpp"
+#include "render/units.hpp"
 
 namespace telenano::app::gui {
 
@@ -63,6 +64,7 @@ ViewPanel::~ViewPanel() = default;
 
 void ViewPanel::set_map(const physics::HeightMap& map, const render::Image& om_frame) {
   renderer_->set_height_map(map);
+  pick_surface_ = render::PickSurface(map);
   if (!om_frame.empty()) set_om_frame(om_frame);
   last_key_.clear();
 }
@@ -165,9 +167,21 @@ ViewInput2D ViewPanel::draw(ImVec2 size, const physics::Scene& scene) {
     }
   }
 
-  // 3-D: orbit, pan, zoom, reset.
+  // 3-D: orbit, pan, zoom, reset; a left click without drag picks the
+  // surface point under the press (render/pick.hpp).
   const ImVec4 r3 = rect_3d(), r2 = rect_2d();
-  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && inside(r3)) dragging_3d_ = true;
+  const auto pick_3d = [&](ImVec2 p) -> std::optional<render::SurfacePick> {
+    if (!renderer_->has_height_map()) return std::nullopt;
+    const render::SceneScale sc = renderer_->scene_scale(view3d, scene);
+    const render::CameraFrame frame = renderer_->camera(layout_.view3d, view3d, scene);
+    return render::pick_3d(pick_surface_, sc, frame, layout_.view3d.width, layout_.view3d.height,
+                           Eigen::Vector2d(p.x - r3.x, p.y - r3.y));
+  };
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && inside(r3)) {
+    dragging_3d_ = true;
+    press_pick_3d_ = pick_3d(mouse);
+    press_camera_ = view3d.camera;
+  }
   if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && inside(r3)) dragging_3d_ = true;
   if (dragging_3d_) {
     if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
@@ -177,10 +191,35 @@ ViewInput2D ViewPanel::draw(ImVec2 size, const physics::Scene& scene) {
       view3d.camera.pan_pixels(io.MouseDelta.x, io.MouseDelta.y, frame);
     } else {
       dragging_3d_ = false;
+      // Released within 4 px of the press: a click, not an orbit.
+      const ImVec2 d = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.f);
+      if (press_pick_3d_ && std::abs(d.x) + std::abs(d.y) < 4) {
+        view3d.camera = press_camera_;
+        input.clicked_3d = press_pick_3d_;
+      }
+      press_pick_3d_.reset();
     }
   }
   if (hovered && inside(r3) && io.MouseWheel != 0) view3d.camera.zoom_by(std::pow(1.15, double(io.MouseWheel)));
-  if (hovered && inside(r3) && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) view3d.camera.reset();
+  if (hovered && inside(r3) && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+    view3d.camera.reset();
+    press_pick_3d_.reset();  // a double-click resets the view and moves nothing
+  }
+  // The surface point under the mouse, with its readout at the cursor.
+  if (hovered && inside(r3) && !ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+    input.hover_3d = pick_3d(mouse);
+    if (input.hover_3d) {
+      const physics::HeightMap& m = renderer_->map_info();
+      const Eigen::Vector3d& p = input.hover_3d->position_m;
+      const std::string text = render::format_si(p.x() - m.xoff_m, "m") + ", " + render::format_si(p.y() - m.yoff_m, "m") +
+                               ", " + render::format_si(p.z(), m.z_unit);
+      ImDrawList* dl = ImGui::GetWindowDrawList();
+      const ImVec2 ts = ImGui::CalcTextSize(text.c_str());
+      const ImVec2 at{std::min(mouse.x + 14, r3.z - ts.x - 8), std::max(mouse.y - ts.y - 10, r3.y + 4)};
+      dl->AddRectFilled({at.x - 4, at.y - 2}, {at.x + ts.x + 4, at.y + ts.y + 2}, IM_COL32(0, 0, 0, 160), 3);
+      dl->AddText(at, IM_COL32(235, 240, 245, 255), text.c_str());
+    }
+  }
 
   // 2-D: clicks and drags in sample metres.
   const auto pick = [&](ImVec2 p) {

@@ -3,9 +3,11 @@
 // by render::composite_layout (the same arithmetic `telenano snapshot --view
 // composite` uses, so the app and the snapshot agree), and shown as one
 // ImGui image. Mouse input on the image: the 3-D view orbits (left drag),
-// pans (right drag) and zooms (wheel; double-click resets); the 2-D view
-// reports clicks and drags in sample metres (the owner decides what they
-// mean: a tip position, a path, a profile).
+// pans (right drag) and zooms (wheel; double-click resets), and reports a
+// left click without drag and the hovered point as picked surface points
+// (with an "x, y, z" readout at the cursor); the 2-D view reports clicks
+// and drags in sample metres (the owner decides what they mean: a tip
+// position, a path, a profile).
 #pragma once
 
 #include <imgui.h>
@@ -19,6 +21,7 @@
 #include "physics/scene.hpp"
 #include "render/layout.hpp"
 #include "render/image.hpp"
+#include "render/pick.hpp"
 #include "render/renderer.hpp"
 
 namespace telenano::app::gui {
@@ -47,6 +50,10 @@ struct ViewInput2D {
   std::optional<Eigen::Vector2d> drag_m;      // while dragging: the current point
   bool drag_started = false, drag_ended = false;
   std::optional<Eigen::Vector2d> hover_m;     // under the mouse
+  // The 3-D view: a left click without drag on the surface (the picked
+  // point, render/pick.hpp) and the surface point under the mouse. x, y are
+  // sample metres like the 2-D view's; a drag still orbits.
+  std::optional<render::SurfacePick> clicked_3d, hover_3d;
   // The OM panel, in pixels of its frame (origin at the frame's top-left).
   std::optional<Eigen::Vector2d> om_click_px;        // left click (no drag)
   std::optional<Eigen::Vector2d> om_right_click_px;  // right click
@@ -99,6 +106,9 @@ class ViewPanel {
             origin_.y + float(v.y + v.height)};
   }
   std::unique_ptr<render::Renderer> renderer_;
+  render::PickSurface pick_surface_;  // the drawn surface, for 3-D picks
+  std::optional<render::SurfacePick> press_pick_3d_;  // picked where the left button went down
+  render::OrbitCamera press_camera_;                  // the camera then (a click leaves it as it was)
   TextureTarget target_;
   render::CompositeLayout layout_{};
   ImVec2 origin_{0, 0};

@@ -435,3 +435,59 @@ TEST(GuiWindow, PushingModeDetoursAroundAnObstacle) {
   EXPECT_LT(value(done, "push_last_true_error_m"), 150e-9);
   fs::remove_all(dir);
 }
+
+// Picking in the 3-D view (render/pick.hpp): hovering the 3-D panel shows
+// the surface point under the mouse; a click there without drag moves the
+// tip to it (as a click on the 2-D view does) and leaves the camera as it
+// was; a drag still orbits and moves nothing.
+TEST(GuiWindow, ClickOnThe3dViewMovesTheTip) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-pick");
+  const fs::path script = dir / "pick.txt";
+  std::ofstream(script) << "wait 1.5\n"
+                           "move @view3d 0.50 0.456\n"
+                           "frames 3\n"
+                           "screenshot " << (dir / "hover.png").string() << "\n"
+                           "click @view3d 0.50 0.456\n"
+                           "wait 1.5\n"
+                           "screenshot " << (dir / "clicked.png").string() << "\n"
+                           "drag @view3d 0.4 0.5 0.7 0.5 0.5\n"
+                           "wait 0.5\n"
+                           "screenshot " << (dir / "dragged.png").string() << "\n"
+                           "quit\n";
+  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string(),
+                                  "--watchdog-periods", "100"}, kXvfb);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json::Value hover = read_json(dir / "hover.json"), clicked = read_json(dir / "clicked.json"),
+                    dragged = read_json(dir / "dragged.json");
+  const auto vec = [](const json::Value& doc, const std::string& name) {
+    const json::Value* v = doc.find("values")->find(name);
+    if (!v) throw std::runtime_error("no value " + name);
+    std::vector<double> out;
+    for (const auto& x : v->as_array()) out.push_back(x.as_number());
+    return out;
+  };
+  const std::vector<double> pick = vec(hover, "pick_3d_m"), pitch = vec(hover, "map_pitch_m");
+  const std::vector<double> tip0 = vec(hover, "tip_m"), tip1 = vec(clicked, "tip_m"), tip2 = vec(dragged, "tip_m");
+  const double dx = std::max(pitch[0], pitch[1]);
+  // The hovered point is on the map, and far enough from the tip for the move to show.
+  EXPECT_GT(std::hypot(pick[0] - tip0[0], pick[1] - tip0[1]), 5 * dx);
+  // The click moved the tip there (within two samples) and did not orbit.
+  EXPECT_LT(std::hypot(tip1[0] - pick[0], tip1[1] - pick[1]), 2 * dx)
+      << "tip at " << tip1[0] << ", " << tip1[1] << "; picked " << pick[0] << ", " << pick[1];
+  EXPECT_EQ(value(clicked, "camera_azimuth_deg"), value(hover, "camera_azimuth_deg"));
+  EXPECT_EQ(value(clicked, "camera_elevation_deg"), value(hover, "camera_elevation_deg"));
+  // The pixel is on a ridge's top face (pale in the gold map; the grating's
+  // ridges are 20 nm tall, the grooves at 0): the pick is on the top, not on
+  // a wall, at the ridge's height.
+  const Rect view = widget(hover, "view3d");
+  const int cx = int(view.x0 + 0.50 * (view.x1 - view.x0)), cy = int(view.y0 + 0.456 * (view.y1 - view.y0));
+  const render::Image img = app::read_png((dir / "hover.png").string());
+  EXPECT_GT(count(img, {cx - 12, cy - 12, cx - 4, cy - 4}, [](int r, int g, int) { return r > 200 && g > 180; }), 40)
+      << "the point should be on a ridge's pale top face";
+  EXPECT_EQ(value(hover, "pick_3d_on_wall"), 0);
+  EXPECT_NEAR(pick[2], 20e-9, 2e-9);
+  // A drag orbits and leaves the tip where it was.
+  EXPECT_GT(std::abs(value(dragged, "camera_azimuth_deg") - value(clicked, "camera_azimuth_deg")), 5.0);
+  EXPECT_LT(std::hypot(tip2[0] - tip1[0], tip2[1] - tip1[1]), 0.5 * dx);
+}
