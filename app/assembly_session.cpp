@@ -27,20 +27,6 @@ constexpr double kPi = 3.14159265358979323846;
 
 json::Value vec(const Vector2d& v) { return json::Array{json::Value(v.x()), json::Value(v.y())}; }
 
-std::vector<physics::ParticleState> states_of(const std::vector<haptics::RigParticle>& ps,
-                                              const haptics::VirtualTaskRig& rig) {
-  std::vector<physics::ParticleState> out;
-  int id = 0;
-  for (const auto& p : ps) {
-    physics::ParticleState s;
-    s.center_m = Vector3d(p.center_m.x(), p.center_m.y(), rig.substrate_height_m(p.center_m) + p.radius_m);
-    s.radius_m = p.radius_m;
-    s.id = id++;
-    out.push_back(s);
-  }
-  return out;
-}
-
 }  // namespace
 
 struct AssemblySession::Impl {
@@ -105,7 +91,7 @@ Vector2d AssemblySession::sample_of_world(const Vector2d& w) const {
 }
 
 render::Image AssemblySession::frame(const std::optional<Roi>& roi) {
-  return render_om_frame(setup_.camera, rig_->tip_over_sample_m(), states_of(rig_->particles(), *rig_), roi,
+  return render_om_frame(setup_.camera, rig_->tip_over_sample_m(), rig_->particle_states(), roi,
                          impl_->rng.next_u64());
 }
 

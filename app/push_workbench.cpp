@@ -21,19 +21,6 @@ constexpr double kPublishWall_s = 1.0 / 30;  // live data to the UI
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::vector<physics::ParticleState> states_of(const haptics::VirtualTaskRig& rig) {
-  std::vector<physics::ParticleState> out;
-  int id = 0;
-  for (const auto& p : rig.particles()) {
-    physics::ParticleState s;
-    s.center_m = Vector3d(p.center_m.x(), p.center_m.y(), rig.substrate_height_m(p.center_m) + p.radius_m);
-    s.radius_m = p.radius_m;
-    s.id = id++;
-    out.push_back(s);
-  }
-  return out;
-}
-
 }  // namespace
 
 AssemblySetup pushing_mode_setup(std::uint64_t seed) {
@@ -62,7 +49,7 @@ PushWorkbench::PushWorkbench(const AssemblySetup& setup) : setup_(setup) {
   session_ = std::make_unique<AssemblySession>(setup_);
   physics::Params p = setup_.params;
   nominal_.push_back(std::make_unique<physics::PushModel>(physics::make_push_model(p)));
-  frozen_ = render_om_frame(setup_.camera, session_->rig().tip_over_sample_m(), states_of(session_->rig()),
+  frozen_ = render_om_frame(setup_.camera, session_->rig().tip_over_sample_m(), session_->rig().particle_states(),
                             std::nullopt, setup_.seed * 7919 + 1);
   live_frame_ = frozen_;
   live_.frame_serial = 1;
@@ -215,7 +202,7 @@ void PushWorkbench::calibrate_job() {
         if (Clock::now() >= wall_frame) {
           CameraPost post;
           post.tip_over_sample_m = s.tip_over_sample_m;
-          post.particles = states_of(session_->rig());
+          post.particles = session_->rig().particle_states();
           post_frame(std::move(post));
           wall_frame = Clock::now() + std::chrono::milliseconds(66);
         }
@@ -229,7 +216,7 @@ void PushWorkbench::calibrate_job() {
   cal["park"] = session_->park();
   session_->set_snapshot_callback(nullptr);
   flush_camera();
-  frozen_ = render_om_frame(setup_.camera, session_->rig().tip_over_sample_m(), states_of(session_->rig()),
+  frozen_ = render_om_frame(setup_.camera, session_->rig().tip_over_sample_m(), session_->rig().particle_states(),
                             std::nullopt, setup_.seed * 7919 + 2);
   publish_frame(frozen_, Vector2d::Zero());
   std::lock_guard<std::mutex> lock(mutex_);
@@ -310,7 +297,7 @@ void PushWorkbench::run_job(PushPlanView view, std::vector<PushPick> picks, Dete
   od.expected_radius_px = ra / frame.scale_m_per_px;
   std::uint64_t frame_seed = setup_.seed * 7919 + 1000;
   auto camera_now = [&] {
-    return render_om_frame(setup_.camera, rig.tip_over_sample_m(), states_of(rig), std::nullopt, frame_seed++);
+    return render_om_frame(setup_.camera, rig.tip_over_sample_m(), rig.particle_states(), std::nullopt, frame_seed++);
   };
   int legs_total = 0;
   for (const auto& m : view.plan.moves) legs_total += int(m.legs.size());
@@ -375,7 +362,7 @@ void PushWorkbench::run_job(PushPlanView view, std::vector<PushPick> picks, Dete
           // costs tens of ms; the 3-D view's model moves at 30 Hz).
           CameraPost post;
           post.tip_over_sample_m = rig.tip_over_sample_m();
-          post.particles = states_of(rig);
+          post.particles = rig.particle_states();
           post.shift_px = frame.pixel_delta(Vector2d(ref.x(), ref.y()) - frozen_stage);
           post.predicted = predictor.started();
           if (predictor.started()) {

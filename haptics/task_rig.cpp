@@ -88,6 +88,19 @@ double VirtualTaskRig::tip_above_substrate_m() const noexcept {
 
 double VirtualTaskRig::substrate_height_m(const Vector2d& q) const noexcept { return plane_at(config_.substrate, q); }
 
+std::vector<physics::ParticleState> VirtualTaskRig::particle_states() const {
+  std::vector<physics::ParticleState> out;
+  int id = 0;
+  for (const auto& p : particles_) {
+    physics::ParticleState s;
+    s.center_m = Eigen::Vector3d(p.center_m.x(), p.center_m.y(), substrate_height_m(p.center_m) + p.radius_m);
+    s.radius_m = p.radius_m;
+    s.id = id++;
+    out.push_back(s);
+  }
+  return out;
+}
+
 const physics::PushModel& VirtualTaskRig::push_model(int particle) const {
   if (particle < 0 || std::size_t(particle) >= particles_.size()) throw InputError("task rig: no such particle");
   return *models_[std::size_t(model_of_particle_[std::size_t(particle)])];

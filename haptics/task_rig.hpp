@@ -42,6 +42,7 @@
 #include "physics/height_map_ops.hpp"
 #include "physics/params.hpp"
 #include "physics/piezo_stage.hpp"
+#include "physics/scene.hpp"
 #include "physics/probe_simulator.hpp"
 #include "physics/push_simulator.hpp"
 #include "physics/seeded_random.hpp"
@@ -110,6 +111,10 @@ class VirtualTaskRig final : public TaskRig {
   double tip_above_substrate_m() const noexcept;       // apex above the substrate plane
   double substrate_height_m(const Eigen::Vector2d& sample_m) const noexcept;
   const std::vector<RigParticle>& particles() const noexcept { return particles_; }
+  // The particles where they are now, resting on the substrate (centre at
+  // substrate height + radius), ids in order: what the OM camera and the
+  // views draw.
+  std::vector<physics::ParticleState> particle_states() const;
   const RigContact& contact() const noexcept { return contact_; }
   const physics::ProbeSimulator& probe() const noexcept { return probe_; }
   const VirtualRigConfig& config() const noexcept { return config_; }
