@@ -20,11 +20,6 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The options of `telenano sample` that only make sense with --sample.
-const char* const kSampleOnly[] = {"--size-m",   "--pixels",  "--mode",     "--tip-half-angle-deg",
-                                   "--particles-m", "--count", "--radius-m", "--noise-m",
-                                   "--tilt-deg", "--drift-m", "--line-offset-m", "--seed"};
-
 }  // namespace
 
 int cmd_snapshot(const Argv& argv) {
@@ -70,8 +65,8 @@ int cmd_snapshot(const Argv& argv) {
   if (from_sample == !args.positionals().empty())
     args.fail("give either FILE or --sample KIND");
   if (!from_sample)
-    for (const char* name : kSampleOnly)
-      if (args.has(name)) args.fail(std::string(name) + " applies to --sample only");
+    for (const std::string& name : sample_option_names())
+      if (args.has(name)) args.fail(name + " applies to --sample only");
   if (from_sample && args.has("--channel")) args.fail("--channel applies to FILE only");
   if (from_sample && args.has("--level")) args.fail("--level applies to FILE only");
   const std::string out_path = args.str("--output");

@@ -55,22 +55,38 @@ int pixel_count(const Args& args, double value) {
 
 }  // namespace
 
+// The shared options: name, value, help.
+struct SampleOption {
+  const char* name;
+  const char* value;
+  const char* help;
+};
+constexpr SampleOption kSampleOptions[] = {
+    {"--size-m", "X[,Y]", "image size in metres (Y defaults to X); each kind has its own default"},
+    {"--pixels", "N[,M]", "pixels per row and rows (M defaults to N)"},
+    {"--mode", "true|contact|tapping",
+     "true surface, contact-mode scan (tip dilation), or tapping (tip blunted by 1 nm); default contact"},
+    {"--tip-radius-m", "R", "tip apex radius (default 30 nm; 10 nm for qdots, 0.2 nm for mica)"},
+    {"--tip-half-angle-deg", "A", "conical tip of this half angle with a spherical apex (default: a sphere)"},
+    {"--particles-m", "\"x,y,r;...\"",
+     "particles (or dots) at these centres and radii, metres from the top-left corner, y down"},
+    {"--count", "N", "this many particles (or dots) at random, non-overlapping places"},
+    {"--radius-m", "R", "radius of the random particles (dots: base radius)"},
+    {"--noise-m", "S", "Gaussian scan noise, standard deviation in metres (default 0)"},
+    {"--tilt-deg", "X,Y", "sample tilt in degrees along x and y (default 0,0)"},
+    {"--drift-m", "X,Y[,Z]", "piezo drift of the sample over the whole frame, metres (default 0,0,0)"},
+    {"--line-offset-m", "S", "per-scan-line Gaussian offset, standard deviation in metres (default 0)"},
+    {"--seed", "N", "seed of the random layout and noise (default 1)"},
+};
+
 void add_sample_options(Args& args) {
-  args.option("--size-m", "X[,Y]", "image size in metres (Y defaults to X); each kind has its own default")
-      .option("--pixels", "N[,M]", "pixels per row and rows (M defaults to N)")
-      .option("--mode", "true|contact|tapping",
-              "true surface, contact-mode scan (tip dilation), or tapping (tip blunted by 1 nm); default contact")
-      .option("--tip-radius-m", "R", "tip apex radius (default 30 nm; 10 nm for qdots, 0.2 nm for mica)")
-      .option("--tip-half-angle-deg", "A", "conical tip of this half angle with a spherical apex (default: a sphere)")
-      .option("--particles-m", "\"x,y,r;...\"",
-              "particles (or dots) at these centres and radii, metres from the top-left corner, y down")
-      .option("--count", "N", "this many particles (or dots) at random, non-overlapping places")
-      .option("--radius-m", "R", "radius of the random particles (dots: base radius)")
-      .option("--noise-m", "S", "Gaussian scan noise, standard deviation in metres (default 0)")
-      .option("--tilt-deg", "X,Y", "sample tilt in degrees along x and y (default 0,0)")
-      .option("--drift-m", "X,Y[,Z]", "piezo drift of the sample over the whole frame, metres (default 0,0,0)")
-      .option("--line-offset-m", "S", "per-scan-line Gaussian offset, standard deviation in metres (default 0)")
-      .option("--seed", "N", "seed of the random layout and noise (default 1)");
+  for (const SampleOption& o : kSampleOptions) args.option(o.name, o.value, o.help);
+}
+
+std::vector<std::string> sample_option_names() {
+  std::vector<std::string> names;
+  for (const SampleOption& o : kSampleOptions) names.emplace_back(o.name);
+  return names;
 }
 
 std::string sample_kind_help() { return physics::sample_kind_list() + " (digit:N for another digit than 4)"; }

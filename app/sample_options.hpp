@@ -12,6 +12,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "app/cli_args.hpp"
 #include "physics/afm_imaging.hpp"
@@ -24,6 +25,8 @@ namespace telenano::app {
 // --tip-radius-m R --tip-half-angle-deg A --particles-m "x,y,r;..."
 // --count N --radius-m R --noise-m S --tilt-deg X,Y --seed N.
 void add_sample_options(Args& args);
+// Their names, e.g. for a command that takes a file instead and must refuse them.
+std::vector<std::string> sample_option_names();
 
 // "flat|particles|grating|digit|qdots|mica (digit:N for another digit)".
 std::string sample_kind_help();

@@ -68,6 +68,7 @@ TEST_F(SnapshotCli, RefusesBadUsage) {
   expect_refused("snapshot missing.gsf -o x.png --count 3", "--count applies to --sample only");
   expect_refused("snapshot missing.gsf -o x.png --drift-m 1e-8,0", "--drift-m applies to --sample only");
   expect_refused("snapshot missing.gsf -o x.png --line-offset-m 1e-9", "--line-offset-m applies to --sample only");
+  expect_refused("snapshot missing.gsf -o x.png --tip-radius-m 1e-8", "--tip-radius-m applies to --sample only");
   expect_refused("snapshot --sample flat -o no/such/dir/x.png", "does not exist");
 }
 
