@@ -36,12 +36,57 @@ set(TELENANO_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# Components (docs/architecture.md). Each is one static library built from the
+# .cpp files of its folders and may include and link only the components it
+# USES (and what those use in turn): that list is the dependency rule, and the
+# include check below holds every source file to it.
+#   telenano_component(NAME DIRS folder... [USES component...] [EXCLUDE file...])
+function(telenano_component name)
+  cmake_parse_arguments(C "" "" "DIRS;USES;EXCLUDE" ${ARGN})
+  set(_sources)
+  foreach(dir ${C_DIRS})
+    file(GLOB _found CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+    list(APPEND _sources ${_found})
+  endforeach()
+  foreach(excluded ${C_EXCLUDE})
+    list(REMOVE_ITEM _sources ${CMAKE_SOURCE_DIR}/${excluded})
+  endforeach()
+  add_library(telenano_${name} STATIC ${_sources})
+  target_include_directories(telenano_${name} PUBLIC ${CMAKE_SOURCE_DIR})
+  target_link_libraries(telenano_${name} PRIVATE telenano_warnings)
+  foreach(used ${C_USES})
+    target_link_libraries(telenano_${name} PUBLIC telenano_${used})
+  endforeach()
+  set_property(GLOBAL APPEND PROPERTY TELENANO_COMPONENTS ${name})
+  set_property(GLOBAL PROPERTY TELENANO_COMPONENT_${name}_DIRS "${C_DIRS}")
+  set_property(GLOBAL PROPERTY TELENANO_COMPONENT_${name}_USES "${C_USES}")
+endfunction()
+
 add_subdirectory(physics)
-foreach(module haptics render app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+add_subdirectory(render)
+add_subdirectory(haptics)
+add_subdirectory(app)
+
+# The dependency rule as data (one line per component: name, folders, uses),
+# checked against every #include now and again by ctest (tests/architecture).
+set(TELENANO_RULES_FILE ${CMAKE_BINARY_DIR}/components.txt)
+get_property(_components GLOBAL PROPERTY TELENANO_COMPONENTS)
+set(_rules "")
+foreach(c ${_components})
+  get_property(_dirs GLOBAL PROPERTY TELENANO_COMPONENT_${c}_DIRS)
+  get_property(_uses GLOBAL PROPERTY TELENANO_COMPONENT_${c}_USES)
+  string(REPLACE ";" "," _dirs "${_dirs}")
+  string(REPLACE ";" "," _uses "${_uses}")
+  string(APPEND _rules "${c}|${_dirs}|${_uses}\n")
 endforeach()
+file(WRITE ${TELENANO_RULES_FILE} "${_rules}")
+execute_process(
+  COMMAND ${CMAKE_COMMAND} -DRULES=${TELENANO_RULES_FILE} -DROOT=${CMAKE_SOURCE_DIR}
+          -P ${CMAKE_SOURCE_DIR}/tests/architecture/check_includes.cmake
+  RESULT_VARIABLE _rule_check)
+if(NOT _rule_check EQUAL 0)
+  message(FATAL_ERROR "telenano: an #include crosses the dependency rule (above; docs/architecture.md)")
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

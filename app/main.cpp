@@ -1,20 +1,84 @@
-// telenano: the command line. Dispatches to a subcommand and turns errors
-// into one line on stderr and an exit code (DESIGN.md, "The command line").
+// telenano: the command line's one front. The table below names every
+// subcommand, in the groups `telenano --help` shows (the README's command
+// table); main() dispatches to one and turns errors into one line on stderr
+// and an exit code (DESIGN.md, "The command line").
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <vector>
 
-#include "app/commands.hpp"
-#include "physics/error.hpp"
+#include "app/bench/bench.hpp"
+#include "app/cli/commands.hpp"
+#include "app/gui/cmd_gui.hpp"
+#include "physics/core/error.hpp"
 
 namespace {
 
+using telenano::app::Argv;
+
+struct Command {
+  const char* name;
+  int (*run)(const Argv& args);
+  const char* summary;
+};
+
+struct CommandGroup {
+  const char* title;
+  std::vector<Command> commands;
+};
+
+const std::vector<CommandGroup>& command_groups() {
+  using namespace telenano::app;
+  static const std::vector<CommandGroup> groups = {
+      {"the app",
+       {{"gui", cmd_gui, "the desktop app (also `telenano` alone): 3-D/2-D/OM views, virtual master, live plots"},
+        {"demo", cmd_demo, "headless demo: simulated scan of latex particles -> out/demo-scan.gwy, and its info"}}},
+      {"files and samples",
+       {{"info", cmd_info, "describe a height-map file (.gwy .gsf .txt .png .tif, vendor formats via Gwyddion)"},
+        {"convert", cmd_convert, "convert a height-map file between formats, optionally levelled"},
+        {"sample", cmd_sample, "virtual sample and its simulated AFM scan, written to a file"}}},
+      {"pictures",
+       {{"snapshot", cmd_snapshot, "render the 3-D/2-D/OM views of a file or virtual sample to a PNG (offscreen)"}}},
+      {"physics",
+       {{"forces", cmd_forces, "surface forces (vdW, capillary, electrostatic) against the separation, CSV"},
+        {"contact", cmd_contact, "contact mechanics (Hertz, DMT, JKR, Maugis-Dugdale): pull-off, radii, curve"},
+        {"force-curve", cmd_force_curve,
+         "approach-retract force curve of a parameter set and contact model (CSV + JSON)"},
+        {"stage-step", cmd_stage_step, "step response of one piezo-stage axis (CSV + settling time JSON)"}}},
+      {"teleoperation",
+       {{"scaling", cmd_scaling, "teleoperation scaling factors, step counts and scan-speed limit (JSON)"},
+        {"teleop", cmd_teleop, "scaled bilateral teleoperation scenarios of the thesis (log CSV, JSON summary)"},
+        {"replay", cmd_replay, "replay a session recording of the app headless: summary JSON, signals CSV"}}},
+      {"pushing",
+       {{"push", cmd_push, "simulate pushing a particle (Ch. 7): histories CSV, shear point, behaviour, conditions JSON"},
+        {"tribology", cmd_tribology,
+         "tribology from a zeta_z(t) trace: shearing peaks, mu_s, shear force, a*, behaviour"},
+        {"assemble", cmd_assemble,
+         "task-based pushing on the virtual rig (Sec. 7.5.2): calibrations, T1-T3, planner, predictive display; "
+         "errors"}}},
+      {"tools",
+       {{"bench", cmd_bench, "run the speed benchmarks (JSON figures)"},
+        {"version", cmd_version, "print the version"}}},
+  };
+  return groups;
+}
+
+const Command* find_command(const std::string& name) {
+  for (const auto& group : command_groups())
+    for (const auto& c : group.commands)
+      if (name == c.name) return &c;
+  return nullptr;
+}
+
 void print_usage(std::ostream& out) {
-  out << "usage: telenano <command> [options]   (telenano <command> --help for each)\n\ncommands:\n";
-  for (const auto& c : telenano::app::commands()) {
-    out << "  " << c.name;
-    for (std::size_t i = std::strlen(c.name); i < 14; ++i) out << ' ';
-    out << c.summary << "\n";
+  out << "usage: telenano <command> [options]   (telenano <command> --help for each)\n";
+  for (const auto& group : command_groups()) {
+    out << "\n" << group.title << ":\n";
+    for (const auto& c : group.commands) {
+      out << "  " << c.name;
+      for (std::size_t i = std::strlen(c.name); i < 14; ++i) out << ' ';
+      out << c.summary << "\n";
+    }
   }
 }
 
@@ -22,38 +86,28 @@ void print_usage(std::ostream& out) {
 
 int main(int argc, char** argv) {
   using namespace telenano;
-  std::string name = argc > 1 ? argv[1] : "";
-  if (name.empty()) {
-    // With no arguments the main job runs: the desktop app when it exists,
-    // the headless demo before that. `gui` and `demo` register themselves.
-    for (const char* fallback : {"gui", "demo"})
-      for (const auto& c : app::commands())
-        if (name.empty() && std::strcmp(c.name, fallback) == 0) name = fallback;
-    if (name.empty()) {
-      print_usage(std::cout);
-      return 0;
-    }
-  }
+  // With no arguments the main job runs: the desktop app.
+  std::string name = argc > 1 ? argv[1] : "gui";
   if (name == "--help" || name == "-h" || name == "help") {
     print_usage(std::cout);
     return 0;
   }
-  for (const auto& c : app::commands()) {
-    if (name != c.name) continue;
-    app::Argv rest(argv + (argc > 1 ? 2 : 1), argv + argc);
-    try {
-      return c.run(rest);
-    } catch (const InputError& e) {
-      std::cerr << "telenano " << name << ": " << e.what() << "\n";
-      return 2;
-    } catch (const FileError& e) {
-      std::cerr << "telenano " << name << ": " << e.what() << "\n";
-      return 2;
-    } catch (const std::exception& e) {
-      std::cerr << "telenano " << name << ": internal error: " << e.what() << "\n";
-      return 1;
-    }
+  const Command* command = find_command(name);
+  if (!command) {
+    std::cerr << "telenano: unknown command '" << name << "' (telenano --help lists them)\n";
+    return 2;
   }
-  std::cerr << "telenano: unknown command '" << name << "' (telenano --help lists them)\n";
-  return 2;
+  app::Argv rest(argv + (argc > 1 ? 2 : 1), argv + argc);
+  try {
+    return command->run(rest);
+  } catch (const InputError& e) {
+    std::cerr << "telenano " << name << ": " << e.what() << "\n";
+    return 2;
+  } catch (const FileError& e) {
+    std::cerr << "telenano " << name << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "telenano " << name << ": internal error: " << e.what() << "\n";
+    return 1;
+  }
 }

@@ -1,8 +1,12 @@
-# haptics: master devices, position/force scaling, teleoperation controllers,
-# safety, and the fixed-rate loop thread. Depends on telenano_physics only
-# (plus the C library's threads and, when installed, comedilib for the rig).
-file(GLOB TELENANO_HAPTICS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-
+# haptics/: master devices, position/force scaling, teleoperation controllers,
+# safety, the fixed-rate loop thread, sessions and their recording file, and
+# the slaves. Uses physics (the Nano Simulator slave), the C library's
+# threads and, when installed, comedilib for the rig's master.
+#   devices/  the master devices (1-DOF linear motor, virtual, Comedi, null)
+#   control/  scaling, VI and FRS controllers, safety
+#   loop/     the fixed-rate loop, its statistics, lock-free hand-overs
+#   session/  the teleoperator, sessions, scenarios, recordings
+#   slaves/   the slave interface and its implementations
 # The Comedi backend (the real master through A/D and D/A) is compiled only
 # when libcomedi-dev is present; otherwise a stub says it is not built.
 find_package(PkgConfig QUIET)
@@ -10,14 +14,17 @@ if(PkgConfig_FOUND)
   pkg_check_modules(COMEDI QUIET IMPORTED_TARGET comedilib)
 endif()
 if(COMEDI_FOUND)
-  list(REMOVE_ITEM TELENANO_HAPTICS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/comedi_stub.cpp)
+  set(_comedi_excluded haptics/devices/comedi_stub.cpp)
 else()
-  list(REMOVE_ITEM TELENANO_HAPTICS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/comedi_device.cpp)
+  set(_comedi_excluded haptics/devices/comedi_device.cpp)
 endif()
 
+telenano_component(haptics
+  DIRS haptics/devices haptics/control haptics/loop haptics/session haptics/slaves
+  USES physics
+  EXCLUDE ${_comedi_excluded})
 find_package(Threads REQUIRED)
-add_library(telenano_haptics STATIC ${TELENANO_HAPTICS_SOURCES})
-target_link_libraries(telenano_haptics PUBLIC telenano_physics Threads::Threads PRIVATE telenano_warnings)
+target_link_libraries(telenano_haptics PUBLIC Threads::Threads)
 if(COMEDI_FOUND)
   target_link_libraries(telenano_haptics PRIVATE PkgConfig::COMEDI)
   target_compile_definitions(telenano_haptics PUBLIC TELENANO_HAVE_COMEDI=1)

@@ -1,9 +1,15 @@
-# physics: height maps, surface forces, contact mechanics, cantilever, stage,
-# simulators, virtual samples. Depends on Eigen and the standard library only.
-file(GLOB TELENANO_PHYSICS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(telenano_physics STATIC ${TELENANO_PHYSICS_SOURCES})
-target_include_directories(telenano_physics PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(telenano_physics PUBLIC Eigen3::Eigen PRIVATE telenano_warnings)
+# physics/: the Nano Simulator's science, and below it the shared basics.
+#   core     error, JSON, seeded random numbers, HeightMap and its operations,
+#            the plain data types that cross components (scene, image, mesh),
+#            SI formatting. Standard library and Eigen only.
+#   io       the native height-map file formats (.gwy .gsf text matrix CSV).
+#   physics  the science, one folder per subject; no GL, no OpenCV, no threads.
+telenano_component(core DIRS physics/core)
+target_link_libraries(telenano_core PUBLIC Eigen3::Eigen)
 
-# io: AFM file formats (gwy, gsf, text matrix, csv). No GUI, no GL, no OpenCV.
-add_subdirectory(io)
+telenano_component(io DIRS physics/io USES core)
+
+telenano_component(physics
+  DIRS physics/params physics/forces physics/contact physics/numerics physics/probe
+       physics/stage physics/imaging physics/pushing physics/tribology
+  USES core)

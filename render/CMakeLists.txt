@@ -1,8 +1,9 @@
 # render: the Nano Visulator (3-D view), the 2-D view, the OM panel, text and
 # overlays, drawn with OpenGL 3.3 core into framebuffer objects; the offscreen
-# contexts (OSMesa, EGL surfaceless) behind one interface. Depends on physics
-# (HeightMap, scene structs) and GL only. The GL loader is glad, generated at
-# build time from Debian's python3-glad (offline thanks to --reproducible).
+# contexts (OSMesa, EGL surfaceless) behind one interface. Uses core (HeightMap,
+# the scene, image and mesh data) and GL only: it computes no physics. The GL
+# loader is glad, generated at build time from Debian's python3-glad (offline
+# thanks to --reproducible).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL IMPORTED_TARGET egl)
@@ -20,14 +21,11 @@ add_library(telenano_glad STATIC ${TELENANO_GLAD_DIR}/src/gl.c)
 target_include_directories(telenano_glad SYSTEM PUBLIC ${TELENANO_GLAD_DIR}/include)
 set_target_properties(telenano_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-file(GLOB TELENANO_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(NOT EGL_FOUND)
-  list(REMOVE_ITEM TELENANO_RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/egl_context.cpp)
+  set(_egl_excluded render/egl_context.cpp)
 endif()
-add_library(telenano_render STATIC ${TELENANO_RENDER_SOURCES})
-target_link_libraries(telenano_render
-  PUBLIC telenano_physics telenano_glad
-  PRIVATE PkgConfig::OSMESA PkgConfig::STB telenano_warnings)
+telenano_component(render DIRS render USES core EXCLUDE ${_egl_excluded})
+target_link_libraries(telenano_render PUBLIC telenano_glad PRIVATE PkgConfig::OSMESA PkgConfig::STB)
 if(EGL_FOUND)
   target_link_libraries(telenano_render PRIVATE PkgConfig::EGL)
   target_compile_definitions(telenano_render PRIVATE TELENANO_HAVE_EGL=1)

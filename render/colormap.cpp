@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 
 namespace telenano::render {
 

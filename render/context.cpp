@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 
 namespace telenano::render {
 

@@ -70,14 +70,14 @@ void Framebuffer::bind() {
   glViewport(0, 0, width_, height_);
 }
 
-Image Framebuffer::read_rgba() {
+core::Image Framebuffer::read_rgba() {
   if (samples_ > 1) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-  Image image(width_, height_, 4);
+  core::Image image(width_, height_, 4);
   std::vector<std::uint8_t> bottom_up(image.pixels.size());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());

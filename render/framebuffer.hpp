@@ -4,8 +4,8 @@
 // framebuffer works the same way.
 #pragma once
 
+#include "physics/core/image.hpp"
 #include "render/gl.hpp"
-#include "render/image.hpp"
 
 namespace telenano::render {
 
@@ -25,7 +25,7 @@ class Framebuffer {
   void bind();
   // Resolve (when multisampled), wait for the GL and read the pixels back,
   // rows top-down.
-  Image read_rgba();
+  core::Image read_rgba();
   GLuint draw_fbo() const { return samples_ > 1 ? msaa_fbo_ : fbo_; }
 
  private:

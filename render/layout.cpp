@@ -17,7 +17,7 @@ CompositeLayout composite_layout(int width, int height) {
 }
 
 void draw_composite(Renderer& renderer, int width, int height, const View3DSettings& view3d,
-                    const View2DSettings& view2d, const physics::Scene& scene) {
+                    const View2DSettings& view2d, const core::Scene& scene) {
   const CompositeLayout l = composite_layout(width, height);
   renderer.begin_frame(width, height);
   renderer.draw_3d(l.view3d, view3d, scene);

@@ -4,7 +4,7 @@
 // the operator's third view, Sec. 4.1). Pure arithmetic, no GL.
 #pragma once
 
-#include "physics/scene.hpp"
+#include "physics/core/scene.hpp"
 #include "render/renderer.hpp"
 
 namespace telenano::render {
@@ -19,6 +19,6 @@ CompositeLayout composite_layout(int width, int height);
 
 // begin_frame + the three views in their rectangles.
 void draw_composite(Renderer& renderer, int width, int height, const View3DSettings& view3d,
-                    const View2DSettings& view2d, const physics::Scene& scene);
+                    const View2DSettings& view2d, const core::Scene& scene);
 
 }  // namespace telenano::render

@@ -6,17 +6,8 @@
 
 namespace telenano::render {
 
-void MeshData::bounds(float lo[3], float hi[3]) const {
-  for (int k = 0; k < 3; ++k) lo[k] = hi[k] = 0.f;
-  for (std::size_t i = 0; i + 2 < positions.size(); i += 3)
-    for (std::size_t k = 0; k < 3; ++k) {
-      lo[k] = i == 0 ? positions[i + k] : std::min(lo[k], positions[i + k]);
-      hi[k] = i == 0 ? positions[i + k] : std::max(hi[k], positions[i + k]);
-    }
-}
-
-MeshData make_sphere(int slices, int stacks) {
-  MeshData m;
+core::MeshData make_sphere(int slices, int stacks) {
+  core::MeshData m;
   m.name = "sphere";
   constexpr double kPi = 3.14159265358979323846;
   for (int j = 0; j <= stacks; ++j) {
@@ -38,7 +29,7 @@ MeshData make_sphere(int slices, int stacks) {
   return m;
 }
 
-GpuMesh::GpuMesh(const MeshData& mesh) {
+GpuMesh::GpuMesh(const core::MeshData& mesh) {
   if (mesh.positions.size() != mesh.normals.size() || mesh.positions.size() % 3 != 0)
     throw std::runtime_error("mesh " + mesh.name + ": positions and normals disagree");
   std::vector<float> interleaved;

@@ -7,26 +7,17 @@
 #include <string>
 #include <vector>
 
+#include "physics/core/mesh_data.hpp"
 #include "render/gl.hpp"
 
 namespace telenano::render {
 
-struct MeshData {
-  std::string name;
-  std::vector<float> positions;         // x,y,z per vertex
-  std::vector<float> normals;           // x,y,z per vertex (unit length)
-  std::vector<std::uint32_t> indices;   // three per triangle
-  std::size_t vertex_count() const { return positions.size() / 3; }
-  // Axis-aligned bounds; {0,0,0} for an empty mesh.
-  void bounds(float lo[3], float hi[3]) const;
-};
-
 // Unit sphere centred on the origin.
-MeshData make_sphere(int slices = 40, int stacks = 20);
+core::MeshData make_sphere(int slices = 40, int stacks = 20);
 
 class GpuMesh {
  public:
-  explicit GpuMesh(const MeshData& mesh);
+  explicit GpuMesh(const core::MeshData& mesh);
   ~GpuMesh();
   GpuMesh(const GpuMesh&) = delete;
   GpuMesh& operator=(const GpuMesh&) = delete;

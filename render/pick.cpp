@@ -6,7 +6,7 @@
 
 namespace telenano::render {
 
-PickSurface::PickSurface(const physics::HeightMap& map) : xres_(map.xres), yres_(map.yres) {
+PickSurface::PickSurface(const core::HeightMap& map) : xres_(map.xres), yres_(map.yres) {
   // The same ẑ the renderer uploads (Eq. 4.1), so that the pick meets what is drawn.
   zhat_ = normalized_heights(map, height_range(map));
   if (zhat_.empty()) return;

@@ -15,7 +15,7 @@
 #include <optional>
 #include <vector>
 
-#include "physics/height_map.hpp"
+#include "physics/core/height_map.hpp"
 #include "render/camera.hpp"
 #include "render/scene_scale.hpp"
 
@@ -26,7 +26,7 @@ namespace telenano::render {
 class PickSurface {
  public:
   PickSurface() = default;
-  explicit PickSurface(const physics::HeightMap& map);
+  explicit PickSurface(const core::HeightMap& map);
   bool empty() const { return xres_ < 2 || yres_ < 2; }
   int xres() const { return xres_; }
   int yres() const { return yres_; }

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/si_format.hpp"
 #include "render/font.hpp"
 #include "render/overlay.hpp"
 #include "render/shader.hpp"
-#include "render/units.hpp"
 
 namespace telenano::render {
 
@@ -91,7 +91,7 @@ Renderer::~Renderer() {
 
 // ---------------------------------------------------------------- inputs
 
-void Renderer::set_height_map(const physics::HeightMap& map) {
+void Renderer::set_height_map(const core::HeightMap& map) {
   map.validate();
   if (map.xres < 2 || map.yres < 2)
     throw InputError("the views need a map of at least 2x2 samples, not " + std::to_string(map.xres) + "x" +
@@ -124,13 +124,13 @@ void Renderer::set_height_map(const physics::HeightMap& map) {
   has_map_ = true;
 }
 
-void Renderer::set_om_frame(const Image& frame, PixelOrder order) {
+void Renderer::set_om_frame(const core::Image& frame, core::PixelOrder order) {
   if (frame.channels != 3 || frame.width < 1 || frame.height < 1 ||
       frame.pixels.size() != std::size_t(frame.width) * std::size_t(frame.height) * 3)
     throw std::runtime_error("OM frame: expected 8-bit 3-channel pixels");
   glBindTexture(GL_TEXTURE_2D, om_texture_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, frame.width, frame.height, 0, order == PixelOrder::bgr ? GL_BGR : GL_RGB,
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, frame.width, frame.height, 0, order == core::PixelOrder::bgr ? GL_BGR : GL_RGB,
                GL_UNSIGNED_BYTE, frame.pixels.data());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glGenerateMipmap(GL_TEXTURE_2D);
@@ -143,7 +143,7 @@ void Renderer::set_om_frame(const Image& frame, PixelOrder order) {
   om_height_ = frame.height;
 }
 
-void Renderer::set_tip_meshes(const MeshData& tip, const MeshData& cantilever) {
+void Renderer::set_tip_meshes(const core::MeshData& tip, const core::MeshData& cantilever) {
   tip_mesh_ = std::make_unique<GpuMesh>(tip);
   cantilever_mesh_ = std::make_unique<GpuMesh>(cantilever);
 }
@@ -164,7 +164,7 @@ void Renderer::upload_colormap(Colormap map) {
 
 // ---------------------------------------------------------------- geometry
 
-SceneScale Renderer::scene_scale(const View3DSettings& s, const physics::Scene& scene) const {
+SceneScale Renderer::scene_scale(const View3DSettings& s, const core::Scene& scene) const {
   if (!has_map_) return SceneScale{};
   std::optional<std::pair<double, double>> objects;
   if (s.show_particles)
@@ -175,7 +175,7 @@ SceneScale Renderer::scene_scale(const View3DSettings& s, const physics::Scene& 
   return make_scene_scale(map_info_, range_, s.xy_range, s.z_range, objects);
 }
 
-CameraFrame Renderer::camera(const Viewport& vp, const View3DSettings& s, const physics::Scene& scene) const {
+CameraFrame Renderer::camera(const Viewport& vp, const View3DSettings& s, const core::Scene& scene) const {
   const SceneScale sc = scene_scale(s, scene);
   // The content: each block of the map at its lowest and highest sample,
   // the block's four corners (and the walls' base).
@@ -283,7 +283,7 @@ void Renderer::draw_background(const View3DSettings& s) {
 
 // ---------------------------------------------------------------- 3-D view
 
-TerrainDrawStats Renderer::draw_3d(const Viewport& vp, const View3DSettings& s, const physics::Scene& scene) {
+TerrainDrawStats Renderer::draw_3d(const Viewport& vp, const View3DSettings& s, const core::Scene& scene) {
   set_panel(vp);
   draw_background(s);
   TerrainDrawStats stats;
@@ -354,7 +354,7 @@ TerrainDrawStats Renderer::draw_3d(const Viewport& vp, const View3DSettings& s, 
 }
 
 void Renderer::draw_objects(const CameraFrame& frame, const SceneScale& scale, const View3DSettings& s,
-                            const physics::Scene& scene) {
+                            const core::Scene& scene) {
   Program& m = *mesh_program_;
   m.use();
   m.set("u_view", frame.view);
@@ -371,7 +371,7 @@ void Renderer::draw_objects(const CameraFrame& frame, const SceneScale& scale, c
     mesh.draw();
   };
   // Particles: spheres under the surface's scaling (Eq. 4.2-4.3).
-  for (const auto& particle : s.show_particles ? scene.particles : std::vector<physics::ParticleState>{}) {
+  for (const auto& particle : s.show_particles ? scene.particles : std::vector<core::ParticleState>{}) {
     const Eigen::Vector3d c = scale.to_graphics(particle.center_m);
     const double r = particle.radius_m;
     const Rgba color = particle.selected  ? Rgba(0.55f, 1.0f, 0.6f, 1.f)
@@ -380,7 +380,7 @@ void Renderer::draw_objects(const CameraFrame& frame, const SceneScale& scale, c
     draw(*sphere_, translate_scale(c, {r * scale.alpha_xy, r * scale.alpha_xy, r * scale.alpha_z}), color, 60.f, 0.5f);
   }
   if (!scene.tip) return;
-  const physics::TipState& tip = *scene.tip;
+  const core::TipState& tip = *scene.tip;
   const Eigen::Vector3d apex = scale.to_graphics(tip.apex_m);
   if (s.tip_model == TipModel::mesh && tip_mesh_) {
     // The meshes keep their true shape: one scale, α_xy, on all three axes.
@@ -408,7 +408,7 @@ void Renderer::draw_objects(const CameraFrame& frame, const SceneScale& scale, c
 
 // The trail as a ribbon facing the eye, fading with age, pulled a few
 // pixels towards the eye so that it is not buried in the surface it traces.
-void Renderer::draw_trail(const CameraFrame& frame, const SceneScale& scale, const physics::Scene& scene,
+void Renderer::draw_trail(const CameraFrame& frame, const SceneScale& scale, const core::Scene& scene,
                           float width_px, const Viewport&) {
   std::vector<Eigen::Vector3d> pts;
   std::vector<float> alpha;
@@ -489,13 +489,13 @@ void Renderer::draw_3d_labels(const Viewport& vp, const CameraFrame& frame, cons
       Eigen::Vector2f pa, pb;
       if (!to_px(a, pa) || !to_px(b, pb)) return;
       overlay_->line(pa, pb, 1.5f, axis_color);
-      const double step = nice_step(span, 4);
+      const double step = core::nice_step(span, 4);
       for (double t = skip_first ? step : 0; t <= span * (1 + 1e-9) && step > 0; t += step) {
         const Eigen::Vector3d p = a + (b - a) * (t / span);
         Eigen::Vector2f q0, q1, ql;
         if (!to_px(p, q0) || !to_px(p + out * 0.05 * unit, q1) || !to_px(p + out * 0.16 * unit, ql)) continue;
         overlay_->line(q0, q1, 1.5f, axis_color);
-        overlay_->outlined_text(ql.x(), ql.y() + 0.35f * text_px, format_si_like(from + t, from + span, u),
+        overlay_->outlined_text(ql.x(), ql.y() + 0.35f * text_px, core::format_si_like(from + t, from + span, u),
                                 text_px * 0.85f, kLabel, Align::center);
       }
       Eigen::Vector2f pn;
@@ -518,7 +518,7 @@ void Renderer::draw_3d_labels(const Viewport& vp, const CameraFrame& frame, cons
     const Edge* best = &edges[0];
     for (const Edge& e : edges)
       if (facing(e) > facing(*best) + 1e-9) best = &e;
-    const ScaleBar bar = choose_scale_bar(0.4 * best->length_m);
+    const core::ScaleBar bar = core::choose_scale_bar(0.4 * best->length_m);
     const double offset = (s.axes ? 0.42 : 0.12) * unit;
     const double along = 0.5 * (best->length_m - bar.length_m) * sc.alpha_xy;  // centred on the edge
     const Eigen::Vector3d a = best->start + best->dir * along + best->outward * offset;
@@ -538,7 +538,7 @@ void Renderer::draw_3d_labels(const Viewport& vp, const CameraFrame& frame, cons
 
 // ---------------------------------------------------------------- 2-D view
 
-void Renderer::draw_2d(const Viewport& vp, const View2DSettings& s, const physics::Scene& scene) {
+void Renderer::draw_2d(const Viewport& vp, const View2DSettings& s, const core::Scene& scene) {
   set_panel(vp);
   glClearColor(0.055f, 0.06f, 0.07f, 1.f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -573,7 +573,7 @@ void Renderer::draw_2d(const Viewport& vp, const View2DSettings& s, const physic
   glBindSampler(0, 0);
 
   // Overlays, in sample coordinates mapped onto the image rectangle.
-  const physics::HeightMap& m = map_info_;
+  const core::HeightMap& m = map_info_;
   const auto to_px = [&](double x_m, double y_m) {
     return Eigen::Vector2f(float(r.x0 + (x_m - m.xoff_m) / m.xreal_m * r.width()),
                            float(r.y0 + (y_m - m.yoff_m) / m.yreal_m * r.height()));
@@ -598,7 +598,7 @@ void Renderer::draw_2d(const Viewport& vp, const View2DSettings& s, const physic
     }
     const double length_m = ((*s.profile_m)[1] - (*s.profile_m)[0]).norm();
     const Eigen::Vector2f mid = 0.5f * (a + b);
-    overlay_->outlined_text(mid.x() + 6, mid.y() + 16, format_si(length_m, "m"), 12.f, kWhite);
+    overlay_->outlined_text(mid.x() + 6, mid.y() + 16, core::format_si(length_m, "m"), 12.f, kWhite);
   }
   if (s.show_particles)
     for (const auto& p : scene.particles) {
@@ -638,7 +638,7 @@ void Renderer::draw_2d(const Viewport& vp, const View2DSettings& s, const physic
 }
 
 void Renderer::draw_scale_bar_2d(const PixelRect& r, float text_px) {
-  const ScaleBar bar = choose_scale_bar(0.3 * map_info_.xreal_m);
+  const core::ScaleBar bar = core::choose_scale_bar(0.3 * map_info_.xreal_m);
   if (bar.length_m <= 0) return;
   const float len = float(bar.length_m / map_info_.xreal_m) * r.width();
   const float pad = std::max(6.f, r.height() * 0.03f);
@@ -663,8 +663,8 @@ void Renderer::draw_color_bar_2d(const PixelRect& r, const View2DSettings& s, co
   const float tp = std::clamp(r.height() / 30.f, 10.f, 14.f);
   const std::string u = map_info_.z_unit;
   const double ref = std::max(std::abs(range_.max), std::abs(range_.min));
-  overlay_->text(x1 + 4, r.y0 + tp, format_si_like(range_.max, ref, u), tp, kLabel);
-  overlay_->text(x1 + 4, r.y1, format_si_like(range_.min, ref, u), tp, kLabel);
+  overlay_->text(x1 + 4, r.y0 + tp, core::format_si_like(range_.max, ref, u), tp, kLabel);
+  overlay_->text(x1 + 4, r.y1, core::format_si_like(range_.min, ref, u), tp, kLabel);
 }
 
 // ---------------------------------------------------------------- OM panel

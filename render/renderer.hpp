@@ -3,9 +3,9 @@
 // rectangles of whatever framebuffer is bound (an offscreen Framebuffer, a
 // GLFW window, an ImGui texture). It holds GPU copies of the height map, the
 // OM frame and the tip meshes; the live state comes in per frame as a
-// physics::Scene. It computes no physics.
+// core::Scene. It computes no physics.
 //
-//   render::Renderer r({app::shaders_dir()});
+//   render::Renderer r({edge::shaders_dir()});
 //   r.set_height_map(map);
 //   r.begin_frame(w, h);
 //   r.draw_3d({0, 0, w, h}, view3d, scene);
@@ -18,11 +18,11 @@
 #include <string>
 #include <vector>
 
-#include "physics/height_map.hpp"
-#include "physics/scene.hpp"
+#include "physics/core/height_map.hpp"
+#include "physics/core/image.hpp"
+#include "physics/core/scene.hpp"
 #include "render/camera.hpp"
 #include "render/colormap.hpp"
-#include "render/image.hpp"
 #include "render/mesh.hpp"
 #include "render/scene_scale.hpp"
 #include "render/terrain.hpp"
@@ -34,7 +34,7 @@ class Overlay;
 class Program;
 
 struct RendererConfig {
-  std::string shaders_dir;   // GLSL sources (app::shaders_dir())
+  std::string shaders_dir;   // GLSL sources (edge::shaders_dir())
   std::string font_path;     // TrueType file; empty: default_font_path(); unreadable: no text (see font_error())
 };
 
@@ -98,26 +98,26 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // The map both views show (normalized on upload, Eq. 4.1).
-  void set_height_map(const physics::HeightMap& map);
+  void set_height_map(const core::HeightMap& map);
   bool has_height_map() const { return has_map_; }
   // An 8-bit 3-channel video frame for the OM panel.
-  void set_om_frame(const Image& frame, PixelOrder order);
+  void set_om_frame(const core::Image& frame, core::PixelOrder order);
   bool has_om_frame() const { return om_width_ > 0; }
   // Tip and cantilever meshes in metres, apex at the origin, z up.
-  void set_tip_meshes(const MeshData& tip, const MeshData& cantilever);
+  void set_tip_meshes(const core::MeshData& tip, const core::MeshData& cantilever);
   bool has_tip_meshes() const { return tip_mesh_ != nullptr; }
 
   // Start a frame on the bound framebuffer of this size: clears it.
   void begin_frame(int target_width, int target_height);
-  TerrainDrawStats draw_3d(const Viewport& viewport, const View3DSettings& settings, const physics::Scene& scene);
-  void draw_2d(const Viewport& viewport, const View2DSettings& settings, const physics::Scene& scene);
+  TerrainDrawStats draw_3d(const Viewport& viewport, const View3DSettings& settings, const core::Scene& scene);
+  void draw_2d(const Viewport& viewport, const View2DSettings& settings, const core::Scene& scene);
   void draw_om(const Viewport& viewport);
 
   // Geometry the app needs for interaction (and tests for checks).
   // With the scene's particles (when drawn) inside Δz of Eq. 4.3.
-  SceneScale scene_scale(const View3DSettings& settings, const physics::Scene& scene = physics::Scene{}) const;
+  SceneScale scene_scale(const View3DSettings& settings, const core::Scene& scene = core::Scene{}) const;
   CameraFrame camera(const Viewport& viewport, const View3DSettings& settings,
-                     const physics::Scene& scene = physics::Scene{}) const;
+                     const core::Scene& scene = core::Scene{}) const;
   // Where the map's image lies in the 2-D view.
   PixelRect image_rect_2d(const Viewport& viewport, const View2DSettings& settings) const;
   // Target pixel -> sample coordinates (x, y in metres); nullopt off the image.
@@ -125,7 +125,7 @@ class Renderer {
                                          const Eigen::Vector2d& pixel) const;
   double map_aspect() const;  // physical width / height (1 without a map)
   double om_aspect() const;   // frame width / height (4:3 without a frame)
-  const physics::HeightMap& map_info() const { return map_info_; }  // sizes and units, no data
+  const core::HeightMap& map_info() const { return map_info_; }  // sizes and units, no data
   // Why there is no text ("" when the font loaded).
   const std::string& font_error() const { return font_error_; }
 
@@ -133,8 +133,8 @@ class Renderer {
   void set_panel(const Viewport& viewport);
   void draw_background(const View3DSettings& settings);
   void draw_objects(const CameraFrame& frame, const SceneScale& scale, const View3DSettings& settings,
-                    const physics::Scene& scene);
-  void draw_trail(const CameraFrame& frame, const SceneScale& scale, const physics::Scene& scene, float width_px,
+                    const core::Scene& scene);
+  void draw_trail(const CameraFrame& frame, const SceneScale& scale, const core::Scene& scene, float width_px,
                   const Viewport& viewport);
   void draw_3d_labels(const Viewport& viewport, const CameraFrame& frame, const SceneScale& scale,
                       const View3DSettings& settings);
@@ -154,7 +154,7 @@ class Renderer {
   std::optional<Colormap> uploaded_colormap_;
   int om_width_ = 0, om_height_ = 0;
   bool has_map_ = false;
-  physics::HeightMap map_info_;  // the map without its samples
+  core::HeightMap map_info_;  // the map without its samples
   HeightRange range_;
   static constexpr int kContentBlocks = 6;
   std::vector<float> content_zmin_, content_zmax_;  // per block, normalized

@@ -6,7 +6,7 @@
 
 namespace telenano::render {
 
-HeightRange height_range(const physics::HeightMap& map) {
+HeightRange height_range(const core::HeightMap& map) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (double z : map.data)
     if (std::isfinite(z)) {
@@ -22,7 +22,7 @@ HeightRange height_range(const physics::HeightMap& map) {
   return r;
 }
 
-SceneScale make_scene_scale(const physics::HeightMap& map, const HeightRange& range, double xy_range,
+SceneScale make_scene_scale(const core::HeightMap& map, const HeightRange& range, double xy_range,
                             double z_range, std::optional<std::pair<double, double>> objects) {
   SceneScale s;
   s.xy_range = xy_range;
@@ -49,7 +49,7 @@ SceneScale make_scene_scale(const physics::HeightMap& map, const HeightRange& ra
   return s;
 }
 
-std::vector<float> normalized_heights(const physics::HeightMap& map, const HeightRange& range) {
+std::vector<float> normalized_heights(const core::HeightMap& map, const HeightRange& range) {
   std::vector<float> out(map.data.size(), 0.0f);
   if (range.flat) return out;
   const double inv = 1.0 / (range.max - range.min);

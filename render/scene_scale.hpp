@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "physics/height_map.hpp"
+#include "physics/core/height_map.hpp"
 
 namespace telenano::render {
 
@@ -50,17 +50,17 @@ struct HeightRange {
   double min = 0.0, max = 0.0;
   bool flat = true;
 };
-HeightRange height_range(const physics::HeightMap& map);
+HeightRange height_range(const core::HeightMap& map);
 
 // Eq. 4.2-4.3 for `map` with the given ranges (both > 0). `objects`, when
 // given, is the height range of what is drawn over the map (particles):
 // Δz of Eq. 4.3 then spans the map and the objects, so that spheres on a
 // nearly flat substrate keep a sensible shape.
-SceneScale make_scene_scale(const physics::HeightMap& map, const HeightRange& range, double xy_range,
+SceneScale make_scene_scale(const core::HeightMap& map, const HeightRange& range, double xy_range,
                             double z_range, std::optional<std::pair<double, double>> objects = std::nullopt);
 
 // ẑ of Eq. 4.1 as floats (row-major like the map); non-finite samples and a
 // flat map give 0.
-std::vector<float> normalized_heights(const physics::HeightMap& map, const HeightRange& range);
+std::vector<float> normalized_heights(const core::HeightMap& map, const HeightRange& range);
 
 }  // namespace telenano::render

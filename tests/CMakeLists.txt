@@ -20,12 +20,25 @@ function(telenano_test_dir module)
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endfunction()
 
-telenano_test_dir(physics telenano_physics)
+telenano_test_dir(core telenano_core)
 telenano_test_dir(io telenano_io)
-if(TARGET telenano_haptics)
-  telenano_test_dir(haptics telenano_haptics)
-endif()
-if(TARGET telenano_render)
-  telenano_test_dir(render telenano_render telenano_app)
-endif()
-telenano_test_dir(app telenano_app)
+telenano_test_dir(physics telenano_physics)
+telenano_test_dir(render telenano_render telenano_vision telenano_edge)
+telenano_test_dir(haptics telenano_haptics)
+telenano_test_dir(vision telenano_vision)
+telenano_test_dir(edge telenano_edge telenano_render)
+telenano_test_dir(tasks telenano_tasks)
+telenano_test_dir(cli telenano_cli)
+telenano_test_dir(gui telenano_gui)
+
+# The dependency rule (tests/architecture): the tree as it is now, and a
+# fixture whose one include crosses the rule, which the check must refuse.
+add_test(NAME architecture.includes_follow_the_rule
+  COMMAND ${CMAKE_COMMAND} -DRULES=${TELENANO_RULES_FILE} -DROOT=${CMAKE_SOURCE_DIR}
+          -P ${CMAKE_SOURCE_DIR}/tests/architecture/check_includes.cmake)
+add_test(NAME architecture.forbidden_include_fails
+  COMMAND ${CMAKE_COMMAND} -DRULES=${CMAKE_SOURCE_DIR}/tests/architecture/fixture/components.txt
+          -DROOT=${CMAKE_SOURCE_DIR}/tests/architecture/fixture
+          -P ${CMAKE_SOURCE_DIR}/tests/architecture/check_includes.cmake)
+set_tests_properties(architecture.forbidden_include_fails PROPERTIES
+  PASS_REGULAR_EXPRESSION "physics/model.hpp: includes \"render/draw.hpp\" of component render")

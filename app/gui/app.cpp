@@ -11,14 +11,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/assets.hpp"
+#include "app/edge/assets.hpp"
+#include "app/edge/height_file.hpp"
+#include "app/edge/png_file.hpp"
 #include "app/gui/style.hpp"
 #include "app/gui/window.hpp"
-#include "app/height_file.hpp"
-#include "app/png_file.hpp"
-#include "haptics/safety.hpp"
-#include "physics/error.hpp"
-#include "render/units.hpp"
+#include "haptics/control/safety.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/si_format.hpp"
 
 namespace telenano::app::gui {
 
@@ -64,7 +64,7 @@ std::optional<Mode> parse_mode(const std::string& name) {
 GuiApp::GuiApp(GuiWindow& window, const GuiOptions& options)
     : window_(window),
       options_(options),
-      params_(assets_dir() + "/params"),
+      params_(edge::assets_dir() + "/params"),
       plot_positions_("positions", {"t", "s"}, {"x", "m"}),
       plot_forces_("forces", {"t", "s"}, {"F", "N"}),
       plot_curve_("F_s(h) near the sample", {"h", "m"}, {"F_s", "N"}),
@@ -163,7 +163,7 @@ void GuiApp::frame(double now_s) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {0, 0});
   ImGui::Begin("##views", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollWithMouse);
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  physics::Scene scene = mode_ == Mode::viewer ? physics::Scene{} : mode_ == Mode::push ? push_scene() : live_scene();
+  core::Scene scene = mode_ == Mode::viewer ? core::Scene{} : mode_ == Mode::push ? push_scene() : live_scene();
   views_->view2d.profile_m = mode_ == Mode::viewer ? profile_m_ : std::nullopt;
   views_->view2d.traces_m.clear();
   if (mode_ == Mode::tactile && path_m_.size() >= 2) views_->view2d.traces_m.push_back(path_m_);
@@ -198,7 +198,7 @@ void GuiApp::frame(double now_s) {
   if (auto tip = views_->tip_pixel_3d(); tip && scene.tip && mode_ != Mode::viewer && mode_ != Mode::push && (have_snap_ || replay_)) {
     const double gap = history_.gap.empty() ? 0.0 : history_.gap.back();
     const bool touching = !history_.contact.empty() && history_.contact.back();
-    const std::string g = touching ? "in contact" : "gap " + render::format_si(gap, "m", 3);
+    const std::string g = touching ? "in contact" : "gap " + core::format_si(gap, "m", 3);
     const ImVec2 ts = ImGui::CalcTextSize(g.c_str());
     dl->AddRectFilled({tip->x + 12, tip->y - 10}, {tip->x + 20 + ts.x, tip->y - 6 + ts.y}, IM_COL32(0, 0, 0, 150), 3);
     dl->AddText({tip->x + 16, tip->y - 8}, IM_COL32(235, 240, 245, 255), g.c_str());
@@ -254,7 +254,7 @@ void GuiApp::frame(double now_s) {
       if (use == BrowserUse::replay) why = open_replay(path->string());
       if (use == BrowserUse::save_export) {
         try {
-          save_height_file(viewer_map_, path->string());
+          edge::save_height_file(viewer_map_, path->string());
           toast("exported " + path->string());
         } catch (const std::exception& e) {
           why = e.what();
@@ -375,7 +375,7 @@ void GuiApp::status_readouts() {
   } else if (have_snap_) {
     std::snprintf(loop, sizeof loop, "loop %.0f Hz (%.0f measured)", snap_.loop.rate_hz, loop_rate_measured_hz_);
     const double p99 = haptics::LoopStats::histogram_quantile(snap_.loop.period_error_histogram, 0.99);
-    std::snprintf(jitter, sizeof jitter, "jitter p99 ≤ %s", render::format_si(p99, "s", 2).c_str());
+    std::snprintf(jitter, sizeof jitter, "jitter p99 ≤ %s", core::format_si(p99, "s", 2).c_str());
     std::snprintf(misses, sizeof misses, "misses %llu", static_cast<unsigned long long>(snap_.loop.deadline_misses));
   } else {
     std::snprintf(loop, sizeof loop, "loop: not running");
@@ -459,7 +459,7 @@ void GuiApp::request_screenshot(const std::string& path, std::optional<ImVec4> c
 
 void GuiApp::after_render() {
   if (shots_.empty()) return;
-  const render::Image full = window_.read_pixels();
+  const core::Image full = window_.read_pixels();
   const float scale_x = float(full.width) / std::max(ImGui::GetIO().DisplaySize.x, 1.f);
   const float scale_y = float(full.height) / std::max(ImGui::GetIO().DisplaySize.y, 1.f);
   for (const Shot& shot : shots_) {
@@ -471,11 +471,11 @@ void GuiApp::after_render() {
         const int y0 = std::clamp(int(shot.crop->y * scale_y), 0, full.height - 1);
         const int x1 = std::clamp(int(shot.crop->z * scale_x), x0 + 1, full.width);
         const int y1 = std::clamp(int(shot.crop->w * scale_y), y0 + 1, full.height);
-        render::Image part(x1 - x0, y1 - y0, 4);
+        core::Image part(x1 - x0, y1 - y0, 4);
         for (int y = y0; y < y1; ++y) std::copy_n(full.at(x0, y), std::size_t(x1 - x0) * 4, part.at(0, y - y0));
-        write_png(part, shot.path);
+        edge::write_png(part, shot.path);
       } else {
-        write_png(full, shot.path);
+        edge::write_png(full, shot.path);
         // Beside a full screenshot: the widgets, readouts and loop figures.
         json::Value doc = probe_.to_json();
         doc["summary"] = summary();
@@ -607,7 +607,7 @@ std::string GuiApp::script_action(const std::string& name, const std::vector<std
   } else if (name == "path") {
     // Fractions of the map: x0 y0 x1 y1 [x2 y2 ...].
     if (args.size() < 4 || args.size() % 2) return "path needs pairs of map fractions (x0 y0 x1 y1 ...)";
-    const physics::HeightMap& m = views_->map_info();
+    const core::HeightMap& m = views_->map_info();
     path_m_.clear();
     for (std::size_t i = 0; i + 1 < args.size(); i += 2)
       path_m_.emplace_back(m.xoff_m + number(i, 0) * m.xreal_m, m.yoff_m + number(i + 1, 0) * m.yreal_m);
@@ -618,7 +618,7 @@ std::string GuiApp::script_action(const std::string& name, const std::vector<std
     live_->follow_path(path_m_, path_speed_m_per_s_);
   } else if (name == "profile") {
     if (args.size() != 4) return "profile needs x0 y0 x1 y1 as map fractions";
-    const physics::HeightMap& m = views_->map_info();
+    const core::HeightMap& m = views_->map_info();
     profile_m_ = std::array<Eigen::Vector2d, 2>{
         Eigen::Vector2d(m.xoff_m + number(0, 0) * m.xreal_m, m.yoff_m + number(1, 0) * m.yreal_m),
         Eigen::Vector2d(m.xoff_m + number(2, 1) * m.xreal_m, m.yoff_m + number(3, 1) * m.yreal_m)};

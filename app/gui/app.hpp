@@ -3,7 +3,7 @@
 // below, status and faults always on top. Training mode by default: the
 // virtual master, the Nano Simulator slave and a virtual sample.
 //
-// Threads: the loop (haptics::TeleopSession) and the link (app/live_session)
+// Threads: the loop (haptics::TeleopSession) and the link (haptics/session/live_session)
 // run the teleoperation; this class runs on the UI thread only. Each frame it
 // copies the newest snapshot and the new log rows, then draws from its own
 // copies (STYLE.md, MuJoCo's habit): nothing it draws is shared.
@@ -29,12 +29,12 @@
 #include "app/gui/script.hpp"
 #include "app/gui/training.hpp"
 #include "app/gui/views.hpp"
-#include "app/live_session.hpp"
-#include "app/push_workbench.hpp"
-#include "app/vision_om_camera.hpp"
-#include "app/recording.hpp"
-#include "haptics/teleop_snapshot.hpp"
-#include "physics/height_map.hpp"
+#include "app/tasks/push_workbench.hpp"
+#include "app/vision/om_camera.hpp"
+#include "haptics/session/live_session.hpp"
+#include "haptics/session/recording.hpp"
+#include "haptics/session/teleop_snapshot.hpp"
+#include "physics/core/height_map.hpp"
 
 namespace telenano::app::gui {
 
@@ -53,7 +53,7 @@ struct GuiOptions {
   double replay_speed = 1;
   std::string out_dir = "out";  // screenshots, recordings, exports
   bool realtime_priority = true;
-  int watchdog_periods = 5;     // the loop's watchdog (haptics/fixed_rate_loop.hpp)
+  int watchdog_periods = 5;     // the loop's watchdog (haptics/loop/fixed_rate_loop.hpp)
 };
 
 // The loop's log rows as columns (SI), for plots and views.
@@ -120,7 +120,7 @@ class GuiApp {
   void set_mode(Mode mode);
   void load_scenario(const std::string& scenario, bool start = true);
   void show_training_views();
-  physics::Scene live_scene() const;
+  core::Scene live_scene() const;
   void start_recording(const std::string& path);
   void stop_recording();
   std::string open_replay(const std::string& path);
@@ -155,7 +155,7 @@ class GuiApp {
   void push_plots(ImVec2 size);
   void push_views_input(const ViewInput2D& input);
   void push_overlay(ImDrawList* dl);
-  physics::Scene push_scene() const;
+  core::Scene push_scene() const;
   void push_replan();
   void push_click(const Eigen::Vector2d& px);
   std::string push_open_source(const std::string& spec);
@@ -173,19 +173,19 @@ class GuiApp {
   TrainingChoices choices_;
   ParamEditor params_;
   std::unique_ptr<TrainingSetup> setup_;
-  std::unique_ptr<LiveSession> live_;
+  std::unique_ptr<haptics::LiveSession> live_;
   std::string session_error_;
   haptics::TeleopSnapshot snap_{};
   bool have_snap_ = false;
   std::uint64_t next_row_ = 0;
   SignalHistory history_;
   PathHistory path_history_;
-  render::Image training_om_;
+  core::Image training_om_;
   double surface_z_min_ = 0, surface_z_max_ = 0;  // the sample's height range (tip display clamp)
   bool training_views_shown_ = false;
 
   // Replay.
-  std::unique_ptr<Recording> replay_;
+  std::unique_ptr<haptics::Recording> replay_;
   std::string replay_path_;
   double replay_speed_ = 1, replay_t_ = 0, replay_wall_ = 0;
   std::size_t replay_index_ = 0;
@@ -208,19 +208,19 @@ class GuiApp {
   double held_force_N_ = 0.2;
 
   // File viewer.
-  physics::AfmFile file_;
+  core::AfmFile file_;
   std::string file_error_;
   int channel_ = 0, level_ = 0;
-  physics::HeightMap viewer_map_;
+  core::HeightMap viewer_map_;
   std::optional<std::array<Eigen::Vector2d, 2>> profile_m_;
 
   // Pushing mode (task-based, Sec. 7.5.2).
-  std::unique_ptr<PushWorkbench> push_;
-  PushLive push_live_;
+  std::unique_ptr<tasks::PushWorkbench> push_;
+  tasks::PushLive push_live_;
   std::uint64_t push_frame_serial_ = 0;
-  render::Image push_frame_;             // what the OM panel shows
-  std::vector<PushPick> push_picks_;
-  std::optional<PushPlanView> push_plan_;
+  core::Image push_frame_;             // what the OM panel shows
+  std::vector<tasks::PushPick> push_picks_;
+  std::optional<tasks::PushPlanView> push_plan_;
   std::string push_plan_why_, push_message_;
   bool push_message_error_ = false;
   // The plan in frozen-image pixels (drawn while the worker owns the session).
@@ -230,18 +230,18 @@ class GuiApp {
     double approach_deg = 0, length_m = 0;
   };
   std::vector<PlanLegPx> push_plan_px_;
-  DetectMethod push_method_ = DetectMethod::components;
+  vision::DetectMethod push_method_ = vision::DetectMethod::components;
   bool push_line_targets_ = false;
   std::optional<std::array<Eigen::Vector2d, 2>> push_line_px_;
   double push_speed_ = 5;
   std::size_t push_legs_seen_ = 0;
   bool push_ran_ = false, push_was_busy_ = false;
-  std::optional<Detection> push_last_detection_;
+  std::optional<vision::Detection> push_last_detection_;
   std::optional<Eigen::Vector2d> push_last_click_px_;
   Eigen::Vector2d push_tip_px_{0, 0};    // the calibrated tip pixel (read while idle)
-  physics::HeightMap push_map_;          // the substrate the 3-D and 2-D views show
+  core::HeightMap push_map_;          // the substrate the 3-D and 2-D views show
   std::string push_source_ = "synthetic";  // "synthetic" | "camera:N" | "file:PATH"
-  std::unique_ptr<FrameSource> push_camera_;
+  std::unique_ptr<vision::FrameSource> push_camera_;
   double push_camera_next_s_ = 0;
   int push_camera_index_ = 0;
   char push_video_path_[512] = {};

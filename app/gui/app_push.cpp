@@ -5,7 +5,7 @@
 // (order, approach side, detours) over the image and runs T3 for every leg.
 // During a push the modelled particle position (the predictive display) is
 // animated in the 3-D, 2-D and OM views; after it, the post-push image says
-// where the particle went. The engine is app/push_workbench.hpp (a worker
+// where the particle went. The engine is app/tasks/push_workbench.hpp (a worker
 // thread: the UI keeps drawing while the rig runs).
 #include <algorithm>
 #include <cmath>
@@ -13,8 +13,8 @@
 #include "app/gui/app.hpp"
 #include "app/gui/style.hpp"
 #include "app/gui/window.hpp"
-#include "physics/error.hpp"
-#include "render/units.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/si_format.hpp"
 
 namespace telenano::app::gui {
 
@@ -22,13 +22,13 @@ using Eigen::Vector2d;
 
 namespace {
 
-// Overlay colours (as app/vision_overlay.hpp marks the CLI's pictures).
+// Overlay colours (as app/vision/overlay.hpp marks the CLI's pictures).
 constexpr ImU32 kPick = IM_COL32(40, 200, 255, 255), kTarget = IM_COL32(255, 70, 70, 255),
                 kPlan = IM_COL32(90, 255, 90, 255), kPredicted = IM_COL32(255, 140, 0, 255),
                 kHxy = IM_COL32(200, 80, 255, 255), kTip = IM_COL32(255, 255, 255, 230),
                 kDetected = IM_COL32(255, 235, 60, 255);
 
-std::string nm(double m) { return render::format_si(m, "m", 3); }
+std::string nm(double m) { return core::format_si(m, "m", 3); }
 
 const char* kSpeedLabels[] = {"1× real time", "5× real time", "20× real time", "as fast as it runs"};
 const double kSpeeds[] = {1, 5, 20, 0};
@@ -36,9 +36,9 @@ const double kSpeeds[] = {1, 5, 20, 0};
 // The substrate alone, levelled (the calibrated tilt is what T3 follows;
 // drawn, 0.3 degrees over 30 um would fill Eq. 4.3's z range). The
 // particles are the scene's spheres, at their image or model positions.
-physics::HeightMap substrate_map(const physics::VirtualSample& sample) {
-  const physics::HeightMap& s = sample.surface;
-  physics::HeightMap m(64, 64, s.xreal_m, s.yreal_m);
+core::HeightMap substrate_map(const physics::VirtualSample& sample) {
+  const core::HeightMap& s = sample.surface;
+  core::HeightMap m(64, 64, s.xreal_m, s.yreal_m);
   m.xoff_m = s.xoff_m, m.yoff_m = s.yoff_m;
   m.title = "substrate (levelled)";
   return m;
@@ -85,7 +85,7 @@ void GuiApp::push_restart() {
   push_frame_serial_ = 0;
   push_fps_sum_ = 0, push_fps_frames_ = 0, push_om_frames_ = 0, push_om_seconds_ = 0;
   try {
-    push_ = std::make_unique<PushWorkbench>(pushing_mode_setup());
+    push_ = std::make_unique<tasks::PushWorkbench>(tasks::pushing_mode_setup());
     push_->set_speed(push_speed_);
     push_map_ = substrate_map(push_->setup().sample);
     push_live_ = push_->live();
@@ -108,8 +108,8 @@ std::string GuiApp::push_open_source(const std::string& spec) {
     return "";
   }
   try {
-    auto src = open_frame_source(spec);
-    render::Image first;
+    auto src = vision::open_frame_source(spec);
+    core::Image first;
     if (!src->read(first) || first.empty()) return spec + ": no frame came";
     push_camera_ = std::move(src);
     push_source_ = spec;
@@ -130,7 +130,7 @@ void GuiApp::push_pull() {
   // Only the UI starts jobs, after this: idle now means idle until then.
   if (!push_live_.busy && push_live_.calibrated) push_tip_px_ = push_->tip_pixel();
   if (push_source_ == "synthetic") {
-    render::Image f;
+    core::Image f;
     std::uint64_t serial = 0;
     if (push_->frame_if_new(push_frame_serial_, f, serial)) {
       push_frame_ = std::move(f);
@@ -140,7 +140,7 @@ void GuiApp::push_pull() {
     }
   } else if (push_camera_ && now_s_ >= push_camera_next_s_) {
     push_camera_next_s_ = now_s_ + 1.0 / 15;
-    render::Image f;
+    core::Image f;
     if (push_camera_->read(f) && !f.empty()) {
       push_frame_ = std::move(f);
       views_->set_om_frame(push_frame_);
@@ -148,7 +148,7 @@ void GuiApp::push_pull() {
   }
   // Legs done: the picks move to where the post-push image found them.
   for (; push_legs_seen_ < push_live_.legs.size(); ++push_legs_seen_) {
-    const PushLegReport& r = push_live_.legs[push_legs_seen_];
+    const tasks::PushLegReport& r = push_live_.legs[push_legs_seen_];
     if (r.pick < 0 || std::size_t(r.pick) >= push_picks_.size()) continue;
     if (r.detected) {
       push_picks_[std::size_t(r.pick)].center_px = r.detected_px;
@@ -182,7 +182,7 @@ void GuiApp::push_pull() {
     }
     // Every particle on the new frozen image: the unpicked ones are drawn and avoided.
     push_seen_px_.clear();
-    for (const Detection& d : push_->detect_all(push_method_)) push_seen_px_.push_back(d.center_px);
+    for (const vision::Detection& d : push_->detect_all(push_method_)) push_seen_px_.push_back(d.center_px);
     push_plan_.reset();
     push_plan_px_.clear();
     push_replan();
@@ -210,7 +210,7 @@ void GuiApp::push_replan() {
     push_other_px_.push_back(s);
     push_other_m_.push_back(push_->sample_of_pixel(s).value_or(Vector2d::Zero()));
   }
-  const bool any_target = std::any_of(push_picks_.begin(), push_picks_.end(), [](const PushPick& p) { return p.target_px.has_value(); });
+  const bool any_target = std::any_of(push_picks_.begin(), push_picks_.end(), [](const tasks::PushPick& p) { return p.target_px.has_value(); });
   if (!any_target) return;
   std::string why;
   push_plan_ = push_->plan(push_picks_, why, push_other_px_);
@@ -237,9 +237,9 @@ void GuiApp::push_click(const Vector2d& px) {
   push_last_click_px_ = px;
   if (push_source_ != "synthetic") {
     // A camera or a file: detection only (no rig behind the picture).
-    DetectOptions o;
+    vision::DetectOptions o;
     o.method = push_method_;
-    push_last_detection_ = detect_particle(push_frame_, px, o);
+    push_last_detection_ = vision::detect_particle(push_frame_, px, o);
     push_message_ = push_last_detection_->found
                         ? "detected (detection only: pushing needs the virtual rig or AFM hardware)"
                         : "no particle here: " + push_last_detection_->why;
@@ -268,7 +268,7 @@ void GuiApp::push_click(const Vector2d& px) {
     push_message_error_ = !(push_plan_ && push_plan_->plan.feasible);
     return;
   }
-  const std::optional<Detection> d = push_->detect(px, push_method_);
+  const std::optional<vision::Detection> d = push_->detect(px, push_method_);
   push_last_detection_ = d;
   if (!d || !d->found) {
     push_message_ = "no particle under the click" + (d ? ": " + d->why : std::string());
@@ -321,7 +321,7 @@ void GuiApp::push_views_input(const ViewInput2D& input) {
       push_message_ = "pick the particles first, then drag the line";
       push_message_error_ = true;
     } else {
-      const auto t = physics::targets_on_polyline({(*push_line_px_)[0], (*push_line_px_)[1]}, int(push_picks_.size()));
+      const auto t = tasks::targets_on_polyline({(*push_line_px_)[0], (*push_line_px_)[1]}, int(push_picks_.size()));
       for (std::size_t i = 0; i < push_picks_.size(); ++i) push_picks_[i].target_px = t[i];
       push_replan();
       push_message_ = push_plan_ && push_plan_->plan.feasible ? "Plan ready: Run." : "No feasible plan: " + push_plan_why_;
@@ -447,7 +447,7 @@ void GuiApp::push_controls() {
   ImGui::TextDisabled("detector");
   ImGui::SameLine(90);
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::Combo("##push_method", &method, methods, 3)) push_method_ = DetectMethod(method);
+  if (ImGui::Combo("##push_method", &method, methods, 3)) push_method_ = vision::DetectMethod(method);
   probe_.item("push_method");
   ImGui::TextDisabled("targets");
   ImGui::SameLine(90);
@@ -581,8 +581,8 @@ void GuiApp::push_plots(ImVec2 size) {
 
 // [SECTION] The views: the OM overlay and the 3-D / 2-D scene ----------------------------------
 
-physics::Scene GuiApp::push_scene() const {
-  physics::Scene scene;
+core::Scene GuiApp::push_scene() const {
+  core::Scene scene;
   if (!push_) return scene;
   auto z_of = [](const Vector2d&) { return 0.0; };  // the levelled substrate
   const double ra = push_->setup().params.particle.radius_m;
@@ -599,7 +599,7 @@ physics::Scene GuiApp::push_scene() const {
     const Vector2d& q = push_other_m_[i];
     scene.particles.push_back({{q.x(), q.y(), z_of(q) + ra}, ra, int(push_pick_m_.size() + i), false, true});
   }
-  physics::TipState tip;
+  core::TipState tip;
   tip.apex_m = {push_live_.tip_over_sample_m.x(), push_live_.tip_over_sample_m.y(),
                 z_of(push_live_.tip_over_sample_m) + std::min(push_live_.tip_height_m, 4 * ra)};
   tip.radius_m = push_->setup().params.tip.radius_m;
@@ -666,7 +666,7 @@ void GuiApp::push_overlay(ImDrawList* dl) {
     }
     // The picks: detected centre and region; their targets.
     for (std::size_t i = 0; i < push_picks_.size(); ++i) {
-      const PushPick& p = push_picks_[i];
+      const tasks::PushPick& p = push_picks_[i];
       const bool moving = push_live_.busy && push_live_.pushing_pick == int(i);
       if (moving) continue;
       const ImU32 col = p.target_px || push_pending_ == int(i) ? kPick : IM_COL32(150, 160, 175, 255);
@@ -683,7 +683,7 @@ void GuiApp::push_overlay(ImDrawList* dl) {
     }
     if (push_line_targets_ && push_line_px_) dl->AddLine(at((*push_line_px_)[0]), at((*push_line_px_)[1]), kTarget, 1.5f);
     // The run's pushes: goal, model, and where the post-push image found it.
-    for (const PushLegReport& l : push_live_.legs) {
+    for (const tasks::PushLegReport& l : push_live_.legs) {
       cross_x(at(l.goal_px), 6, kTarget, 2.f);
       if (!l.detected) continue;
       dl->AddCircle(at(l.predicted_px), r_screen, kPredicted, 32, 1.5f);
@@ -755,8 +755,8 @@ std::string GuiApp::push_action(const std::vector<std::string>& args) {
     push_restart();
     views_->set_map(push_map_, push_frame_);
   } else if (a == "method") {
-    auto m = args.size() > 1 ? parse_detect_method(args[1]) : std::nullopt;
-    if (!m) return "push method needs " + detect_method_list();
+    auto m = args.size() > 1 ? vision::parse_detect_method(args[1]) : std::nullopt;
+    if (!m) return "push method needs " + vision::detect_method_list();
     push_method_ = *m;
   } else if (a == "targets") {
     if (args.size() < 2 || (args[1] != "pairs" && args[1] != "line")) return "push targets needs pairs or line";
@@ -806,7 +806,7 @@ void GuiApp::push_readouts() {
   if (push_fps_frames_ > 0) probe_.value("push_fps_while_pushing", push_fps_sum_ / double(push_fps_frames_));
   if (push_om_seconds_ > 0) probe_.value("push_om_fps_while_pushing", double(push_om_frames_) / push_om_seconds_);
   if (!push_live_.legs.empty()) {
-    const PushLegReport& l = push_live_.legs.back();
+    const tasks::PushLegReport& l = push_live_.legs.back();
     probe_.value("push_last_failed", l.failed);
     probe_.value("push_last_detected", l.detected);
     probe_.value("push_last_error_m", l.error_m);

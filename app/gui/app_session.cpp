@@ -4,9 +4,9 @@
 #include <filesystem>
 
 #include "app/gui/app.hpp"
-#include "app/om_synthetic.hpp"
-#include "physics/error.hpp"
-#include "physics/height_map_ops.hpp"
+#include "app/vision/om_synthetic.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/height_map_ops.hpp"
 
 namespace telenano::app::gui {
 
@@ -73,7 +73,7 @@ void GuiApp::load_scenario(const std::string& scenario, bool start) {
   const std::string why = params_.load_file(scenario_preset(scenario), scenario_overrides(scenario));
   if (!why.empty()) session_error_ = why;
   training_views_shown_ = false;
-  training_om_ = render::Image{};
+  training_om_ = core::Image{};
   if (start) start_session();
 }
 
@@ -92,13 +92,13 @@ void GuiApp::start_session() {
     setup->config.loop.watchdog_periods = options_.watchdog_periods;
     const bool new_sample = !setup_ || setup_->scenario.name != setup->scenario.name;
     setup_ = std::move(setup);
-    if (new_sample) training_om_ = render::Image{}, training_views_shown_ = false;
+    if (new_sample) training_om_ = core::Image{}, training_views_shown_ = false;
     history_.alpha_p = setup_->scaling.alpha_p;
     // A new sample starts at its Eq. 5.6 limit; a restart keeps a slower choice.
     if (new_sample || path_speed_m_per_s_ <= 0 || path_speed_m_per_s_ > setup_->speed_limit_m_per_s)
       path_speed_m_per_s_ = setup_->speed_limit_m_per_s;
     if (setup_->tactile) master_.set_held_force(held_force_N_);
-    live_ = std::make_unique<LiveSession>(setup_->params, setup_->config);
+    live_ = std::make_unique<haptics::LiveSession>(setup_->params, setup_->config);
     // The loop logs the lateral position it was last told: tell it where the tip is.
     live_->post({haptics::LoopCommand::Kind::SetTipXY, setup_->tip_x0_m, setup_->tip_y0_m});
     params_.mark_applied();
@@ -117,18 +117,18 @@ void GuiApp::stop_session() {
 void GuiApp::show_training_views() {
   if (!setup_) return;
   if (training_views_shown_) return;
-  const physics::HeightMap& surface = setup_->sample.surface;
+  const core::HeightMap& surface = setup_->sample.surface;
   if (training_om_.empty()) {
-    std::vector<physics::ParticleState> particles;
+    std::vector<core::ParticleState> particles;
     for (std::size_t i = 0; i < setup_->sample.particles.size(); ++i) {
       const auto& p = setup_->sample.particles[i];
       particles.push_back({{p.x_m, p.y_m, p.z_m}, p.radius_m, int(i), false, false});
     }
-    OmOptions om;
+    vision::OmOptions om;
     om.tip_m = Eigen::Vector2d(setup_->tip_x0_m, setup_->tip_y0_m);
     // Sub-micrometre samples are far below the OM's resolution: a field of
     // 640 px at 95 nm shows them as the flat substrate they sit on.
-    training_om_ = synthesize_om_image(surface, particles, om);
+    training_om_ = vision::synthesize_om_image(surface, particles, om);
   }
   views_->set_map(surface, training_om_);
   surface_z_min_ = *std::min_element(surface.data.begin(), surface.data.end());
@@ -147,7 +147,7 @@ void GuiApp::pull_signals() {
     history_.append(r);
     if (following || (path_history_.started && live_->path_progress() < 1.0)) path_history_.append(r);
   }
-  history_.trim(LiveSession::kHistoryRows);
+  history_.trim(haptics::LiveSession::kHistoryRows);
   // The finger pushes with what the master widget says (touch and tactile).
   if (mode_ != Mode::viewer) live_->set_finger_force(master_.finger_force_N());
 }
@@ -184,8 +184,8 @@ void GuiApp::set_mode(Mode mode) {
   show_training_views();
 }
 
-physics::Scene GuiApp::live_scene() const {
-  physics::Scene scene;
+core::Scene GuiApp::live_scene() const {
+  core::Scene scene;
   if (history_.size() == 0 || !setup_) return scene;
   // The tip: apex at the surface height plus the gap (the simulator's truth).
   // Eq. 4.3 exaggerates z by the sample's small height range, so a tip far
@@ -196,7 +196,7 @@ physics::Scene GuiApp::live_scene() const {
     return history_.surface[i] + std::min(std::max(history_.gap[i], 0.0), 0.6 * dz);
   };
   const std::size_t last = history_.size() - 1;
-  physics::TipState tip;
+  core::TipState tip;
   tip.apex_m = {history_.tip_x[last], history_.tip_y[last], shown_z(last)};
   tip.radius_m = setup_->params.tip.radius_m;
   tip.in_contact = history_.contact[last] != 0;
@@ -254,9 +254,9 @@ void GuiApp::stop_recording() {
 // [SECTION] Replay ---------------------------------------------------------------------
 
 std::string GuiApp::open_replay(const std::string& path) {
-  std::unique_ptr<Recording> rec;
+  std::unique_ptr<haptics::Recording> rec;
   try {
-    rec = std::make_unique<Recording>(read_recording(path));
+    rec = std::make_unique<haptics::Recording>(haptics::read_recording(path));
   } catch (const FileError& e) {
     return e.what();
   }
@@ -315,7 +315,7 @@ void GuiApp::advance_replay(double now_s) {
     history_.append(r);
     if (mode_ == Mode::tactile) path_history_.append(r);
   }
-  history_.trim(LiveSession::kHistoryRows);
+  history_.trim(haptics::LiveSession::kHistoryRows);
   if (replay_index_ >= samples.size()) replay_t_ = samples.back().t_s, replay_paused_ = true;
 }
 

@@ -10,7 +10,7 @@
 #include "app/gui/mode_panel.hpp"
 #include "app/gui/style.hpp"
 #include "app/gui/window.hpp"
-#include "render/units.hpp"
+#include "physics/core/si_format.hpp"
 
 namespace telenano::app::gui {
 
@@ -29,7 +29,7 @@ void GuiApp::tactile_controls() {
 
   // The path.
   const double length = path_length(path_m_);
-  ImGui::Text("path: %zu points, %s", path_m_.size(), render::format_si(length, "m", 3).c_str());
+  ImGui::Text("path: %zu points, %s", path_m_.size(), core::format_si(length, "m", 3).c_str());
   const bool following = live_ && live_->following_path();
   const bool can_follow = path_m_.size() >= 2 && live_ && !replay_;
   if (!can_follow) ImGui::BeginDisabled();
@@ -71,12 +71,12 @@ void GuiApp::tactile_controls() {
     ImGui::SameLine(110);
     ImGui::SetNextItemWidth(-1);
     double lo = 0.02 * limit;
-    const std::string fmt = render::format_si(path_speed_m_per_s_, "m/s", 3);
+    const std::string fmt = core::format_si(path_speed_m_per_s_, "m/s", 3);
     ImGui::SliderScalar("##speed", ImGuiDataType_Double, &path_speed_m_per_s_, &lo, &setup_->speed_limit_m_per_s, fmt.c_str());
     probe_.item("speed");
     ImGui::PushTextWrapPos(0);
-    ImGui::TextDisabled("Eq. 5.6: v ≤ ΔL·f_m = %s × %.3g Hz = %s", render::format_si(setup_->feature_length_m, "m", 3).c_str(),
-                        f_m, render::format_si(limit, "m/s", 3).c_str());
+    ImGui::TextDisabled("Eq. 5.6: v ≤ ΔL·f_m = %s × %.3g Hz = %s", core::format_si(setup_->feature_length_m, "m", 3).c_str(),
+                        f_m, core::format_si(limit, "m/s", 3).c_str());
     ImGui::PopTextWrapPos();
   }
 
@@ -100,7 +100,7 @@ void GuiApp::tactile_controls() {
 
 void GuiApp::tactile_views_input(const ViewInput2D& input) {
   if (replay_) return;
-  const physics::HeightMap& m = views_->map_info();
+  const core::HeightMap& m = views_->map_info();
   const double step = 0.004 * std::max(m.xreal_m, m.yreal_m);
   if (input.drag_started && input.drag_m) {
     path_m_ = {*input.drag_m};

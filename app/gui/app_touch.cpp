@@ -8,7 +8,7 @@
 #include "app/gui/mode_panel.hpp"
 #include "app/gui/style.hpp"
 #include "app/gui/window.hpp"
-#include "render/units.hpp"
+#include "physics/core/si_format.hpp"
 
 namespace telenano::app::gui {
 

@@ -5,14 +5,14 @@
 #include <cmath>
 #include <filesystem>
 
+#include "app/edge/height_file.hpp"
 #include "app/gui/app.hpp"
 #include "app/gui/style.hpp"
 #include "app/gui/window.hpp"
-#include "app/height_file.hpp"
-#include "app/om_synthetic.hpp"
-#include "physics/error.hpp"
-#include "physics/height_map_ops.hpp"
-#include "render/units.hpp"
+#include "app/vision/om_synthetic.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/height_map_ops.hpp"
+#include "physics/core/si_format.hpp"
 
 namespace telenano::app::gui {
 
@@ -29,7 +29,7 @@ const char* kLevels[] = {"none", "plane", "rows (median)"};
 
 std::string GuiApp::open_file(const std::string& path) {
   try {
-    physics::AfmFile f = load_height_file(path);
+    core::AfmFile f = edge::load_height_file(path);
     if (f.channels.empty()) return path + ": no channels";
     file_ = std::move(f);
     file_.path = path;
@@ -49,11 +49,11 @@ void GuiApp::show_viewer_channel() {
   if (file_.channels.empty() || mode_ != Mode::viewer) return;
   channel_ = std::clamp(channel_, 0, int(file_.channels.size()) - 1);
   viewer_map_ = file_.channels[std::size_t(channel_)];
-  if (level_ == 1) physics::level_plane(viewer_map_);
-  if (level_ == 2) physics::level_rows_median(viewer_map_);
-  OmOptions om;
+  if (level_ == 1) core::level_plane(viewer_map_);
+  if (level_ == 2) core::level_rows_median(viewer_map_);
+  vision::OmOptions om;
   om.cantilever = false;
-  views_->set_map(viewer_map_, synthesize_om_image(viewer_map_, {}, om));
+  views_->set_map(viewer_map_, vision::synthesize_om_image(viewer_map_, {}, om));
   training_views_shown_ = false;
 }
 
@@ -102,13 +102,13 @@ void GuiApp::viewer_controls() {
   const char* maps[] = {"gray", "gold", "uniform"};
   if (ImGui::Combo("##colormap", &cmap, maps, 3)) views_->view2d.colormap = views_->view3d.colormap = render::Colormap(cmap);
   // What the map is.
-  const physics::HeightMap& m = viewer_map_;
+  const core::HeightMap& m = viewer_map_;
   if (!m.empty()) {
     const auto [lo, hi] = std::minmax_element(m.data.begin(), m.data.end());
     ImGui::Separator();
-    ImGui::Text("%d × %d px, %s × %s", m.xres, m.yres, render::format_si(m.xreal_m, "m").c_str(),
-                render::format_si(m.yreal_m, "m").c_str());
-    ImGui::Text("z: %s .. %s", render::format_si(*lo, m.z_unit).c_str(), render::format_si(*hi, m.z_unit).c_str());
+    ImGui::Text("%d × %d px, %s × %s", m.xres, m.yres, core::format_si(m.xreal_m, "m").c_str(),
+                core::format_si(m.yreal_m, "m").c_str());
+    ImGui::Text("z: %s .. %s", core::format_si(*lo, m.z_unit).c_str(), core::format_si(*hi, m.z_unit).c_str());
   }
   // 3-D exaggeration (Eq. 4.3).
   float z_range = float(views_->view3d.z_range);
@@ -135,7 +135,7 @@ void GuiApp::viewer_views_input(const ViewInput2D& input) {
 }
 
 void GuiApp::viewer_plots(ImVec2 size) {
-  const physics::HeightMap& m = viewer_map_;
+  const core::HeightMap& m = viewer_map_;
   const float gap = ImGui::GetStyle().ItemSpacing.x;
   const float w1 = std::floor((size.x - gap) * 0.64f);
   // The profile.
@@ -144,7 +144,7 @@ void GuiApp::viewer_plots(ImVec2 size) {
     const auto& a = (*profile_m_)[0];
     const auto& b = (*profile_m_)[1];
     const int samples = std::clamp(int(std::max(m.xres, m.yres) * 1.5), 2, 4096);
-    for (const auto& p : physics::line_profile(m, a.x(), a.y(), b.x(), b.y(), samples)) {
+    for (const auto& p : core::line_profile(m, a.x(), a.y(), b.x(), b.y(), samples)) {
       profile.x.push_back(p.s_m);
       profile.y.push_back(p.z);
     }

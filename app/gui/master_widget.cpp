@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "app/gui/style.hpp"
-#include "render/units.hpp"
+#include "physics/core/si_format.hpp"
 
 namespace telenano::app::gui {
 
@@ -77,7 +77,7 @@ void MasterWidget::draw(const MasterView& v, ImVec2 size, bool keys, ImFont* lar
     if (y < t0.y || y > t1.y) continue;
     dl->AddLine({cx - 10, y}, {cx + 10, y}, IM_COL32(255, 255, 255, 40));
     if (i % 2 == 0) {
-      const std::string l = render::format_si_like(x, range, "m", 2);
+      const std::string l = core::format_si_like(x, range, "m", 2);
       dl->AddText({t0.x, y - label_h / 2}, dim, l.c_str());
     }
   }
@@ -96,7 +96,7 @@ void MasterWidget::draw(const MasterView& v, ImVec2 size, bool keys, ImFont* lar
   dl->AddRectFilled({cx - 22, arm_y - 7}, {cx + 22, arm_y + 7}, v.contact ? colors::contact : IM_COL32(170, 180, 195, 255), 3);
   dl->AddLine({cx + 22, arm_y}, {spring_x, arm_y}, IM_COL32(200, 200, 200, 200), 1.5f);
   dl->AddCircleFilled({spring_x, finger_y}, 7, colors::master);
-  dl->AddText({t0.x, t1.y + 4}, text, ("x_m " + render::format_si(v.x_m_m, "m", 3)).c_str());
+  dl->AddText({t0.x, t1.y + 4}, text, ("x_m " + core::format_si(v.x_m_m, "m", 3)).c_str());
 
   // [gauge] F_m and alpha_f F_s on one scale, push (positive) downward.
   gauge_range_N_ = follow_scale(gauge_range_N_, std::max(std::abs(v.F_m_N), std::abs(v.alpha_f_F_s_N)), 0.5);
@@ -108,17 +108,17 @@ void MasterWidget::draw(const MasterView& v, ImVec2 size, bool keys, ImFont* lar
   dl->AddRectFilled({g0.x + 2, std::min(gy0, gy(v.F_m_N))}, {g0.x + 2 + gw, std::max(gy0, gy(v.F_m_N))}, colors::master, 2);
   dl->AddRectFilled({g1.x - 2 - gw, std::min(gy0, gy(v.alpha_f_F_s_N))}, {g1.x - 2, std::max(gy0, gy(v.alpha_f_F_s_N))},
                     colors::slave, 2);
-  const std::string top = render::format_si(-gauge_range_N_, "N", 2), bottom = render::format_si(gauge_range_N_, "N", 2);
+  const std::string top = core::format_si(-gauge_range_N_, "N", 2), bottom = core::format_si(gauge_range_N_, "N", 2);
   dl->AddText({g0.x + 2, g0.y + 1}, dim, top.c_str());
   dl->AddText({g0.x + 2, g1.y - label_h - 1}, dim, bottom.c_str());
   // Numbers under both.
   ImGui::PushFont(large_font);
-  const std::string big = render::format_si(v.F_m_N, "N", 3);
+  const std::string big = core::format_si(v.F_m_N, "N", 3);
   dl->AddText(large_font, large_font->FontSize, {g0.x, t1.y + 2}, colors::master, big.c_str());
   ImGui::PopFont();
-  const std::string fs = "α_f·F_s " + render::format_si(v.alpha_f_F_s_N, "N", 3);
+  const std::string fs = "α_f·F_s " + core::format_si(v.alpha_f_F_s_N, "N", 3);
   dl->AddText({g0.x, t1.y + 6 + large_font->FontSize}, colors::slave, fs.c_str());
-  const std::string finger = "finger " + render::format_si(finger_force_N(), "N", 2);
+  const std::string finger = "finger " + core::format_si(finger_force_N(), "N", 2);
   dl->AddText({t0.x, t1.y + 6 + large_font->FontSize}, colors::master, finger.c_str());
 }
 

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "physics/error.hpp"
-#include "render/units.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/si_format.hpp"
 
 namespace telenano::app::gui {
 
@@ -200,7 +200,7 @@ bool ParamEditor::draw(FileBrowser& browser) {
       const double v = spec.get(params_);
       ImGui::TextDisabled("%s", std::strcmp(spec.unit, "1") == 0 || !*spec.unit
                                     ? spec.unit
-                                    : render::format_si(v, spec.unit, 3).c_str());
+                                    : core::format_si(v, spec.unit, 3).c_str());
     }
     if (auto e = errors_.find(spec.key); e != errors_.end()) {
       ImGui::PushTextWrapPos(0);

@@ -1,4 +1,4 @@
-// The parameter editor, generated from the schema (physics/params_schema.cpp):
+// The parameter editor, generated from the schema (physics/params/params_schema.cpp):
 // one row per key, grouped as the schema groups them, with the unit, the
 // bounds and the doc line; a value is only taken when the whole set still
 // validates, otherwise the row shows the loader's reason and keeps the old
@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "app/gui/file_browser.hpp"
-#include "physics/json.hpp"
-#include "physics/params.hpp"
+#include "physics/core/json.hpp"
+#include "physics/params/params.hpp"
 
 namespace telenano::app::gui {
 

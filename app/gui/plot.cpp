@@ -8,8 +8,8 @@
 #include <limits>
 #include <sstream>
 
-#include "physics/json.hpp"
-#include "render/units.hpp"
+#include "physics/core/json.hpp"
+#include "physics/core/si_format.hpp"
 
 namespace telenano::app::gui {
 
@@ -98,7 +98,7 @@ void stroke(ImDrawList* dl, const std::vector<ImVec2>& pts, ImU32 color, float t
 AxisTicks axis_ticks(const PlotRange& range, const std::string& unit, int target_ticks) {
   AxisTicks t;
   if (!(range.span() > 0) || !finite(range.span())) return t;
-  const double step = render::nice_step(range.span(), std::max(target_ticks, 1));
+  const double step = core::nice_step(range.span(), std::max(target_ticks, 1));
   // Units that take no SI prefix (percent, angles, plain numbers).
   const bool plain = unit.empty() || unit == "%" || unit == "1" || unit == "deg" || unit == "°";
   const Prefix p = plain ? Prefix{1, ""} : si_prefix(std::max(std::abs(range.min), std::abs(range.max)));
@@ -376,8 +376,8 @@ void Plot::draw(const char* id, ImVec2 size) {
       const double x = x_view_.min + (m.x - p0.x) / (data_rect_.z - p0.x) * x_view_.span();
       const double y = y_view_.max - (m.y - p0.y) / (data_rect_.w - p0.y) * y_view_.span();
       ImGui::SetTooltip("%s = %s\n%s = %s\nwheel: zoom (Shift x, Ctrl y) · drag: pan\ndouble-click: fit · right-click: export",
-                        x_axis_.label.c_str(), render::format_si(x, x_axis_.unit, 4).c_str(), y_axis_.label.c_str(),
-                        render::format_si(y, y_axis_.unit, 4).c_str());
+                        x_axis_.label.c_str(), core::format_si(x, x_axis_.unit, 4).c_str(), y_axis_.label.c_str(),
+                        core::format_si(y, y_axis_.unit, 4).c_str());
     }
   }
 

@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "physics/json.hpp"
+#include "physics/core/json.hpp"
 
 namespace telenano::app::gui {
 

@@ -7,8 +7,8 @@
 #include <map>
 #include <sstream>
 
-#include "app/cli_args.hpp"
-#include "physics/error.hpp"
+#include "app/cli/cli_args.hpp"
+#include "physics/core/error.hpp"
 
 namespace telenano::app::gui {
 

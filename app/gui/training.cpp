@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/assets.hpp"
-#include "haptics/linear_motor.hpp"
-#include "haptics/tactile_surface.hpp"
-#include "physics/error.hpp"
-#include "physics/height_map_ops.hpp"
+#include "app/edge/assets.hpp"
+#include "haptics/devices/linear_motor.hpp"
+#include "haptics/session/tactile_surface.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/height_map_ops.hpp"
 
 namespace telenano::app::gui {
 
@@ -35,13 +35,13 @@ TrainingChoices scenario_choices(const std::string& name) {
   c.vi = s.vi;
   c.frs = s.frs;
   c.custom_scaling = s.scaling;
-  const physics::Params p = physics::load_params(preset_path(s.preset), scenario_overrides(name));
+  const physics::Params p = physics::load_params(edge::preset_path(s.preset), scenario_overrides(name));
   c.contact_model = p.interaction.contact_model;
   return c;
 }
 
 std::string scenario_preset(const std::string& scenario) {
-  return preset_path(haptics::scenario_setup(scenario).preset);
+  return edge::preset_path(haptics::scenario_setup(scenario).preset);
 }
 
 physics::ParamOverrides scenario_overrides(const std::string& scenario) {
@@ -110,7 +110,7 @@ TrainingSetup make_training_setup(const TrainingChoices& c, const physics::Param
   if (!t.tactile) {
     // Touch on top of a feature (a grating line, a dot): the middle of the
     // highest plateau within a pitch of the centre, along the centre row.
-    const physics::HeightMap& m = t.sample.surface;
+    const core::HeightMap& m = t.sample.surface;
     const int row = std::clamp(int((t.tip_y0_m - m.yoff_m) / m.dy_m()), 0, m.yres - 1);
     const int c0 = std::max(0, int(0.3 * m.xres)), c1 = std::min(m.xres - 1, int(0.7 * m.xres));
     double top = -1e300;
@@ -124,7 +124,7 @@ TrainingSetup make_training_setup(const TrainingChoices& c, const physics::Param
       }
     if (first >= 0) t.tip_x0_m = m.x_of_col(0.5 * (first + last));
   }
-  t.reachable = std::make_unique<physics::HeightMap>(
+  t.reachable = std::make_unique<core::HeightMap>(
       haptics::reachable_surface(spec, t.params.tip.radius_m, t.params.tip.half_angle_deg));
 
   // Scaling rules of Sec. 5.1.1 for this cantilever, electronics and stage.

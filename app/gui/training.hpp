@@ -1,5 +1,5 @@
 // Training mode (no hardware): what one session of the app runs, built from
-// a thesis scenario (haptics/scenarios.hpp) and the choices made in the UI:
+// a thesis scenario (haptics/session/scenarios.hpp) and the choices made in the UI:
 // the parameter set, the virtual linear-motor master with the spring hand
 // the mouse moves, the Nano Simulator slave over a virtual sample, the
 // controller (VI or FRS) with its gains, the scaling factors and rule.
@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "haptics/scaling.hpp"
-#include "haptics/scenarios.hpp"
-#include "haptics/teleop_session.hpp"
-#include "physics/height_map.hpp"
-#include "physics/params.hpp"
-#include "physics/virtual_sample.hpp"
+#include "haptics/control/scaling.hpp"
+#include "haptics/session/scenarios.hpp"
+#include "haptics/session/teleop_session.hpp"
+#include "physics/core/height_map.hpp"
+#include "physics/imaging/virtual_sample.hpp"
+#include "physics/params/params.hpp"
 
 namespace telenano::app::gui {
 
@@ -47,7 +47,7 @@ struct TrainingSetup {
   physics::Params params;           // the preset with the scenario's overrides and the editor's
   haptics::SessionConfig config;    // ready for LiveSession (config.slave.surface points into *reachable)
   physics::VirtualSample sample;    // the true surface the views show
-  std::unique_ptr<physics::HeightMap> reachable;  // what the tip apex can reach (the slave's surface)
+  std::unique_ptr<core::HeightMap> reachable;  // what the tip apex can reach (the slave's surface)
   haptics::ScalingReport scaling_report;          // the rules of Sec. 5.1.1 for this set
   haptics::LinearScaling scaling;                 // what the session starts with
   double feature_length_m = 0;      // Delta_L of Eq. 5.6 for this sample

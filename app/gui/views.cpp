@@ -6,9 +6,9 @@
 #include <cmath>
 #include <utility>
 
-#include "app/assets.hpp"
+#include "app/edge/assets.hpp"
+#include "physics/core/si_format.hpp"
 #include "render/camera.hpp"
-#include "render/units.hpp"
 
 namespace telenano::app::gui {
 
@@ -54,7 +54,7 @@ void TextureTarget::bind(int width, int height) {
 
 // [SECTION] ViewPanel --------------------------------------------------------------
 
-ViewPanel::ViewPanel() : renderer_(std::make_unique<render::Renderer>(render::RendererConfig{shaders_dir(), ""})) {
+ViewPanel::ViewPanel() : renderer_(std::make_unique<render::Renderer>(render::RendererConfig{edge::shaders_dir(), ""})) {
   view3d.colormap = render::Colormap::gold;
   view3d.enlarged_tip_radius = 0.05;  // a ball that stays visible over a whole map
   view2d.colormap = render::Colormap::gray;
@@ -62,16 +62,16 @@ ViewPanel::ViewPanel() : renderer_(std::make_unique<render::Renderer>(render::Re
 
 ViewPanel::~ViewPanel() = default;
 
-void ViewPanel::set_map(const physics::HeightMap& map, const render::Image& om_frame) {
+void ViewPanel::set_map(const core::HeightMap& map, const core::Image& om_frame) {
   renderer_->set_height_map(map);
   pick_surface_ = render::PickSurface(map);
   if (!om_frame.empty()) set_om_frame(om_frame);
   last_key_.clear();
 }
 
-void ViewPanel::set_om_frame(const render::Image& om_frame) {
+void ViewPanel::set_om_frame(const core::Image& om_frame) {
   if (om_frame.empty()) return;
-  renderer_->set_om_frame(om_frame, render::PixelOrder::rgb);
+  renderer_->set_om_frame(om_frame, core::PixelOrder::rgb);
   om_width_ = om_frame.width, om_height_ = om_frame.height;
   ++om_serial_;
 }
@@ -91,7 +91,7 @@ namespace {
 
 // Everything that changes the picture, to skip renders of identical frames.
 std::vector<double> picture_key(int w, int h, const render::View3DSettings& v3, const render::View2DSettings& v2,
-                                const physics::Scene& scene, std::uint64_t om_serial) {
+                                const core::Scene& scene, std::uint64_t om_serial) {
   std::vector<double> k = {double(w), double(h), v3.xy_range, v3.z_range, double(int(v3.colormap)),
                            v3.camera.azimuth_deg, v3.camera.elevation_deg, v3.camera.zoom, v3.camera.pan.x(),
                            v3.camera.pan.y(), v3.camera.pan.z(), double(v3.camera.orthographic), double(int(v2.colormap)),
@@ -111,7 +111,7 @@ std::vector<double> picture_key(int w, int h, const render::View3DSettings& v3, 
 
 }  // namespace
 
-ViewInput2D ViewPanel::draw(ImVec2 size, const physics::Scene& scene) {
+ViewInput2D ViewPanel::draw(ImVec2 size, const core::Scene& scene) {
   ViewInput2D input;
   const int w = std::max(int(size.x), 16), h = std::max(int(size.y), 16);
   origin_ = ImGui::GetCursorScreenPos();
@@ -160,7 +160,7 @@ ViewInput2D ViewPanel::draw(ImVec2 size, const physics::Scene& scene) {
     if (render::project_to_pixel(frame, centre, layout_.view3d.width, layout_.view3d.height, px))
       tip_pixel_3d_ = ImVec2{origin_.x + float(layout_.view3d.x + px.x()), origin_.y + float(layout_.view3d.y + px.y())};
     const render::PixelRect image = renderer_->image_rect_2d(layout_.view2d, view2d);
-    const physics::HeightMap& m = renderer_->map_info();
+    const core::HeightMap& m = renderer_->map_info();
     if (m.xreal_m > 0 && m.yreal_m > 0) {
       const double u = (scene.tip->apex_m.x() - m.xoff_m) / m.xreal_m, v = (scene.tip->apex_m.y() - m.yoff_m) / m.yreal_m;
       tip_pixel_2d_ = ImVec2{origin_.x + float(image.x0 + u * image.width()), origin_.y + float(image.y0 + v * image.height())};
@@ -209,10 +209,10 @@ ViewInput2D ViewPanel::draw(ImVec2 size, const physics::Scene& scene) {
   if (hovered && inside(r3) && !ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
     input.hover_3d = pick_3d(mouse);
     if (input.hover_3d) {
-      const physics::HeightMap& m = renderer_->map_info();
+      const core::HeightMap& m = renderer_->map_info();
       const Eigen::Vector3d& p = input.hover_3d->position_m;
-      const std::string text = render::format_si(p.x() - m.xoff_m, "m") + ", " + render::format_si(p.y() - m.yoff_m, "m") +
-                               ", " + render::format_si(p.z(), m.z_unit);
+      const std::string text = core::format_si(p.x() - m.xoff_m, "m") + ", " + core::format_si(p.y() - m.yoff_m, "m") +
+                               ", " + core::format_si(p.z(), m.z_unit);
       ImDrawList* dl = ImGui::GetWindowDrawList();
       const ImVec2 ts = ImGui::CalcTextSize(text.c_str());
       const ImVec2 at{std::min(mouse.x + 14, r3.z - ts.x - 8), std::max(mouse.y - ts.y - 10, r3.y + 4)};

@@ -17,10 +17,10 @@
 #include <optional>
 #include <vector>
 
-#include "physics/height_map.hpp"
-#include "physics/scene.hpp"
+#include "physics/core/height_map.hpp"
+#include "physics/core/image.hpp"
+#include "physics/core/scene.hpp"
 #include "render/layout.hpp"
-#include "render/image.hpp"
 #include "render/pick.hpp"
 #include "render/renderer.hpp"
 
@@ -68,16 +68,16 @@ class ViewPanel {
   ~ViewPanel();
 
   // What the views show: the map (3-D and 2-D) and the OM panel's frame
-  // (RGB; see app/om_synthetic.hpp for a synthetic one).
-  void set_map(const physics::HeightMap& map, const render::Image& om_frame);
+  // (RGB; see app/vision/om_synthetic.hpp for a synthetic one).
+  void set_map(const core::HeightMap& map, const core::Image& om_frame);
   bool has_map() const { return renderer_->has_height_map(); }
   // A new OM frame only (a live camera, the pushing mode's view).
-  void set_om_frame(const render::Image& om_frame);
-  const physics::HeightMap& map_info() const { return renderer_->map_info(); }
+  void set_om_frame(const core::Image& om_frame);
+  const core::HeightMap& map_info() const { return renderer_->map_info(); }
 
   // Render (when something changed) and show the views filling `size` at
   // the cursor. Returns the 2-D view's mouse input.
-  ViewInput2D draw(ImVec2 size, const physics::Scene& scene);
+  ViewInput2D draw(ImVec2 size, const core::Scene& scene);
 
   render::View3DSettings view3d;
   render::View2DSettings view2d;

@@ -98,8 +98,8 @@ void GuiWindow::render() {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-render::Image GuiWindow::read_pixels() const {
-  render::Image image(fb_width_, fb_height_, 4);
+core::Image GuiWindow::read_pixels() const {
+  core::Image image(fb_width_, fb_height_, 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   glReadBuffer(GL_BACK);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);

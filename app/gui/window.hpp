@@ -7,7 +7,7 @@
 #include <string>
 
 #include "app/gui/style.hpp"
-#include "render/image.hpp"
+#include "physics/core/image.hpp"
 
 struct GLFWwindow;
 
@@ -39,7 +39,7 @@ class GuiWindow {
   // ImGui::Render and draw it over a cleared default framebuffer.
   void render();
   // The back buffer just drawn, rows top-down, RGBA (call between render and swap).
-  render::Image read_pixels() const;
+  core::Image read_pixels() const;
   void swap();
 
   int framebuffer_width() const { return fb_width_; }

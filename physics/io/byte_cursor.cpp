@@ -4,7 +4,7 @@
 #include <bit>
 #include <cstring>
 
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 
 namespace telenano::io {
 

@@ -2,12 +2,12 @@
 
 #include <fstream>
 
-#include "physics/error.hpp"
-#include "physics/json.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/json.hpp"
 
 namespace telenano::io {
 
-void write_csv(const physics::HeightMap& map, const std::string& path) {
+void write_csv(const core::HeightMap& map, const std::string& path) {
   std::ofstream out(path, std::ios::binary);
   if (!out) throw FileError(path, "cannot open for writing");
   const std::string z_col = map.z_unit.empty() ? "z" : "z_" + map.z_unit;

@@ -4,10 +4,10 @@
 
 #include <string>
 
-#include "physics/height_map.hpp"
+#include "physics/core/height_map.hpp"
 
 namespace telenano::io {
 
-void write_csv(const physics::HeightMap& map, const std::string& path);
+void write_csv(const core::HeightMap& map, const std::string& path);
 
 }  // namespace telenano::io

@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 
 namespace telenano::io {
 

@@ -18,15 +18,15 @@
 #include <string>
 #include <vector>
 
-#include "physics/height_map.hpp"
+#include "physics/core/height_map.hpp"
 
 namespace telenano::io {
 
-physics::AfmFile read_gsf(const std::string& path);
-physics::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::string& path);
+core::AfmFile read_gsf(const std::string& path);
+core::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::string& path);
 
 // One channel; samples are stored as float32 (about 7 significant digits).
-void write_gsf(const physics::HeightMap& map, const std::string& path);
-std::vector<std::uint8_t> gsf_bytes(const physics::HeightMap& map);
+void write_gsf(const core::HeightMap& map, const std::string& path);
+std::vector<std::uint8_t> gsf_bytes(const core::HeightMap& map);
 
 }  // namespace telenano::io

@@ -1,7 +1,7 @@
 // Reader for Gwyddion Simple Field files (layout in gsf.hpp).
 #include <cstring>
 
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 #include "physics/io/byte_cursor.hpp"
 #include "physics/io/file_bytes.hpp"
 #include "physics/io/gsf.hpp"
@@ -20,7 +20,7 @@ struct HeaderLine {
 };
 }  // namespace
 
-physics::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::string& path) {
+core::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::string& path) {
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   if (text.substr(0, kMagic.size()) != kMagic)
     throw FileError(path, 0, "not a Gwyddion Simple Field file (first line is not 'Gwyddion Simple Field 1.0')");
@@ -67,7 +67,7 @@ physics::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::
   const auto [yres, yres_at] = integer("YRes");
   check_shape(path, xres_at < yres_at ? xres_at : yres_at, xres, yres);
 
-  physics::HeightMap map;
+  core::HeightMap map;
   map.xres = int(xres);
   map.yres = int(yres);
   const SiUnit xy = parse_si_unit(find("XYUnits") ? find("XYUnits")->value : "");
@@ -105,7 +105,7 @@ physics::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::
   const std::uint8_t* p = bytes.data() + data_at;
   for (std::size_t k = 0; k < count; ++k) map.data[k] = double(load_f32le(p + 4 * k)) * z_scale;
 
-  physics::AfmFile file;
+  core::AfmFile file;
   file.path = path;
   file.format = "gsf";
   file.channels.push_back(std::move(map));
@@ -113,7 +113,7 @@ physics::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::
   return file;
 }
 
-physics::AfmFile read_gsf(const std::string& path) {
+core::AfmFile read_gsf(const std::string& path) {
   const FileBytes file(path);
   return read_gsf_bytes(file.bytes(), path);
 }

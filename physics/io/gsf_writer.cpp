@@ -1,13 +1,13 @@
 // Writer for Gwyddion Simple Field files (layout in gsf.hpp).
 #include <string>
 
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/json.hpp"
 #include "physics/io/byte_writer.hpp"
 #include "physics/io/file_bytes.hpp"
 #include "physics/io/gsf.hpp"
 #include "physics/io/si_unit.hpp"
 #include "physics/io/text_parse.hpp"
-#include "physics/json.hpp"
 
 namespace telenano::io {
 
@@ -24,7 +24,7 @@ std::string identifier(std::string_view name) {
 }
 }  // namespace
 
-std::vector<std::uint8_t> gsf_bytes(const physics::HeightMap& map) {
+std::vector<std::uint8_t> gsf_bytes(const core::HeightMap& map) {
   map.validate();
   std::string header = "Gwyddion Simple Field 1.0\n";
   auto line = [&](std::string_view name, std::string_view value) {
@@ -56,6 +56,6 @@ std::vector<std::uint8_t> gsf_bytes(const physics::HeightMap& map) {
   return std::move(w.bytes());
 }
 
-void write_gsf(const physics::HeightMap& map, const std::string& path) { write_file_bytes(path, gsf_bytes(map)); }
+void write_gsf(const core::HeightMap& map, const std::string& path) { write_file_bytes(path, gsf_bytes(map)); }
 
 }  // namespace telenano::io

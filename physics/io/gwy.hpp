@@ -22,20 +22,20 @@
 #include <string>
 #include <vector>
 
-#include "physics/height_map.hpp"
+#include "physics/core/height_map.hpp"
 
 namespace telenano::io {
 
 // Read every data-field channel, in channel-number order. `path` names the
 // input in errors. Throws telenano::FileError (file, byte offset, reason).
-physics::AfmFile read_gwy(const std::string& path);
-physics::AfmFile read_gwy_bytes(std::span<const std::uint8_t> bytes, const std::string& path);
+core::AfmFile read_gwy(const std::string& path);
+core::AfmFile read_gwy_bytes(std::span<const std::uint8_t> bytes, const std::string& path);
 
 // Write the channels as /0/data, /1/data, ... (GWYP) with titles and metadata.
 // Throws telenano::InputError for a map that fails validate(), FileError when
 // the file cannot be written or would exceed the format's 4 GiB.
-void write_gwy(const physics::AfmFile& file, const std::string& path);
-void write_gwy(const physics::HeightMap& map, const std::string& path);
-std::vector<std::uint8_t> gwy_bytes(std::span<const physics::HeightMap> channels);
+void write_gwy(const core::AfmFile& file, const std::string& path);
+void write_gwy(const core::HeightMap& map, const std::string& path);
+std::vector<std::uint8_t> gwy_bytes(std::span<const core::HeightMap> channels);
 
 }  // namespace telenano::io

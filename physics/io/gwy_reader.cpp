@@ -7,7 +7,7 @@
 #include <cstring>
 #include <map>
 
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 #include "physics/io/byte_cursor.hpp"
 #include "physics/io/file_bytes.hpp"
 #include "physics/io/gwy.hpp"
@@ -27,7 +27,7 @@ enum class Dialect { kP, kO };
 
 struct ChannelParts {
   bool has_field = false;
-  physics::HeightMap map;
+  core::HeightMap map;
   std::size_t data_offset = 0;  // byte offset of the first sample
 };
 
@@ -43,7 +43,7 @@ class GwyReader {
  public:
   GwyReader(std::span<const std::uint8_t> bytes, const std::string& path) : c_(bytes, path) {}
 
-  physics::AfmFile read() {
+  core::AfmFile read() {
     if (c_.size() < 4) c_.fail_at(0, "too short for a Gwyddion file (" + std::to_string(c_.size()) + " bytes)");
     if (std::memcmp(c_.here(), "GWYP", 4) == 0) {
       dialect_ = Dialect::kP;
@@ -282,7 +282,7 @@ class GwyReader {
     bool has_xres = false, has_yres = false, has_xreal = false, has_yreal = false, has_data = false;
     long long xres = 0, yres = 0;
     std::size_t data_count = 0, data_count_at = 0;
-    physics::HeightMap& map = parts.map;
+    core::HeightMap& map = parts.map;
     map.xy_unit = "";
     map.z_unit = "";
     while (c_.offset() < h.end) {
@@ -307,7 +307,7 @@ class GwyReader {
         expect_type(name, type, 'D', type_at);
         data_count_at = c_.offset();
         const std::uint32_t count = c_.u32(h.end);
-        if (count > physics::kMaxSamples)
+        if (count > core::kMaxSamples)
           c_.fail_at(data_count_at, "data array of " + std::to_string(count) + " samples exceeds the 2^28 limit");
         if (count > c_.left_before(h.end) / 8)
           c_.fail_at(data_count_at, "data array declares " + std::to_string(count) + " samples (" +
@@ -341,8 +341,8 @@ class GwyReader {
     parts_[id] = std::move(parts);
   }
 
-  physics::AfmFile assemble() {
-    physics::AfmFile file;
+  core::AfmFile assemble() {
+    core::AfmFile file;
     file.path = c_.path();
     file.format = "gwy";
     for (auto& [id, parts] : parts_) {
@@ -359,11 +359,11 @@ class GwyReader {
 
 }  // namespace
 
-physics::AfmFile read_gwy_bytes(std::span<const std::uint8_t> bytes, const std::string& path) {
+core::AfmFile read_gwy_bytes(std::span<const std::uint8_t> bytes, const std::string& path) {
   return GwyReader(bytes, path).read();
 }
 
-physics::AfmFile read_gwy(const std::string& path) {
+core::AfmFile read_gwy(const std::string& path) {
   const FileBytes file(path);
   return read_gwy_bytes(file.bytes(), path);
 }

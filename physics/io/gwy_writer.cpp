@@ -1,7 +1,7 @@
 // Writer for Gwyddion native files (GWYP; layout in gwy.hpp). Each channel
 // becomes /N/data (GwyDataField), /N/data/title and, when it has metadata,
 // /N/meta (a GwyContainer of strings) - what Gwyddion itself writes.
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 #include "physics/io/byte_writer.hpp"
 #include "physics/io/file_bytes.hpp"
 #include "physics/io/gwy.hpp"
@@ -12,14 +12,14 @@ namespace {
 
 class GwyWriter {
  public:
-  std::vector<std::uint8_t> write(std::span<const physics::HeightMap> channels) {
+  std::vector<std::uint8_t> write(std::span<const core::HeightMap> channels) {
     std::size_t total = 64;
     for (const auto& map : channels) total += map.data.size() * 8 + 512;
     w_.reserve(total);
     w_.raw("GWYP");
     const std::size_t top = begin_object("GwyContainer");
     for (std::size_t id = 0; id < channels.size(); ++id) {
-      const physics::HeightMap& map = channels[id];
+      const core::HeightMap& map = channels[id];
       const std::string key = "/" + std::to_string(id);
       component(key + "/data", 'o');
       data_field(map);
@@ -61,7 +61,7 @@ class GwyWriter {
     w_.cstring(unit);
     end_object(obj);
   }
-  void data_field(const physics::HeightMap& map) {
+  void data_field(const core::HeightMap& map) {
     const std::size_t obj = begin_object("GwyDataField");
     component("xres", 'i');
     w_.i32(map.xres);
@@ -86,17 +86,17 @@ class GwyWriter {
 
 }  // namespace
 
-std::vector<std::uint8_t> gwy_bytes(std::span<const physics::HeightMap> channels) {
+std::vector<std::uint8_t> gwy_bytes(std::span<const core::HeightMap> channels) {
   if (channels.empty()) throw InputError("gwy: nothing to write (no channels)");
   for (const auto& map : channels) map.validate();
   return GwyWriter().write(channels);
 }
 
-void write_gwy(const physics::AfmFile& file, const std::string& path) {
+void write_gwy(const core::AfmFile& file, const std::string& path) {
   write_file_bytes(path, gwy_bytes(file.channels));
 }
 
-void write_gwy(const physics::HeightMap& map, const std::string& path) {
+void write_gwy(const core::HeightMap& map, const std::string& path) {
   write_file_bytes(path, gwy_bytes(std::span(&map, 1)));
 }
 

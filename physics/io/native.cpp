@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 #include "physics/io/csv_writer.hpp"
 #include "physics/io/file_bytes.hpp"
 #include "physics/io/gsf.hpp"
@@ -50,7 +50,7 @@ std::optional<NativeFormat> detect_native_format(const std::string& path) {
   return format_for_extension(path);
 }
 
-physics::AfmFile read_native(const std::string& path) {
+core::AfmFile read_native(const std::string& path) {
   const auto format = detect_native_format(path);
   if (!format) throw FileError(path, 0, "not a format telenano reads itself (.gwy, .gsf, .txt)");
   switch (*format) {
@@ -66,7 +66,7 @@ physics::AfmFile read_native(const std::string& path) {
   throw FileError(path, 0, "CSV is an export format only; telenano does not read it back");
 }
 
-void write_native(const physics::HeightMap& map, const std::string& path) {
+void write_native(const core::HeightMap& map, const std::string& path) {
   const auto format = format_for_extension(path);
   if (!format) throw InputError(path + ": unknown output extension (use .gwy, .gsf, .txt or .csv)");
   switch (*format) {
@@ -82,7 +82,7 @@ void write_native(const physics::HeightMap& map, const std::string& path) {
   }
 }
 
-void write_native(const physics::AfmFile& file, const std::string& path) {
+void write_native(const core::AfmFile& file, const std::string& path) {
   if (file.channels.empty()) throw InputError(path + ": nothing to write (no channels)");
   const auto format = format_for_extension(path);
   if (format == NativeFormat::kGwy) return write_gwy(file, path);

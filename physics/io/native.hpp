@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "physics/height_map.hpp"
+#include "physics/core/height_map.hpp"
 
 namespace telenano::io {
 
@@ -27,11 +27,11 @@ std::optional<NativeFormat> detect_native_format(const std::string& path);
 // Read a file in one of the readable native formats (detected as above).
 // Throws telenano::FileError naming the file, the byte offset and the reason,
 // also when the format is not one of ours or is write-only (CSV).
-physics::AfmFile read_native(const std::string& path);
+core::AfmFile read_native(const std::string& path);
 
 // Write by the extension of `path`. A file with several channels needs .gwy;
 // the single-channel formats take one map.
-void write_native(const physics::HeightMap& map, const std::string& path);
-void write_native(const physics::AfmFile& file, const std::string& path);
+void write_native(const core::HeightMap& map, const std::string& path);
+void write_native(const core::AfmFile& file, const std::string& path);
 
 }  // namespace telenano::io

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "physics/error.hpp"
-#include "physics/json.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/json.hpp"
 
 namespace telenano::io {
 
@@ -12,7 +12,7 @@ void check_shape(const std::string& path, std::size_t offset, long long xres, lo
     throw FileError(path, offset,
                     "resolution " + std::to_string(xres) + "x" + std::to_string(yres) + " is not positive");
   // Both are < 2^63; compare without overflow.
-  if (std::uint64_t(xres) > physics::kMaxSamples || std::uint64_t(yres) > physics::kMaxSamples / std::uint64_t(xres))
+  if (std::uint64_t(xres) > core::kMaxSamples || std::uint64_t(yres) > core::kMaxSamples / std::uint64_t(xres))
     throw FileError(path, offset,
                     "resolution " + std::to_string(xres) + "x" + std::to_string(yres) +
                         " exceeds the limit of 2^28 samples");
@@ -28,7 +28,7 @@ void check_extent(const std::string& path, std::size_t offset, double xreal, dou
     throw FileError(path, offset, "offsets are not finite");
 }
 
-std::size_t count_non_finite(const physics::HeightMap& map, std::size_t* first) {
+std::size_t count_non_finite(const core::HeightMap& map, std::size_t* first) {
   std::size_t count = 0;
   for (std::size_t k = 0; k < map.data.size(); ++k) {
     if (!std::isfinite(map.data[k])) {
@@ -39,7 +39,7 @@ std::size_t count_non_finite(const physics::HeightMap& map, std::size_t* first) 
   return count;
 }
 
-void warn_non_finite(physics::AfmFile& file, std::size_t channel_index, std::size_t count,
+void warn_non_finite(core::AfmFile& file, std::size_t channel_index, std::size_t count,
                      std::size_t first_byte_offset) {
   const auto& map = file.channels.at(channel_index);
   file.warnings.push_back("channel " + std::to_string(channel_index) + " '" + map.title + "': " +
@@ -47,7 +47,7 @@ void warn_non_finite(physics::AfmFile& file, std::size_t channel_index, std::siz
                           ", the first at byte " + std::to_string(first_byte_offset));
 }
 
-void report_non_finite(physics::AfmFile& file, std::size_t channel_index, std::size_t data_offset,
+void report_non_finite(core::AfmFile& file, std::size_t channel_index, std::size_t data_offset,
                        std::size_t bytes_per_sample) {
   std::size_t first = 0;
   const std::size_t count = count_non_finite(file.channels.at(channel_index), &first);

@@ -18,14 +18,14 @@
 #include <span>
 #include <string>
 
-#include "physics/height_map.hpp"
+#include "physics/core/height_map.hpp"
 
 namespace telenano::io {
 
-physics::AfmFile read_text_matrix(const std::string& path);
-physics::AfmFile read_text_matrix_bytes(std::span<const std::uint8_t> bytes, const std::string& path);
+core::AfmFile read_text_matrix(const std::string& path);
+core::AfmFile read_text_matrix_bytes(std::span<const std::uint8_t> bytes, const std::string& path);
 
-void write_text_matrix(const physics::HeightMap& map, const std::string& path);
-std::string text_matrix_string(const physics::HeightMap& map);
+void write_text_matrix(const core::HeightMap& map, const std::string& path);
+std::string text_matrix_string(const core::HeightMap& map);
 
 }  // namespace telenano::io

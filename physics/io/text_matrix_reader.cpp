@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 #include "physics/io/file_bytes.hpp"
 #include "physics/io/read_checks.hpp"
 #include "physics/io/si_unit.hpp"
@@ -40,12 +40,12 @@ Length parse_length(std::string_view text, const std::string& path, std::size_t 
 
 }  // namespace
 
-physics::AfmFile read_text_matrix_bytes(std::span<const std::uint8_t> bytes, const std::string& path) {
+core::AfmFile read_text_matrix_bytes(std::span<const std::uint8_t> bytes, const std::string& path) {
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos)
     throw FileError(path, nul, "NUL byte: this is not a text file");
 
-  physics::HeightMap map;
+  core::HeightMap map;
   Length width, height, xoff, yoff;
   SiUnit value_unit;
   bool has_value_unit = false;
@@ -106,7 +106,7 @@ physics::AfmFile read_text_matrix_bytes(std::span<const std::uint8_t> bytes, con
         throw FileError(path, line_at + k, "'" + to_valid_utf8(line.substr(k, std::min<std::size_t>(end - k, 40))) +
                                                "' is not a number");
       }
-      if (map.data.size() >= physics::kMaxSamples)
+      if (map.data.size() >= core::kMaxSamples)
         throw FileError(path, line_at + k, "more than 2^28 samples");
       if (!std::isfinite(v) && bad_count++ == 0) first_bad = line_at + k;
       map.data.push_back(v);
@@ -142,7 +142,7 @@ physics::AfmFile read_text_matrix_bytes(std::span<const std::uint8_t> bytes, con
     for (double& v : map.data) v *= scale;
   }
 
-  physics::AfmFile file;
+  core::AfmFile file;
   file.path = path;
   file.format = "txt";
   file.channels.push_back(std::move(map));
@@ -150,7 +150,7 @@ physics::AfmFile read_text_matrix_bytes(std::span<const std::uint8_t> bytes, con
   return file;
 }
 
-physics::AfmFile read_text_matrix(const std::string& path) {
+core::AfmFile read_text_matrix(const std::string& path) {
   const FileBytes file(path);
   return read_text_matrix_bytes(file.bytes(), path);
 }

@@ -1,11 +1,11 @@
 // Writer for plain-text matrices (layout in text_matrix.hpp).
 #include <charconv>
 
+#include "physics/core/json.hpp"
 #include "physics/io/file_bytes.hpp"
 #include "physics/io/si_unit.hpp"
 #include "physics/io/text_matrix.hpp"
 #include "physics/io/text_parse.hpp"
-#include "physics/json.hpp"
 
 namespace telenano::io {
 
@@ -18,7 +18,7 @@ void append_number(std::string& out, double v) {
 }
 }  // namespace
 
-std::string text_matrix_string(const physics::HeightMap& map) {
+std::string text_matrix_string(const core::HeightMap& map) {
   map.validate();
   std::string out;
   out.reserve(map.data.size() * 14 + 256);
@@ -50,7 +50,7 @@ std::string text_matrix_string(const physics::HeightMap& map) {
   return out;
 }
 
-void write_text_matrix(const physics::HeightMap& map, const std::string& path) {
+void write_text_matrix(const core::HeightMap& map, const std::string& path) {
   const std::string text = text_matrix_string(map);
   write_file_bytes(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
 }

@@ -10,7 +10,7 @@
 #include <cstring>
 #include <cstdio>
 
-#include "physics/height_map.hpp"
+#include "physics/core/height_map.hpp"
 
 namespace telenano::fuzz {
 
@@ -22,12 +22,12 @@ namespace telenano::fuzz {
 inline bool same_value(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
 // Every accepted channel passes HeightMap::validate (throws otherwise).
-inline void check_valid(const physics::AfmFile& file) {
+inline void check_valid(const core::AfmFile& file) {
   if (file.channels.empty()) finding("reader returned a file without channels");
   for (const auto& map : file.channels) map.validate();
 }
 
-inline void check_same(const physics::HeightMap& a, const physics::HeightMap& b) {
+inline void check_same(const core::HeightMap& a, const core::HeightMap& b) {
   if (a.xres != b.xres || a.yres != b.yres || a.data.size() != b.data.size()) finding("round trip changed the shape");
   if (a.xreal_m != b.xreal_m || a.yreal_m != b.yreal_m || a.xoff_m != b.xoff_m || a.yoff_m != b.yoff_m)
     finding("round trip changed the physical size or offsets");

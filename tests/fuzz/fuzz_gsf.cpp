@@ -1,19 +1,19 @@
 // libFuzzer target: the Gwyddion Simple Field reader, then a write and
 // re-read of whatever it accepted (float32 samples round-trip exactly).
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 #include "physics/io/gsf.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace telenano;
-  physics::AfmFile file;
+  core::AfmFile file;
   try {
     file = io::read_gsf_bytes({data, size}, "fuzz.gsf");
   } catch (const FileError&) {
     return 0;
   }
   fuzz::check_valid(file);
-  physics::HeightMap map = file.channels[0];
+  core::HeightMap map = file.channels[0];
   // Values that are not float32 (prefixed units scale them) are rounded first.
   for (double& v : map.data) v = double(float(v));
   const auto again = io::read_gsf_bytes(io::gsf_bytes(map), "rewritten.gsf");

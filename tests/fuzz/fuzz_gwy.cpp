@@ -1,12 +1,12 @@
 // libFuzzer target: the Gwyddion .gwy reader (GWYP and GWYO), then a write
 // and re-read of whatever it accepted.
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 #include "physics/io/gwy.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace telenano;
-  physics::AfmFile file;
+  core::AfmFile file;
   try {
     file = io::read_gwy_bytes({data, size}, "fuzz.gwy");
   } catch (const FileError&) {

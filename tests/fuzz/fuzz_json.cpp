@@ -2,8 +2,8 @@
 // files; whatever it accepts must dump and parse back to the same text.
 #include <string_view>
 
-#include "physics/error.hpp"
-#include "physics/json.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/json.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,12 +1,12 @@
 // libFuzzer target: the plain-text matrix reader, then a write and re-read of
 // whatever it accepted (the text form round-trips exactly).
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 #include "physics/io/text_matrix.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace telenano;
-  physics::AfmFile file;
+  core::AfmFile file;
   try {
     file = io::read_text_matrix_bytes({data, size}, "fuzz.txt");
   } catch (const FileError&) {

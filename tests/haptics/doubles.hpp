@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "haptics/master_device.hpp"
-#include "haptics/slave_device.hpp"
+#include "haptics/devices/master_device.hpp"
+#include "haptics/slaves/slave_device.hpp"
 
 namespace telenano::haptics::testing {
 

@@ -9,9 +9,9 @@
 #include <algorithm>
 
 #include "doubles.hpp"
-#include "haptics/controllers.hpp"
-#include "haptics/linear_motor.hpp"
-#include "physics/error.hpp"
+#include "haptics/control/controllers.hpp"
+#include "haptics/devices/linear_motor.hpp"
+#include "physics/core/error.hpp"
 
 using namespace telenano;
 using namespace telenano::haptics;

@@ -7,13 +7,13 @@
 
 #include <cmath>
 
-#include "haptics/controllers.hpp"
-#include "haptics/fixed_rate_loop.hpp"
-#include "haptics/linear_motor.hpp"
-#include "haptics/nano_simulator_slave.hpp"
-#include "haptics/operators.hpp"
-#include "haptics/teleoperator.hpp"
-#include "physics/params.hpp"
+#include "haptics/control/controllers.hpp"
+#include "haptics/devices/linear_motor.hpp"
+#include "haptics/devices/operators.hpp"
+#include "haptics/loop/fixed_rate_loop.hpp"
+#include "haptics/session/teleoperator.hpp"
+#include "haptics/slaves/nano_simulator_slave.hpp"
+#include "physics/params/params.hpp"
 
 using namespace telenano;
 using namespace telenano::haptics;

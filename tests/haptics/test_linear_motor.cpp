@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "haptics/linear_motor.hpp"
-#include "physics/error.hpp"
+#include "haptics/devices/linear_motor.hpp"
+#include "physics/core/error.hpp"
 
 using namespace telenano;
 using namespace telenano::haptics;

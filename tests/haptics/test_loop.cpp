@@ -4,10 +4,10 @@
 #include <thread>
 #include <vector>
 
-#include "haptics/fixed_rate_loop.hpp"
-#include "haptics/spsc_queue.hpp"
-#include "haptics/triple_buffer.hpp"
-#include "physics/error.hpp"
+#include "haptics/loop/fixed_rate_loop.hpp"
+#include "haptics/loop/spsc_queue.hpp"
+#include "haptics/loop/triple_buffer.hpp"
+#include "physics/core/error.hpp"
 
 using namespace telenano;
 using namespace telenano::haptics;

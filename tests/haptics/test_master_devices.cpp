@@ -1,10 +1,10 @@
 // Device selection: null, virtual, and the Comedi backend with its fallback.
 #include <gtest/gtest.h>
 
-#include "haptics/comedi_device.hpp"
-#include "haptics/master_factory.hpp"
-#include "haptics/null_device.hpp"
-#include "physics/error.hpp"
+#include "haptics/devices/comedi_device.hpp"
+#include "haptics/devices/master_factory.hpp"
+#include "haptics/devices/null_device.hpp"
+#include "physics/core/error.hpp"
 
 using namespace telenano;
 using namespace telenano::haptics;

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "haptics/nano_simulator_slave.hpp"
-#include "physics/error.hpp"
-#include "physics/params.hpp"
+#include "haptics/slaves/nano_simulator_slave.hpp"
+#include "physics/core/error.hpp"
+#include "physics/params/params.hpp"
 
 using namespace telenano;
 using namespace telenano::haptics;
@@ -98,7 +98,7 @@ TEST(NanoSimulator, PreloadApproachesBeforeStart) {
 
 // Over a 20 nm step the base gap shrinks by 20 nm: the force grows by k_c times that.
 TEST(NanoSimulator, TactileSurfaceUnderTheTip) {
-  physics::HeightMap step(64, 4, 2e-6, 0.1e-6);
+  core::HeightMap step(64, 4, 2e-6, 0.1e-6);
   for (int c = 0; c < 64; ++c)
     for (int r = 0; r < 4; ++r) step.at(c, r) = c >= 32 ? 20e-9 : 0.0;
   NanoSimulatorOptions o;

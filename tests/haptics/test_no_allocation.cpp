@@ -8,11 +8,11 @@
 #include <cstdlib>
 #include <new>
 
-#include "haptics/fixed_rate_loop.hpp"
-#include "haptics/linear_motor.hpp"
-#include "haptics/nano_simulator_slave.hpp"
-#include "haptics/operators.hpp"
-#include "haptics/teleoperator.hpp"
+#include "haptics/devices/linear_motor.hpp"
+#include "haptics/devices/operators.hpp"
+#include "haptics/loop/fixed_rate_loop.hpp"
+#include "haptics/session/teleoperator.hpp"
+#include "haptics/slaves/nano_simulator_slave.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <fstream>
 
-#include "haptics/operators.hpp"
-#include "physics/error.hpp"
+#include "haptics/devices/operators.hpp"
+#include "physics/core/error.hpp"
 
 using namespace telenano;
 using namespace telenano::haptics;

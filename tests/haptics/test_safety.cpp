@@ -7,9 +7,9 @@
 #include <numbers>
 
 #include "doubles.hpp"
-#include "haptics/fixed_rate_loop.hpp"
-#include "haptics/linear_motor.hpp"
-#include "haptics/teleoperator.hpp"
+#include "haptics/devices/linear_motor.hpp"
+#include "haptics/loop/fixed_rate_loop.hpp"
+#include "haptics/session/teleoperator.hpp"
 
 using namespace telenano;
 using namespace telenano::haptics;

@@ -4,8 +4,8 @@
 // +-18 N / 0.1 N).
 #include <gtest/gtest.h>
 
-#include "haptics/scaling.hpp"
-#include "physics/error.hpp"
+#include "haptics/control/scaling.hpp"
+#include "physics/core/error.hpp"
 
 using namespace telenano;
 using namespace telenano::haptics;

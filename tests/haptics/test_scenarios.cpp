@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "haptics/scenarios.hpp"
-#include "physics/error.hpp"
+#include "haptics/session/scenarios.hpp"
+#include "physics/core/error.hpp"
 
 using namespace telenano;
 using namespace telenano::haptics;

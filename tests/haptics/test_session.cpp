@@ -4,7 +4,7 @@
 #include <chrono>
 #include <thread>
 
-#include "haptics/teleop_session.hpp"
+#include "haptics/session/teleop_session.hpp"
 
 using namespace telenano;
 using namespace telenano::haptics;

@@ -1,13 +1,13 @@
 // Snapshot -> scene for the views: the apex position and the trail.
 #include <gtest/gtest.h>
 
-#include "haptics/snapshot_scene.hpp"
+#include "haptics/session/snapshot_scene.hpp"
 
 using namespace telenano;
 using namespace telenano::haptics;
 
 TEST(SnapshotScene, ApexAndTrail) {
-  physics::Scene scene;
+  core::Scene scene;
   scene.trail_duration_s = 1.05;
   SceneBuilder builder(20e-9);
   TeleopSnapshot s;

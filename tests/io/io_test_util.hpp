@@ -14,13 +14,13 @@
 #include <string>
 #include <vector>
 
-#include "physics/height_map.hpp"
+#include "physics/core/height_map.hpp"
 
 namespace telenano::test_util {
 
 // A map with a smooth surface plus seeded noise, non-trivial offsets and units.
-inline physics::HeightMap make_map(int xres, int yres, unsigned seed = 1) {
-  physics::HeightMap m(xres, yres, 2.5e-6, 1.5e-6);
+inline core::HeightMap make_map(int xres, int yres, unsigned seed = 1) {
+  core::HeightMap m(xres, yres, 2.5e-6, 1.5e-6);
   m.xoff_m = -1.25e-7;
   m.yoff_m = 3.5e-7;
   m.title = "Topography (µ-test)";
@@ -73,7 +73,7 @@ inline bool have_samples() { return std::filesystem::is_directory(samples_dir())
 
 // Same shape, size, offsets, units and title; samples within rel_tol of the
 // map's largest magnitude (0 = bit-exact).
-inline void expect_same_map(const physics::HeightMap& a, const physics::HeightMap& b, double rel_tol,
+inline void expect_same_map(const core::HeightMap& a, const core::HeightMap& b, double rel_tol,
                             bool check_title = true) {
   EXPECT_EQ(a.xres, b.xres);
   EXPECT_EQ(a.yres, b.yres);

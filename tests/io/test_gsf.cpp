@@ -6,7 +6,7 @@
 #include <limits>
 #include <random>
 
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 #include "physics/io/gsf.hpp"
 #include "tests/io/io_test_util.hpp"
 
@@ -43,7 +43,7 @@ std::string error_of(const std::vector<std::uint8_t>& bytes) {
 
 TEST(Gsf, RoundTripsSizesOffsetsUnitsTitleAndFloatData) {
   test_util::ScratchDir dir;
-  physics::HeightMap m = make_map(9, 4);
+  core::HeightMap m = make_map(9, 4);
   m.z_unit = "V";
   m.metadata["Operator"] = "io test";
   io::write_gsf(m, dir.file("m.gsf"));
@@ -59,7 +59,7 @@ TEST(Gsf, RoundTripsSizesOffsetsUnitsTitleAndFloatData) {
 
 TEST(Gsf, HeaderIsPaddedToAMultipleOfFour) {
   for (const char* title : {"", "a", "ab", "abc", "abcd"}) {
-    physics::HeightMap m = make_map(2, 2);
+    core::HeightMap m = make_map(2, 2);
     m.title = title;
     const auto bytes = io::gsf_bytes(m);
     EXPECT_EQ(bytes.size() % 4, 0u);
@@ -117,7 +117,7 @@ TEST(Gsf, NonFiniteSamplesAreReported) {
 }
 
 TEST(Gsf, TruncationsAndFlippedBytesNeverCrash) {
-  physics::HeightMap m = make_map(3, 2);
+  core::HeightMap m = make_map(3, 2);
   m.metadata["Note"] = "x";
   const auto bytes = io::gsf_bytes(m);
   for (std::size_t len = 0; len < bytes.size(); ++len) {

@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 #include "physics/io/byte_writer.hpp"
 #include "physics/io/gsf.hpp"
 #include "physics/io/gwy.hpp"
@@ -20,11 +20,11 @@ using telenano::test_util::make_map;
 
 namespace {
 
-std::vector<physics::HeightMap> two_channels() {
-  physics::HeightMap topo = make_map(7, 5, 1);
+std::vector<core::HeightMap> two_channels() {
+  core::HeightMap topo = make_map(7, 5, 1);
   topo.metadata["Date"] = "2026-12-13";
   topo.metadata["Scan rate"] = "1 Hz";
-  physics::HeightMap current = make_map(7, 5, 2);
+  core::HeightMap current = make_map(7, 5, 2);
   current.title = "Current";
   current.z_unit = "A";
   for (double& v : current.data) v *= 1e-3;
@@ -45,10 +45,10 @@ void expect_file_error_or_success(const std::vector<std::uint8_t>& bytes, const 
 
 TEST(Gwy, RoundTripsChannelsTitlesUnitsOffsetsAndMetadata) {
   test_util::ScratchDir dir;
-  physics::AfmFile out;
+  core::AfmFile out;
   out.channels = two_channels();
   io::write_gwy(out, dir.file("two.gwy"));
-  const physics::AfmFile in = io::read_gwy(dir.file("two.gwy"));
+  const core::AfmFile in = io::read_gwy(dir.file("two.gwy"));
   EXPECT_EQ(in.format, "gwy");
   ASSERT_EQ(in.channels.size(), 2u);
   for (std::size_t k = 0; k < 2; ++k) {
@@ -59,7 +59,7 @@ TEST(Gwy, RoundTripsChannelsTitlesUnitsOffsetsAndMetadata) {
 }
 
 TEST(Gwy, WritesTheGwypMagicAndAContainer) {
-  const auto bytes = io::gwy_bytes(std::vector<physics::HeightMap>{make_map(2, 2)});
+  const auto bytes = io::gwy_bytes(std::vector<core::HeightMap>{make_map(2, 2)});
   ASSERT_GT(bytes.size(), 21u);
   EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 17), std::string("GWYPGwyContainer\0", 17));
   // The container's size field covers exactly the rest of the file.
@@ -68,10 +68,10 @@ TEST(Gwy, WritesTheGwypMagicAndAContainer) {
 }
 
 TEST(Gwy, ReportsNonFiniteSamplesWithTheirByteOffset) {
-  physics::HeightMap m = make_map(4, 3);
+  core::HeightMap m = make_map(4, 3);
   m.data[5] = std::numeric_limits<double>::quiet_NaN();
   m.data[9] = std::numeric_limits<double>::infinity();
-  const auto bytes = io::gwy_bytes(std::vector<physics::HeightMap>{m});
+  const auto bytes = io::gwy_bytes(std::vector<core::HeightMap>{m});
   const auto file = io::read_gwy_bytes(bytes, "nan.gwy");
   ASSERT_EQ(file.warnings.size(), 1u);
   EXPECT_NE(file.warnings[0].find("2 NaN/Inf samples"), std::string::npos) << file.warnings[0];
@@ -171,7 +171,7 @@ TEST(Gwy, RejectsWrongMagicAndTopLevelObject) {
 
 TEST(Gwy, RefusesDeclaredSizesBeyondTheFileBeforeAllocating) {
   // A data array that claims 2^28 samples in a file of a few hundred bytes.
-  auto bytes = io::gwy_bytes(std::vector<physics::HeightMap>{make_map(3, 3)});
+  auto bytes = io::gwy_bytes(std::vector<core::HeightMap>{make_map(3, 3)});
   const std::string needle("data\0D", 6);
   const auto it = std::search(bytes.begin(), bytes.end(), needle.begin(), needle.end());
   ASSERT_NE(it, bytes.end());
@@ -199,8 +199,8 @@ TEST(Gwy, RefusesDeclaredSizesBeyondTheFileBeforeAllocating) {
 }
 
 TEST(Gwy, RefusesMoreThan2To28SamplesFromXresAndYres) {
-  physics::HeightMap m = make_map(2, 2);
-  auto bytes = io::gwy_bytes(std::vector<physics::HeightMap>{m});
+  core::HeightMap m = make_map(2, 2);
+  auto bytes = io::gwy_bytes(std::vector<core::HeightMap>{m});
   const std::string needle("xres\0i", 6);
   const auto it = std::search(bytes.begin(), bytes.end(), needle.begin(), needle.end());
   const std::size_t at = std::size_t(it - bytes.begin()) + needle.size();
@@ -232,7 +232,7 @@ TEST(Gwy, LimitsContainerNesting) {
 }
 
 TEST(Gwy, EveryTruncationIsAFileError) {
-  physics::AfmFile file;
+  core::AfmFile file;
   file.channels = two_channels();
   const auto bytes = io::gwy_bytes(file.channels);
   for (std::size_t len = 0; len < bytes.size(); ++len) {

@@ -1,7 +1,7 @@
 // The dispatcher: formats chosen by content and extension.
 #include <gtest/gtest.h>
 
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 #include "physics/io/native.hpp"
 #include "tests/io/io_test_util.hpp"
 
@@ -10,7 +10,7 @@ using telenano::test_util::make_map;
 
 TEST(Native, WritesAndReadsEachFormatByExtension) {
   test_util::ScratchDir dir;
-  const physics::HeightMap m = make_map(5, 3);
+  const core::HeightMap m = make_map(5, 3);
   for (const char* name : {"a.gwy", "a.GSF", "a.txt"}) {
     io::write_native(m, dir.file(name));
     const auto file = io::read_native(dir.file(name));
@@ -45,7 +45,7 @@ TEST(Native, CsvIsWriteOnlyAndUnknownFormatsAreFileErrors) {
 
 TEST(Native, SeveralChannelsNeedGwy) {
   test_util::ScratchDir dir;
-  physics::AfmFile file;
+  core::AfmFile file;
   file.channels = {make_map(2, 2, 1), make_map(2, 2, 2)};
   io::write_native(file, dir.file("both.gwy"));
   EXPECT_EQ(io::read_native(dir.file("both.gwy")).channels.size(), 2u);

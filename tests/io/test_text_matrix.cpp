@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "physics/error.hpp"
+#include "physics/core/error.hpp"
 #include "physics/io/text_matrix.hpp"
 #include "tests/io/io_test_util.hpp"
 
@@ -12,7 +12,7 @@ using telenano::test_util::make_map;
 
 namespace {
 std::vector<std::uint8_t> bytes_of(const std::string& s) { return {s.begin(), s.end()}; }
-physics::HeightMap parse(const std::string& text) {
+core::HeightMap parse(const std::string& text) {
   return io::read_text_matrix_bytes(bytes_of(text), "m.txt").channels.at(0);
 }
 std::string error_of(const std::string& text) {
@@ -27,7 +27,7 @@ std::string error_of(const std::string& text) {
 
 TEST(TextMatrix, RoundTripsExactly) {
   test_util::ScratchDir dir;
-  physics::HeightMap m = make_map(6, 4);
+  core::HeightMap m = make_map(6, 4);
   m.metadata["Instrument"] = "virtual";
   io::write_text_matrix(m, dir.file("m.txt"));
   const auto file = io::read_text_matrix(dir.file("m.txt"));

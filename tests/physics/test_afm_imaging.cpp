@@ -3,13 +3,14 @@
 
 #include <cmath>
 
-#include "physics/afm_imaging.hpp"
-#include "physics/dilation.hpp"
-#include "physics/error.hpp"
-#include "physics/height_map_ops.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/height_map_ops.hpp"
+#include "physics/imaging/afm_imaging.hpp"
+#include "physics/imaging/dilation.hpp"
 
 using namespace telenano;
 using namespace telenano::physics;
+using namespace telenano::core;
 
 namespace {
 
@@ -56,21 +57,21 @@ TEST(AfmImaging, ModesAreTrueDilationAndBluntedDilation) {
 }
 
 TEST(AfmImaging, NoiseIsSeededGaussianOfTheGivenSigma) {
-  HeightMap flat(256, 256, 1e-6, 1e-6);
+  core::HeightMap flat(256, 256, 1e-6, 1e-6);
   ScanOptions o;
   o.noise_m = 0.5e-9;
   o.seed = 42;
   const HeightMap a = simulate_scan(flat, o), b = simulate_scan(flat, o);
   EXPECT_EQ(a.data, b.data);
   // 65536 samples: the RMS estimates σ to ~0.3% (1/√(2N)); allow 2%.
-  EXPECT_NEAR(stats(a).rms, 0.5e-9, 0.01e-9);
-  EXPECT_NEAR(stats(a).mean, 0, 0.02e-9);  // σ/√N = 0.002 nm; allow 10x
+  EXPECT_NEAR(core::stats(a).rms, 0.5e-9, 0.01e-9);
+  EXPECT_NEAR(core::stats(a).mean, 0, 0.02e-9);  // σ/√N = 0.002 nm; allow 10x
   o.seed = 43;
   EXPECT_GT(max_abs_difference(simulate_scan(flat, o), a), 0);
 }
 
 TEST(AfmImaging, LineOffsetsShiftWholeRows) {
-  HeightMap flat(64, 400, 1e-6, 1e-6);
+  core::HeightMap flat(64, 400, 1e-6, 1e-6);
   ScanOptions o;
   o.line_offset_m = 1e-9;
   const HeightMap image = simulate_scan(flat, o);
@@ -84,9 +85,9 @@ TEST(AfmImaging, LineOffsetsShiftWholeRows) {
   // 400 rows estimate σ to ~3.5%; allow 15%.
   EXPECT_NEAR(std::sqrt(sum2 / double(offsets.size())), 1e-9, 0.15e-9);
   // Row-median levelling removes them entirely.
-  HeightMap levelled = image;
-  level_rows_median(levelled);
-  EXPECT_LT(stats(levelled).rms, 1e-20);
+  core::HeightMap levelled = image;
+  core::level_rows_median(levelled);
+  EXPECT_LT(core::stats(levelled).rms, 1e-20);
 }
 
 TEST(AfmImaging, DriftMovesFeaturesLinearlyInTime) {
@@ -111,14 +112,14 @@ TEST(AfmImaging, DriftMovesFeaturesLinearlyInTime) {
   EXPECT_NEAR(shift_bottom, o.drift_x_m * (63.5 / 64), 2 * g.surface.dx_m());
   // Vertical drift: +τ·drift_z, from ~0 at the first pixel to ~drift_z at
   // the last (τ = (r + (c + ½)/xres)/yres).
-  HeightMap flat(256, 64, 1e-6, 1e-6);
+  core::HeightMap flat(256, 64, 1e-6, 1e-6);
   const HeightMap z_drift = simulate_scan(flat, o);
   EXPECT_NEAR(z_drift.at(0, 0), 10e-9 * 0.5 / (256.0 * 64), 1e-20);
   EXPECT_NEAR(z_drift.at(255, 63), 10e-9 * (1 - 0.5 / (256.0 * 64)), 1e-20);
 }
 
 TEST(AfmImaging, BadOptionsAreRefused) {
-  HeightMap flat(8, 8, 1e-6, 1e-6);
+  core::HeightMap flat(8, 8, 1e-6, 1e-6);
   ScanOptions o;
   o.noise_m = -1;
   EXPECT_THROW(simulate_scan(flat, o), InputError);

@@ -8,9 +8,10 @@
 #include <numbers>
 #include <vector>
 
-#include "physics/cantilever.hpp"
-#include "physics/cantilever_dynamics.hpp"
+#include "physics/probe/cantilever.hpp"
+#include "physics/probe/cantilever_dynamics.hpp"
 
+using namespace telenano;
 using namespace telenano::physics;
 
 namespace {

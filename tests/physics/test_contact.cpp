@@ -8,10 +8,10 @@
 #include <iostream>
 #include <numbers>
 
-#include "physics/contact.hpp"
-#include "physics/contact_md.hpp"
-#include "physics/error.hpp"
-#include "physics/params.hpp"
+#include "physics/contact/contact.hpp"
+#include "physics/contact/contact_md.hpp"
+#include "physics/core/error.hpp"
+#include "physics/params/params.hpp"
 
 using namespace telenano;
 using namespace telenano::physics;

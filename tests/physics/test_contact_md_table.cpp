@@ -13,9 +13,9 @@
 #include <random>
 #include <vector>
 
-#include "physics/contact.hpp"
-#include "physics/contact_md_table.hpp"
-#include "physics/error.hpp"
+#include "physics/contact/contact.hpp"
+#include "physics/contact/contact_md_table.hpp"
+#include "physics/core/error.hpp"
 
 using namespace telenano;
 using namespace telenano::physics;

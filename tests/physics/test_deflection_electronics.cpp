@@ -7,11 +7,13 @@
 #include <cmath>
 #include <vector>
 
-#include "physics/deflection_electronics.hpp"
-#include "physics/error.hpp"
-#include "physics/seeded_random.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/seeded_random.hpp"
+#include "physics/probe/deflection_electronics.hpp"
 
+using namespace telenano;
 using namespace telenano::physics;
+using namespace telenano::core;
 
 TEST(DeflectionElectronics, Eq32ReadsBackTheDeflection) {
   DeflectionElectronicsParams p;
@@ -51,7 +53,7 @@ struct HardCurve {
 };
 HardCurve hard_curve(const DeflectionElectronicsParams& p, double noise_V, double depth_m) {
   const double k_c = 8.0, k_s = 1000.0 * k_c, adhesion_N = 5e-9;
-  SeededRandom rng(7);
+  core::SeededRandom rng(7);
   HardCurve c;
   for (int i = 0; i <= 2000; ++i) {
     const double z = 50e-9 - i * (50e-9 + depth_m) / 2000.0;  // base gap, approaching

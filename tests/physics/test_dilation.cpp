@@ -8,11 +8,13 @@
 #include <limits>
 #include <numbers>
 
-#include "physics/dilation.hpp"
-#include "physics/seeded_random.hpp"
-#include "physics/virtual_sample.hpp"
+#include "physics/core/seeded_random.hpp"
+#include "physics/imaging/dilation.hpp"
+#include "physics/imaging/virtual_sample.hpp"
 
+using namespace telenano;
 using namespace telenano::physics;
+using namespace telenano::core;
 
 namespace {
 
@@ -109,7 +111,7 @@ TEST(Dilation, ImageIsNeverBelowTheSurface) {
 }
 
 TEST(Dilation, FlatImagesFlat) {
-  HeightMap flat(100, 80, 2e-6, 1.6e-6);
+  core::HeightMap flat(100, 80, 2e-6, 1.6e-6);
   for (double& z : flat.data) z = 3e-9;
   for (const TipShape& tip : {TipShape::sphere(30e-9), TipShape::cone(20, 10e-9)}) {
     const HeightMap image = dilate(flat, tip);
@@ -139,7 +141,7 @@ TEST(Dilation, SphereOnFlatMatchesTheAnalyticProfile) {
   // I(x) = r + √((R + r)² − x²) − R where that is above the flat, 0 beyond
   // (ERRATA.md), with x the lateral distance from the sphere's centre.
   const double r = 200e-9, R = 30e-9;
-  HeightMap flat(400, 400, 1e-6, 1e-6);
+  core::HeightMap flat(400, 400, 1e-6, 1e-6);
   const double xc = 0.5e-6 + 0.3 * flat.dx_m(), yc = 0.5e-6 - 0.2 * flat.dy_m();  // off the pixel grid
   for (int row = 0; row < flat.yres; ++row)
     for (int c = 0; c < flat.xres; ++c) {
@@ -197,7 +199,7 @@ TEST(Dilation, ConeSideOnAStepEdgeIsExact) {
   // I = max(0, H − T(d)) with d the distance to the last pixel of the top.
   // The corner is a pixel, so this holds exactly (to rounding).
   const double H = 480e-9;
-  HeightMap step(200, 16, 2e-6, 0.16e-6);
+  core::HeightMap step(200, 16, 2e-6, 0.16e-6);
   for (int r = 0; r < step.yres; ++r)
     for (int c = 0; c < 100; ++c) step.at(c, r) = H;
   for (const TipShape& tip : {TipShape::cone(20, 30e-9), TipShape::cone(35, 10e-9), TipShape::sphere(300e-9)}) {

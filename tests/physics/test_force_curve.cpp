@@ -5,8 +5,9 @@
 
 #include <cmath>
 
-#include "physics/force_curve.hpp"
+#include "physics/probe/force_curve.hpp"
 
+using namespace telenano;
 using namespace telenano::physics;
 
 namespace {

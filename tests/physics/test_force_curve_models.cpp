@@ -1,5 +1,5 @@
 // Force curves of the thesis' parameter sets with the contact models of
-// physics/contact.hpp: jump-in against the vdW instability, pull-off
+// physics/contact/contact.hpp: jump-in against the vdW instability, pull-off
 // against each model's own curve under a spring, the unloading slope
 // against the series stiffness, the energy of a hysteretic contact, the
 // unloading curves for several sample moduli (Figs. 6.9, 6.10), and the
@@ -10,11 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "physics/dynamics_params.hpp"
-#include "physics/force_curve.hpp"
-#include "physics/tip_sample_law.hpp"
+#include "physics/forces/tip_sample_law.hpp"
+#include "physics/params/dynamics_params.hpp"
+#include "physics/probe/force_curve.hpp"
 
+using namespace telenano;
 using namespace telenano::physics;
+using namespace telenano::core;
 
 namespace {
 

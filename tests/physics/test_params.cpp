@@ -10,8 +10,8 @@
 #include <string>
 #include <unistd.h>
 
-#include "physics/error.hpp"
-#include "physics/params.hpp"
+#include "physics/core/error.hpp"
+#include "physics/params/params.hpp"
 
 using namespace telenano;
 using namespace telenano::physics;

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <vector>
 
-#include "physics/piezo_hysteresis.hpp"
-#include "physics/piezo_stage.hpp"
+#include "physics/stage/piezo_hysteresis.hpp"
+#include "physics/stage/piezo_stage.hpp"
 
+using namespace telenano;
 using namespace telenano::physics;
+using namespace telenano::core;
 
 namespace {
 

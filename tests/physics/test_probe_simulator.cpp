@@ -6,9 +6,11 @@
 #include <cmath>
 #include <string>
 
-#include "physics/probe_simulator.hpp"
+#include "physics/probe/probe_simulator.hpp"
 
+using namespace telenano;
 using namespace telenano::physics;
+using namespace telenano::core;
 
 namespace {
 Params preset(const std::string& name, const std::string& overrides = "") {

@@ -7,10 +7,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "physics/push_conditions.hpp"
-#include "physics/push_run.hpp"
-#include "physics/push_static.hpp"
+#include "physics/pushing/push_conditions.hpp"
+#include "physics/pushing/push_run.hpp"
+#include "physics/pushing/push_static.hpp"
 
+using namespace telenano;
 using namespace telenano::physics;
 
 namespace {

@@ -4,9 +4,10 @@
 
 #include <cmath>
 
-#include "physics/push_force_control.hpp"
-#include "physics/push_run.hpp"
+#include "physics/pushing/push_force_control.hpp"
+#include "physics/pushing/push_run.hpp"
 
+using namespace telenano;
 using namespace telenano::physics;
 
 TEST(PushForceControl, HxyFollowsTheStageUntilTheShearingPeak) {

@@ -7,10 +7,11 @@
 #include <numbers>
 #include <string>
 
-#include "physics/contact.hpp"
-#include "physics/params.hpp"
-#include "physics/surface_forces.hpp"
+#include "physics/contact/contact.hpp"
+#include "physics/forces/surface_forces.hpp"
+#include "physics/params/params.hpp"
 
+using namespace telenano;
 using namespace telenano::physics;
 
 namespace {

@@ -7,11 +7,13 @@
 #include <cmath>
 #include <numbers>
 
-#include "physics/push_run.hpp"
-#include "physics/seeded_random.hpp"
-#include "physics/tribology.hpp"
+#include "physics/core/seeded_random.hpp"
+#include "physics/pushing/push_run.hpp"
+#include "physics/tribology/tribology.hpp"
 
+using namespace telenano;
 using namespace telenano::physics;
+using namespace telenano::core;
 
 namespace {
 
@@ -36,7 +38,7 @@ DeflectionTrace simulate(const PushModel& m, double distance, std::size_t rows =
 }
 
 DeflectionTrace noisy(DeflectionTrace t, double sigma, std::uint64_t seed) {
-  SeededRandom rng(seed);
+  core::SeededRandom rng(seed);
   for (double& z : t.zeta_z_m) z += sigma * rng.gaussian();
   return t;
 }
@@ -96,7 +98,7 @@ TEST(TribologyClosedForm, Eq721AndTheWorkedExampleFromTheirInputs) {
 }
 
 TEST(TribologyNoise, RobustSigmaOfSeededNoiseOnATrend) {
-  SeededRandom rng(7);
+  core::SeededRandom rng(7);
   std::vector<double> z;
   for (int i = 0; i < 20000; ++i) z.push_back(1e-9 * i * 1e-3 + 2e-10 * rng.gaussian());
   // The second-difference MAD is unbiased for Gaussian noise; 3 % covers

@@ -6,12 +6,13 @@
 #include <numbers>
 #include <set>
 
-#include "physics/error.hpp"
-#include "physics/height_map_ops.hpp"
-#include "physics/virtual_sample.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/height_map_ops.hpp"
+#include "physics/imaging/virtual_sample.hpp"
 
 using namespace telenano;
 using namespace telenano::physics;
+using namespace telenano::core;
 
 namespace {
 

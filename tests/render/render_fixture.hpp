@@ -7,9 +7,9 @@
 
 #include <memory>
 
-#include "app/assets.hpp"
-#include "physics/height_map.hpp"
-#include "physics/scene.hpp"
+#include "app/edge/assets.hpp"
+#include "physics/core/height_map.hpp"
+#include "physics/core/scene.hpp"
 #include "render/context.hpp"
 #include "render/framebuffer.hpp"
 #include "render/renderer.hpp"
@@ -26,14 +26,14 @@ inline Gl& gl() {
   static Gl g = [] {
     Gl x;
     x.context = render::create_headless_context();
-    x.renderer = std::make_unique<render::Renderer>(render::RendererConfig{app::shaders_dir(), ""});
+    x.renderer = std::make_unique<render::Renderer>(render::RendererConfig{edge::shaders_dir(), ""});
     return x;
   }();
   return g;
 }
 
-inline render::Image render_3d(const physics::HeightMap& map, const render::View3DSettings& s, int w, int h,
-                               const physics::Scene& scene = {}, render::TerrainDrawStats* stats = nullptr) {
+inline core::Image render_3d(const core::HeightMap& map, const render::View3DSettings& s, int w, int h,
+                               const core::Scene& scene = {}, render::TerrainDrawStats* stats = nullptr) {
   auto& r = *gl().renderer;
   r.set_height_map(map);
   render::Framebuffer fb(w, h, 0);
@@ -44,8 +44,8 @@ inline render::Image render_3d(const physics::HeightMap& map, const render::View
   return fb.read_rgba();
 }
 
-inline render::Image render_2d(const physics::HeightMap& map, const render::View2DSettings& s, int w, int h,
-                               const physics::Scene& scene = {}) {
+inline core::Image render_2d(const core::HeightMap& map, const render::View2DSettings& s, int w, int h,
+                               const core::Scene& scene = {}) {
   auto& r = *gl().renderer;
   r.set_height_map(map);
   render::Framebuffer fb(w, h, 0);

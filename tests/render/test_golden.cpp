@@ -16,8 +16,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "app/om_synthetic.hpp"
-#include "app/png_file.hpp"
+#include "app/edge/png_file.hpp"
+#include "app/vision/om_synthetic.hpp"
 #include "render/layout.hpp"
 #include "render_fixture.hpp"
 
@@ -26,8 +26,8 @@ using namespace telenano;
 namespace {
 
 // Two latex-like spheres on a gently rippled substrate, 4 x 3 µm.
-physics::HeightMap golden_map() {
-  physics::HeightMap m(160, 120, 4e-6, 3e-6);
+core::HeightMap golden_map() {
+  core::HeightMap m(160, 120, 4e-6, 3e-6);
   for (int r = 0; r < m.yres; ++r)
     for (int c = 0; c < m.xres; ++c) {
       const double x = m.x_of_col(c), y = m.y_of_row(r);
@@ -43,16 +43,16 @@ physics::HeightMap golden_map() {
 
 // The substrate alone: particles are then drawn as spheres (the pushing
 // simulation's case, where they move over the scanned substrate).
-physics::HeightMap golden_substrate() {
-  physics::HeightMap m(160, 120, 4e-6, 3e-6);
+core::HeightMap golden_substrate() {
+  core::HeightMap m(160, 120, 4e-6, 3e-6);
   for (int r = 0; r < m.yres; ++r)
     for (int c = 0; c < m.xres; ++c) m.at(c, r) = 4e-9 * std::sin(m.x_of_col(c) * 4e6) * std::cos(m.y_of_row(r) * 3e6);
   return m;
 }
 
-physics::Scene golden_scene() {
-  physics::Scene s;
-  physics::TipState tip;
+core::Scene golden_scene() {
+  core::Scene s;
+  core::TipState tip;
   tip.apex_m = {2.0e-6, 0.8e-6, 4e-9};
   s.tip = tip;
   s.trail_duration_s = 1.0;
@@ -63,22 +63,22 @@ physics::Scene golden_scene() {
   return s;
 }
 
-void check_golden(const render::Image& actual, const std::string& name) {
+void check_golden(const core::Image& actual, const std::string& name) {
   const std::string path = std::string(TELENANO_SOURCE_DIR) + "/tests/render/golden/" + name;
   if (const char* u = std::getenv("TELENANO_UPDATE_GOLDEN"); u && std::string(u) == "1") {
-    app::write_png(actual, path);
+    edge::write_png(actual, path);
     GTEST_SKIP() << "wrote " << path << " (look at it before committing)";
   }
   ASSERT_TRUE(std::filesystem::exists(path)) << path << " is missing (TELENANO_UPDATE_GOLDEN=1 makes it)";
-  const render::Image golden = app::read_png(path);
+  const core::Image golden = edge::read_png(path);
   ASSERT_EQ(golden.width, actual.width);
   ASSERT_EQ(golden.height, actual.height);
   double sum = 0;
   for (std::size_t i = 0; i < golden.pixels.size(); i += 4)
     for (std::size_t k = 0; k < 3; ++k) sum += std::abs(int(golden.pixels[i + k]) - int(actual.pixels[i + k]));
   const double mean = sum / (3.0 * golden.width * golden.height);
-  const double off = render::fraction_differing(golden, actual, 24);
-  if (off > 0.005 || mean > 1.5) app::write_png(actual, name + ".actual.png");  // in the build folder, to look at
+  const double off = core::fraction_differing(golden, actual, 24);
+  if (off > 0.005 || mean > 1.5) edge::write_png(actual, name + ".actual.png");  // in the build folder, to look at
   EXPECT_LE(off, 0.005) << name << ": see " << name << ".actual.png";
   EXPECT_LE(mean, 1.5) << name;
 }
@@ -89,7 +89,7 @@ TEST(Golden, View3d) {
   render::View3DSettings s;
   s.axes = true;
   s.show_particles = false;  // the map holds them already
-  const render::Image img = test::render_3d(golden_map(), s, 320, 240, golden_scene());
+  const core::Image img = test::render_3d(golden_map(), s, 320, 240, golden_scene());
   check_golden(img, "view3d.png");
 }
 
@@ -99,7 +99,7 @@ TEST(Golden, View3dParticleSpheresUniform) {
   s.camera.azimuth_deg = -35;
   s.camera.elevation_deg = 55;
   s.tip_scale = render::TipScale::true_scale;
-  const render::Image img = test::render_3d(golden_substrate(), s, 320, 240, golden_scene());
+  const core::Image img = test::render_3d(golden_substrate(), s, 320, 240, golden_scene());
   check_golden(img, "view3d_spheres_uniform.png");
 }
 
@@ -107,18 +107,18 @@ TEST(Golden, View2dOverlays) {
   render::View2DSettings s;
   s.profile_m = std::array<Eigen::Vector2d, 2>{Eigen::Vector2d(0.4e-6, 2.6e-6), Eigen::Vector2d(3.6e-6, 0.5e-6)};
   s.traces_m.push_back({{0.5e-6, 0.4e-6}, {1.0e-6, 0.6e-6}, {1.5e-6, 0.45e-6}, {2.0e-6, 0.7e-6}});
-  const render::Image img = test::render_2d(golden_map(), s, 320, 240, golden_scene());
+  const core::Image img = test::render_2d(golden_map(), s, 320, 240, golden_scene());
   check_golden(img, "view2d.png");
 }
 
 TEST(Golden, Composite) {
   auto& r = *test::gl().renderer;
-  const physics::HeightMap map = golden_map();
-  const physics::Scene scene = golden_scene();
+  const core::HeightMap map = golden_map();
+  const core::Scene scene = golden_scene();
   r.set_height_map(map);
-  app::OmOptions om;
+  vision::OmOptions om;
   om.tip_m = scene.tip->apex_m.head<2>();
-  r.set_om_frame(app::synthesize_om_image(map, scene.particles, om), render::PixelOrder::rgb);
+  r.set_om_frame(vision::synthesize_om_image(map, scene.particles, om), core::PixelOrder::rgb);
   render::Framebuffer fb(480, 300, 0);
   fb.bind();
   render::View3DSettings v3;

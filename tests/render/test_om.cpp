@@ -4,13 +4,13 @@
 
 #include <cmath>
 
-#include "app/om_synthetic.hpp"
+#include "app/vision/om_synthetic.hpp"
 #include "render_fixture.hpp"
 
 using namespace telenano;
 
 namespace {
-double mean_rgb(const render::Image& img, int x, int y, int k, int radius = 1) {
+double mean_rgb(const core::Image& img, int x, int y, int k, int radius = 1) {
   double s = 0;
   int n = 0;
   for (int dy = -radius; dy <= radius; ++dy)
@@ -23,12 +23,12 @@ double mean_rgb(const render::Image& img, int x, int y, int k, int radius = 1) {
 // shows as a warm spot 63 pixels right of the middle; the tip, under the
 // cantilever, is hidden in its dark silhouette; bare Si is a light grey.
 TEST(OmImage, ScaleParticleAndHiddenTip) {
-  physics::HeightMap flat(64, 64, 20e-6, 20e-6);  // centre (10, 10) µm
-  std::vector<physics::ParticleState> particles = {{{16e-6, 10e-6, 1e-6}, 1e-6, 0, false}};
-  app::OmOptions o;
+  core::HeightMap flat(64, 64, 20e-6, 20e-6);  // centre (10, 10) µm
+  std::vector<core::ParticleState> particles = {{{16e-6, 10e-6, 1e-6}, 1e-6, 0, false}};
+  vision::OmOptions o;
   o.tip_m = Eigen::Vector2d(10e-6, 4e-6);  // beam from the top down to 5 µm past this
   o.noise = 0;
-  const render::Image img = app::synthesize_om_image(flat, particles, o);
+  const core::Image img = vision::synthesize_om_image(flat, particles, o);
   ASSERT_EQ(img.width, 640);
   ASSERT_EQ(img.height, 480);
   ASSERT_EQ(img.channels, 3);
@@ -49,19 +49,19 @@ TEST(OmImage, ScaleParticleAndHiddenTip) {
 }
 
 TEST(OmImage, SeededNoiseIsReproducible) {
-  physics::HeightMap flat(16, 16, 5e-6, 5e-6);
-  app::OmOptions o;
+  core::HeightMap flat(16, 16, 5e-6, 5e-6);
+  vision::OmOptions o;
   o.width = 64;
   o.height = 48;
-  const auto a = app::synthesize_om_image(flat, {}, o), b = app::synthesize_om_image(flat, {}, o);
+  const auto a = vision::synthesize_om_image(flat, {}, o), b = vision::synthesize_om_image(flat, {}, o);
   EXPECT_EQ(a.pixels, b.pixels);
   o.seed = 2;
-  EXPECT_NE(a.pixels, app::synthesize_om_image(flat, {}, o).pixels);
+  EXPECT_NE(a.pixels, vision::synthesize_om_image(flat, {}, o).pixels);
 }
 
 // The OM panel shows a BGR frame at its aspect ratio, letterboxed.
 TEST(OmPanel, FrameAtItsAspectRatio) {
-  render::Image frame(40, 20, 3);  // 2:1, BGR: pure blue in the left half, red in the right
+  core::Image frame(40, 20, 3);  // 2:1, BGR: pure blue in the left half, red in the right
   for (int y = 0; y < 20; ++y)
     for (int x = 0; x < 40; ++x) {
       std::uint8_t* p = frame.at(x, y);
@@ -70,12 +70,12 @@ TEST(OmPanel, FrameAtItsAspectRatio) {
       p[2] = x < 20 ? 0 : 255;
     }
   auto& r = *test::gl().renderer;
-  r.set_om_frame(frame, render::PixelOrder::bgr);
+  r.set_om_frame(frame, core::PixelOrder::bgr);
   render::Framebuffer fb(200, 200, 0);
   fb.bind();
   r.begin_frame(200, 200);
   r.draw_om({0, 0, 200, 200});
-  const render::Image img = fb.read_rgba();
+  const core::Image img = fb.read_rgba();
   // 200 x 100 picture centred: black bars above and below.
   EXPECT_EQ(img.at(100, 20)[0] + img.at(100, 20)[1] + img.at(100, 20)[2], 0);
   EXPECT_EQ(img.at(100, 180)[2], 0);

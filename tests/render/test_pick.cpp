@@ -32,7 +32,7 @@ render::CameraFrame frame_for(const render::SceneScale& sc, const render::OrbitC
 // height, at the point that projects back onto the pixel (float projection:
 // 1e-3 px).
 TEST(Pick3d, FlatPlaneAtKnownHeight) {
-  physics::HeightMap m(50, 40, 5e-6, 4e-6);
+  core::HeightMap m(50, 40, 5e-6, 4e-6);
   for (double& z : m.data) z = 5e-9;
   const render::SceneScale sc = render::make_scene_scale(m, render::height_range(m), 3.0, 1.0);
   const render::PickSurface surface(m);
@@ -63,7 +63,7 @@ TEST(Pick3d, FlatPlaneAtKnownHeight) {
 // near face, so the pick lands on that face (rows 50-51, between the heights),
 // not on the ground behind it.
 TEST(Pick3d, StepNearFaceOccludesTheFarGround) {
-  physics::HeightMap m(64, 64, 6.4e-6, 6.4e-6);
+  core::HeightMap m(64, 64, 6.4e-6, 6.4e-6);
   for (int r = 40; r <= 50; ++r)
     for (int c = 0; c < 64; ++c) m.at(c, r) = 100e-9;
   const render::SceneScale sc = render::make_scene_scale(m, render::height_range(m), 3.0, 1.0);
@@ -97,7 +97,7 @@ TEST(Pick3d, StepNearFaceOccludesTheFarGround) {
 // The map zoomed out to the middle of the view: a corner pixel's ray passes
 // beside it (no hit), and a ray looking above the horizon too.
 TEST(Pick3d, RayBesideTheMapMisses) {
-  physics::HeightMap m(32, 32, 1e-6, 1e-6);
+  core::HeightMap m(32, 32, 1e-6, 1e-6);
   for (int r = 0; r < 32; ++r)
     for (int c = 0; c < 32; ++c) m.at(c, r) = 1e-9 * c;
   const render::SceneScale sc = render::make_scene_scale(m, render::height_range(m), 3.0, 1.0);
@@ -121,7 +121,7 @@ TEST(Pick3d, RayBesideTheMapMisses) {
 // a sample. Points that no other part of the surface can hide: the highest
 // sample from every side, and a grid of points seen from above.
 TEST(Pick3d, AgreesWithTheRenderersProjection) {
-  physics::HeightMap m(96, 96, 2e-6, 2e-6);
+  core::HeightMap m(96, 96, 2e-6, 2e-6);
   for (int r = 0; r < 96; ++r)
     for (int c = 0; c < 96; ++c) m.at(c, r) = 20e-9 * std::sin(0.15 * c) * std::cos(0.1 * r);
   render::View3DSettings s = test::plain_3d();

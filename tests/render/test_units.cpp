@@ -4,34 +4,34 @@
 
 #include <cmath>
 
-#include "physics/error.hpp"
-#include "physics/height_map_ops.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/height_map_ops.hpp"
+#include "physics/core/si_format.hpp"
 #include "render/camera.hpp"
 #include "render/colormap.hpp"
 #include "render/layout.hpp"
 #include "render/scene_scale.hpp"
-#include "render/units.hpp"
 
 using namespace telenano;
 
 TEST(Units, SiPrefixesFollowTheValue) {
-  EXPECT_EQ(render::format_si(250e-9, "m"), "250 nm");
-  EXPECT_EQ(render::format_si(1.5e-6, "m"), "1.5 µm");
-  EXPECT_EQ(render::format_si(999.96e-9, "m"), "1 µm");  // rounds up into the next prefix
-  EXPECT_EQ(render::format_si(-3e-12, "V"), "-3 pV");
-  EXPECT_EQ(render::format_si(0, "m"), "0 m");
-  EXPECT_EQ(render::format_si_like(0, 2e-6, "m"), "0 µm");
-  EXPECT_EQ(render::format_si_like(500e-9, 2e-6, "m"), "0.5 µm");
+  EXPECT_EQ(core::format_si(250e-9, "m"), "250 nm");
+  EXPECT_EQ(core::format_si(1.5e-6, "m"), "1.5 µm");
+  EXPECT_EQ(core::format_si(999.96e-9, "m"), "1 µm");  // rounds up into the next prefix
+  EXPECT_EQ(core::format_si(-3e-12, "V"), "-3 pV");
+  EXPECT_EQ(core::format_si(0, "m"), "0 m");
+  EXPECT_EQ(core::format_si_like(0, 2e-6, "m"), "0 µm");
+  EXPECT_EQ(core::format_si_like(500e-9, 2e-6, "m"), "0.5 µm");
 }
 
 TEST(Units, ScaleBarIsOneTwoOrFiveTimesAPowerOfTen) {
-  EXPECT_DOUBLE_EQ(render::choose_scale_bar(3.7e-6).length_m, 2e-6);
-  EXPECT_EQ(render::choose_scale_bar(3.7e-6).label, "2 µm");
-  EXPECT_DOUBLE_EQ(render::choose_scale_bar(9.99e-7).length_m, 5e-7);
-  EXPECT_EQ(render::choose_scale_bar(9.99e-7).label, "500 nm");
-  EXPECT_DOUBLE_EQ(render::choose_scale_bar(1e-5).length_m, 1e-5);
-  EXPECT_EQ(render::choose_scale_bar(1.2e-9).label, "1 nm");
-  EXPECT_EQ(render::choose_scale_bar(0).length_m, 0);
+  EXPECT_DOUBLE_EQ(core::choose_scale_bar(3.7e-6).length_m, 2e-6);
+  EXPECT_EQ(core::choose_scale_bar(3.7e-6).label, "2 µm");
+  EXPECT_DOUBLE_EQ(core::choose_scale_bar(9.99e-7).length_m, 5e-7);
+  EXPECT_EQ(core::choose_scale_bar(9.99e-7).label, "500 nm");
+  EXPECT_DOUBLE_EQ(core::choose_scale_bar(1e-5).length_m, 1e-5);
+  EXPECT_EQ(core::choose_scale_bar(1.2e-9).label, "1 nm");
+  EXPECT_EQ(core::choose_scale_bar(0).length_m, 0);
 }
 
 TEST(Colormaps, GrayIsTheIdentityAndNamesParse) {
@@ -91,7 +91,7 @@ TEST(Colormaps, GoldRisesFromDarkToPale) {
 
 // Eq. 4.2-4.3 on a 10 x 5 µm map with 200 nm of relief.
 TEST(SceneScale, AlphasFollowEquations42And43) {
-  physics::HeightMap m(100, 50, 10e-6, 5e-6);
+  core::HeightMap m(100, 50, 10e-6, 5e-6);
   for (int r = 0; r < 50; ++r)
     for (int c = 0; c < 100; ++c) m.at(c, r) = -50e-9 + 200e-9 * c / 99.0;
   const auto range = render::height_range(m);
@@ -116,10 +116,10 @@ TEST(SceneScale, AlphasFollowEquations42And43) {
 }
 
 TEST(SceneScale, LevellingResidueCountsAsFlat) {
-  physics::HeightMap m(40, 30, 4e-6, 3e-6);
+  core::HeightMap m(40, 30, 4e-6, 3e-6);
   for (int r = 0; r < 30; ++r)
     for (int c = 0; c < 40; ++c) m.at(c, r) = 1e-7 + 0.01 * m.x_of_col(c) + 0.02 * m.y_of_row(r);
-  physics::level_plane(m);
+  core::level_plane(m);
   EXPECT_TRUE(render::height_range(m).flat);
   m.at(3, 3) += 1e-12;  // a picometre is real relief
   EXPECT_FALSE(render::height_range(m).flat);

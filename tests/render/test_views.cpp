@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "physics/height_map_ops.hpp"
+#include "physics/core/height_map_ops.hpp"
 #include "render/camera.hpp"
 #include "render_fixture.hpp"
 
@@ -15,8 +15,8 @@ using test::gl;
 namespace {
 
 // A map with a known pattern of heights (nm), not symmetric in x or y.
-physics::HeightMap pattern_map(int w, int h) {
-  physics::HeightMap m(w, h, w * 10e-9, h * 10e-9);
+core::HeightMap pattern_map(int w, int h) {
+  core::HeightMap m(w, h, w * 10e-9, h * 10e-9);
   for (int r = 0; r < h; ++r)
     for (int c = 0; c < w; ++c) m.at(c, r) = 1e-9 * (3.0 * c + 0.5 * r * r / h + 7.0 * std::sin(0.9 * c * r));
   return m;
@@ -27,9 +27,9 @@ physics::HeightMap pattern_map(int w, int h) {
 // 2-D view, gray map, one screen pixel per sample: each pixel shows
 // round(255·ẑ) (Eq. 4.1) — within 1/255 for the 8-bit output's rounding.
 TEST(Views2d, PixelsEqualNormalizedHeights) {
-  const physics::HeightMap m = pattern_map(64, 48);
-  const render::Image img = test::render_2d(m, test::bare_2d(), 64, 48);
-  const physics::HeightMap zhat = physics::normalized(m);
+  const core::HeightMap m = pattern_map(64, 48);
+  const core::Image img = test::render_2d(m, test::bare_2d(), 64, 48);
+  const core::HeightMap zhat = core::normalized(m);
   int worst = 0;
   for (int r = 0; r < 48; ++r)
     for (int c = 0; c < 64; ++c) {
@@ -44,9 +44,9 @@ TEST(Views2d, PixelsEqualNormalizedHeights) {
 
 // The same at 2x: every sample is a 2x2 block (nearest when magnified).
 TEST(Views2d, MagnifiedSamplesAreSquares) {
-  const physics::HeightMap m = pattern_map(32, 24);
-  const render::Image img = test::render_2d(m, test::bare_2d(), 64, 48);
-  const physics::HeightMap zhat = physics::normalized(m);
+  const core::HeightMap m = pattern_map(32, 24);
+  const core::Image img = test::render_2d(m, test::bare_2d(), 64, 48);
+  const core::HeightMap zhat = core::normalized(m);
   for (int r = 0; r < 48; ++r)
     for (int c = 0; c < 64; ++c)
       ASSERT_NEAR(img.at(c, r)[0], 255.0 * zhat.at(c / 2, r / 2), 1.0) << c << "," << r;
@@ -56,11 +56,11 @@ TEST(Views2d, MagnifiedSamplesAreSquares) {
 // uniform (a renderer that stretched the rounding residue to [0,1] would
 // show noise).
 TEST(Views2d, LevelledTiltedPlaneIsUniform) {
-  physics::HeightMap m(80, 60, 8e-6, 6e-6);
+  core::HeightMap m(80, 60, 8e-6, 6e-6);
   for (int r = 0; r < 60; ++r)
     for (int c = 0; c < 80; ++c) m.at(c, r) = 3e-7 + 0.02 * m.x_of_col(c) - 0.035 * m.y_of_row(r);
-  physics::level_plane(m);
-  const render::Image img = test::render_2d(m, test::bare_2d(), 80, 60);
+  core::level_plane(m);
+  const core::Image img = test::render_2d(m, test::bare_2d(), 80, 60);
   std::uint8_t lo = 255, hi = 0;
   for (int r = 0; r < 60; ++r)
     for (int c = 0; c < 80; ++c) {
@@ -69,10 +69,10 @@ TEST(Views2d, LevelledTiltedPlaneIsUniform) {
     }
   EXPECT_EQ(lo, hi);
   // The same plane before levelling spans the whole gray range.
-  physics::HeightMap tilted(80, 60, 8e-6, 6e-6);
+  core::HeightMap tilted(80, 60, 8e-6, 6e-6);
   for (int r = 0; r < 60; ++r)
     for (int c = 0; c < 80; ++c) tilted.at(c, r) = 0.02 * tilted.x_of_col(c) - 0.035 * tilted.y_of_row(r);
-  const render::Image raw = test::render_2d(tilted, test::bare_2d(), 80, 60);
+  const core::Image raw = test::render_2d(tilted, test::bare_2d(), 80, 60);
   EXPECT_GT(int(raw.at(79, 0)[0]) - int(raw.at(0, 59)[0]), 250);
 }
 
@@ -82,7 +82,7 @@ namespace {
 // 0, right half at 100 nm. Returns the step's relief divided by the map's
 // width, both in pixels, measured from the silhouette.
 double step_relief_over_width(double z_range) {
-  physics::HeightMap m(128, 32, 4e-6, 1e-6);
+  core::HeightMap m(128, 32, 4e-6, 1e-6);
   for (int r = 0; r < 32; ++r)
     for (int c = 0; c < 128; ++c) m.at(c, r) = c < 64 ? 0.0 : 100e-9;
   render::View3DSettings s = test::plain_3d();
@@ -91,7 +91,7 @@ double step_relief_over_width(double z_range) {
   s.camera.elevation_deg = 0;
   s.camera.orthographic = true;
   const int W = 640, H = 480;
-  const render::Image img = test::render_3d(m, s, W, H);
+  const core::Image img = test::render_3d(m, s, W, H);
   // Top of the silhouette in a column; the map's left and right ends.
   const auto top = [&](int x) {
     for (int y = 0; y < H; ++y)
@@ -126,21 +126,21 @@ TEST(Views3d, DoublingAlphaZDoublesStepRelief) {
 // The tip ball is drawn where the camera projects it: the pixel at the
 // projection of its centre shows the tip's blue, and does not without a tip.
 TEST(Views3d, TipSphereAtItsProjectedPixel) {
-  physics::HeightMap m(96, 96, 2e-6, 2e-6);
+  core::HeightMap m(96, 96, 2e-6, 2e-6);
   for (int r = 0; r < 96; ++r)
     for (int c = 0; c < 96; ++c) m.at(c, r) = 20e-9 * std::sin(0.15 * c) * std::cos(0.1 * r);
   render::View3DSettings s = test::plain_3d();
   s.colormap = render::Colormap::gold;
-  physics::Scene scene;
-  physics::TipState tip;
+  core::Scene scene;
+  core::TipState tip;
   tip.apex_m = {0.6e-6, 1.3e-6, 30e-9};
   scene.tip = tip;
   const int W = 400, H = 300;
   for (const auto& [az, el] : {std::pair{30.0, 40.0}, std::pair{-120.0, 25.0}, std::pair{0.0, 90.0}}) {
     s.camera.azimuth_deg = az;
     s.camera.elevation_deg = el;
-    const render::Image with = test::render_3d(m, s, W, H, scene);
-    const render::Image without = test::render_3d(m, s, W, H);
+    const core::Image with = test::render_3d(m, s, W, H, scene);
+    const core::Image without = test::render_3d(m, s, W, H);
     auto& r = *gl().renderer;
     const render::SceneScale sc = r.scene_scale(s);
     const double R = s.enlarged_tip_radius * s.xy_range / 3.0;
@@ -160,7 +160,7 @@ TEST(Views3d, TipSphereAtItsProjectedPixel) {
 // coarse error budget (so that coarse patches meet fine ones), every pixel
 // inside the map's projected rectangle shows surface, never background.
 TEST(Views3d, LevelOfDetailHasNoCracks) {
-  physics::HeightMap m(257, 257, 5e-6, 5e-6);
+  core::HeightMap m(257, 257, 5e-6, 5e-6);
   for (int r = 0; r < 257; ++r)
     for (int c = 0; c < 257; ++c) {
       const double d = std::hypot(c - 90.0, r - 150.0);
@@ -174,7 +174,7 @@ TEST(Views3d, LevelOfDetailHasNoCracks) {
   s.max_error_px = 6;
   render::TerrainDrawStats stats;
   const int W = 300, H = 300;
-  const render::Image img = test::render_3d(m, s, W, H, {}, &stats);
+  const core::Image img = test::render_3d(m, s, W, H, {}, &stats);
   EXPECT_GT(stats.patches, 4);
   EXPECT_LT(stats.triangles, 256LL * 256 * 2 / 2) << "expected coarse patches somewhere";
   auto& r = *gl().renderer;
@@ -193,7 +193,7 @@ TEST(Views3d, LevelOfDetailHasNoCracks) {
 // within the requirement (< 1 % of pixels off by more than 8/255). Speed is
 // measured by `telenano bench render`, not here.
 TEST(Views3d, LevelOfDetailMatchesFullMesh) {
-  physics::HeightMap m(256, 256, 5e-6, 5e-6);
+  core::HeightMap m(256, 256, 5e-6, 5e-6);
   for (int r = 0; r < 256; ++r)
     for (int c = 0; c < 256; ++c) {
       double z = 1e-9 * std::sin(1.3 * c + 0.7 * r);
@@ -206,9 +206,9 @@ TEST(Views3d, LevelOfDetailMatchesFullMesh) {
   render::View3DSettings s;
   s.scale_bar = false;
   render::TerrainDrawStats lod_stats, naive_stats;
-  const render::Image lod = test::render_3d(m, s, 640, 400, {}, &lod_stats);
+  const core::Image lod = test::render_3d(m, s, 640, 400, {}, &lod_stats);
   s.lod = false;
-  const render::Image naive = test::render_3d(m, s, 640, 400, {}, &naive_stats);
+  const core::Image naive = test::render_3d(m, s, 640, 400, {}, &naive_stats);
   EXPECT_LT(lod_stats.triangles, naive_stats.triangles / 2);
-  EXPECT_LT(render::fraction_differing(lod, naive, 8), 0.01);
+  EXPECT_LT(core::fraction_differing(lod, naive, 8), 0.01);
 }

@@ -1,0 +1,60 @@
+// Benchmark: the 11 um push at 1 um/s of Sec. 7.6.3 (preset thesis-7.5.4),
+// simulated against real time (the target is >= 100x), and the same push in
+// the sliding and stick-slip regimes of docs/pushing.md.
+#include <algorithm>
+
+#include "app/bench/bench.hpp"
+#include "app/edge/assets.hpp"
+#include "physics/pushing/push_run.hpp"
+
+namespace telenano::app {
+
+namespace {
+
+json::Value time_push(const std::string& overrides, int reps) {
+  const physics::Params p =
+      physics::load_params(edge::preset_path("thesis-7.5.4"), overrides.empty() ? physics::ParamOverrides{}
+                                                                           : physics::parse_overrides(overrides));
+  const physics::PushModel m = physics::make_push_model(p);
+  physics::PushRunOptions o;
+  o.distance_m = 11e-6;
+  o.record = false;
+  o.sample_step_m = 11e-6 / 4000;  // the stepping of `telenano push` (4000 rows)
+  std::vector<double> wall;
+  physics::PushRun run;
+  for (int i = 0; i < reps; ++i) {
+    run = physics::run_push(m, o);
+    wall.push_back(run.wall_s);
+  }
+  const double median = percentiles(wall).median;
+  json::Value out;
+  out["simulated_s"] = run.final_state.time_s;
+  out["wall_median_s"] = median;
+  out["faster_than_real_time"] = median > 0 ? run.final_state.time_s / median : 0.0;
+  out["behaviour"] = physics::push_behaviour_name(run.motion.behaviour);
+  out["quasi_static_steps"] = run.final_state.quasi_static_steps;
+  out["slip_events"] = run.final_state.events;
+  out["event_substeps"] = run.final_state.event_substeps;
+  out["newton_iterations"] = run.final_state.newton_iterations;
+  out["faults"] = run.final_state.faults;
+  return out;
+}
+
+}  // namespace
+
+json::Value bench_push(const BenchOptions& options) {
+  const int reps = options.quick ? 1 : 5;
+  json::Value out;
+  out["thesis_7_5_4"] = time_push("", reps);
+  out["sliding"] = time_push(
+      "friction_static_tip_particle=0.8,friction_kinetic_tip_particle=0.8,friction_static_particle_substrate=0.1,"
+      "friction_kinetic_particle_substrate=0.07",
+      reps);
+  out["stick_slip"] = time_push(
+      "friction_static_tip_particle=0.8,friction_kinetic_tip_particle=0.8,friction_static_particle_substrate=0.15,"
+      "friction_kinetic_particle_substrate=0.05,friction_slip_weakening_distance_m=1e-9",
+      reps);
+  return out;
+}
+
+}  // namespace telenano::app

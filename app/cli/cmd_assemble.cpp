@@ -1,0 +1,150 @@
+// `telenano assemble (--sample KIND [options] | FILE) --targets FILE -o result.json`:
+// the task-based pushing pipeline of thesis Sec. 7.5.2 (calibrations, T1,
+// the planner, T3 for every push, the predictive display) run headless on
+// the virtual rig (app/tasks/assembly_session.hpp); each particle's final
+// position error in the result.
+#include <fstream>
+#include <iostream>
+
+#include "app/cli/cli_args.hpp"
+#include "app/cli/commands.hpp"
+#include "app/cli/params_cli.hpp"
+#include "app/cli/sample_options.hpp"
+#include "app/edge/assets.hpp"
+#include "app/tasks/assembly_session.hpp"
+#include "physics/core/error.hpp"
+
+namespace telenano::app {
+
+namespace {
+
+// A sample described by `telenano sample`'s JSON summary (its particles,
+// size and tilt).
+physics::VirtualSample sample_from_summary(const std::string& path) {
+  const json::Value doc = json::parse_file(path);
+  auto number = [&](const json::Value& v, const char* key) {
+    const json::Value* f = v.find(key);
+    if (!f || !f->is_number()) throw FileError(path, std::string("'") + key + "' must be a number");
+    return f->as_number();
+  };
+  physics::SampleSpec spec = physics::default_spec(physics::SampleKind::particles);
+  spec.xreal_m = number(doc, "xreal_m");
+  spec.yreal_m = number(doc, "yreal_m");
+  spec.xres = spec.yres = 64;  // the map itself is not used
+  if (const json::Value* t = doc.find("tilt_deg"); t && t->is_array() && t->as_array().size() == 2) {
+    spec.tilt_x_deg = t->as_array()[0].as_number();
+    spec.tilt_y_deg = t->as_array()[1].as_number();
+  }
+  const json::Value* ps = doc.find("particles");
+  if (!ps || !ps->is_array() || ps->as_array().empty()) throw FileError(path, "'particles' must be a non-empty list");
+  for (const json::Value& p : ps->as_array())
+    spec.placements.push_back({number(p, "x_m"), number(p, "y_m"), number(p, "radius_m")});
+  return physics::make_sample(spec);
+}
+
+}  // namespace
+
+int cmd_assemble(const Argv& argv) {
+  Args args("telenano assemble", "(--sample KIND [options] | FILE) --targets FILE -o result.json [options]",
+            "Push particles of a virtual sample into a pattern with the task-based interface of thesis\n"
+            "Sec. 7.5.2, headless (docs/pushing.md): calibrate the OM frame (Eq. 7.14) from a particle tracked in a\n"
+            "5x5 stage scan, the surface tilt from two contact-mode lines, the tip position (Eq. 7.15) from a\n"
+            "tapping-mode image; park the tip (T1); click every particle and target on the frozen image; plan\n"
+            "the order, approach sides and detours; push each (T3, Steps 1-11, Eq. 7.16-7.18, stop on\n"
+            "saturation) with the predictive display running, and compare it with the post-push image.\n"
+            "FILE is the JSON summary `telenano sample particles` prints. The targets file holds\n"
+            "{\"targets_m\": [[x, y], ...]} or {\"line_m\": [[x0, y0], [x1, y1]], \"count\": N} or\n"
+            "{\"polyline_m\": [...], \"count\": N} in sample coordinates (metres, from the top-left corner).\n"
+            "Writes result.json and prints a JSON summary: {\"max_error_m\", \"rms_error_m\", \"feasible\",\n"
+            "\"particles\": [{\"particle\", \"target\", \"error_m\"}], \"output\"}.");
+  args.positional("FILE", "sample description (the JSON `telenano sample` prints)", false)
+      .option("--sample", "KIND", "a virtual sample: particles (default 30 um, 4 particles of R_a)")
+      .option("--targets", "FILE", "target points, a line or a pattern (JSON; required)")
+      .option("--method", "M", "particle detector: " + vision::detect_method_list() + " (default components)")
+      .option("--control", "C", "Step 10 stop: hxy (Eq. 7.13, default) or open (stage travel dL, Eq. 7.18)")
+      .option("--click-spread", "F", "simulated clicks within F particle radii of the centre (default 0.5)")
+      .option("--calibrate", "BOOL", "run the calibrations (default true); false uses the true frame, tilt, tip")
+      .option("--camera-deg", "PHI,GAMMA", "the camera's true rotations of Eq. 7.14 (default 2,2.6)")
+      .option("--rig-set", "K=V[,K=V...]", "the rig's true parameters differ from the nominal set by these")
+      .option("--images", "DIR", "write the walk-through pictures there")
+      .option("--output", "FILE", "result JSON to write (required)")
+      .alias("-o", "--output");
+  add_param_options(args);
+  add_sample_options(args);
+  if (!args.parse(argv)) return 0;
+  if (!args.has("--output")) args.fail("an output file is needed: -o result.json");
+  if (!args.has("--targets")) args.fail("a targets file is needed: --targets FILE");
+  const bool from_sample = args.has("--sample");
+  if (from_sample == !args.positionals().empty()) args.fail("give either FILE or --sample KIND");
+
+  tasks::AssemblySetup setup;
+  setup.params = has_param_source(args)
+                     ? params_from_args(args)
+                     : physics::load_params(edge::preset_path("thesis-7.5.4"), param_overrides(args));
+  if (auto rig = args.opt_str("--rig-set")) {
+    physics::ParamOverrides o = param_overrides(args);
+    for (auto& r : physics::parse_overrides(*rig, "command line --rig-set")) o.push_back(r);
+    setup.rig_params = physics::load_params(setup.params.origin, o);
+  }
+  if (from_sample) {
+    if (args.str("--sample") != "particles") args.fail("--sample: only 'particles' can be assembled");
+    SampleRequest request = sample_request("particles", args);
+    physics::SampleSpec& spec = request.spec;
+    if (!args.has("--size-m")) spec.xreal_m = spec.yreal_m = 30e-6;
+    if (!args.has("--pixels")) spec.xres = spec.yres = 64;
+    if (!args.has("--particles-m") && !args.has("--count")) spec.count = 4;
+    if (!args.has("--particles-m") && !args.has("--radius-m")) spec.radii_m = {setup.params.particle.radius_m};
+    setup.sample = physics::make_sample(spec);
+  } else {
+    setup.sample = sample_from_summary(args.positional_at(0));
+  }
+  setup.targets_m = tasks::read_targets(args.str("--targets"));
+  if (setup.targets_m.size() > setup.sample.particles.size())
+    args.fail("--targets: " + std::to_string(setup.targets_m.size()) + " targets but the sample has " +
+              std::to_string(setup.sample.particles.size()) + " particles");
+  const std::string method = args.choice("--method", "components", {"threshold", "components", "ellipse"});
+  setup.method = *vision::parse_detect_method(method);
+  setup.control = args.choice("--control", "hxy", {"hxy", "open"}) == "hxy" ? tasks::PushControl::hxy
+                                                                           : tasks::PushControl::open;
+  setup.click_spread = args.number("--click-spread", 0.5, 0.0, 1.0);
+  setup.calibrate = args.boolean("--calibrate", true);
+  const auto cam = args.numbers("--camera-deg", 2, 2, -45, 45);
+  setup.camera = cam.empty() ? vision::thesis_camera() : vision::thesis_camera(cam[0], cam[1]);
+  setup.seed = std::uint64_t(args.integer("--seed", 1, 0, (1LL << 53)));
+  setup.images_dir = args.str("--images");
+
+  tasks::AssemblySession session(setup);
+  tasks::AssemblyResult result = session.run();
+  const std::string path = args.str("--output");
+  result.report["output"] = path;
+  {
+    std::ofstream out(path);
+    if (!out) throw FileError(path, "cannot open for writing");
+    out << result.report.dump_pretty() << "\n";
+    if (!out) throw FileError(path, "write failed");
+  }
+  json::Value summary;
+  summary["feasible"] = result.feasible;
+  if (const json::Value* why = result.report.find("plan")->find("why")) summary["why"] = *why;
+  summary["max_error_m"] = result.max_error_m;
+  summary["rms_error_m"] = result.rms_error_m;
+  json::Array ps;
+  if (const json::Value* parts = result.report.find("particles"))
+    for (const json::Value& p : parts->as_array()) {
+      json::Value q;
+      for (const char* k : {"particle", "target", "error_m"})
+        if (const json::Value* v = p.find(k)) q[k] = *v;
+      ps.push_back(q);
+    }
+  summary["particles"] = ps;
+  summary["output"] = path;
+  std::cout << summary.dump() << "\n";
+  if (!result.feasible) {
+    const json::Value* why = result.report.find("plan")->find("why");
+    std::cerr << "telenano assemble: no feasible plan: " << (why ? why->as_string() : "unknown") << "\n";
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace telenano::app

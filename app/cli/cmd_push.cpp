@@ -1,0 +1,270 @@
+// `telenano push`: one simulated push of Sec. 7.5.4 / 7.6.3 (the histories
+// of Figs. 7.13-7.14 to CSV, a JSON summary with the shear point, the
+// behaviour that emerged, the tribology read back from the zeta_z trace and
+// the conditions of Eq. 7.1-7.10), or a parameter sweep (Figs. 7.16-7.19).
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+
+#include "app/cli/cli_args.hpp"
+#include "app/cli/commands.hpp"
+#include "app/cli/params_cli.hpp"
+#include "app/edge/line_plot.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/json.hpp"
+#include "physics/pushing/push_conditions.hpp"
+#include "physics/pushing/push_run.hpp"
+#include "physics/pushing/push_static.hpp"
+#include "physics/tribology/tribology.hpp"
+
+namespace telenano::app {
+
+namespace {
+
+using physics::PushSample;
+
+const char* kColumns =
+    "t_s,stage_m,zeta_y_m,zeta_z_m,particle_y_m,particle_z_m,theta_rad,beta_tilde_rad,pushed_m,tip_normal_N,"
+    "tip_friction_N,substrate_load_N,substrate_friction_N,rolling_moment_N_m,substrate_slipping,tip_slipping,"
+    "rolling_slipping";
+
+void write_history_csv(const std::vector<PushSample>& history, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw FileError(path, "cannot open for writing");
+  out << kColumns << '\n';
+  auto n = [](double x) { return json::format_number(x); };
+  for (const auto& h : history) {
+    const auto& f = h.forces;
+    out << n(h.time_s) << ',' << n(h.stage_m) << ',' << n(h.zeta_y_m) << ',' << n(h.zeta_z_m) << ','
+        << n(h.particle_y_m) << ',' << n(h.particle_z_m) << ',' << n(h.theta_rad) << ',' << n(h.beta_tilde_rad)
+        << ',' << n(h.pushed_m) << ',' << n(f.tip_normal_N) << ',' << n(f.tip_friction_N) << ','
+        << n(f.substrate_load_N) << ',' << n(f.substrate_friction_N) << ',' << n(f.rolling_moment_N_m) << ','
+        << int(h.substrate_slipping) << ',' << int(h.tip_slipping) << ',' << int(h.rolling_slipping) << '\n';
+  }
+  if (!out) throw FileError(path, "write failed");
+}
+
+json::Value number_or_null(double x) { return std::isfinite(x) ? json::Value(x) : json::Value(nullptr); }
+
+physics::DeflectionTrace trace_of(const std::vector<PushSample>& history) {
+  physics::DeflectionTrace t;
+  for (const auto& h : history) {
+    t.t_s.push_back(h.time_s);
+    t.zeta_z_m.push_back(h.zeta_z_m);
+  }
+  return t;
+}
+
+// Mean of a quantity over the last quarter of the push (the settled values
+// of Figs. 7.16-7.19; the mean of a periodic motion, Sec. 7.4).
+template <class F>
+double late_mean(const std::vector<PushSample>& h, F get) {
+  const std::size_t from = h.size() * 3 / 4;
+  double s = 0;
+  for (std::size_t i = from; i < h.size(); ++i) s += get(h[i]);
+  return h.size() > from ? s / double(h.size() - from) : 0.0;
+}
+
+void plot_history(const std::vector<PushSample>& h, const std::string& path, const std::string& title) {
+  edge::PlotPanel deflection{title + ": cantilever deflection (Fig. 7.13)", "t [s]", "nm", {}};
+  edge::PlotPanel particle{"particle position from its start (Fig. 7.13)", "t [s]", "nm", {}};
+  edge::PlotPanel angle{"contact angle beta~ (Fig. 7.14)", "t [s]", "deg", {}};
+  edge::PlotSeries zy{{}, {}, "zeta_y", 0x1f77b4}, zz{{}, {}, "zeta_z", 0xd62728};
+  edge::PlotSeries py{{}, {}, "y (lab)", 0x2ca02c}, pz{{}, {}, "z", 0x9467bd};
+  edge::PlotSeries b{{}, {}, "beta~", 0xff7f0e};
+  for (const auto& s : h) {
+    zy.x.push_back(s.time_s), zy.y.push_back(s.zeta_y_m * 1e9);
+    zz.x.push_back(s.time_s), zz.y.push_back(s.zeta_z_m * 1e9);
+    py.x.push_back(s.time_s), py.y.push_back(s.particle_y_m * 1e9);
+    pz.x.push_back(s.time_s), pz.y.push_back(s.particle_z_m * 1e9);
+    b.x.push_back(s.time_s), b.y.push_back(s.beta_tilde_rad * 180.0 / std::numbers::pi);
+  }
+  deflection.series = {zy, zz};
+  particle.series = {py, pz};
+  angle.series = {b};
+  edge::write_plot_png(path, {deflection, particle, angle}, 900, 230);
+}
+
+struct SweepSpec {
+  std::string key;
+  double from = 0, to = 0;
+  int count = 0;
+};
+
+SweepSpec parse_sweep(const Args& args, const std::string& text) {
+  SweepSpec s;
+  const auto eq = text.find('=');
+  if (eq == std::string::npos) args.fail("--sweep: expected KEY=FROM:TO:N, got '" + text + "'");
+  s.key = text.substr(0, eq);
+  const std::string rest = text.substr(eq + 1);
+  const auto c1 = rest.find(':'), c2 = rest.find(':', c1 == std::string::npos ? 0 : c1 + 1);
+  if (c1 == std::string::npos || c2 == std::string::npos)
+    args.fail("--sweep: expected KEY=FROM:TO:N, got '" + text + "'");
+  const auto from = parse_double(rest.substr(0, c1)), to = parse_double(rest.substr(c1 + 1, c2 - c1 - 1));
+  const auto n = parse_integer(rest.substr(c2 + 1));
+  if (!from || !to || !n || *n < 2 || *n > 200)
+    args.fail("--sweep: FROM and TO must be numbers and N an integer in [2, 200], got '" + text + "'");
+  if (!physics::find_param(s.key)) args.fail("--sweep: '" + s.key + "' is not a parameter key");
+  s.from = *from, s.to = *to, s.count = int(*n);
+  return s;
+}
+
+physics::PushOptions options_from(const Args& args) {
+  physics::PushOptions o;
+  if (args.choice("--cantilever", "coupled", {"coupled", "diagonal"}) == "diagonal")
+    o.cantilever = physics::PushCantilever::diagonal;
+  o.lock_rotation = args.has("--lock-rotation");
+  return o;
+}
+
+int run_sweep(const Args& args, const physics::Params& base, const SweepSpec& sweep, double distance,
+              const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw FileError(path, "cannot open for writing");
+  const physics::ParamSpec* spec = physics::find_param(sweep.key);
+  out << sweep.key << ",particle_y_m,zeta_z_m,zeta_y_m,zeta_z_peak_m,shear_point_m,pushed_m,behaviour,faults\n";
+  edge::PlotSeries y{{}, {}, "y (settled)", 0x2ca02c, false, true}, z{{}, {}, "zeta_z (settled)", 0xd62728, false, true};
+  json::Value rows = json::Array{};
+  for (int i = 0; i < sweep.count; ++i) {
+    const double v = sweep.from + (sweep.to - sweep.from) * double(i) / double(sweep.count - 1);
+    physics::ParamOverrides o = param_overrides(args, {{"--speed-m-per-s", "push_speed_m_per_s"}});
+    o.push_back(physics::raw_param_from_text(sweep.key, json::format_number(v), "command line --sweep"));
+    const physics::Params p = physics::load_params(base.origin, o);  // derived defaults follow the swept key
+    const physics::PushModel m = physics::make_push_model(p, options_from(args));
+    physics::PushRunOptions ro;
+    ro.distance_m = distance;
+    ro.sample_step_m = distance / 2000.0;
+    const physics::PushRun run = physics::run_push(m, ro);
+    const auto tri = physics::analyse_trace(m, trace_of(run.history));
+    const double py = late_mean(run.history, [](const PushSample& s) { return s.particle_y_m; });
+    const double zz = late_mean(run.history, [](const PushSample& s) { return s.zeta_z_m; });
+    const double zy = late_mean(run.history, [](const PushSample& s) { return s.zeta_y_m; });
+    const double peak = tri.has_peak ? tri.peaks.front().zeta_z_m : NAN;
+    const double shear = run.final_state.substrate_sheared                 ? run.final_state.substrate_shear_stage_m
+                         : run.final_state.shear == physics::ShearKind::none ? NAN
+                                                                             : run.final_state.shear_stage_m;
+    const char* behaviour = physics::push_behaviour_name(run.motion.behaviour);
+    out << json::format_number(v) << ',' << json::format_number(py) << ',' << json::format_number(zz) << ','
+        << json::format_number(zy) << ',' << (std::isfinite(peak) ? json::format_number(peak) : "") << ','
+        << (std::isfinite(shear) ? json::format_number(shear) : "") << ',' << json::format_number(run.motion.pushed_m)
+        << ',' << behaviour << ',' << run.final_state.faults << '\n';
+    y.x.push_back(v), y.y.push_back(py * 1e9);
+    z.x.push_back(v), z.y.push_back(zz * 1e9);
+    json::Value row;
+    row[sweep.key] = v;
+    row["behaviour"] = behaviour;
+    row["faults"] = run.final_state.faults;
+    rows.push_back(row);
+  }
+  if (!out) throw FileError(path, "write failed");
+  if (auto plot = args.opt_str("--plot")) {
+    const std::string x_label = sweep.key + " [" + spec->unit + "]";
+    edge::write_plot_png(*plot,
+                   {edge::PlotPanel{"settled particle y ('o' in Figs. 7.16-7.19)", x_label, "nm", {y}},
+                    edge::PlotPanel{"settled zeta_z ('x' in Figs. 7.16-7.19)", x_label, "nm", {z}}},
+                   900, 260);
+  }
+  json::Value summary;
+  summary["sweep"] = sweep.key;
+  summary["points"] = sweep.count;
+  summary["distance_m"] = distance;
+  summary["rows"] = rows;
+  summary["output"] = path;
+  std::cout << summary.dump_pretty() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int cmd_push(const Argv& argv) {
+  Args args("telenano push", "--preset P [--distance-m D] [--speed-m-per-s V] [overrides] -o push.csv",
+            "Simulate pushing a particle with the AFM tip while the stage moves at V (thesis Sec. 7.3.3,\n"
+            "Eq. 7.11; docs/pushing.md): static phase, shear point, then sliding, stick-slip or rolling as\n"
+            "they emerge from the friction and adhesion of the set. Writes the histories as CSV with one row\n"
+            "per stage step (" +
+                std::string(kColumns) +
+                ")\n"
+                "and prints one JSON object: shear_point_m (stage travel when the particle first gave way),\n"
+                "zeta_z_peak_m (the first shearing peak of zeta_z), behaviour (sliding|stick-slip|rolling, from\n"
+                "the simulated motion; stuck when it never gave way), mu_s_estimate and contact_radius_m (the\n"
+                "tribology of Sec. 7.6 read back from the zeta_z trace), final_particle_xy_m (on the sample,\n"
+                "from its start, pushed along +y) and conditions (Eq. 7.1, 7.2, 7.6, 7.7, 7.10, each with holds,\n"
+                "lhs, rhs and why). --sweep KEY=FROM:TO:N runs one push per value instead and writes the\n"
+                "settled values (Figs. 7.16-7.19).");
+  add_param_options(args);
+  args.option("--distance-m", "D", "stage travel (default 11e-6, Sec. 7.6.3)")
+      .option("--speed-m-per-s", "V", "stage speed (push_speed_m_per_s)")
+      .option("--rows", "N", "history rows (default 4000)")
+      .option("--cantilever", "MODEL", "coupled (Eq. 3.3, default) or diagonal (k_y = k_c/c2, k_z = k_c as Eq. 7.8)")
+      .flag("--lock-rotation", "keep the particle from turning (Eq. 7.8's static model)")
+      .option("--sweep", "KEY=FROM:TO:N", "sweep a parameter (e.g. cantilever_tilt_deg=5:30:11)")
+      .option("--plot", "FILE.png", "plot the histories (or the sweep) to a PNG")
+      .option("--output", "FILE", "CSV file to write")
+      .alias("-o", "--output");
+  if (!args.parse(argv)) return 0;
+  if (!args.has("--output")) args.fail("an output file is needed: -o push.csv");
+  const physics::Params params = params_from_args(args, {{"--speed-m-per-s", "push_speed_m_per_s"}});
+  const double distance = args.number("--distance-m", 11e-6, 1e-10, 1e-3);
+  if (!(params.pushing.speed_m_per_s > 0)) args.fail("--speed-m-per-s: the stage must move (push_speed_m_per_s > 0)");
+  const std::string path = args.str("--output");
+  if (auto sweep = args.opt_str("--sweep")) return run_sweep(args, params, parse_sweep(args, *sweep), distance, path);
+
+  const physics::PushModel model = physics::make_push_model(params, options_from(args));
+  physics::PushRunOptions ro;
+  ro.distance_m = distance;
+  ro.sample_step_m = distance / double(args.integer("--rows", 4000, 10, 1000000));
+  const physics::PushRun run = physics::run_push(model, ro);
+  write_history_csv(run.history, path);
+  const physics::TribologyResult tri = physics::analyse_trace(model, trace_of(run.history));
+  if (auto plot = args.opt_str("--plot"))
+    plot_history(run.history, *plot, std::string(physics::push_behaviour_name(run.motion.behaviour)));
+
+  const physics::PushState& s = run.final_state;
+  json::Value out;
+  // y*: the substrate's shear point when it sheared, else where the rolling
+  // contact gave way (a rolling particle never shears its substrate).
+  out["shear_point_m"] = s.substrate_sheared               ? json::Value(s.substrate_shear_stage_m)
+                         : s.shear == physics::ShearKind::none ? json::Value(nullptr)
+                                                               : json::Value(s.shear_stage_m);
+  out["zeta_z_peak_m"] = tri.has_peak ? json::Value(tri.peaks.front().zeta_z_m) : json::Value(nullptr);
+  out["behaviour"] = physics::push_behaviour_name(run.motion.behaviour);
+  const bool on_curve = tri.model_estimate.valid;
+  out["mu_s_estimate"] = tri.has_peak ? json::Value(on_curve ? tri.model_estimate.mu_s : tri.estimate.mu_s)
+                                      : json::Value(nullptr);
+  out["contact_radius_m"] = tri.has_peak ? json::Value(on_curve ? tri.model_estimate.contact_radius_m
+                                                                : tri.estimate.contact_radius_m)
+                                         : json::Value(nullptr);
+  json::Array xy{json::Value(0.0), json::Value(run.motion.pushed_m)};
+  out["final_particle_xy_m"] = xy;
+  out["conditions"] = physics::conditions_json(physics::check_push_conditions(model));
+  // Beyond the contract: what else a user wants to know about the push.
+  out["shear_kind"] = s.substrate_sheared ? "substrate" : s.shear == physics::ShearKind::rolling ? "rolling" : "none";
+  out["first_give_way"] = s.shear == physics::ShearKind::substrate ? "substrate"
+                          : s.shear == physics::ShearKind::rolling ? "rolling"
+                                                                   : "none";
+  out["first_give_way_m"] = s.shear == physics::ShearKind::none ? json::Value(nullptr) : json::Value(s.shear_stage_m);
+  out["behaviour_from_trace"] = tri.classification.behaviour;
+  const physics::RegimePrediction predicted = physics::predict_regime(model);
+  out["predicted_behaviour"] = predicted.behaviour;
+  out["predicted_reason"] = predicted.reason;
+  out["estimate_method"] = on_curve ? "loading curve" : "Eq. 7.19-7.21 corrected";
+  out["mu_s_closed_form"] = tri.has_peak ? json::Value(tri.estimate.mu_s) : json::Value(nullptr);
+  out["rolled_m"] = run.motion.rolled_m;
+  out["substrate_restarts"] = run.motion.substrate_restarts;
+  out["tip_restarts"] = run.motion.tip_restarts;
+  out["particle_y_settled_m"] = late_mean(run.history, [](const PushSample& h) { return h.particle_y_m; });
+  out["zeta_z_settled_m"] = late_mean(run.history, [](const PushSample& h) { return h.zeta_z_m; });
+  out["slip_events"] = s.events;
+  out["faults"] = s.faults;
+  out["wall_s"] = run.wall_s;
+  out["simulated_s"] = s.time_s;
+  out["speed_vs_real_time"] = number_or_null(run.wall_s > 0 ? s.time_s / run.wall_s : NAN);
+  out["rows"] = run.history.size();
+  out["output"] = path;
+  std::cout << out.dump_pretty() << "\n";
+  return 0;
+}
+
+}  // namespace telenano::app

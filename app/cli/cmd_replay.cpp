@@ -1,0 +1,129 @@
+// `telenano replay FILE [-o OUT.csv]`: read a session recording of the app
+// (haptics/session/recording.hpp) headless: its signals as CSV (every loop tick, the
+// exact recorded values) and a JSON summary of the session on stdout.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "app/cli/cli_args.hpp"
+#include "app/cli/commands.hpp"
+#include "haptics/control/safety.hpp"
+#include "haptics/session/recording.hpp"
+#include "physics/core/error.hpp"
+
+namespace telenano::app {
+
+namespace {
+
+void write_samples_csv(const std::string& path, const haptics::Recording& rec) {
+  std::ofstream out(path);
+  if (!out) throw FileError(path, "cannot open the CSV for writing");
+  const auto& columns = haptics::sample_columns();
+  for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
+  out << '\n';
+  for (const auto& r : rec.samples) {
+    for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << json::format_number(haptics::sample_value(r, c));
+    out << '\n';
+  }
+  if (!out) throw FileError(path, "write failed");
+}
+
+void write_events_jsonl(const std::string& path, const haptics::Recording& rec) {
+  std::ofstream out(path);
+  if (!out) throw FileError(path, "cannot open the events file for writing");
+  for (const auto& e : rec.events) {
+    json::Value line = e.data;
+    line["t_s"] = e.t_s;
+    out << line.dump() << '\n';
+  }
+  if (!out) throw FileError(path, "write failed");
+}
+
+json::Value summary(const std::string& path, const haptics::Recording& rec) {
+  json::Value out;
+  out["file"] = path;
+  for (const char* key : {"format", "version", "created_utc", "mode", "preset", "controller", "rate_hz"})
+    if (const json::Value* v = rec.header.find(key)) out[key] = *v;
+  out["samples"] = static_cast<unsigned long long>(rec.samples.size());
+  out["events"] = static_cast<unsigned long long>(rec.events.size());
+  out["complete"] = rec.tail.empty();
+  out["tail"] = rec.tail;
+  out["file_bytes"] = static_cast<unsigned long long>(rec.file_bytes);
+  out["valid_bytes"] = static_cast<unsigned long long>(rec.valid_bytes);
+  if (!rec.samples.empty()) {
+    const double t0 = rec.samples.front().t_s, t1 = rec.samples.back().t_s;
+    out["t_start_s"] = t0;
+    out["t_end_s"] = t1;
+    out["duration_s"] = t1 - t0;
+    if (rec.samples.size() > 1 && t1 > t0) out["measured_rate_hz"] = double(rec.samples.size() - 1) / (t1 - t0);
+    // Contact and forces.
+    std::size_t contact_ticks = 0, contact_events = 0;
+    double first_contact = NAN, max_F_m = 0, min_F_s = 0, max_F_s = 0;
+    bool previous = false;
+    std::vector<unsigned long long> fault_ticks(haptics::kFaultKinds, 0);
+    for (const auto& r : rec.samples) {
+      if (r.contact) {
+        ++contact_ticks;
+        if (!previous) ++contact_events;
+        if (std::isnan(first_contact)) first_contact = r.t_s;
+      }
+      previous = r.contact;
+      max_F_m = std::max(max_F_m, std::abs(r.F_m_N));
+      min_F_s = std::min(min_F_s, r.F_s_N);
+      max_F_s = std::max(max_F_s, r.F_s_N);
+      for (std::size_t k = 0; k < haptics::kFaultKinds; ++k)
+        if (r.fault & (1u << k)) ++fault_ticks[k];
+    }
+    out["contact_ticks"] = static_cast<unsigned long long>(contact_ticks);
+    out["contact_events"] = static_cast<unsigned long long>(contact_events);
+    out["first_contact_s"] = std::isnan(first_contact) ? json::Value(nullptr) : json::Value(first_contact);
+    out["max_abs_F_m_N"] = max_F_m;
+    out["min_F_s_N"] = min_F_s;
+    out["max_F_s_N"] = max_F_s;
+    json::Value faults;
+    for (std::size_t k = 0; k < haptics::kFaultKinds; ++k) faults[haptics::fault_name(k)] = fault_ticks[k];
+    out["fault_ticks"] = faults;
+  }
+  std::map<std::string, unsigned long long> kinds;
+  for (const auto& e : rec.events)
+    if (const json::Value* k = e.data.find("kind"); k && k->is_string()) ++kinds[k->as_string()];
+  json::Value event_kinds = json::Object{};
+  for (const auto& [k, n] : kinds) event_kinds[k] = n;
+  out["event_kinds"] = event_kinds;
+  return out;
+}
+
+}  // namespace
+
+int cmd_replay(const Argv& argv) {
+  Args args("telenano replay", "FILE [-o OUT.csv] [--events OUT.jsonl]",
+            "Replay a session recording of the app (telenano gui: Record) headless. Prints a JSON summary\n"
+            "(samples, events, duration, contact events, faults, whether the file ends cleanly) and with -o\n"
+            "writes every recorded loop tick as CSV, the exact recorded values, columns:\n"
+            "t_s,x_m_m,F_m_N,x_s_m,F_s_N,alpha_p_x_m_m,alpha_f_F_s_N,tau_m_N,fault,x_mr_m,gap_m,deflection_V,\n"
+            "surface_height_m,tip_x_m,tip_y_m,stage_z_m,compute_s,contact. A recording cut short (the app was\n"
+            "killed) replays up to its last complete record; \"tail\" says what was left out.");
+  args.positional("FILE", "recording (.tnrec) written by the app")
+      .option("--output", "OUT.csv", "write the loop signals as CSV")
+      .alias("-o", "--output")
+      .option("--events", "OUT.jsonl", "write the UI events, one JSON object a line (with t_s)");
+  if (!args.parse(argv)) return 0;
+  const std::string path = args.positional_at(0);
+  const haptics::Recording rec = haptics::read_recording(path);
+  json::Value out = summary(path, rec);
+  if (auto csv = args.opt_str("--output")) {
+    write_samples_csv(*csv, rec);
+    out["output"] = *csv;
+  }
+  if (auto events = args.opt_str("--events")) {
+    write_events_jsonl(*events, rec);
+    out["events_output"] = *events;
+  }
+  if (!rec.tail.empty()) std::cerr << "telenano replay: " << path << ": " << rec.tail << " (left out)\n";
+  std::cout << out.dump() << "\n";
+  return 0;
+}
+
+}  // namespace telenano::app

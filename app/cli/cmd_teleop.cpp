@@ -1,0 +1,190 @@
+// `telenano teleop`: the thesis' teleoperation experiments headless
+// (haptics/session/scenarios.hpp): a log CSV, a JSON summary, optionally a plot.
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/cli_args.hpp"
+#include "app/cli/commands.hpp"
+#include "app/edge/assets.hpp"
+#include "app/edge/line_plot.hpp"
+#include "haptics/session/scenarios.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/json.hpp"
+
+namespace telenano::app {
+
+namespace {
+
+using haptics::TeleopRecord;
+
+// The operator: "builtin:NAME[,key=value...]" (the scenario's own shape and
+// force level fill in what is not given) or a CSV file of t_s,F_N.
+std::unique_ptr<haptics::ScriptedOperator> make_operator(const std::string& spec, const std::string& scenario_default) {
+  const std::string prefix = "builtin:";
+  const haptics::BuiltinProfile defaults =
+      haptics::parse_builtin_profile(scenario_default.substr(prefix.size()), haptics::BuiltinProfile{});
+  if (spec.rfind(prefix, 0) == 0) {
+    std::string rest = spec.substr(prefix.size());
+    // A different shape starts from the scenario's force level and start time only.
+    haptics::BuiltinProfile base = defaults;
+    const std::string name = rest.substr(0, rest.find(','));
+    if (name != haptics::shape_name(defaults.shape)) {
+      base = haptics::BuiltinProfile{};
+      base.peak_N = defaults.peak_N;
+      base.start_s = defaults.start_s;
+    }
+    return std::make_unique<haptics::ScriptedOperator>(haptics::parse_builtin_profile(rest, base));
+  }
+  return std::make_unique<haptics::ScriptedOperator>(haptics::read_operator_csv(spec));
+}
+
+void write_log_csv(const std::string& path, const std::vector<TeleopRecord>& rows) {
+  std::ofstream out(path);
+  if (!out) throw FileError(path, "cannot open the log for writing");
+  out << "t_s,x_m_m,F_m_N,x_s_m,F_s_N,alpha_p_x_m_m,alpha_f_F_s_N,tau_m,fault\n";
+  for (const TeleopRecord& r : rows)
+    out << json::format_number(r.t_s) << ',' << json::format_number(r.x_m_m) << ',' << json::format_number(r.F_m_N) << ','
+        << json::format_number(r.x_s_m) << ',' << json::format_number(r.F_s_N) << ','
+        << json::format_number(r.alpha_p_x_m_m) << ',' << json::format_number(r.alpha_f_F_s_N) << ','
+        << json::format_number(r.tau_m_N) << ',' << r.fault << '\n';
+  if (!out) throw FileError(path, "write failed");
+}
+
+// The figures of Figs. 6.17-6.19, from the log.
+void write_plot(const std::string& path, const haptics::ScenarioSetup& setup, haptics::ControllerKind controller,
+                const std::vector<TeleopRecord>& rows) {
+  auto column = [&](auto get) {
+    std::vector<double> v;
+    v.reserve(rows.size());
+    for (const auto& r : rows) v.push_back(get(r));
+    return v;
+  };
+  const auto t = column([](const TeleopRecord& r) { return r.t_s; });
+  const unsigned master = 0xd62728, slave = 0x1f77b4, extra = 0x2ca02c;
+  edge::PlotPanel forces{"forces: operator F_m (dashed) and scaled slave alpha_f F_s (solid)", "t [s]", "[N]",
+                   {{t, column([](const TeleopRecord& r) { return r.F_m_N; }), "F_m", master, true},
+                    {t, column([](const TeleopRecord& r) { return r.alpha_f_F_s_N; }), "alpha_f F_s", slave}}};
+  const double pos_scale = setup.tactile || setup.name == "touch-mica" ? 1e9 : 1e6;
+  const char* pos_unit = pos_scale == 1e9 ? "[nm]" : "[um]";
+  edge::PlotPanel positions{"positions: scaled master alpha_p x_m (dashed) and slave x_s (solid)", "t [s]", pos_unit,
+                      {{t, column([&](const TeleopRecord& r) { return r.alpha_p_x_m_m * pos_scale; }), "alpha_p x_m",
+                        master, true},
+                       {t, column([&](const TeleopRecord& r) { return r.x_s_m * pos_scale; }), "x_s", slave}}};
+  std::vector<edge::PlotPanel> panels;
+  if (setup.tactile) {
+    edge::PlotSeries surface{column([](const TeleopRecord& r) { return r.tip_x_m * 1e6; }),
+                       column([](const TeleopRecord& r) { return r.surface_height_m * 1e9; }), "sample height", extra};
+    edge::PlotSeries felt{surface.x, column([](const TeleopRecord& r) { return r.alpha_f_F_s_N; }), "alpha_f F_s [N]", slave};
+    edge::PlotSeries xm{surface.x, column([](const TeleopRecord& r) { return r.alpha_p_x_m_m * 1e9; }), "alpha_p x_m", master,
+                  true};
+    edge::PlotSeries xs{surface.x, column([](const TeleopRecord& r) { return r.stage_z_m * 1e9; }), "stage z", slave};
+    panels.push_back({"along the scan: heights", "tip x [um]", "[nm]",
+                      {surface, xm, xs}});
+    panels.push_back({"along the scan: force felt", "tip x [um]", "[N]", {felt}});
+    panels.push_back(forces);
+  } else {
+    if (controller == haptics::ControllerKind::VirtualImpedance) {
+      panels.push_back(forces);
+      panels.push_back({"master: VI reference x_mr (dashed) and arm position x_m (solid)", "t [s]", "[mm]",
+                        {{t, column([](const TeleopRecord& r) { return r.x_mr_m * 1e3; }), "x_mr", master, true},
+                         {t, column([](const TeleopRecord& r) { return r.x_m_m * 1e3; }), "x_m", slave}}});
+    } else {
+      panels.push_back(positions);
+      panels.push_back(forces);
+    }
+    const double gap_max = setup.curve_gap_max_m;
+    edge::PlotSeries curve{column([&](const TeleopRecord& r) { return r.gap_m <= gap_max ? r.gap_m * 1e9 : NAN; }),
+                     column([](const TeleopRecord& r) { return r.F_s_N * 1e9; }), "F_s(h)", slave};
+    curve.points = true;
+    panels.push_back({"slave force against the tip-sample gap h", "h [nm]", "F_s [nN]", {curve}});
+  }
+  edge::write_plot_png(path, panels);
+}
+
+json::Value number_or_null(double x) { return std::isfinite(x) ? json::Value(x) : json::Value(nullptr); }
+
+}  // namespace
+
+int cmd_teleop(const Argv& argv) {
+  Args args("telenano teleop",
+            "--scenario touch-si|touch-mica|tactile-grating|tactile-qdots --controller vi|frs "
+            "[--operator builtin:NAME|FILE.csv] [--duration-s T] [--rate-hz R] [--realtime] -o log.csv",
+            "Scaled bilateral teleoperation of the Nano Simulator with the virtual linear-motor master and a\n"
+            "scripted operator (thesis Sec. 6.7). Writes the log (t_s,x_m_m,F_m_N,x_s_m,F_s_N,alpha_p_x_m_m,\n"
+            "alpha_f_F_s_N,tau_m,fault; one row per tick) and prints a JSON summary: contact time, rms errors\n"
+            "between master and scaled slave after contact, steady-state ratios F_m/(alpha_f F_s) and\n"
+            "x_s/(alpha_p x_m) (1 is the ideal response, Eq. 5.11), faults and loop timing.\n"
+            "Built-in operators: press-hold-release, ramp, sine, with key=value overrides of peak_N, start_s,\n"
+            "rise_s, hold_s, fall_s, period_s, offset_N (e.g. builtin:sine,peak_N=1).");
+  args.option("--scenario", "NAME", "touch-si | touch-mica | tactile-grating | tactile-qdots")
+      .option("--controller", "vi|frs", "teleoperation controller (default: the scenario's, FRS or VI as in the thesis)")
+      .option("--operator", "SPEC", "builtin:NAME[,key=value...] or a CSV file with columns t_s,F_N (default: the scenario's)")
+      .option("--duration-s", "T", "simulated time [s] (default: the scenario's)")
+      .option("--rate-hz", "R", "loop rate, 100 to 10000 Hz (default 1000)")
+      .flag("--realtime", "run the loop thread on the wall clock (else a simulated clock, as fast as possible)")
+      .option("--output", "FILE", "log CSV to write")
+      .option("--plot", "FILE.png", "also draw the logged curves to a PNG")
+      .option("--set", "KEY=VALUE[,...]", "override parameters of the scenario's preset (after its own overrides)")
+      .option("--master-resolution-m", "M", "position sensor step of the virtual master (default 40e-6, Sec. 5.1.1; 0: exact)");
+  args.alias("-o", "--output");
+  if (!args.parse(argv)) return 0;
+  if (!args.has("--scenario")) args.fail("--scenario is required");
+  haptics::ScenarioSetup setup = haptics::scenario_setup(args.str("--scenario"));
+  setup.master.position_resolution_m = args.number("--master-resolution-m", setup.master.position_resolution_m, 0, 1e-3);
+  haptics::ScenarioRunOptions options;
+  const std::string controller = args.choice("--controller", haptics::controller_name(setup.controller), {"vi", "frs"});
+  options.controller =
+      controller == "vi" ? haptics::ControllerKind::VirtualImpedance : haptics::ControllerKind::ForceReflectingServo;
+  options.duration_s = args.number("--duration-s", setup.duration_s, 1e-3, 600);
+  options.rate_hz = args.number("--rate-hz", 1000, 100, 10000);
+  options.realtime = args.has("--realtime");
+  auto hand = make_operator(args.str("--operator", setup.default_operator), setup.default_operator);
+  options.hand = hand.get();
+
+  physics::ParamOverrides overrides;
+  if (!setup.preset_overrides.empty()) overrides = physics::parse_overrides(setup.preset_overrides, "scenario " + setup.name);
+  if (auto set = args.opt_str("--set")) {
+    const physics::ParamOverrides more = physics::parse_overrides(*set);
+    overrides.insert(overrides.end(), more.begin(), more.end());
+  }
+  const physics::Params params = physics::load_params(edge::preset_path(setup.preset), overrides);
+
+  const haptics::ScenarioRun run = haptics::run_scenario(setup, params, options);
+  if (auto path = args.opt_str("--output")) write_log_csv(*path, run.records);
+  if (auto path = args.opt_str("--plot")) write_plot(*path, setup, options.controller, run.records);
+
+  const haptics::ScenarioSummary& s = run.summary;
+  json::Value out;
+  out["scenario"] = setup.name;
+  out["controller"] = controller;
+  out["contact_time_s"] = number_or_null(s.contact_time_s);
+  out["rms_position_error_m"] = s.rms_position_error_m;
+  out["rms_force_error_N"] = s.rms_force_error_N;
+  out["steady_force_ratio"] = number_or_null(s.steady_force_ratio);
+  out["steady_position_ratio"] = number_or_null(s.steady_position_ratio);
+  out["max_F_m_N"] = s.max_F_m_N;
+  json::Value faults;
+  for (std::size_t k = 0; k < haptics::kFaultKinds; ++k) faults[haptics::fault_name(k)] = s.fault_ticks[k];
+  out["faults"] = faults;
+  json::Value loop;
+  loop["rate_hz"] = s.rate_hz;
+  loop["deadline_misses"] = s.deadline_misses;
+  loop["p99_period_error_s"] = s.p99_period_error_s;
+  loop["median_compute_s"] = s.median_compute_s;
+  loop["scheduling"] = run.scheduling;
+  loop["ticks"] = run.stats.ticks;
+  out["loop"] = loop;
+  json::Value steady;
+  steady["start_s"] = number_or_null(s.steady_window_start_s);
+  steady["end_s"] = number_or_null(s.steady_window_end_s);
+  out["steady_window"] = steady;
+  json::Array warnings;
+  for (const auto& w : run.warnings) warnings.emplace_back(w);
+  out["notes"] = json::Value(warnings);
+  std::cout << out.dump_pretty() << "\n";
+  return 0;
+}
+
+}  // namespace telenano::app

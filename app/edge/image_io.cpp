@@ -1,0 +1,227 @@
+#include "app/edge/image_io.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/core/utils/logger.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "physics/core/error.hpp"
+#include "physics/core/height_map_ops.hpp"
+#include "physics/io/file_bytes.hpp"
+
+namespace telenano::edge {
+
+namespace {
+
+// OpenCV reports decoder trouble on stderr; we report it ourselves, once.
+void silence_opencv() {
+  static const bool done = [] {
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    return true;
+  }();
+  (void)done;
+}
+
+// libpng prints its errors straight to stderr before OpenCV sees them; the
+// CLI promises one line per failure, so stderr is parked on /dev/null while
+// a decoder runs (and restored even when it throws).
+class QuietStderr {
+ public:
+  QuietStderr() {
+    std::fflush(stderr);
+    saved_ = dup(STDERR_FILENO);
+    const int null_fd = open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null_fd >= 0) dup2(null_fd, STDERR_FILENO);
+    if (null_fd >= 0) close(null_fd);
+  }
+  ~QuietStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      dup2(saved_, STDERR_FILENO);
+      close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+struct Sidecar {
+  std::optional<double> xreal_m, yreal_m, xoff_m, yoff_m, z_min, z_max, xres, yres;
+  std::optional<std::string> title, xy_unit, z_unit;
+};
+
+Sidecar read_sidecar(const std::string& path) {
+  Sidecar s;
+  if (!std::filesystem::exists(path)) return s;
+  json::Value doc;
+  try {
+    doc = json::parse_file(path);
+  } catch (const InputError& e) {
+    throw FileError(path, e.what());
+  }
+  if (!doc.is_object()) throw FileError(path, "the sidecar is not a JSON object");
+  for (const auto& [key, value] : doc.as_object()) {
+    auto number = [&, &key = key, &value = value]() {
+      if (!value.is_number() || !std::isfinite(value.as_number()))
+        throw FileError(path, "sidecar key '" + key + "' must be a finite number");
+      return value.as_number();
+    };
+    auto text = [&, &key = key, &value = value]() {
+      if (!value.is_string()) throw FileError(path, "sidecar key '" + key + "' must be a string");
+      return value.as_string();
+    };
+    if (key == "telenano_image") {
+      if (number() != 1) throw FileError(path, "sidecar version " + json::format_number(number()) + " is not 1");
+    } else if (key == "xreal_m") s.xreal_m = number();
+    else if (key == "yreal_m") s.yreal_m = number();
+    else if (key == "xoff_m") s.xoff_m = number();
+    else if (key == "yoff_m") s.yoff_m = number();
+    else if (key == "z_min") s.z_min = number();
+    else if (key == "z_max") s.z_max = number();
+    else if (key == "xres") s.xres = number();
+    else if (key == "yres") s.yres = number();
+    else if (key == "title") s.title = text();
+    else if (key == "xy_unit") s.xy_unit = text();
+    else if (key == "z_unit") s.z_unit = text();
+    else
+      throw FileError(path, "unknown sidecar key '" + key +
+                                "' (known: telenano_image, title, xres, yres, xreal_m, yreal_m, xoff_m, yoff_m, "
+                                "xy_unit, z_unit, z_min, z_max)");
+  }
+  return s;
+}
+
+}  // namespace
+
+bool is_image_path(const std::string& path) {
+  const std::string ext = io::lower_extension(path);
+  return ext == ".png" || ext == ".tif" || ext == ".tiff";
+}
+
+std::string sidecar_path(const std::string& image_path) { return image_path + ".json"; }
+
+core::AfmFile read_image(const std::string& path, const ImageOptions& options) {
+  silence_opencv();
+  const std::vector<std::uint8_t> bytes = io::read_file_bytes(path, std::uint64_t(1) << 30);
+  if (bytes.empty()) throw FileError(path, 0, "empty file");
+  cv::Mat image;
+  try {
+    QuietStderr quiet;
+    image = cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8U, const_cast<std::uint8_t*>(bytes.data())),
+                         cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception& e) {
+    throw FileError(path, std::string("cannot decode the image: ") + e.what());
+  }
+  if (image.empty() || image.channels() != 1) throw FileError(path, "cannot decode it as a PNG or TIFF image");
+  double full_scale = 0;  // 0: the values are z themselves
+  if (image.depth() == CV_8U) full_scale = 255;
+  else if (image.depth() == CV_16U) full_scale = 65535;
+  else if (image.depth() != CV_32F)
+    throw FileError(path, "image depth is not 8-bit, 16-bit or 32-bit float grey");
+
+  const std::string side_path = sidecar_path(path);
+  const Sidecar side = read_sidecar(side_path);
+  core::HeightMap map;
+  map.xres = image.cols;
+  map.yres = image.rows;
+  if ((side.xres && *side.xres != map.xres) || (side.yres && *side.yres != map.yres))
+    throw FileError(side_path, "sidecar says " + json::format_number(side.xres.value_or(map.xres)) + "x" +
+                                   json::format_number(side.yres.value_or(map.yres)) + " pixels, the image has " +
+                                   std::to_string(map.xres) + "x" + std::to_string(map.yres));
+  const auto xreal = options.xreal_m ? options.xreal_m : side.xreal_m;
+  const auto yreal = options.yreal_m ? options.yreal_m : (options.xreal_m ? options.xreal_m : side.yreal_m);
+  if (!xreal || !yreal)
+    throw FileError(path, "the image does not say its physical size: give --size-m X[,Y] or a sidecar " + side_path);
+  map.xreal_m = *xreal;
+  map.yreal_m = *yreal;
+  map.xoff_m = side.xoff_m.value_or(0.0);
+  map.yoff_m = side.yoff_m.value_or(0.0);
+  map.xy_unit = side.xy_unit.value_or("m");
+  map.z_unit = options.z_unit ? *options.z_unit : side.z_unit.value_or("m");
+  map.title = side.title.value_or(std::filesystem::path(path).stem().string());
+  if (!(std::isfinite(map.xreal_m) && map.xreal_m > 0 && std::isfinite(map.yreal_m) && map.yreal_m > 0))
+    throw FileError(std::filesystem::exists(side_path) ? side_path : path, "physical size must be positive");
+
+  map.data.resize(std::size_t(map.xres) * std::size_t(map.yres));
+  if (full_scale > 0) {
+    const auto z_min = options.z_min ? options.z_min : side.z_min;
+    const auto z_max = options.z_max ? options.z_max : side.z_max;
+    if (!z_min || !z_max)
+      throw FileError(path, "the image does not say its z range: give --z-range MIN,MAX or a sidecar " + side_path);
+    const double step = (*z_max - *z_min) / full_scale;
+    for (int r = 0; r < map.yres; ++r)
+      for (int c = 0; c < map.xres; ++c) {
+        const double g = image.depth() == CV_8U ? image.at<std::uint8_t>(r, c) : image.at<std::uint16_t>(r, c);
+        map.at(c, r) = *z_min + g * step;
+      }
+  } else {
+    for (int r = 0; r < map.yres; ++r)
+      for (int c = 0; c < map.xres; ++c) map.at(c, r) = image.at<float>(r, c);
+  }
+  core::AfmFile file;
+  file.path = path;
+  file.format = io::lower_extension(path) == ".png" ? "png" : "tiff";
+  file.channels.push_back(std::move(map));
+  return file;
+}
+
+json::Value image_sidecar(const core::HeightMap& map, double z_min, double z_max) {
+  json::Value s;
+  s["telenano_image"] = 1;
+  s["title"] = map.title;
+  s["xres"] = map.xres;
+  s["yres"] = map.yres;
+  s["xreal_m"] = map.xreal_m;
+  s["yreal_m"] = map.yreal_m;
+  s["xoff_m"] = map.xoff_m;
+  s["yoff_m"] = map.yoff_m;
+  s["xy_unit"] = map.xy_unit;
+  s["z_unit"] = map.z_unit;
+  s["z_min"] = z_min;
+  s["z_max"] = z_max;
+  return s;
+}
+
+std::size_t write_image(const core::HeightMap& map, const std::string& path) {
+  silence_opencv();
+  map.validate();
+  if (!is_image_path(path)) throw InputError(path + ": not an image extension (.png, .tif, .tiff)");
+  const core::HeightStats st = core::stats(map);
+  const bool any_finite = st.non_finite < map.data.size();
+  const double z_min = any_finite ? st.min : 0.0;
+  const double z_max = any_finite ? st.max : 0.0;
+  const double span = z_max - z_min;
+  cv::Mat image(map.yres, map.xres, CV_16UC1);
+  for (int r = 0; r < map.yres; ++r)
+    for (int c = 0; c < map.xres; ++c) {
+      const double z = map.at(c, r);
+      double g = 0;
+      if (std::isfinite(z) && span > 0) g = std::round((z - z_min) / span * 65535.0);
+      image.at<std::uint16_t>(r, c) = std::uint16_t(std::clamp(g, 0.0, 65535.0));
+    }
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path, image);
+  } catch (const cv::Exception& e) {
+    throw FileError(path, std::string("cannot write the image: ") + e.what());
+  }
+  if (!ok) throw FileError(path, "cannot write the image");
+  const std::string side = image_sidecar(map, z_min, z_max).dump_pretty() + "\n";
+  std::ofstream out(sidecar_path(path), std::ios::binary | std::ios::trunc);
+  out << side;
+  if (!out) throw FileError(sidecar_path(path), "cannot write the sidecar");
+  return st.non_finite;
+}
+
+}  // namespace telenano::edge

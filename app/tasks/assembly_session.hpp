@@ -1,0 +1,174 @@
+// The task-based pushing pipeline of thesis Sec. 7.5.2 on the virtual rig,
+// from the optical microscope's view to the assembled pattern (Fig. 7.24):
+//
+//   1. coordinate frame (Eq. 7.14): a particle tracked through a 5 x 5 scan
+//      of the stage in 1 um steps (Fig. 7.7), fitted by least squares;
+//   2. surface tilt: two contact-mode lines, along x and y, in a particle-
+//      free margin (Figs. 7.9-7.10);
+//   3. tip position (Eq. 7.15): a particle brought near the cantilever's end
+//      (T2), located in the OM image and in a tapping-mode AFM image;
+//   4. T1: park the tip R_a above the substrate;
+//   5. the operator's clicks on the frozen image: each particle (detected
+//      by the chosen method) and each target; the planner
+//      (app/tasks/assembly_planner.hpp) orders the pushes;
+//   6. T3 for every leg, with the predictive display (physics/pushing/push_predictor.hpp)
+//      animated live and compared afterwards with the post-push image.
+//
+// The simulated operator clicks on each particle at a random point within
+// `click_spread` radii of its centre. All randomness is seeded.
+// Positions the tasks use are world positions at the frozen frame: the
+// calibrated frame's linear part applied to (pixel - tip pixel), i.e. the
+// lab position relative to the tip (app/vision/om_frame.hpp).
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/tasks/assembly_planner.hpp"
+#include "app/tasks/push_tasks.hpp"
+#include "app/tasks/surface_tilt.hpp"
+#include "app/tasks/task_rig.hpp"
+#include "app/vision/detect.hpp"
+#include "app/vision/om_camera.hpp"
+#include "app/vision/om_frame.hpp"
+#include "physics/core/json.hpp"
+#include "physics/imaging/virtual_sample.hpp"
+#include "physics/params/params.hpp"
+
+namespace telenano::tasks {
+
+struct AssemblySetup {
+  physics::Params params;            // the nominal set: the tasks' and the predictive display's
+  std::optional<physics::Params> rig_params;  // the rig's true set, when it differs from the nominal one
+  physics::VirtualSample sample;     // particles and substrate (its surface map is not used)
+  std::vector<Eigen::Vector2d> targets_m;  // sample frame
+  vision::OmCamera camera = vision::thesis_camera(); // the true camera
+  // Sample point under the tip at the start (stage at its centre); default:
+  // 3 um above the middle of the sample's top edge, a particle-free margin.
+  std::optional<Eigen::Vector2d> tip_over_sample_m;
+  vision::DetectMethod method = vision::DetectMethod::components;
+  tasks::PushControl control = tasks::PushControl::hxy;
+  double click_spread = 0.5;         // simulated clicks within this many radii of the centre
+  bool calibrate = true;             // false: the true frame, tilt and tip (isolates the push errors)
+  // The operator's first guess of the tip pixel (from the cantilever's
+  // outline) before the tip calibration: the true one plus this offset.
+  Eigen::Vector2d tip_guess_offset_px{12, -8};
+  std::uint64_t seed = 1;
+  std::string images_dir;            // "" no pictures
+  int predictive_frames = 3;         // pictures of the predictive display per push (images_dir)
+};
+
+// What the views draw while the pipeline runs (copied out to a UI thread).
+struct SessionSnapshot {
+  double time_s = 0;
+  std::string activity;                        // e.g. "T3 particle 2: step 8, find contact"
+  Eigen::Vector2d tip_over_sample_m{0, 0};
+  double tip_height_m = 0;
+  double deflection_V = 0;
+  std::vector<tasks::RigParticle> particles; // true (sample frame)
+  int pushing = -1;                            // particle being pushed
+  bool predicted = false;
+  Eigen::Vector2d predicted_model_m{0, 0}, predicted_hxy_m{0, 0};  // sample frame
+  std::vector<Eigen::Vector2d> targets_m;
+};
+// Called every `snapshot_interval_s` of simulated time; return false to abort.
+using SnapshotCallback = std::function<bool(const SessionSnapshot&)>;
+
+struct LegResult {
+  int particle = -1, target = -1, leg = 0;
+  Eigen::Vector2d from_world_m{0, 0}, to_world_m{0, 0};
+  tasks::PushTaskResult task;
+  bool failed = false;
+  Eigen::Vector2d predicted_model_m{0, 0}, predicted_hxy_m{0, 0};  // sample frame, at the end
+  Eigen::Vector2d detected_m{0, 0};   // post-push image, mapped to the sample frame
+  bool detected = false;
+  Eigen::Vector2d true_m{0, 0};
+  double simulated_s = 0;
+};
+
+struct AssemblyResult {
+  json::Value report;          // everything below, as JSON (the CLI's result.json)
+  bool feasible = false;
+  std::vector<LegResult> legs;
+  std::vector<double> final_error_m;  // per target
+  double max_error_m = 0, rms_error_m = 0;
+};
+
+class AssemblySession {
+ public:
+  explicit AssemblySession(const AssemblySetup& setup);
+  ~AssemblySession();
+
+  // The whole pipeline (1.-6.). Throws InputError for a setup it cannot run.
+  AssemblyResult run(const SnapshotCallback& on_snapshot = nullptr, double snapshot_interval_s = 0.05);
+
+  // Pieces, for the desktop app and the tests.
+  core::Image frame(const std::optional<vision::Roi>& roi = std::nullopt);  // what the camera sees now
+  const tasks::VirtualTaskRig& rig() const { return *rig_; }
+  const AssemblySetup& setup() const { return setup_; }
+  const vision::OmFrame& frame_calibration() const { return frame_; }
+  Eigen::Vector2d tip_pixel() const { return tip_px_; }
+  // World position (frozen frame) of a pixel, and back.
+  Eigen::Vector2d world_of_pixel(const Eigen::Vector2d& px) const;
+  Eigen::Vector2d pixel_of_world(const Eigen::Vector2d& w) const;
+  // Sample frame of a world position at the frozen frame (simulation only).
+  Eigen::Vector2d sample_of_world(const Eigen::Vector2d& w) const;
+
+  json::Value calibrate_frame();
+  json::Value calibrate_tilt();
+  json::Value calibrate_tip();
+  json::Value park();
+
+  // For a caller that runs its own T3 legs stepwise (the desktop app's
+  // pushing mode, app/tasks/push_workbench.hpp): the rig, the stage reference it
+  // holds, the task settings (with the calibrated tilt) and T1's result.
+  tasks::VirtualTaskRig& rig_mutable() { return *rig_; }
+  Eigen::Vector3d& reference() { return ref_; }
+  const tasks::TaskSettings& task_settings() const { return settings_; }
+  Eigen::Vector2d frozen_stage_m() const { return frozen_stage_; }
+  bool parked() const { return parked_; }
+  double parked_z_m() const { return parked_z_; }
+  Eigen::Vector2d parked_at_m() const { return parked_at_; }
+  // Snapshots during the calibrations and T1 (run() sets its own).
+  void set_snapshot_callback(SnapshotCallback cb, double interval_s = 0.05) {
+    on_snapshot_ = std::move(cb);
+    snapshot_interval_s_ = interval_s;
+  }
+
+ private:
+  struct Impl;
+  template <class Task>
+  void run_task(Task& task, const char* activity, int pushing = -1, physics::PushPredictor* predictor = nullptr);
+  void move_stage_to(const Eigen::Vector2d& xy, const char* activity);
+  void publish(const char* activity, int pushing, const physics::PushPredictor* predictor, bool force = false);
+  Eigen::Vector2d simulated_click(const Eigen::Vector2d& sample_m, double radius_m);
+
+  AssemblySetup setup_;
+  std::unique_ptr<tasks::VirtualTaskRig> rig_;
+  tasks::TaskSettings settings_;
+  Eigen::Vector3d ref_ = Eigen::Vector3d::Zero();
+  Eigen::Vector2d frozen_stage_{0, 0};
+  vision::OmFrame frame_;       // calibrated (or true)
+  Eigen::Vector2d tip_px_{0, 0}; // calibrated (or true)
+  double parked_z_ = 0;
+  Eigen::Vector2d parked_at_{0, 0};
+  bool parked_ = false;
+  std::unique_ptr<Impl> impl_;
+  SnapshotCallback on_snapshot_;
+  double snapshot_interval_s_ = 0.05, last_snapshot_s_ = -1;
+  bool aborted_ = false;
+};
+
+// Targets from a JSON file (sample frame, metres):
+//   {"targets_m": [[x, y], ...]}                           explicit points
+//   {"line_m": [[x0, y0], [x1, y1]], "count": N}           N points on a line (Fig. 7.24)
+//   {"polyline_m": [[x, y], ...], "count": N}              N points along a drawn pattern
+// FileError / InputError naming the key when malformed.
+std::vector<Eigen::Vector2d> read_targets(const std::string& path);
+std::vector<Eigen::Vector2d> targets_from_json(const json::Value& doc, const std::string& origin);
+
+}  // namespace telenano::tasks

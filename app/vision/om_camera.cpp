@@ -1,0 +1,192 @@
+#include "app/vision/om_camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <random>
+
+#include "app/vision/om_synthetic.hpp"
+#include "physics/core/error.hpp"
+
+namespace telenano::vision {
+
+using Eigen::Vector2d;
+
+Vector2d OmCamera::pixel_of(const Vector2d& q, const Vector2d& tip) const { return frame.to_pixel(q - tip); }
+Vector2d OmCamera::sample_of(const Vector2d& p, const Vector2d& tip) const { return frame.to_world(p) + tip; }
+
+OmCamera thesis_camera(double phi_deg, double gamma_deg, const Vector2d& tip_px) {
+  OmCamera c;
+  c.frame.scale_m_per_px = 95e-9;
+  c.frame.phi_rad = phi_deg * 3.14159265358979323846 / 180;
+  c.frame.gamma_rad = gamma_deg * 3.14159265358979323846 / 180;
+  c.frame.mirrored = true;
+  c.frame.offset_m = Vector2d::Zero();
+  c.frame.offset_m = -c.frame.to_world(tip_px);  // the tip (lab origin) at tip_px
+  return c;
+}
+
+core::Image render_om_frame(const OmCamera& cam, const Vector2d& tip, const std::vector<core::ParticleState>& particles,
+                              const std::optional<Roi>& roi_in, std::uint64_t seed) {
+  const Roi roi = roi_in.value_or(Roi{0, 0, cam.width, cam.height});
+  if (roi.width < 1 || roi.height < 1 || roi.width > 8192 || roi.height > 8192)
+    throw InputError("OM camera: region out of range");
+  const double s = cam.frame.scale_m_per_px;
+  // The region's footprint on the sample, and an axis-aligned render of it.
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (double cx : {double(roi.x0), double(roi.x0 + roi.width)})
+    for (double cy : {double(roi.y0), double(roi.y0 + roi.height)}) {
+      const Vector2d q = cam.sample_of(Vector2d(cx, cy), tip);
+      lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    }
+  OmOptions o;
+  o.m_per_px = s;
+  o.resolution_m = cam.resolution_m;
+  o.noise = 0;  // added after the warp
+  o.supersampling = cam.supersampling;
+  o.width = int(std::ceil((hi.x() - lo.x()) / s)) + 8;
+  o.height = int(std::ceil((hi.y() - lo.y()) / s)) + 8;
+  o.center_m = 0.5 * (lo + hi);
+  o.tip_m = tip;
+  o.cantilever = cam.cantilever;
+  o.cantilever_angle_deg = cam.cantilever_angle_deg;
+  const core::Image big = synthesize_om_image(core::HeightMap{}, particles, o);
+  const Vector2d big0 = *o.center_m - 0.5 * s * Vector2d(o.width, o.height);  // sample point of its corner
+
+  // Camera index (i, j) -> continuous camera pixel p = roi0 + (i, j) + 0.5
+  // -> sample q = L p + offset + tip -> source index (q - big0)/s - 0.5.
+  const Eigen::Matrix2d a = cam.frame.linear() / s;
+  const Vector2d b = a * Vector2d(roi.x0 + 0.5, roi.y0 + 0.5) + (cam.frame.offset_m + tip - big0) / s -
+                     Vector2d(0.5, 0.5);
+  const cv::Mat m = (cv::Mat_<double>(2, 3) << a(0, 0), a(0, 1), b.x(), a(1, 0), a(1, 1), b.y());
+  cv::Mat src(big.height, big.width, CV_8UC3, const_cast<std::uint8_t*>(big.pixels.data()));
+  cv::Mat dst;
+  cv::warpAffine(src, dst, m, cv::Size(roi.width, roi.height), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_REPLICATE);
+  core::Image out(roi.width, roi.height, 3);
+  std::mt19937_64 rng(seed ^ cam.seed);
+  std::normal_distribution<double> noise(0.0, cam.noise * 255.0);
+  for (int r = 0; r < roi.height; ++r)
+    for (int c = 0; c < roi.width; ++c) {
+      const cv::Vec3b v = dst.at<cv::Vec3b>(r, c);
+      for (int k = 0; k < 3; ++k) {
+        const double g = double(v[k]) + (cam.noise > 0 ? noise(rng) : 0.0);
+        out.at(c, r)[k] = std::uint8_t(std::clamp(std::lround(g), 0L, 255L));
+      }
+    }
+  return out;
+}
+
+// ---------------------------------------------------------------- sources
+namespace {
+
+core::Image from_bgr(const cv::Mat& bgr) {
+  cv::Mat rgb;
+  if (bgr.channels() == 1) {
+    cv::cvtColor(bgr, rgb, cv::COLOR_GRAY2RGB);
+  } else if (bgr.channels() == 4) {
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGRA2RGB);
+  } else {
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  }
+  core::Image out(rgb.cols, rgb.rows, 3);
+  for (int r = 0; r < rgb.rows; ++r) std::copy_n(rgb.ptr<std::uint8_t>(r), rgb.cols * 3, out.at(0, r));
+  return out;
+}
+
+class CaptureSource final : public FrameSource {
+ public:
+  CaptureSource(std::unique_ptr<cv::VideoCapture> cap, std::string what, bool loop)
+      : cap_(std::move(cap)), what_(std::move(what)), loop_(loop) {}
+  bool read(core::Image& frame) override {
+    cv::Mat m;
+    if (!cap_->read(m) || m.empty()) {
+      if (!loop_) return false;
+      cap_->set(cv::CAP_PROP_POS_FRAMES, 0);  // back to the start of the file
+      if (!cap_->read(m) || m.empty()) return false;
+    }
+    frame = from_bgr(m);
+    return true;
+  }
+  std::string describe() const override { return what_; }
+
+ private:
+  std::unique_ptr<cv::VideoCapture> cap_;
+  std::string what_;
+  bool loop_;
+};
+
+class FunctionSource final : public FrameSource {
+ public:
+  FunctionSource(std::string what, std::function<core::Image()> f) : what_(std::move(what)), f_(std::move(f)) {}
+  bool read(core::Image& frame) override {
+    frame = f_();
+    return !frame.empty();
+  }
+  std::string describe() const override { return what_; }
+
+ private:
+  std::string what_;
+  std::function<core::Image()> f_;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> open_camera_source(int index) {
+  auto cap = std::make_unique<cv::VideoCapture>(index);
+  if (!cap->isOpened()) throw InputError("camera " + std::to_string(index) + ": cannot open the device");
+  return std::make_unique<CaptureSource>(std::move(cap), "camera " + std::to_string(index), false);
+}
+
+std::unique_ptr<FrameSource> open_video_source(const std::string& path, bool loop) {
+  auto cap = std::make_unique<cv::VideoCapture>(path);
+  if (!cap->isOpened()) throw FileError(path, "cannot open as a video");
+  auto src = std::make_unique<CaptureSource>(std::move(cap), "video " + path, loop);
+  core::Image probe;
+  if (!src->read(probe)) throw FileError(path, "the video has no frame");
+  // Rewind so the first read() gives the first frame again.
+  auto again = std::make_unique<cv::VideoCapture>(path);
+  return std::make_unique<CaptureSource>(std::move(again), "video " + path, loop);
+}
+
+std::unique_ptr<FrameSource> synthetic_source(std::string description, std::function<core::Image()> f) {
+  if (!f) throw InputError("synthetic frame source: no renderer");
+  return std::make_unique<FunctionSource>(std::move(description), std::move(f));
+}
+
+void write_video(const std::string& path, const std::vector<core::Image>& frames, double fps) {
+  if (frames.empty()) throw InputError("video " + path + ": no frames");
+  const int w = frames[0].width, h = frames[0].height;
+  cv::VideoWriter out(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, cv::Size(w, h), true);
+  if (!out.isOpened()) throw FileError(path, "cannot open for writing as an MJPG video");
+  for (const core::Image& f : frames) {
+    if (f.width != w || f.height != h || f.channels < 3) throw InputError("video " + path + ": frames differ in size");
+    cv::Mat rgb(h, w, f.channels == 4 ? CV_8UC4 : CV_8UC3, const_cast<std::uint8_t*>(f.pixels.data()));
+    cv::Mat bgr;
+    cv::cvtColor(rgb, bgr, f.channels == 4 ? cv::COLOR_RGBA2BGR : cv::COLOR_RGB2BGR);
+    out.write(bgr);
+  }
+}
+
+std::unique_ptr<FrameSource> open_frame_source(const std::string& spec, std::function<core::Image()> synthetic) {
+  if (spec.rfind("camera:", 0) == 0) {
+    const std::string n = spec.substr(7);
+    if (n.empty() || n.size() > 3 || !std::all_of(n.begin(), n.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      throw InputError("frame source '" + spec + "': camera:N needs a device index N (0-999)");
+    return open_camera_source(std::stoi(n));
+  }
+  if (spec.rfind("file:", 0) == 0) {
+    if (spec.size() == 5) throw InputError("frame source 'file:': no path");
+    return open_video_source(spec.substr(5));
+  }
+  if (spec == "synthetic") {
+    if (!synthetic) throw InputError("frame source 'synthetic': no virtual sample to show");
+    return synthetic_source("synthetic OM view", std::move(synthetic));
+  }
+  throw InputError("frame source '" + spec + "': expected camera:N, file:PATH or synthetic");
+}
+
+}  // namespace telenano::vision

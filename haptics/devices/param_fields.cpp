@@ -1,0 +1,73 @@
+#include "haptics/devices/param_fields.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "physics/core/error.hpp"
+
+namespace telenano::haptics {
+
+FieldReader::FieldReader(const json::Value& object, std::string source) : object_(object), source_(std::move(source)) {
+  if (!object_.is_object()) throw InputError(source_ + ": expected a JSON object");
+}
+
+const json::Value* FieldReader::take(const char* key) {
+  known_.emplace_back(key);
+  return object_.find(key);
+}
+
+FieldReader& FieldReader::number(const char* key, double& value, double min, double max) {
+  const json::Value* v = take(key);
+  if (!v) return *this;
+  if (!v->is_number()) throw InputError(source_ + ": '" + key + "' must be a number");
+  const double x = v->as_number();
+  if (!std::isfinite(x) || x < min || x > max)
+    throw InputError(source_ + ": '" + key + "' = " + json::format_number(x) + " is outside [" +
+                     json::format_number(min) + ", " + json::format_number(max) + "]");
+  value = x;
+  return *this;
+}
+
+FieldReader& FieldReader::integer(const char* key, int& value, int min, int max) {
+  double x = value;
+  number(key, x, min, max);
+  if (x != std::floor(x)) throw InputError(source_ + ": '" + key + "' must be an integer");
+  value = static_cast<int>(x);
+  return *this;
+}
+
+FieldReader& FieldReader::boolean(const char* key, bool& value) {
+  const json::Value* v = take(key);
+  if (!v) return *this;
+  if (!v->is_bool()) throw InputError(source_ + ": '" + key + "' must be true or false");
+  value = v->as_bool();
+  return *this;
+}
+
+FieldReader& FieldReader::text(const char* key, std::string& value) {
+  const json::Value* v = take(key);
+  if (!v) return *this;
+  if (!v->is_string()) throw InputError(source_ + ": '" + key + "' must be a string");
+  value = v->as_string();
+  return *this;
+}
+
+const json::Value* FieldReader::object(const char* key) {
+  const json::Value* v = take(key);
+  if (v && !v->is_object()) throw InputError(source_ + ": '" + key + "' must be an object");
+  return v;
+}
+
+void FieldReader::finish() const {
+  for (const auto& [key, value] : object_.as_object()) {
+    (void)value;
+    if (key.rfind("_", 0) == 0 || key == "doc") continue;  // comments: "_note", "doc"
+    if (std::find(known_.begin(), known_.end(), key) == known_.end()) {
+      std::string list;
+      for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;
+      throw InputError(source_ + ": unknown key '" + key + "' (known: " + list + ")");
+    }
+  }
+}
+
+}  // namespace telenano::haptics

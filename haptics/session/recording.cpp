@@ -1,0 +1,290 @@
+#include "haptics/session/recording.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <iterator>
+
+#include "physics/core/error.hpp"
+
+namespace telenano::haptics {
+
+namespace {
+
+constexpr char kMagic[8] = {'T', 'N', 'R', 'E', 'C', '0', '1', '\n'};
+constexpr std::uint8_t kTypeSample = 1, kTypeEvent = 2;
+constexpr std::uint32_t kMaxHeaderBytes = 16u << 20;  // a header is a few kB; more is not a recording
+constexpr std::uint32_t kMaxRecordBytes = 1u << 20;
+
+// ---- Little-endian byte packing ---------------------------------------------
+void put_u32(std::string& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+}
+void put_f64(std::string& out, double x) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  for (int i = 0; i < 8; ++i) out.push_back(static_cast<char>((bits >> (8 * i)) & 0xff));
+}
+std::uint32_t get_u32(const unsigned char* p) {
+  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
+}
+double get_f64(const unsigned char* p) {
+  std::uint64_t bits = 0;
+  for (int i = 7; i >= 0; --i) bits = bits << 8 | p[i];
+  double x;
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+// The field of a TeleopRecord for a column (kept beside sample_columns()).
+void set_sample_value(haptics::TeleopRecord& r, std::size_t column, double v) {
+  switch (column) {
+    case 0: r.t_s = v; break;
+    case 1: r.x_m_m = v; break;
+    case 2: r.F_m_N = v; break;
+    case 3: r.x_s_m = v; break;
+    case 4: r.F_s_N = v; break;
+    case 5: r.alpha_p_x_m_m = v; break;
+    case 6: r.alpha_f_F_s_N = v; break;
+    case 7: r.tau_m_N = v; break;
+    case 8: r.fault = static_cast<std::uint32_t>(v); break;
+    case 9: r.x_mr_m = v; break;
+    case 10: r.gap_m = v; break;
+    case 11: r.deflection_V = v; break;
+    case 12: r.surface_height_m = v; break;
+    case 13: r.tip_x_m = v; break;
+    case 14: r.tip_y_m = v; break;
+    case 15: r.stage_z_m = v; break;
+    case 16: r.compute_s = v; break;
+    case 17: r.contact = v != 0; break;
+    default: break;
+  }
+}
+
+}  // namespace
+
+const std::array<const char*, kSampleColumnCount>& sample_columns() {
+  static const std::array<const char*, kSampleColumnCount> names = {
+      "t_s",     "x_m_m",    "F_m_N",         "x_s_m",     "F_s_N",   "alpha_p_x_m_m", "alpha_f_F_s_N",
+      "tau_m_N", "fault",    "x_mr_m",        "gap_m",     "deflection_V", "surface_height_m", "tip_x_m",
+      "tip_y_m", "stage_z_m", "compute_s",    "contact"};
+  return names;
+}
+
+double sample_value(const haptics::TeleopRecord& r, std::size_t column) {
+  switch (column) {
+    case 0: return r.t_s;
+    case 1: return r.x_m_m;
+    case 2: return r.F_m_N;
+    case 3: return r.x_s_m;
+    case 4: return r.F_s_N;
+    case 5: return r.alpha_p_x_m_m;
+    case 6: return r.alpha_f_F_s_N;
+    case 7: return r.tau_m_N;
+    case 8: return double(r.fault);
+    case 9: return r.x_mr_m;
+    case 10: return r.gap_m;
+    case 11: return r.deflection_V;
+    case 12: return r.surface_height_m;
+    case 13: return r.tip_x_m;
+    case 14: return r.tip_y_m;
+    case 15: return r.stage_z_m;
+    case 16: return r.compute_s;
+    case 17: return r.contact ? 1.0 : 0.0;
+    default: return 0.0;
+  }
+}
+
+std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc) {
+  // Table of the reflected polynomial 0xEDB88320, built once.
+  static const std::array<std::uint32_t, 256> table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t n = 0; n < 256; ++n) {
+      std::uint32_t c = n;
+      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[n] = c;
+    }
+    return t;
+  }();
+  const auto* p = static_cast<const unsigned char*>(data);
+  crc = ~crc;
+  for (std::size_t i = 0; i < size; ++i) crc = table[(crc ^ p[i]) & 0xff] ^ (crc >> 8);
+  return ~crc;
+}
+
+// ---- Writer --------------------------------------------------------------------
+
+RecordingWriter::RecordingWriter(const std::string& path, const json::Value& meta) : path_(path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw FileError(path, std::string("cannot create the recording: ") + std::strerror(errno));
+  json::Value header;
+  header["format"] = "telenano-recording";
+  header["version"] = 1;
+  header["created_utc"] = utc_now();
+  json::Array columns;
+  for (const char* c : sample_columns()) columns.emplace_back(c);
+  header["sample_columns"] = std::move(columns);
+  if (meta.is_object())
+    for (const auto& [key, value] : meta.as_object()) header[key] = value;
+  const std::string text = header.dump();
+  buffer_.append(kMagic, sizeof kMagic);
+  put_u32(buffer_, static_cast<std::uint32_t>(text.size()));
+  buffer_ += text;
+  put_u32(buffer_, crc32(text.data(), text.size()));
+  flush();
+}
+
+RecordingWriter::~RecordingWriter() {
+  try {
+    flush();
+  } catch (const FileError&) {
+    // A destructor cannot report it; the file ends at the last good record.
+  }
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void RecordingWriter::append_record(std::uint8_t type, const std::string& payload) {
+  const std::uint32_t length = static_cast<std::uint32_t>(payload.size() + 1);
+  const std::size_t start = buffer_.size();
+  put_u32(buffer_, length);
+  buffer_.push_back(static_cast<char>(type));
+  buffer_ += payload;
+  put_u32(buffer_, crc32(buffer_.data() + start, buffer_.size() - start));
+}
+
+void RecordingWriter::add_sample(const haptics::TeleopRecord& record) {
+  std::string payload;
+  payload.reserve(8 * kSampleColumnCount);
+  for (std::size_t c = 0; c < kSampleColumnCount; ++c) put_f64(payload, sample_value(record, c));
+  append_record(kTypeSample, payload);
+  ++samples_;
+}
+
+void RecordingWriter::add_event(double t_s, const json::Value& event) {
+  std::string payload;
+  put_f64(payload, t_s);
+  payload += event.dump();
+  append_record(kTypeEvent, payload);
+  ++events_;
+}
+
+void RecordingWriter::flush() {
+  std::size_t done = 0;
+  while (done < buffer_.size()) {
+    const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      buffer_.erase(0, done);
+      bytes_written_ += done;
+      throw FileError(path_, std::string("recording write failed: ") + std::strerror(errno));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  bytes_written_ += done;
+  buffer_.clear();
+}
+
+// ---- Reader ----------------------------------------------------------------------
+
+Recording read_recording(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileError(path, "cannot open the recording");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const std::size_t size = bytes.size();
+  Recording rec;
+  rec.file_bytes = size;
+
+  // Magic and header: without them this is not a recording.
+  if (size < sizeof kMagic || std::memcmp(data, kMagic, sizeof kMagic) != 0)
+    throw FileError(path, 0, "not a telenano recording (magic \"TNREC01\" missing)");
+  std::size_t at = sizeof kMagic;
+  if (size < at + 4) throw FileError(path, at, "header length cut short");
+  const std::uint32_t header_length = get_u32(data + at);
+  if (header_length > kMaxHeaderBytes || size < at + 4 + header_length + 4)
+    throw FileError(path, at, "header of " + std::to_string(header_length) + " bytes is cut short or implausible");
+  const std::string header_text(bytes.data() + at + 4, header_length);
+  if (crc32(header_text.data(), header_text.size()) != get_u32(data + at + 4 + header_length))
+    throw FileError(path, at, "header checksum mismatch");
+  rec.header = json::parse(header_text, path + " header");
+  const json::Value* columns = rec.header.find("sample_columns");
+  if (!columns || !columns->is_array() || columns->as_array().empty())
+    throw FileError(path, at + 4, "header has no sample_columns");
+  // Map the file's columns onto ours (unknown ones are skipped, so newer
+  // files with more columns still read).
+  std::vector<int> column_map;
+  for (const json::Value& c : columns->as_array()) {
+    int index = -1;
+    if (c.is_string())
+      for (std::size_t k = 0; k < kSampleColumnCount; ++k)
+        if (c.as_string() == sample_columns()[k]) index = int(k);
+    column_map.push_back(index);
+  }
+  at += 4 + header_length + 4;
+  rec.valid_bytes = at;
+
+  // Records, up to the first bad one.
+  while (at < size) {
+    if (size - at < 4 + 1 + 4) {
+      rec.tail = "record at byte " + std::to_string(at) + " cut short (" + std::to_string(size - at) + " bytes left)";
+      break;
+    }
+    const std::uint32_t length = get_u32(data + at);
+    if (length < 1 || length > kMaxRecordBytes) {
+      rec.tail = "record at byte " + std::to_string(at) + " has an implausible length " + std::to_string(length);
+      break;
+    }
+    if (size - at < std::size_t(4) + length + 4) {
+      rec.tail = "record at byte " + std::to_string(at) + " cut short (" + std::to_string(length) + " bytes announced, " +
+                 std::to_string(size - at - 4) + " left)";
+      break;
+    }
+    if (crc32(data + at, 4 + length) != get_u32(data + at + 4 + length)) {
+      rec.tail = "record at byte " + std::to_string(at) + " fails its checksum";
+      break;
+    }
+    const std::uint8_t type = data[at + 4];
+    const unsigned char* payload = data + at + 5;
+    const std::size_t payload_size = length - 1;
+    if (type == kTypeSample) {
+      if (payload_size != 8 * column_map.size()) {
+        rec.tail = "sample at byte " + std::to_string(at) + " has " + std::to_string(payload_size) + " bytes, expected " +
+                   std::to_string(8 * column_map.size());
+        break;
+      }
+      haptics::TeleopRecord r{};
+      for (std::size_t c = 0; c < column_map.size(); ++c)
+        if (column_map[c] >= 0) set_sample_value(r, std::size_t(column_map[c]), get_f64(payload + 8 * c));
+      rec.samples.push_back(r);
+    } else if (type == kTypeEvent && payload_size >= 8) {
+      RecordingEvent e;
+      e.t_s = get_f64(payload);
+      try {
+        e.data = json::parse(std::string_view(reinterpret_cast<const char*>(payload + 8), payload_size - 8), "event");
+      } catch (const InputError&) {
+        rec.tail = "event at byte " + std::to_string(at) + " is not JSON";
+        break;
+      }
+      rec.events.push_back(std::move(e));
+    }
+    // Other types are from a newer writer: skipped whole.
+    at += 4 + length + 4;
+    rec.valid_bytes = at;
+  }
+  return rec;
+}
+
+}  // namespace telenano::haptics

@@ -1,0 +1,91 @@
+// Session recordings (issue 6): an append-only binary file holding the
+// teleoperation loop's log row of every tick plus the UI's events, written by
+// the app while it runs and read back by `telenano replay` and the app's
+// replay mode.
+//
+// Layout (all integers little-endian):
+//   magic      8 bytes  "TNREC01\n"
+//   header     u32 length, the header JSON (UTF-8), u32 CRC-32 of the JSON
+//   records    u32 length L of the body, body (L bytes), u32 CRC-32 of
+//              (the length field + body); the body is u8 type + payload:
+//                type 1, sample: the header's "sample_columns" as f64 each
+//                type 2, event:  f64 t_s, then a JSON object (UTF-8)
+// The writer only appends whole records and hands them to the kernel at
+// least every 100 ms, so a killed app leaves a file whose last record may be
+// torn. The reader keeps every record up to the first one that is cut short
+// or fails its checksum and reports what it left out; it never fails on a
+// tail, only on a file that is not a recording at all.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "haptics/session/teleop_snapshot.hpp"
+#include "physics/core/json.hpp"
+
+namespace telenano::haptics {
+
+// The sample columns, in file order, named with their units (the replay
+// CSV's header). fault and contact are stored as exact small integers.
+constexpr std::size_t kSampleColumnCount = 18;
+const std::array<const char*, kSampleColumnCount>& sample_columns();
+
+// One value of a TeleopRecord by column index (fault, contact as doubles).
+double sample_value(const haptics::TeleopRecord& record, std::size_t column);
+
+// CRC-32 (IEEE 802.3, reflected, as zlib and PNG use it) over `size` bytes,
+// continuing from `crc` (0 to start).
+std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc = 0);
+
+struct RecordingEvent {
+  double t_s = 0;      // loop time of the event [s]
+  json::Value data;    // {"kind": "...", ...}
+};
+
+// Writes one recording. Not thread-safe: one thread owns it (the app's
+// recorder thread). Records are buffered until flush(); the destructor
+// flushes and closes.
+class RecordingWriter {
+ public:
+  // Creates (truncates) `path` and writes the header; `meta` is merged into
+  // it (mode, parameter set, controller...). telenano::FileError on failure.
+  RecordingWriter(const std::string& path, const json::Value& meta);
+  ~RecordingWriter();
+  RecordingWriter(const RecordingWriter&) = delete;
+  RecordingWriter& operator=(const RecordingWriter&) = delete;
+
+  void add_sample(const haptics::TeleopRecord& record);
+  void add_event(double t_s, const json::Value& event);
+  // Hand the buffered records to the kernel (one write per call).
+  // telenano::FileError when the write fails.
+  void flush();
+
+  const std::string& path() const { return path_; }
+  std::uint64_t samples() const { return samples_; }
+  std::uint64_t events() const { return events_; }
+  std::uint64_t bytes_written() const { return bytes_written_; }
+
+ private:
+  void append_record(std::uint8_t type, const std::string& body_without_type);
+  std::string path_;
+  int fd_ = -1;
+  std::string buffer_;
+  std::uint64_t samples_ = 0, events_ = 0, bytes_written_ = 0;
+};
+
+struct Recording {
+  json::Value header;
+  std::vector<haptics::TeleopRecord> samples;
+  std::vector<RecordingEvent> events;
+  std::uint64_t file_bytes = 0;
+  std::uint64_t valid_bytes = 0;   // up to the end of the last good record
+  std::string tail;                // "" when the file ends cleanly, else why the rest was left out
+};
+
+// telenano::FileError (with the byte offset) when the file cannot be read or
+// its magic or header is bad; a torn or corrupt tail is reported in `tail`.
+Recording read_recording(const std::string& path);
+
+}  // namespace telenano::haptics

@@ -1,0 +1,27 @@
+#include "haptics/session/teleop_session.hpp"
+
+#include "haptics/devices/master_factory.hpp"
+
+namespace telenano::haptics {
+
+TeleopSession::TeleopSession(const physics::Params& params, const SessionConfig& c)
+    : hand_(std::make_unique<SpringOperator>(c.spring_N_per_m, c.spring_damping_N_s_per_m, c.spring_max_force_N)) {
+  MasterChoice choice = open_master(c.master_kind, c.master, hand_.get(), c.comedi);
+  master_ = std::move(choice.device);
+  master_kind_ = choice.kind;
+  device_message_ = choice.message;
+  slave_ = std::make_unique<NanoSimulatorSlave>(params, c.slave);
+  if (c.controller == ControllerKind::VirtualImpedance)
+    controller_ = std::make_unique<VirtualImpedanceController>(c.vi, c.scaling);
+  else
+    controller_ = std::make_unique<ForceReflectingServoController>(c.frs, c.scaling);
+  teleop_ = std::make_unique<Teleoperator>(*master_, *slave_, *controller_, c.teleop);
+  teleop_->set_spring_operator(hand_.get());
+  loop_ = std::make_unique<FixedRateLoop>(*teleop_, c.loop);
+}
+
+TeleopSession::~TeleopSession() {
+  if (loop_) loop_->stop();
+}
+
+}  // namespace telenano::haptics

@@ -1,0 +1,493 @@
+// The desktop app in a real window under Xvfb (llvmpipe), driven by a
+// scripted input sequence (`telenano gui --script`), with assertions on its
+// screenshots, on the widget/readout JSON written beside each screenshot and
+// on the loop statistics of its summary. One test runs the app twice (a
+// live session, then the app replaying its recording) and checks each
+// property in its own section: ctest runs every TEST in its own process, and
+// the CI machine has 2 cores, so the window runs are shared, not repeated.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/edge/png_file.hpp"
+#include "app/vision/om_camera.hpp"
+#include "physics/core/json.hpp"
+#include "tests/common/cli_run.hpp"
+
+using namespace telenano;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kXvfb = "xvfb-run -a -s '-screen 0 1600x1000x24'";
+
+bool have_xvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
+
+json::Value read_json(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return json::parse(ss.str(), p.string());
+}
+
+struct Rect {
+  int x0, y0, x1, y1;
+};
+
+Rect widget(const json::Value& doc, const std::string& name) {
+  const json::Value* w = doc.find("widgets")->find(name);
+  if (!w) throw std::runtime_error("no widget " + name + " in the screenshot JSON");
+  const auto& a = w->as_array();
+  return {int(a[0].as_number()), int(a[1].as_number()), int(a[2].as_number()), int(a[3].as_number())};
+}
+
+double value(const json::Value& doc, const std::string& name) {
+  const json::Value* v = doc.find("values")->find(name);
+  if (!v) throw std::runtime_error("no value " + name);
+  return v->is_bool() ? double(v->as_bool()) : v->as_number();
+}
+
+// Pixels of `r` for which `pred(r, g, b)` holds.
+template <class Pred>
+int count(const core::Image& img, Rect r, Pred pred) {
+  int n = 0;
+  for (int y = std::max(r.y0, 0); y < std::min(r.y1, img.height); ++y)
+    for (int x = std::max(r.x0, 0); x < std::min(r.x1, img.width); ++x) {
+      const std::uint8_t* p = img.at(x, y);
+      if (pred(int(p[0]), int(p[1]), int(p[2]))) ++n;
+    }
+  return n;
+}
+
+// The contact markers' amber (style.hpp colors::contact = 250,176,50) by its
+// hue, so that the markers' 85 % alpha and edge blending over the dark plot
+// still count; the series' red (g/r = 0.41), blue and the text do not.
+bool amber(int r, int g, int b) { return r > 140 && g > 0.55 * r && g < 0.85 * r && b < 0.45 * r; }
+
+// One scripted session: idle, then a press on the virtual master while
+// recording, then a replay of that recording in the app.
+struct GuiSession {
+  void run() {
+    dir_ = test_cli::scratch_dir("telenano-test-gui");
+    const fs::path script = dir_ / "touch.txt";
+    std::ofstream(script) << "# idle: the tip hovers 0.6 um above the grating\n"
+                             "wait 2.0\n"
+                             "screenshot " << (dir_ / "idle.png").string() << "\n"
+                             "do record " << (dir_ / "session.tnrec").string() << "\n"
+                             "# press: push down on the master (150 px: a 1.5 N finger) and hold\n"
+                             "move @master 0.5 0.3\n"
+                             "frames 1\n"
+                             "down\n"
+                             "frames 2\n"
+                             "move @master 0.5 0.8\n"
+                             "until contact 20\n"
+                             "wait 1.0\n"
+                             "up\n"
+                             "wait 0.5\n"
+                             "screenshot " << (dir_ / "pressed.png").string() << "\n"
+                             "do record stop\n"
+                             "quit\n";
+    // The watchdog at 100 periods (not 5): on this shared machine a vCPU
+    // preemption of a few ms latches it by design (force zeroed, stage held),
+    // and the test is about the UI, not about the machine's scheduling.
+    run_ = (test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir_ / "out").string(), "--watchdog-periods", "100"},
+                          kXvfb));
+    const fs::path replay = dir_ / "replay.txt";
+    std::ofstream(replay) << "wait 2.0\nscreenshot " << (dir_ / "replay.png").string() << "\nquit\n";
+    replay_run_ = (test_cli::run({"gui", "--replay", (dir_ / "session.tnrec").string(), "--replay-speed",
+                                                      "5", "--script", replay.string(), "--out-dir", (dir_ / "out").string()},
+                                                     kXvfb));
+  }
+  fs::path dir_;
+  test_cli::Result run_, replay_run_;
+};
+
+}  // namespace
+
+// The 3-D panel shows the surface (the gold colour map over most of it) and
+// the tip's ball (light blue out of contact) where the app says it is.
+void surface_and_tip_are_in_the_3d_panel(const fs::path& dir_) {
+  const json::Value doc = read_json(dir_ / "idle.json");
+  const core::Image img = edge::read_png((dir_ / "idle.png").string());
+  ASSERT_EQ(img.width, 1600);
+  const Rect view = widget(doc, "view3d");
+  const int area = (view.x1 - view.x0) * (view.y1 - view.y0);
+  ASSERT_GT(area, 200 * 200);
+  // Gold: red well above blue (the background gradient is blue-grey).
+  const int gold = count(img, view, [](int r, int, int b) { return r > b + 40; });
+  EXPECT_GT(gold, area / 10) << "the surface should cover a good part of the 3-D panel";
+  const auto& tip = doc.find("values")->find("tip_pixel_3d")->as_array();
+  const int tx = int(tip[0].as_number()), ty = int(tip[1].as_number());
+  EXPECT_TRUE(tx > view.x0 && tx < view.x1 && ty > view.y0 && ty < view.y1);
+  const int blue = count(img, {tx - 8, ty - 8, tx + 9, ty + 9}, [](int r, int, int b) { return b > 170 && b > r + 40; });
+  EXPECT_GT(blue, 10) << "the tip's light-blue ball should be drawn at (" << tx << ", " << ty << ")";
+}
+
+// A press on the virtual master brings the tip into contact: the force plot
+// shows the contact event (amber marker lines) that the idle frame did not.
+void press_on_the_master_shows_a_contact_event(const fs::path& dir_) {
+  const json::Value idle = read_json(dir_ / "idle.json"), pressed = read_json(dir_ / "pressed.json");
+  EXPECT_EQ(value(idle, "contact_events"), 0);
+  EXPECT_GE(value(pressed, "contact_events"), 1);
+  const core::Image before = edge::read_png((dir_ / "idle.png").string());
+  const core::Image after = edge::read_png((dir_ / "pressed.png").string());
+  EXPECT_EQ(count(before, widget(idle, "plot_forces_data"), amber), 0);
+  EXPECT_GT(count(after, widget(pressed, "plot_forces_data"), amber), 30);
+  // The recording of the press replays headless with its contact.
+  const auto replay = test_cli::run({"replay", (dir_ / "session.tnrec").string()});
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  const json::Value summary = json::parse(replay.out);
+  EXPECT_GT(summary.find("samples")->as_number(), 1500);  // >= 1.5 s at 1 kHz
+  EXPECT_TRUE(summary.find("complete")->as_bool());
+  EXPECT_GE(summary.find("contact_events")->as_number(), 1);
+}
+
+// The graphics and loop readouts are on screen (text pixels in their
+// rectangles in the status bar at the bottom) with sensible values.
+void fps_and_loop_rate_readouts_are_present(const fs::path& dir_) {
+  const json::Value doc = read_json(dir_ / "pressed.json");
+  const core::Image img = edge::read_png((dir_ / "pressed.png").string());
+  for (const char* name : {"fps", "loop_rate", "jitter", "misses", "faults"}) {
+    const Rect r = widget(doc, name);
+    EXPECT_GT(r.y0, img.height - 30) << name << " should be in the status bar";
+    EXPECT_GT(count(img, r, [](int r_, int g, int b) { return r_ + g + b > 400; }), 15) << name << " shows no text";
+  }
+  EXPECT_GT(value(doc, "fps"), 1.0);
+  EXPECT_EQ(value(doc, "loop_rate_hz"), 1000);
+}
+
+// While the UI drew, the loop kept its rate: ticks over its own clock and
+// over the wall clock are the nominal rate, and deadline misses are rare
+// (skipped periods after a miss would lower the tick count).
+void loop_ran_at_its_rate_while_the_ui_drew(const test_cli::Result& run) {
+  const json::Value s = json::parse(run.out);
+  const json::Value& loop = *s.find("loop");
+  const double ticks = loop.find("ticks")->as_number(), t = loop.find("loop_time_s")->as_number();
+  EXPECT_GT(s.find("frames")->as_number(), 20) << "the UI should have drawn all along";
+  ASSERT_GT(t, 4.0);
+  // 2 % below nominal allows ~1 skipped period in 50, far more than a
+  // healthy loop loses; the machine is shared, so no tighter.
+  EXPECT_GT(ticks / t, 980) << loop.dump();
+  EXPECT_GT(loop.find("measured_rate_hz")->as_number(), 950) << loop.dump();
+  EXPECT_LT(loop.find("deadline_misses")->as_number(), 0.02 * ticks) << loop.dump();
+}
+
+// The app replays the recording in its views (here at 5x): the contact
+// event comes back in the plots.
+void app_replays_the_recording(const fs::path& dir_, const test_cli::Result& replay_run) {
+  ASSERT_EQ(replay_run.status, 0) << replay_run.err;
+  const json::Value doc = read_json(dir_ / "replay.json");
+  EXPECT_EQ(value(doc, "replaying"), 1);
+  EXPECT_GE(value(doc, "contact_events"), 1);
+}
+
+TEST(GuiWindow, ScriptedSessionUnderXvfb) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
+  GuiSession session;
+  session.run();
+  ASSERT_EQ(session.run_.status, 0) << session.run_.err;
+  {
+    SCOPED_TRACE("the surface and the tip are in the 3-D panel");
+    surface_and_tip_are_in_the_3d_panel(session.dir_);
+  }
+  {
+    SCOPED_TRACE("a press on the virtual master shows a contact event in the plot");
+    press_on_the_master_shows_a_contact_event(session.dir_);
+  }
+  {
+    SCOPED_TRACE("the fps and loop-rate readouts are present");
+    fps_and_loop_rate_readouts_are_present(session.dir_);
+  }
+  {
+    SCOPED_TRACE("the loop ran at its rate while the UI drew");
+    loop_ran_at_its_rate_while_the_ui_drew(session.run_);
+  }
+  {
+    SCOPED_TRACE("the app replays the recording");
+    app_replays_the_recording(session.dir_, session.replay_run_);
+  }
+}
+
+TEST(GuiNoDisplay, SaysSoInOneLineAndNamesTheHeadlessCommands) {
+  const auto r = test_cli::run({"gui"}, "", "env -u DISPLAY -u WAYLAND_DISPLAY");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("telenano demo"), std::string::npos) << r.err;
+  // `telenano` alone is the same app.
+  const auto bare = test_cli::run({}, "", "env -u DISPLAY -u WAYLAND_DISPLAY");
+  EXPECT_EQ(bare.status, 2);
+  EXPECT_NE(bare.err.find("no display"), std::string::npos) << bare.err;
+}
+
+// The pushing mode (issue 7, App): calibrate, click a particle, click its
+// target 4 um below it on the OM panel, run T3 at 5x real time; the plan and
+// the live predictive display are drawn over the OM panel and the 3-D view,
+// and the particle ends near the clicked target.
+TEST(GuiWindow, PushingModeClickParticleClickTargetRun) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push");
+  const fs::path script = dir / "push.txt";
+  // Particle 3 of the pushing mode's sample (seed 3) has a clear way down:
+  // its screen rectangle is one diameter (2 um) wide, so fraction 2.5 is
+  // 4 um below its centre. The clicks are real clicks on the OM panel.
+  std::ofstream(script) << "do mode push\n"
+                           "wait 0.5\n"
+                           "click @push_calibrate\n"
+                           "until push_calibrated 200\n"
+                           "click @om_particle_3 0.7 0.35\n"
+                           "wait 0.3\n"
+                           "click @om_particle_3 0.5 2.5\n"
+                           "wait 0.5\n"
+                           "screenshot " << (dir / "planned.png").string() << "\n"
+                           "do push speed 5\n"
+                           "click @push_run\n"
+                           "until push_predicted 100\n"
+                           "wait 0.2\n"
+                           "screenshot " << (dir / "pushing.png").string() << "\n"
+                           "until push_done 200\n"
+                           "wait 0.5\n"
+                           "screenshot " << (dir / "pushed.png").string() << "\n"
+                           "quit\n";
+  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string()}, kXvfb);
+  ASSERT_EQ(run.status, 0) << run.err;
+
+  // The plan: the click found the particle, the target is set, one move;
+  // the overlay (tip, pick, target, plan arrow) is drawn: green plan and
+  // red target pixels inside the OM image.
+  const json::Value planned = read_json(dir / "planned.json");
+  EXPECT_EQ(value(planned, "push_picks"), 1);
+  EXPECT_EQ(value(planned, "push_plan_feasible"), 1);
+  EXPECT_EQ(value(planned, "push_plan_moves"), 1);
+  EXPECT_GE(value(planned, "push_overlay_items"), 4);
+  const core::Image plan_img = edge::read_png((dir / "planned.png").string());
+  const Rect om = widget(planned, "om_image");
+  EXPECT_GT(count(plan_img, om, [](int r, int g, int b) { return g > 200 && r < 150 && b < 150; }), 20);
+  EXPECT_GT(count(plan_img, om, [](int r, int g, int b) { return r > 200 && g < 120 && b < 120; }), 15);
+  // Every particle of the frozen image is known (the sample has five), the
+  // four not picked drawn neutral in the 3-D and 2-D views and avoided.
+  EXPECT_EQ(value(planned, "push_seen"), 5);
+  EXPECT_EQ(value(planned, "push_others"), 4);
+  // The 2-D view of the flat, levelled substrate is the colour map's middle
+  // (mid grey), not black: most of its image (about 236 px square here).
+  const Rect v2 = widget(planned, "view2d");
+  EXPECT_GT(count(plan_img, v2, [](int r, int g, int b) {
+              return r > 90 && r < 170 && std::abs(r - g) <= 8 && std::abs(g - b) <= 8;
+            }),
+            20000);
+  // The neutral rings (light grey, brighter than the substrate) on it.
+  EXPECT_GT(count(plan_img, v2, [](int r, int g, int b) {
+              return r > 190 && std::abs(r - g) <= 12 && std::abs(g - b) <= 16;
+            }),
+            40);
+  // The calibrations' figures are shown (Eq. 7.14 residuals well under a pixel).
+  const json::Value* cal = planned.find("values")->find("push_calibration");
+  ASSERT_NE(cal, nullptr);
+  EXPECT_LT(cal->find("frame")->find("rms_residual_px")->as_number(), 0.3);
+  // The tip mark at the calibrated tip pixel (the thesis camera's tip at (320, 60)).
+  const auto& tip = planned.find("values")->find("push_tip_px")->as_array();
+  EXPECT_LT(std::hypot(tip[0].as_number() - 320, tip[1].as_number() - 60), 2.0);
+
+  // Live: the predictive display's particle (orange) on the OM panel, the
+  // pushed particle highlighted (green) in the 3-D view, the UI drawing.
+  const json::Value pushing = read_json(dir / "pushing.json");
+  EXPECT_EQ(value(pushing, "push_predicted"), 1);
+  EXPECT_GT(value(pushing, "fps"), 1.0);
+  const core::Image live = edge::read_png((dir / "pushing.png").string());
+  EXPECT_GT(count(live, widget(pushing, "om_image"),
+                  [](int r, int g, int b) { return r > 200 && g > 100 && g < 180 && b < 70; }),
+            20);
+  EXPECT_GT(count(live, widget(pushing, "view3d"), [](int r, int g, int b) { return g > 150 && g > r + 40 && g > b + 40; }),
+            30);
+
+  // After: the post-push image found it within 150 nm of the clicked target
+  // (as `telenano assemble`: measured ~20-80 nm), and within 2 px on screen.
+  const json::Value pushed = read_json(dir / "pushed.json");
+  EXPECT_EQ(value(pushed, "push_done"), 1);
+  EXPECT_EQ(value(pushed, "push_last_failed"), 0);
+  EXPECT_EQ(value(pushed, "push_last_detected"), 1);
+  EXPECT_LT(value(pushed, "push_last_error_m"), 150e-9);
+  EXPECT_LT(value(pushed, "push_last_true_error_m"), 150e-9);
+  EXPECT_LT(value(pushed, "push_last_model_vs_image_m"), 150e-9);
+  const auto& goal = pushed.find("values")->find("push_last_goal_px")->as_array();
+  const auto& seen = pushed.find("values")->find("push_last_detected_px")->as_array();
+  EXPECT_LT(std::hypot(goal[0].as_number() - seen[0].as_number(), goal[1].as_number() - seen[1].as_number()), 2.0);
+  EXPECT_GT(value(pushed, "push_fps_while_pushing"), 1.0);
+  fs::remove_all(dir);
+}
+
+// Targets as a drawn line (Fig. 7.24): two particles clicked, a line dragged
+// on the OM panel, the planner's two pushes run as fast as the rig goes.
+TEST(GuiWindow, PushingModeTwoParticlesIntoADraggedLine) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push-line");
+  const fs::path script = dir / "line.txt";
+  std::ofstream(script) << "do mode push\n"
+                           "do push speed 0\n"
+                           "do push targets line\n"
+                           "wait 0.3\n"
+                           "click @push_calibrate\n"
+                           "until push_calibrated 200\n"
+                           "click @om_particle_3 0.6 0.4\n"
+                           "wait 0.2\n"
+                           "click @om_particle_1 0.5 0.5\n"
+                           "wait 0.2\n"
+                           "drag @om_particle_3 -2 2.5 3 2.5 0.5\n"
+                           "wait 0.5\n"
+                           "screenshot " << (dir / "line.png").string() << "\n"
+                           "click @push_run\n"
+                           "until push_done 200\n"
+                           "wait 0.3\n"
+                           "screenshot " << (dir / "done.png").string() << "\n"
+                           "quit\n";
+  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string()}, kXvfb);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json::Value line = read_json(dir / "line.json");
+  EXPECT_EQ(value(line, "push_picks"), 2);
+  EXPECT_EQ(value(line, "push_plan_feasible"), 1);
+  EXPECT_EQ(value(line, "push_plan_moves"), 2);
+  // The dragged line (red) and the plan (green) over the OM image.
+  const core::Image img = edge::read_png((dir / "line.png").string());
+  const Rect om = widget(line, "om_image");
+  EXPECT_GT(count(img, om, [](int r, int g, int b) { return r > 200 && g < 120 && b < 120; }), 60);
+  EXPECT_GT(count(img, om, [](int r, int g, int b) { return g > 200 && r < 150 && b < 150; }), 60);
+  const json::Value done = read_json(dir / "done.json");
+  EXPECT_EQ(value(done, "push_done"), 1);
+  EXPECT_EQ(value(done, "push_legs_done"), 2);
+  EXPECT_EQ(value(done, "push_last_failed"), 0);
+  EXPECT_LT(value(done, "push_last_error_m"), 150e-9);
+  EXPECT_LT(value(done, "push_last_true_error_m"), 150e-9);
+  fs::remove_all(dir);
+}
+
+// Another source (issue 7: "frames from a camera ... or from a video file"):
+// a video of the synthetic camera opened in the pushing mode; a click
+// detects the particle on its frames (detection only: no rig behind it).
+TEST(GuiWindow, PushingModeDetectsOnAVideoFile) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push-video");
+  const vision::OmCamera cam = vision::thesis_camera();
+  const Eigen::Vector2d tip(15e-6, -3e-6), particle(14e-6, 12e-6);
+  const std::vector<core::ParticleState> ps = {{{particle.x(), particle.y(), 1e-6}, 1e-6, 0, false}};
+  const std::vector<core::Image> frames(3, vision::render_om_frame(cam, tip, ps));
+  const fs::path video = dir / "om.avi";
+  vision::write_video(video.string(), frames, 5);
+  const Eigen::Vector2d truth = cam.pixel_of(particle, tip);
+  const fs::path script = dir / "video.txt";
+  std::ofstream(script) << "do mode push\n"
+                           "do push source file:" << video.string() << "\n"
+                           "wait 0.5\n"
+                           "click @om_image " << (truth.x() + 4) / cam.width << " " << (truth.y() - 3) / cam.height << "\n"
+                           "wait 0.3\n"
+                           "screenshot " << (dir / "video.png").string() << "\n"
+                           "quit\n";
+  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string()}, kXvfb);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json::Value doc = read_json(dir / "video.json");
+  EXPECT_EQ(doc.find("values")->find("push_source")->as_string(), "file:" + video.string());
+  EXPECT_EQ(value(doc, "push_last_detection_found"), 1);
+  const auto& px = doc.find("values")->find("push_last_detection_px")->as_array();
+  // MJPG's blocks move the centre a little: within a pixel of the truth.
+  EXPECT_LT(std::hypot(px[0].as_number() - truth.x(), px[1].as_number() - truth.y()), 1.0);
+  EXPECT_NE(doc.find("values")->find("push_message")->as_string().find("detection only"), std::string::npos);
+  EXPECT_EQ(value(doc, "push_picks"), 0);  // nothing to push with
+  fs::remove_all(dir);
+}
+
+// A particle marked as an obstacle (right click) in the way: the plan is a
+// detour of two legs around it, and both run.
+TEST(GuiWindow, PushingModeDetoursAroundAnObstacle) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push-detour");
+  const fs::path script = dir / "detour.txt";
+  // Particle 4 lies about 3.4 diameters to the right of particle 0 on screen;
+  // the target is 6 diameters to the right, behind it.
+  std::ofstream(script) << "do mode push\n"
+                           "do push speed 0\n"
+                           "wait 0.3\n"
+                           "click @push_calibrate\n"
+                           "until push_calibrated 200\n"
+                           "click @om_particle_4 0.5 0.5 right\n"
+                           "wait 0.2\n"
+                           "click @om_particle_0 0.5 0.5\n"
+                           "wait 0.2\n"
+                           "click @om_particle_0 6.5 0.5\n"
+                           "wait 0.5\n"
+                           "screenshot " << (dir / "plan.png").string() << "\n"
+                           "click @push_run\n"
+                           "until push_done 200\n"
+                           "wait 0.3\n"
+                           "screenshot " << (dir / "done.png").string() << "\n"
+                           "quit\n";
+  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string()}, kXvfb);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json::Value plan = read_json(dir / "plan.json");
+  EXPECT_EQ(value(plan, "push_picks"), 2);  // the obstacle and the particle
+  EXPECT_EQ(value(plan, "push_plan_feasible"), 1);
+  EXPECT_EQ(value(plan, "push_plan_moves"), 1);
+  const json::Value done = read_json(dir / "done.json");
+  EXPECT_EQ(value(done, "push_legs_done"), 2);  // the detour's two legs
+  EXPECT_EQ(value(done, "push_last_failed"), 0);
+  EXPECT_LT(value(done, "push_last_error_m"), 150e-9);
+  EXPECT_LT(value(done, "push_last_true_error_m"), 150e-9);
+  fs::remove_all(dir);
+}
+
+// Picking in the 3-D view (render/pick.hpp): hovering the 3-D panel shows
+// the surface point under the mouse; a click there without drag moves the
+// tip to it (as a click on the 2-D view does) and leaves the camera as it
+// was; a drag still orbits and moves nothing.
+TEST(GuiWindow, ClickOnThe3dViewMovesTheTip) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-pick");
+  const fs::path script = dir / "pick.txt";
+  std::ofstream(script) << "wait 1.5\n"
+                           "move @view3d 0.50 0.456\n"
+                           "frames 3\n"
+                           "screenshot " << (dir / "hover.png").string() << "\n"
+                           "click @view3d 0.50 0.456\n"
+                           "wait 1.5\n"
+                           "screenshot " << (dir / "clicked.png").string() << "\n"
+                           "drag @view3d 0.4 0.5 0.7 0.5 0.5\n"
+                           "wait 0.5\n"
+                           "screenshot " << (dir / "dragged.png").string() << "\n"
+                           "quit\n";
+  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string(),
+                                  "--watchdog-periods", "100"}, kXvfb);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json::Value hover = read_json(dir / "hover.json"), clicked = read_json(dir / "clicked.json"),
+                    dragged = read_json(dir / "dragged.json");
+  const auto vec = [](const json::Value& doc, const std::string& name) {
+    const json::Value* v = doc.find("values")->find(name);
+    if (!v) throw std::runtime_error("no value " + name);
+    std::vector<double> out;
+    for (const auto& x : v->as_array()) out.push_back(x.as_number());
+    return out;
+  };
+  const std::vector<double> pick = vec(hover, "pick_3d_m"), pitch = vec(hover, "map_pitch_m");
+  const std::vector<double> tip0 = vec(hover, "tip_m"), tip1 = vec(clicked, "tip_m"), tip2 = vec(dragged, "tip_m");
+  const double dx = std::max(pitch[0], pitch[1]);
+  // The hovered point is on the map, and far enough from the tip for the move to show.
+  EXPECT_GT(std::hypot(pick[0] - tip0[0], pick[1] - tip0[1]), 5 * dx);
+  // The click moved the tip there (within two samples) and did not orbit.
+  EXPECT_LT(std::hypot(tip1[0] - pick[0], tip1[1] - pick[1]), 2 * dx)
+      << "tip at " << tip1[0] << ", " << tip1[1] << "; picked " << pick[0] << ", " << pick[1];
+  EXPECT_EQ(value(clicked, "camera_azimuth_deg"), value(hover, "camera_azimuth_deg"));
+  EXPECT_EQ(value(clicked, "camera_elevation_deg"), value(hover, "camera_elevation_deg"));
+  // The pixel is on a ridge's top face (pale in the gold map; the grating's
+  // ridges are 20 nm tall, the grooves at 0): the pick is on the top, not on
+  // a wall, at the ridge's height.
+  const Rect view = widget(hover, "view3d");
+  const int cx = int(view.x0 + 0.50 * (view.x1 - view.x0)), cy = int(view.y0 + 0.456 * (view.y1 - view.y0));
+  const core::Image img = edge::read_png((dir / "hover.png").string());
+  EXPECT_GT(count(img, {cx - 12, cy - 12, cx - 4, cy - 4}, [](int r, int g, int) { return r > 200 && g > 180; }), 40)
+      << "the point should be on a ridge's pale top face";
+  EXPECT_EQ(value(hover, "pick_3d_on_wall"), 0);
+  EXPECT_NEAR(pick[2], 20e-9, 2e-9);
+  // A drag orbits and leaves the tip where it was.
+  EXPECT_GT(std::abs(value(dragged, "camera_azimuth_deg") - value(clicked, "camera_azimuth_deg")), 5.0);
+  EXPECT_LT(std::hypot(tip2[0] - tip1[0], tip2[1] - tip1[1]), 0.5 * dx);
+}

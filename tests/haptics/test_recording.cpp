@@ -1,0 +1,228 @@
+// Session recordings: the file format round-trips every signal bit for bit,
+// a torn or corrupt tail is detected and left out, `telenano replay`
+// reproduces the recorded signals exactly, and the live recorder hands rows
+// to the kernel within its flush period (what a kill would lose).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "haptics/session/live_session.hpp"
+#include "haptics/session/recording.hpp"
+#include "haptics/session/teleop_session.hpp"
+#include "physics/core/error.hpp"
+#include "physics/params/params.hpp"
+#include "tests/common/cli_run.hpp"
+
+using namespace telenano;
+using haptics::TeleopRecord;
+
+namespace {
+
+physics::Params si() { return physics::load_params(TELENANO_SOURCE_DIR "/assets/params/thesis-6.7.1.json"); }
+
+std::string temp_path(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("telenano-test-recording-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+// 1.5 s of the touch-si set on the simulated clock: the cursor presses at
+// 0.2 s so that the tip reaches the sample (contact, forces, faults vary).
+std::vector<TeleopRecord> simulated_rows() {
+  haptics::SessionConfig c;
+  c.slave.initial_gap_m = 0.1e-6;
+  haptics::TeleopSession session(si(), c);
+  auto queue = std::make_unique<haptics::RecordQueue>();
+  session.set_record_queue(queue.get());
+  std::vector<TeleopRecord> rows;
+  auto drain = [&] {
+    for (TeleopRecord r; queue->pop(r);) rows.push_back(r);
+  };
+  session.run_simulated(200);
+  drain();
+  session.send({haptics::LoopCommand::Kind::SetCursor, 2e-3});
+  for (int i = 0; i < 13; ++i) {
+    session.run_simulated(100);
+    drain();
+  }
+  return rows;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expect_rows_equal(const std::vector<TeleopRecord>& expected, const std::vector<TeleopRecord>& got) {
+  ASSERT_EQ(expected.size(), got.size());
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    for (std::size_t c = 0; c < haptics::kSampleColumnCount; ++c)
+      ASSERT_TRUE(same_bits(haptics::sample_value(expected[i], c), haptics::sample_value(got[i], c)))
+          << "row " << i << " column " << haptics::sample_columns()[c];
+}
+
+std::string write_recording(const std::string& name, const std::vector<TeleopRecord>& rows) {
+  const std::string path = temp_path(name);
+  json::Value meta;
+  meta["mode"] = "tele-touch";
+  meta["rate_hz"] = 1000;
+  haptics::RecordingWriter w(path, meta);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    w.add_sample(rows[i]);
+    if (i == 200) {
+      json::Value e;
+      e["kind"] = "set_cursor";
+      e["a"] = 2e-3;
+      w.add_event(rows[i].t_s, e);
+    }
+  }
+  return path;
+}
+
+std::uintmax_t file_size(const std::string& p) { return std::filesystem::file_size(p); }
+
+}  // namespace
+
+TEST(Recording, Crc32MatchesTheStandardCheckValue) {
+  // The CRC-32 check value of "123456789" (IEEE 802.3, as in zlib).
+  EXPECT_EQ(haptics::crc32("123456789", 9), 0xCBF43926u);
+}
+
+TEST(Recording, RoundTripsEverySignalExactly) {
+  const auto rows = simulated_rows();
+  ASSERT_EQ(rows.size(), 1500u);
+  bool any_contact = false;
+  for (const auto& r : rows) any_contact |= r.contact;
+  EXPECT_TRUE(any_contact) << "the press should reach the sample (the test covers the contact column)";
+  const std::string path = write_recording("roundtrip.tnrec", rows);
+  const haptics::Recording rec = haptics::read_recording(path);
+  EXPECT_EQ(rec.tail, "");
+  EXPECT_EQ(rec.valid_bytes, rec.file_bytes);
+  EXPECT_EQ(rec.header.find("mode")->as_string(), "tele-touch");
+  EXPECT_EQ(rec.header.find("format")->as_string(), "telenano-recording");
+  expect_rows_equal(rows, rec.samples);
+  ASSERT_EQ(rec.events.size(), 1u);
+  EXPECT_EQ(rec.events[0].t_s, rows[200].t_s);
+  EXPECT_EQ(rec.events[0].data.find("kind")->as_string(), "set_cursor");
+}
+
+// A kill leaves a record cut anywhere: every complete record before it is
+// kept, and the reader says what it left out.
+TEST(Recording, TornTailIsDetectedAndLeftOut) {
+  const auto all = simulated_rows();
+  const std::vector<TeleopRecord> rows(all.begin(), all.begin() + 300);
+  const std::string path = write_recording("torn.tnrec", rows);
+  const auto full = file_size(path);
+  // Sample records are 4 + 1 + 18 * 8 + 4 = 153 bytes; cut 1, 77 and 152 bytes off.
+  for (std::uintmax_t cut : {1u, 77u, 152u}) {
+    const std::string torn = temp_path("torn-cut.tnrec");
+    std::filesystem::copy_file(path, torn, std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::resize_file(torn, full - cut);
+    const haptics::Recording rec = haptics::read_recording(torn);
+    EXPECT_EQ(rec.samples.size(), rows.size() - 1) << "cut " << cut;
+    EXPECT_NE(rec.tail.find("cut short"), std::string::npos) << rec.tail;
+    EXPECT_EQ(rec.valid_bytes, full - 153);
+    expect_rows_equal(std::vector<TeleopRecord>(rows.begin(), rows.end() - 1), rec.samples);
+  }
+}
+
+TEST(Recording, CorruptRecordStopsTheReadThere) {
+  const auto all = simulated_rows();
+  const std::vector<TeleopRecord> rows(all.begin(), all.begin() + 100);
+  const std::string path = write_recording("corrupt.tnrec", rows);
+  const auto size = file_size(path);
+  {
+    // Flip one bit in the payload of the 11th record from the end.
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(size - 10 * 153 - 60));
+    char c;
+    f.seekg(f.tellp());
+    f.read(&c, 1);
+    c ^= 0x10;
+    f.seekp(static_cast<std::streamoff>(size - 10 * 153 - 60));
+    f.write(&c, 1);
+  }
+  const haptics::Recording rec = haptics::read_recording(path);
+  EXPECT_EQ(rec.samples.size(), rows.size() - 11);
+  EXPECT_NE(rec.tail.find("checksum"), std::string::npos) << rec.tail;
+}
+
+TEST(Recording, NotARecordingIsAFileError) {
+  const std::string path = temp_path("not.tnrec");
+  std::ofstream(path) << "t_s,F_N\n0,1\n";
+  EXPECT_THROW(haptics::read_recording(path), FileError);
+  EXPECT_THROW(haptics::read_recording(temp_path("missing.tnrec")), FileError);
+}
+
+// `telenano replay -o` writes the recorded signals exactly (shortest
+// round-trip decimal text).
+TEST(Recording, ReplayCliReproducesTheSignalsExactly) {
+  const auto rows = simulated_rows();
+  const std::string path = write_recording("cli.tnrec", rows);
+  const std::string csv = temp_path("cli.csv");
+  const auto result = test_cli::run({"replay", path, "-o", csv});
+  ASSERT_EQ(result.status, 0) << result.err;
+  const json::Value summary = json::parse(result.out);
+  EXPECT_EQ(summary.find("samples")->as_number(), double(rows.size()));
+  EXPECT_EQ(summary.find("complete")->as_bool(), true);
+  EXPECT_GE(summary.find("contact_events")->as_number(), 1);
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("t_s,x_m_m,F_m_N,x_s_m,F_s_N,alpha_p_x_m_m,alpha_f_F_s_N,tau_m_N,fault,", 0), 0u) << line;
+  std::size_t i = 0;
+  for (; std::getline(in, line); ++i) {
+    ASSERT_LT(i, rows.size());
+    std::stringstream cells(line);
+    std::string cell;
+    for (std::size_t c = 0; std::getline(cells, cell, ','); ++c)
+      ASSERT_TRUE(same_bits(std::stod(cell), haptics::sample_value(rows[i], c)))
+          << "row " << i << " column " << haptics::sample_columns()[c] << ": " << cell;
+  }
+  EXPECT_EQ(i, rows.size());
+}
+
+TEST(Recording, ReplayCliRejectsAnotherFile) {
+  const std::string path = temp_path("bad.tnrec");
+  std::ofstream(path) << "hello";
+  const auto result = test_cli::run({"replay", path});
+  EXPECT_EQ(result.status, 2);
+  EXPECT_NE(result.err.find("not a telenano recording"), std::string::npos) << result.err;
+}
+
+// The live recorder: the loop's rows reach the file within the flush period
+// (50 ms; a kill loses at most that). The file is read while it is still
+// being written, as after a kill. The 150 ms wait leaves the link thread
+// 100 ms of slack on this shared 2-core machine.
+TEST(Recording, LiveRecorderFlushesWithinItsPeriod) {
+  haptics::SessionConfig c;
+  c.slave.initial_gap_m = 2e-6;
+  c.loop.request_fifo = false;
+  haptics::LiveSession live(si(), c);
+  const std::string path = temp_path("live.tnrec");
+  live.start_recording(path, json::Value(json::Object{}));
+  live.post({haptics::LoopCommand::Kind::SetCursor, 1e-3});
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const std::uint64_t recorded_by_now = live.recorded_samples();
+  EXPECT_GT(recorded_by_now, 50u);
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  const haptics::Recording rec = haptics::read_recording(path);
+  EXPECT_GE(rec.samples.size(), recorded_by_now);
+  ASSERT_FALSE(rec.samples.empty());
+  // The cursor command was forwarded to the loop and recorded as an event.
+  ASSERT_FALSE(rec.events.empty());
+  EXPECT_EQ(rec.events[0].data.find("kind")->as_string(), "set_cursor");
+  // The same rows reached the UI's history (which also holds the rows from
+  // before the recording started).
+  std::uint64_t next = 0;
+  std::vector<TeleopRecord> history;
+  live.copy_since(next, history);
+  std::size_t first = 0;
+  while (first < history.size() && history[first].t_s != rec.samples.front().t_s) ++first;
+  ASSERT_GE(history.size(), first + rec.samples.size());
+  expect_rows_equal(std::vector<TeleopRecord>(history.begin() + long(first), history.begin() + long(first + rec.samples.size())),
+                    rec.samples);
+}

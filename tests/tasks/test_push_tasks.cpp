@@ -1,0 +1,234 @@
+// Tasks T1-T3 of the task-based interface (thesis Sec. 7.5.2) on the
+// virtual rig (app/tasks/task_rig.hpp), without the microscope: positions
+// are handed over as the rig knows them, so these tests see the tasks and
+// the rig alone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "app/tasks/push_tasks.hpp"
+#include "app/tasks/task_rig.hpp"
+#include "physics/params/params.hpp"
+
+using namespace telenano;
+
+namespace tp = telenano::physics;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+namespace {
+
+tp::Params preset(const tp::ParamOverrides& o = {}) {
+  return tp::load_params(std::string(TELENANO_SOURCE_DIR) + "/assets/params/thesis-7.5.4.json", o);
+}
+
+tasks::VirtualRigConfig config(const tp::Params& p, std::vector<tasks::RigParticle> particles, double tilt_x_deg = 0,
+                            double tilt_y_deg = 0) {
+  tasks::VirtualRigConfig c;
+  c.params = p;
+  c.particles = std::move(particles);
+  const double bx = std::tan(tilt_x_deg * std::numbers::pi / 180), by = std::tan(tilt_y_deg * std::numbers::pi / 180);
+  c.substrate = core::Plane{-bx * 20e-6 - by * 20e-6, bx, by};
+  c.tip_over_sample_m = Vector2d(20e-6, 20e-6);
+  c.start_height_m = 4e-6;
+  return c;
+}
+
+// Run a task to its end on the rig; returns the ticks it took.
+template <class Task>
+long run(Task& task, tasks::VirtualTaskRig& rig, Vector3d& ref, double limit_s = 200) {
+  const double dt = 1e-3;
+  long n = 0;
+  while (!task.finished() && n * dt < limit_s) {
+    ref = task.tick(dt, rig.read());
+    rig.step(dt, ref);
+    ++n;
+  }
+  return n;
+}
+
+Vector3d reference_of(const tasks::VirtualTaskRig& rig) {
+  const Vector3d s = rig.stage_true_m();
+  return Vector3d(s.x(), s.y(), 0.0);
+}
+
+}  // namespace
+
+TEST(ParkTask, ParksTheTipRaAboveTheSubstrate) {
+  const tp::Params p = preset();
+  tasks::VirtualTaskRig rig(config(p, {}));
+  const tp::PushModel m = tp::make_push_model(p);
+  tasks::TaskSettings s = tasks::task_settings_for(p, m);
+  ASSERT_NEAR(s.park_height_m, 1e-6, 1e-15);  // h_set = R_a
+  Vector3d ref = reference_of(rig);
+  tasks::ParkTask t1;
+  t1.start(ref, s);
+  run(t1, rig, ref);
+  ASSERT_TRUE(t1.finished());
+  ASSERT_FALSE(t1.failed());
+  // At contact the deflection held was zeta_set (1.3 V x 33 nm/V = 43 nm)
+  // plus what the stage's lag added; retracting by h_set + that leaves the
+  // tip R_a above the surface, to the stage noise (20 nm p-p LVDT, followed
+  // by the loop) and the snap-in/adhesion offsets of a few nm.
+  EXPECT_GT(t1.held_deflection_m(), 1.3 * 0.033e-6 * 0.9);
+  EXPECT_NEAR(rig.tip_height_m(), 1e-6, 25e-9);
+
+  // The printed form z = z_final - h_set leaves the tip the held deflection lower.
+  tasks::VirtualTaskRig rig2(config(p, {}));
+  s.retract_adds_deflection = false;
+  ref = reference_of(rig2);
+  t1.start(ref, s);
+  run(t1, rig2, ref);
+  EXPECT_NEAR(rig2.tip_height_m(), 1e-6 - t1.held_deflection_m(), 25e-9);
+}
+
+TEST(ParkTask, FailsWhenThereIsNoSurfaceWithinReach) {
+  const tp::Params p = preset();
+  tasks::VirtualRigConfig c = config(p, {});
+  c.start_height_m = 30e-6;
+  tasks::VirtualTaskRig rig(c);
+  tasks::TaskSettings s = tasks::task_settings_for(p, tp::make_push_model(p));
+  s.max_approach_m = 5e-6;
+  s.approach_speed_m_per_s = 20e-6;
+  Vector3d ref = reference_of(rig);
+  tasks::ParkTask t1;
+  t1.start(ref, s);
+  run(t1, rig, ref);
+  EXPECT_TRUE(t1.failed());
+}
+
+namespace {
+
+struct PushOutcome {
+  tasks::PushTaskResult result;
+  Vector2d particle_final{0, 0};
+  bool failed = false;
+  double max_V = 0;
+};
+
+// T1 then T3 of the particle 0 to `target` (sample frame), positions exact.
+PushOutcome push_once(const tp::Params& p, const Vector2d& particle, const Vector2d& target, tasks::PushControl control,
+                      double tilt_x_deg = 0) {
+  tasks::VirtualTaskRig rig(config(p, {{particle, p.particle.radius_m}}, tilt_x_deg, 0));
+  tasks::TaskSettings s = tasks::task_settings_for(p, rig.push_model(0));
+  s.control = control;
+  Vector3d ref = reference_of(rig);
+  tasks::ParkTask t1;
+  t1.start(ref, s);
+  run(t1, rig, ref);
+  const Vector2d frozen(ref.x(), ref.y());
+  // World positions at the frozen frame: relative to the tip.
+  const Vector2d q_tip = rig.sample_under_tip(frozen);
+  tasks::PushTaskInput in;
+  in.tip_M_m = Vector2d::Zero();
+  in.particle_O_m = particle - q_tip;
+  in.target_T_m = target - q_tip;
+  in.tip_radius_m = p.tip.radius_m;
+  in.particle_radius_m = p.particle.radius_m;
+  in.frozen_stage_m = frozen;
+  in.parked_z_m = t1.parked_z_m();
+  in.parked_at_m = frozen;
+  tasks::PushTask t3;
+  t3.start(in, s, ref);
+  PushOutcome out;
+  const double dt = 1e-3;
+  for (long n = 0; !t3.finished() && n < 200000; ++n) {
+    ref = t3.tick(dt, rig.read());
+    rig.step(dt, ref);
+    out.max_V = std::max(out.max_V, std::abs(rig.read().deflection_V));
+  }
+  out.result = t3.result();
+  out.failed = t3.failed();
+  out.particle_final = rig.particles()[0].center_m;
+  return out;
+}
+
+}  // namespace
+
+TEST(PushTask, PushesTheParticleToTheTargetWithHxy) {
+  const tp::Params p = preset();
+  const Vector2d particle(24e-6, 22e-6), target(28e-6, 19e-6);
+  const PushOutcome o = push_once(p, particle, target, tasks::PushControl::hxy);
+  ASSERT_FALSE(o.failed) << o.result.failure;
+  EXPECT_TRUE(o.result.contact_found);
+  EXPECT_TRUE(o.result.hxy_sheared);
+  EXPECT_FALSE(o.result.stopped_on_saturation);
+  // Positions are exact here: what is left is the push itself (the H_xy
+  // settling offset against the rolling particle's real one, the stage's
+  // lag and noise): tens of nm on a 5 um push.
+  EXPECT_LT((o.particle_final - target).norm(), 60e-9);
+}
+
+TEST(PushTask, OpenLoopPushOvershootsByTheTravelBeforeTheContactWasDetected) {
+  const tp::Params p = preset();
+  const Vector2d particle(24e-6, 22e-6), target(20e-6, 22e-6);
+  const PushOutcome o = push_once(p, particle, target, tasks::PushControl::open);
+  ASSERT_FALSE(o.failed) << o.result.failure;
+  // The stage stopped at S (Eq. 7.18).
+  const Vector2d s_point = tasks::push_end_point(o.result.geometry, o.result.contact_stage_m);
+  EXPECT_LT((o.result.end_stage_m - s_point).norm(), 1e-9);
+  // Eq. 7.18 counts dL from the contact point P, found when the deflection
+  // reached the threshold; the particle (rolling at once in this set) had
+  // been moving since the first touch, so it overshoots by the travel from
+  // the touch to P, less the settling offset y° (a few nm). The touch is
+  // known to the noise (1.7 nm of deflection p-p, i.e. ~10 nm of travel).
+  const Vector2d dir = o.result.geometry.direction;
+  const double along = (o.particle_final - target).dot(dir);
+  const double touch_to_p = (o.result.contact_stage_m - o.result.touch_stage_m).dot(-dir);
+  EXPECT_GT(touch_to_p, 0.0);
+  EXPECT_NEAR(along, touch_to_p, 20e-9);
+  const double across = std::abs((o.particle_final - target).dot(Vector2d(-dir.y(), dir.x())));
+  EXPECT_LT(across, 20e-9);
+}
+
+TEST(PushTask, StopsOnDeflectionSaturation) {
+  // High friction on both contacts (0.9/0.8): the particle rolls under a
+  // load that grows with the travel until zeta_z passes 10 V x 33 nm/V
+  // (330 nm, about 0.7 um of stage travel); the push must stop there
+  // (Sec. 7.5.4), long before the 5 um it was asked for.
+  const tp::Params p = preset({{"friction_static_particle_substrate", telenano::json::Value(0.9), "test"},
+                               {"friction_kinetic_particle_substrate", telenano::json::Value(0.8), "test"},
+                               {"friction_static_tip_particle", telenano::json::Value(0.9), "test"},
+                               {"friction_kinetic_tip_particle", telenano::json::Value(0.8), "test"}});
+  const Vector2d particle(24e-6, 22e-6), target(24e-6, 27e-6);
+  const PushOutcome o = push_once(p, particle, target, tasks::PushControl::hxy);
+  EXPECT_TRUE(o.result.stopped_on_saturation);
+  EXPECT_GE(o.max_V, 0.999 * p.electronics.saturation_V);
+  EXPECT_LT(o.result.push_travel_m, 1.5e-6);
+  EXPECT_GT((o.particle_final - target).norm(), 3e-6);
+}
+
+TEST(ContactLineScan, RecoversTheRigSubstrateTilt) {
+  const tp::Params p = preset();
+  tasks::VirtualTaskRig rig(config(p, {}, 0.4, -0.2));
+  const tasks::TaskSettings s = tasks::task_settings_for(p, tp::make_push_model(p));
+  Vector3d ref = reference_of(rig);
+  std::vector<double> line_s[2], line_z[2];
+  // A line along x, then one along y (the stage moves -20 um, so the tip
+  // travels +20 um over the sample).
+  const Vector2d deltas[2] = {Vector2d(-20e-6, 0), Vector2d(0, -20e-6)};
+  for (int k = 0; k < 2; ++k) {
+    tasks::ContactLineScan scan;
+    scan.start(ref, deltas[k], 201, s, 2e-6, 1e-6);
+    run(scan, rig, ref);
+    ASSERT_FALSE(scan.failed());
+    ASSERT_EQ(scan.height_m().size(), 201u);
+    for (std::size_t i = 0; i < scan.height_m().size(); ++i) {
+      const Vector2d q = rig.sample_under_tip(scan.stage_m()[i]);
+      line_s[k].push_back(k == 0 ? q.x() : q.y());
+      line_z[k].push_back(scan.height_m()[i]);
+    }
+    // Back to the start for the next line, tip lifted.
+    ref.x() -= deltas[k].x(), ref.y() -= deltas[k].y();
+    for (int n = 0; n < 3000; ++n) rig.step(1e-3, ref);
+  }
+  const tasks::SurfaceTilt t = tasks::calibrate_surface_tilt(line_s[0], line_z[0], line_s[1], line_z[1]);
+  // The closed z loop follows its LVDT (20 nm p-p): the heights scatter by
+  // ~10 nm, i.e. ~2e-4 rad of slope over 20 um and 201 points.
+  constexpr double kDeg = std::numbers::pi / 180;
+  EXPECT_NEAR(t.phi_x_rad / kDeg, 0.4, 0.03);
+  EXPECT_NEAR(t.phi_y_rad / kDeg, -0.2, 0.03);
+  EXPECT_LT(t.x_line.rms_residual_m, 15e-9);
+}
