@@ -11,8 +11,8 @@ endif()
 set(TELENANO_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
 
 file(GLOB _fuzz_io_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/physics/io/*.cpp)
-add_library(telenano_io_fuzz STATIC ${_fuzz_io_sources} ${CMAKE_SOURCE_DIR}/physics/height_map.cpp
-                                    ${CMAKE_SOURCE_DIR}/physics/json.cpp)
+add_library(telenano_io_fuzz STATIC ${_fuzz_io_sources} ${CMAKE_SOURCE_DIR}/physics/core/height_map.cpp
+                                    ${CMAKE_SOURCE_DIR}/physics/core/json.cpp)
 target_include_directories(telenano_io_fuzz PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(telenano_io_fuzz PUBLIC ${TELENANO_FUZZ_FLAGS} PRIVATE -fsanitize=fuzzer-no-link)
 target_link_libraries(telenano_io_fuzz PRIVATE telenano_warnings)
