@@ -70,9 +70,9 @@ json::Value summary(const std::string& path, const haptics::Recording& rec) {
         if (std::isnan(first_contact)) first_contact = r.t_s;
       }
       previous = r.contact;
-      max_F_m = std::max(max_F_m, std::abs(r.F_m_N));
-      min_F_s = std::min(min_F_s, r.F_s_N);
-      max_F_s = std::max(max_F_s, r.F_s_N);
+      max_F_m = std::max(max_F_m, std::abs(r.master_F_N));
+      min_F_s = std::min(min_F_s, r.slave_F_N);
+      max_F_s = std::max(max_F_s, r.slave_F_N);
       for (std::size_t k = 0; k < haptics::kFaultKinds; ++k)
         if (r.fault & (1u << k)) ++fault_ticks[k];
     }

@@ -45,10 +45,10 @@ void write_log_csv(const std::string& path, const std::vector<TeleopRecord>& row
   if (!out) throw FileError(path, "cannot open the log for writing");
   out << "t_s,x_m_m,F_m_N,x_s_m,F_s_N,alpha_p_x_m_m,alpha_f_F_s_N,tau_m,fault\n";
   for (const TeleopRecord& r : rows)
-    out << json::format_number(r.t_s) << ',' << json::format_number(r.x_m_m) << ',' << json::format_number(r.F_m_N) << ','
-        << json::format_number(r.x_s_m) << ',' << json::format_number(r.F_s_N) << ','
-        << json::format_number(r.alpha_p_x_m_m) << ',' << json::format_number(r.alpha_f_F_s_N) << ','
-        << json::format_number(r.tau_m_N) << ',' << r.fault << '\n';
+    out << json::format_number(r.t_s) << ',' << json::format_number(r.master_x_m) << ',' << json::format_number(r.master_F_N) << ','
+        << json::format_number(r.slave_x_m) << ',' << json::format_number(r.slave_F_N) << ','
+        << json::format_number(r.alpha_p_master_x_m) << ',' << json::format_number(r.alpha_f_slave_F_N) << ','
+        << json::format_number(r.master_tau_N) << ',' << r.fault << '\n';
   if (!out) throw FileError(path, "write failed");
 }
 
@@ -64,20 +64,20 @@ void write_plot(const std::string& path, const haptics::ScenarioSetup& setup, ha
   const auto t = column([](const TeleopRecord& r) { return r.t_s; });
   const unsigned master = 0xd62728, slave = 0x1f77b4, extra = 0x2ca02c;
   edge::PlotPanel forces{"forces: operator F_m (dashed) and scaled slave alpha_f F_s (solid)", "t [s]", "[N]",
-                   {{t, column([](const TeleopRecord& r) { return r.F_m_N; }), "F_m", master, true},
-                    {t, column([](const TeleopRecord& r) { return r.alpha_f_F_s_N; }), "alpha_f F_s", slave}}};
+                   {{t, column([](const TeleopRecord& r) { return r.master_F_N; }), "F_m", master, true},
+                    {t, column([](const TeleopRecord& r) { return r.alpha_f_slave_F_N; }), "alpha_f F_s", slave}}};
   const double pos_scale = setup.tactile || setup.name == "touch-mica" ? 1e9 : 1e6;
   const char* pos_unit = pos_scale == 1e9 ? "[nm]" : "[um]";
   edge::PlotPanel positions{"positions: scaled master alpha_p x_m (dashed) and slave x_s (solid)", "t [s]", pos_unit,
-                      {{t, column([&](const TeleopRecord& r) { return r.alpha_p_x_m_m * pos_scale; }), "alpha_p x_m",
+                      {{t, column([&](const TeleopRecord& r) { return r.alpha_p_master_x_m * pos_scale; }), "alpha_p x_m",
                         master, true},
-                       {t, column([&](const TeleopRecord& r) { return r.x_s_m * pos_scale; }), "x_s", slave}}};
+                       {t, column([&](const TeleopRecord& r) { return r.slave_x_m * pos_scale; }), "x_s", slave}}};
   std::vector<edge::PlotPanel> panels;
   if (setup.tactile) {
     edge::PlotSeries surface{column([](const TeleopRecord& r) { return r.tip_x_m * 1e6; }),
                        column([](const TeleopRecord& r) { return r.surface_height_m * 1e9; }), "sample height", extra};
-    edge::PlotSeries felt{surface.x, column([](const TeleopRecord& r) { return r.alpha_f_F_s_N; }), "alpha_f F_s [N]", slave};
-    edge::PlotSeries xm{surface.x, column([](const TeleopRecord& r) { return r.alpha_p_x_m_m * 1e9; }), "alpha_p x_m", master,
+    edge::PlotSeries felt{surface.x, column([](const TeleopRecord& r) { return r.alpha_f_slave_F_N; }), "alpha_f F_s [N]", slave};
+    edge::PlotSeries xm{surface.x, column([](const TeleopRecord& r) { return r.alpha_p_master_x_m * 1e9; }), "alpha_p x_m", master,
                   true};
     edge::PlotSeries xs{surface.x, column([](const TeleopRecord& r) { return r.stage_z_m * 1e9; }), "stage z", slave};
     panels.push_back({"along the scan: heights", "tip x [um]", "[nm]",
@@ -88,15 +88,15 @@ void write_plot(const std::string& path, const haptics::ScenarioSetup& setup, ha
     if (controller == haptics::ControllerKind::VirtualImpedance) {
       panels.push_back(forces);
       panels.push_back({"master: VI reference x_mr (dashed) and arm position x_m (solid)", "t [s]", "[mm]",
-                        {{t, column([](const TeleopRecord& r) { return r.x_mr_m * 1e3; }), "x_mr", master, true},
-                         {t, column([](const TeleopRecord& r) { return r.x_m_m * 1e3; }), "x_m", slave}}});
+                        {{t, column([](const TeleopRecord& r) { return r.master_x_ref_m * 1e3; }), "x_mr", master, true},
+                         {t, column([](const TeleopRecord& r) { return r.master_x_m * 1e3; }), "x_m", slave}}});
     } else {
       panels.push_back(positions);
       panels.push_back(forces);
     }
     const double gap_max = setup.curve_gap_max_m;
     edge::PlotSeries curve{column([&](const TeleopRecord& r) { return r.gap_m <= gap_max ? r.gap_m * 1e9 : NAN; }),
-                     column([](const TeleopRecord& r) { return r.F_s_N * 1e9; }), "F_s(h)", slave};
+                     column([](const TeleopRecord& r) { return r.slave_F_N * 1e9; }), "F_s(h)", slave};
     curve.points = true;
     panels.push_back({"slave force against the tip-sample gap h", "h [nm]", "F_s [nN]", {curve}});
   }

@@ -281,8 +281,8 @@ void GuiApp::frame(double now_s) {
     probe_.value("deadline_misses", static_cast<unsigned long long>(snap_.loop.deadline_misses));
     probe_.value("latched_faults", fault_list(snap_.latched_faults));
     probe_.value("contact", snap_.contact);
-    probe_.value("F_m_N", snap_.F_m_N);
-    probe_.value("F_s_N", snap_.F_s_N);
+    probe_.value("F_m_N", snap_.master_F_N);
+    probe_.value("F_s_N", snap_.slave_F_N);
     probe_.value("gap_m", snap_.gap_m);
   }
   if (live_) probe_.value("recording", live_->recording());

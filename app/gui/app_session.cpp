@@ -24,20 +24,20 @@ void SignalHistory::append(const haptics::TeleopRecord& r) {
   if (!contact.empty() && r.contact && !contact.back()) contact_times.push_back(r.t_s);
   if (contact.empty() && r.contact) contact_times.push_back(r.t_s);
   t.push_back(r.t_s);
-  x_m.push_back(r.x_m_m);
+  x_m.push_back(r.master_x_m);
   // The stage's own position (the simulator's truth; a rig reports its
   // sensor): the LVDT reading x_s carries 10 nm steps and 20 nm of noise,
   // 5 um each at alpha_p = 4e-3, which would bury the plot.
   x_s_over_alpha_p.push_back(alpha_p > 0 ? r.stage_z_m / alpha_p : NAN);
-  F_m.push_back(r.F_m_N);
-  alpha_f_F_s.push_back(r.alpha_f_F_s_N);
-  F_s.push_back(r.F_s_N);
+  F_m.push_back(r.master_F_N);
+  alpha_f_F_s.push_back(r.alpha_f_slave_F_N);
+  F_s.push_back(r.slave_F_N);
   gap.push_back(r.gap_m);
   tip_x.push_back(r.tip_x_m);
   tip_y.push_back(r.tip_y_m);
   surface.push_back(r.surface_height_m);
   stage_z.push_back(r.stage_z_m);
-  alpha_p_x_m.push_back(r.alpha_p_x_m_m);
+  alpha_p_x_m.push_back(r.alpha_p_master_x_m);
   contact.push_back(r.contact ? 1 : 0);
 }
 
@@ -60,10 +60,10 @@ void PathHistory::append(const haptics::TeleopRecord& r) {
   last_x = r.tip_x_m, last_y = r.tip_y_m;
   s.push_back((s.empty() ? 0.0 : s.back()) + ds);
   surface.push_back(r.surface_height_m);
-  alpha_p_x_m.push_back(r.alpha_p_x_m_m);
+  alpha_p_x_m.push_back(r.alpha_p_master_x_m);
   stage_z.push_back(r.stage_z_m);
-  alpha_f_F_s.push_back(r.alpha_f_F_s_N);
-  F_m.push_back(r.F_m_N);
+  alpha_f_F_s.push_back(r.alpha_f_slave_F_N);
+  F_m.push_back(r.master_F_N);
 }
 
 // [SECTION] Sessions -----------------------------------------------------------------

@@ -40,7 +40,7 @@ void VirtualImpedanceController::reset(double x_m) noexcept {
 
 ControllerOutput VirtualImpedanceController::step(const ControllerInput& in) noexcept {
   ControllerOutput out;
-  out.drive_N = drive(gains_.K_f, scaling_, in.F_m, in.F_s) - in.damping_N_s_per_m * v_mr_;
+  out.drive_N = drive(gains_.K_f, scaling_, in.master_F_N, in.slave_F_N) - in.damping_N_s_per_m * v_mr_;
   // M_v x'' + B_v x' + K_v x = u, backward Euler (stable for any dt and
   // any stiffness the force loop adds; exact steady state x = u / K_v).
   const double M = gains_.M_v_kg, B = gains_.B_v_N_s_per_m, K = gains_.K_v_N_per_m, h = in.dt_s;
@@ -67,15 +67,15 @@ void ForceReflectingServoController::reset(double) noexcept {}
 
 ControllerOutput ForceReflectingServoController::step(const ControllerInput& in) noexcept {
   ControllerOutput out;
-  out.drive_N = drive(gains_.K_f, scaling_, in.F_m, in.F_s);
+  out.drive_N = drive(gains_.K_f, scaling_, in.master_F_N, in.slave_F_N);
   out.master_position_mode = false;
-  out.master_force_N = out.drive_N - in.damping_N_s_per_m * in.v_m;  // tau_m = -alpha_f f_s - K_f (alpha_f f_s - f_m)
+  out.master_force_N = out.drive_N - in.damping_N_s_per_m * in.master_v_m_per_s;  // tau_m = -alpha_f f_s - K_f (alpha_f f_s - f_m)
   const double a = scaling_.alpha_p;
-  const double damping = gains_.K_v_s * (a * in.v_m - in.v_s);
+  const double damping = gains_.K_v_s * (a * in.master_v_m_per_s - in.slave_v_m_per_s);
   if (gains_.slave_at_fixed_point)
-    out.slave_command_m = (gains_.K_p * a * in.x_m + damping) / (1.0 + gains_.K_p);  // 5.15 with x_s = tau_s
+    out.slave_command_m = (gains_.K_p * a * in.master_x_m + damping) / (1.0 + gains_.K_p);  // 5.15 with x_s = tau_s
   else
-    out.slave_command_m = damping + gains_.K_p * (a * in.x_m - in.x_s);  // tau_s of 5.15
+    out.slave_command_m = damping + gains_.K_p * (a * in.master_x_m - in.slave_x_m);  // tau_s of 5.15
   return out;
 }
 

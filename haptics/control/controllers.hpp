@@ -32,10 +32,10 @@ const char* controller_name(ControllerKind kind);  // "vi" | "frs"
 
 struct ControllerInput {
   double dt_s = 0;
-  double x_m = 0, v_m = 0;   // master position [m], velocity [m/s]
-  double F_m = 0;            // operator force [N]
-  double x_s = 0, v_s = 0;   // slave z position [m], velocity [m/s]
-  double F_s = 0;            // slave tip force [N]
+  double master_x_m = 0, master_v_m_per_s = 0;   // master position [m], velocity [m/s]
+  double master_F_N = 0;            // operator force [N]
+  double slave_x_m = 0, slave_v_m_per_s = 0;   // slave z position [m], velocity [m/s]
+  double slave_F_N = 0;            // slave tip force [N]
   double damping_N_s_per_m = 0;  // extra damping from the passivity controller (safety.hpp)
 };
 

@@ -86,9 +86,9 @@ class ComediMasterDevice final : public MasterDevice {
   // A/D: a failed read gives NaN, which the safety layer turns into a fault.
   MasterSample read() noexcept override {
     MasterSample s;
-    s.x_m = read_si(position_);
-    s.F_op_N = read_si(force_);
-    last_x_m_ = s.x_m;
+    s.position_m = read_si(position_);
+    s.operator_force_N = read_si(force_);
+    last_x_m_ = s.position_m;
     return s;
   }
 

@@ -119,9 +119,9 @@ double VirtualMasterDevice::quantize(double value, double step) const noexcept {
 
 MasterSample VirtualMasterDevice::read() noexcept {
   MasterSample s;
-  s.x_m = quantize(x_m_, params_.position_resolution_m);
+  s.position_m = quantize(x_m_, params_.position_resolution_m);
   const double range = params_.force_sensor_range_N;
-  s.F_op_N = std::isfinite(F_op_N_) ? quantize(std::clamp(F_op_N_, -range, range), params_.force_resolution_N) : F_op_N_;
+  s.operator_force_N = std::isfinite(F_op_N_) ? quantize(std::clamp(F_op_N_, -range, range), params_.force_resolution_N) : F_op_N_;
   return s;
 }
 

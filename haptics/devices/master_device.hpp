@@ -32,8 +32,8 @@ struct MasterSpecs {
 
 // One reading of the device's sensors, as the controller sees them.
 struct MasterSample {
-  double x_m = 0;     // arm position [m] (quantized by the sensor)
-  double F_op_N = 0;  // operator force on the arm [N] (quantized, clipped to the sensor range)
+  double position_m = 0;     // arm position [m] (quantized by the sensor)
+  double operator_force_N = 0;  // operator force on the arm [N] (quantized, clipped to the sensor range)
 };
 
 class MasterDevice {

@@ -220,7 +220,7 @@ void LiveSession::drain_rows() {
     ++history_count_;
     if (writer_) writer_->add_sample(r);
   }
-  if (!batch_.empty()) last_t_s_ = batch_.back().t_s, last_x_m_ = batch_.back().x_m_m;
+  if (!batch_.empty()) last_t_s_ = batch_.back().t_s, last_x_m_ = batch_.back().master_x_m;
   rows_received_.store(history_count_, std::memory_order_release);
   if (writer_ && now - last_flush_wall_s_ >= kFlushPeriod_s) {
     try {

@@ -53,15 +53,15 @@ std::string utc_now() {
 void set_sample_value(haptics::TeleopRecord& r, std::size_t column, double v) {
   switch (column) {
     case 0: r.t_s = v; break;
-    case 1: r.x_m_m = v; break;
-    case 2: r.F_m_N = v; break;
-    case 3: r.x_s_m = v; break;
-    case 4: r.F_s_N = v; break;
-    case 5: r.alpha_p_x_m_m = v; break;
-    case 6: r.alpha_f_F_s_N = v; break;
-    case 7: r.tau_m_N = v; break;
+    case 1: r.master_x_m = v; break;
+    case 2: r.master_F_N = v; break;
+    case 3: r.slave_x_m = v; break;
+    case 4: r.slave_F_N = v; break;
+    case 5: r.alpha_p_master_x_m = v; break;
+    case 6: r.alpha_f_slave_F_N = v; break;
+    case 7: r.master_tau_N = v; break;
     case 8: r.fault = static_cast<std::uint32_t>(v); break;
-    case 9: r.x_mr_m = v; break;
+    case 9: r.master_x_ref_m = v; break;
     case 10: r.gap_m = v; break;
     case 11: r.deflection_V = v; break;
     case 12: r.surface_height_m = v; break;
@@ -87,15 +87,15 @@ const std::array<const char*, kSampleColumnCount>& sample_columns() {
 double sample_value(const haptics::TeleopRecord& r, std::size_t column) {
   switch (column) {
     case 0: return r.t_s;
-    case 1: return r.x_m_m;
-    case 2: return r.F_m_N;
-    case 3: return r.x_s_m;
-    case 4: return r.F_s_N;
-    case 5: return r.alpha_p_x_m_m;
-    case 6: return r.alpha_f_F_s_N;
-    case 7: return r.tau_m_N;
+    case 1: return r.master_x_m;
+    case 2: return r.master_F_N;
+    case 3: return r.slave_x_m;
+    case 4: return r.slave_F_N;
+    case 5: return r.alpha_p_master_x_m;
+    case 6: return r.alpha_f_slave_F_N;
+    case 7: return r.master_tau_N;
     case 8: return double(r.fault);
-    case 9: return r.x_mr_m;
+    case 9: return r.master_x_ref_m;
     case 10: return r.gap_m;
     case 11: return r.deflection_V;
     case 12: return r.surface_height_m;

@@ -143,8 +143,8 @@ ScenarioSummary summarize(const std::vector<TeleopRecord>& rec, const LinearScal
     if (r.contact && first_contact == rec.size()) first_contact = i;
     for (std::size_t k = 0; k < kFaultKinds; ++k)
       if (r.fault & (1u << k)) ++s.fault_ticks[k];
-    max_F = std::max(max_F, std::abs(r.F_m_N));
-    max_x = std::max(max_x, std::abs(r.x_m_m));
+    max_F = std::max(max_F, std::abs(r.master_F_N));
+    max_x = std::max(max_x, std::abs(r.master_x_m));
   }
   s.max_F_m_N = max_F;
   if (first_contact == rec.size()) return s;
@@ -152,8 +152,8 @@ ScenarioSummary summarize(const std::vector<TeleopRecord>& rec, const LinearScal
   // Errors between master and scaled slave after contact.
   double sum_x = 0, sum_f = 0;
   for (std::size_t i = first_contact; i < rec.size(); ++i) {
-    const double ex = rec[i].x_s_m - scaling.alpha_p * rec[i].x_m_m;
-    const double ef = rec[i].F_m_N - scaling.alpha_f * rec[i].F_s_N;
+    const double ex = rec[i].slave_x_m - scaling.alpha_p * rec[i].master_x_m;
+    const double ef = rec[i].master_F_N - scaling.alpha_f * rec[i].slave_F_N;
     sum_x += ex * ex, sum_f += ef * ef;
   }
   const double n = double(rec.size() - first_contact);
@@ -175,8 +175,8 @@ ScenarioSummary summarize(const std::vector<TeleopRecord>& rec, const LinearScal
     bool steady = true;
     for (std::size_t i = c - half; i <= c + half && steady; ++i) {
       steady = rec[i].contact;
-      f_lo = std::min(f_lo, rec[i].F_m_N), f_hi = std::max(f_hi, rec[i].F_m_N), f_sum += rec[i].F_m_N;
-      x_lo = std::min(x_lo, rec[i].x_m_m), x_hi = std::max(x_hi, rec[i].x_m_m);
+      f_lo = std::min(f_lo, rec[i].master_F_N), f_hi = std::max(f_hi, rec[i].master_F_N), f_sum += rec[i].master_F_N;
+      x_lo = std::min(x_lo, rec[i].master_x_m), x_hi = std::max(x_hi, rec[i].master_x_m);
     }
     steady = steady && f_hi - f_lo <= 0.02 * max_F && x_hi - x_lo <= x_tolerance &&
              std::abs(f_sum) >= 0.05 * max_F * double(2 * half + 1);
@@ -190,7 +190,7 @@ ScenarioSummary summarize(const std::vector<TeleopRecord>& rec, const LinearScal
   if (best_length == 0) return s;
   const std::size_t begin = best_begin + (best_length * 3) / 10, end = best_begin + best_length - best_length / 10;
   double F_m = 0, F_s = 0, x_m = 0, x_s = 0;
-  for (std::size_t i = begin; i < end; ++i) F_m += rec[i].F_m_N, F_s += rec[i].F_s_N, x_m += rec[i].x_m_m, x_s += rec[i].x_s_m;
+  for (std::size_t i = begin; i < end; ++i) F_m += rec[i].master_F_N, F_s += rec[i].slave_F_N, x_m += rec[i].master_x_m, x_s += rec[i].slave_x_m;
   s.steady_force_ratio = F_m / (scaling.alpha_f * F_s);
   s.steady_position_ratio = x_s / (scaling.alpha_p * x_m);
   s.steady_window_start_s = rec[begin].t_s;

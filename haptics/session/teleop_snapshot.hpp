@@ -13,15 +13,15 @@ struct TeleopSnapshot {
   std::uint64_t seq = 0;     // tick index; 0 = nothing published yet
   double t_s = 0;            // loop time [s]
   // Master (positions relative to where teleoperation started).
-  double x_m_m = 0;          // arm position [m]
-  double F_m_N = 0;          // operator force [N]
-  double tau_m_N = 0;        // motor force applied [N]
-  double x_mr_m = 0;         // VI reference x_mr (FRS: x_m) [m]
+  double master_x_m = 0;          // arm position [m]
+  double master_F_N = 0;          // operator force [N]
+  double master_tau_N = 0;        // motor force applied [N]
+  double master_x_ref_m = 0;         // VI reference x_mr (FRS: x_m) [m]
   double cursor_m = 0;       // spring operator's cursor (virtual device) [m]
   // Slave.
-  double x_s_m = 0;          // z stage position relative to its start [m]
+  double slave_x_m = 0;          // z stage position relative to its start [m]
   double z_command_m = 0;    // stage input after safety limits (absolute) [m]
-  double F_s_N = 0;          // tip force from the deflection [N]
+  double slave_F_N = 0;          // tip force from the deflection [N]
   double deflection_V = 0;
   double gap_m = 0;          // tip-sample separation (simulator truth) [m]
   double surface_height_m = 0;
@@ -29,8 +29,8 @@ struct TeleopSnapshot {
   bool contact = false;
   // Scaling and the ideal response (Eq. 5.11).
   double alpha_p = 0, alpha_f = 0;
-  double alpha_p_x_m_m = 0;  // alpha_p x_m [m]
-  double alpha_f_F_s_N = 0;  // alpha_f F_s [N]
+  double alpha_p_master_x_m = 0;  // alpha_p x_m [m]
+  double alpha_f_slave_F_N = 0;  // alpha_f F_s [N]
   // Safety.
   std::uint32_t faults = 0;          // bits of safety.hpp present this tick
   std::uint32_t latched_faults = 0;  // the latched ones (cleared by ResetFaults)
@@ -55,9 +55,9 @@ struct LoopCommand {
 
 // One row of the scenario log (the CSV columns of issue 5, plus a few more).
 struct TeleopRecord {
-  double t_s, x_m_m, F_m_N, x_s_m, F_s_N, alpha_p_x_m_m, alpha_f_F_s_N, tau_m_N;
+  double t_s, master_x_m, master_F_N, slave_x_m, slave_F_N, alpha_p_master_x_m, alpha_f_slave_F_N, master_tau_N;
   std::uint32_t fault;
-  double x_mr_m, gap_m, deflection_V, surface_height_m, tip_x_m, compute_s;
+  double master_x_ref_m, gap_m, deflection_V, surface_height_m, tip_x_m, compute_s;
   double stage_z_m;  // true stage position relative to its start (simulators) [m]
   bool contact;
   double tip_y_m;    // lateral tip position y (tip_x_m's partner) [m]

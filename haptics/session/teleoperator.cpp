@@ -75,16 +75,16 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
   // Sensors, relative to where teleoperation started.
   const MasterSample m = master_.read();
   const SlaveSample s = slave_.read();
-  if (!started_ && std::isfinite(m.x_m) && std::isfinite(s.z_m)) {
-    x_m0_ = m.x_m, z0_ = s.z_m, started_ = true;
+  if (!started_ && std::isfinite(m.position_m) && std::isfinite(s.z_m)) {
+    x_m0_ = m.position_m, z0_ = s.z_m, started_ = true;
     controller_.reset(0.0);
     v_m_estimate_.reset(0.0);
     v_s_estimate_.reset(0.0);
     v_command_estimate_.reset(0.0);
   }
-  const double x_m = m.x_m - x_m0_, x_s = s.z_m - z0_;
+  const double x_m = m.position_m - x_m0_, x_s = s.z_m - z0_;
   const double v_m = v_m_estimate_.update(x_m, dt), v_s = v_s_estimate_.update(x_s, dt);
-  const double inputs[] = {m.x_m, m.F_op_N, s.z_m, s.F_s_N, s.deflection_V, v_m, v_s};
+  const double inputs[] = {m.position_m, m.operator_force_N, s.z_m, s.force_N, s.deflection_V, v_m, v_s};
   const bool inputs_ok = safety_.check_finite(inputs, std::size(inputs));
   if (!inputs_ok) {
     v_m_estimate_.reset(std::isfinite(x_m) ? x_m : 0.0);
@@ -93,16 +93,16 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
 
   // Controller, with the passivity observer's damping.
   const LinearScaling scaling = controller_.scaling();
-  const double F_s_shown = safety_.clip_reflected(s.F_s_N);
+  const double F_s_shown = safety_.clip_reflected(s.force_N);
   ControllerOutput out;
   if (inputs_ok) {
     // The slave port's flow is the rate of the stage command: the stage
     // sensor's noise, multiplied by 1/alpha_p, would swamp the observer.
-    damping_ = passivity_.update(m.F_op_N, v_m, s.F_s_N, v_command_estimate_.value(), scaling.alpha_p, scaling.alpha_f, dt);
+    damping_ = passivity_.update(m.operator_force_N, v_m, s.force_N, v_command_estimate_.value(), scaling.alpha_p, scaling.alpha_f, dt);
     if (passivity_.active()) safety_.event(kFaultPassivityActive);
     ControllerInput in;
-    in.dt_s = dt, in.x_m = x_m, in.v_m = v_m, in.F_m = m.F_op_N;
-    in.x_s = x_s, in.v_s = v_s, in.F_s = F_s_shown, in.damping_N_s_per_m = damping_;
+    in.dt_s = dt, in.master_x_m = x_m, in.master_v_m_per_s = v_m, in.master_F_N = m.operator_force_N;
+    in.slave_x_m = x_s, in.slave_v_m_per_s = v_s, in.slave_F_N = F_s_shown, in.damping_N_s_per_m = damping_;
     out = controller_.step(in);
     const double outputs[] = {out.master_force_N, out.master_position_ref_m, out.slave_command_m};
     safety_.check_finite(outputs, std::size(outputs));
@@ -126,7 +126,7 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
       master_.command_force(safety_.saturate_motor(out.master_force_N, max_force));
     }
     const SlaveSpecs& ss = slave_.specs();
-    z_command = safety_.limit_slave(z0_ + out.slave_command_m, s.z_m, s.F_s_N, s.deflection_saturated, ss.k_c_N_per_m);
+    z_command = safety_.limit_slave(z0_ + out.slave_command_m, s.z_m, s.force_N, s.deflection_saturated, ss.k_c_N_per_m);
     if (ss.z_max_m > ss.z_min_m) z_command = std::clamp(z_command, ss.z_min_m, ss.z_max_m);
     slave_.command_z(z_command);
   }
@@ -146,15 +146,15 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
   const SlaveTruth truth = slave_.truth();
   TeleopRecord& r = record_;
   r.t_s = ctx.t_s;
-  r.x_m_m = x_m;
-  r.F_m_N = m.F_op_N;
-  r.x_s_m = x_s;
-  r.F_s_N = s.F_s_N;
-  r.alpha_p_x_m_m = scaling.alpha_p * x_m;
-  r.alpha_f_F_s_N = scaling.alpha_f * s.F_s_N;
-  r.tau_m_N = motor;
+  r.master_x_m = x_m;
+  r.master_F_N = m.operator_force_N;
+  r.slave_x_m = x_s;
+  r.slave_F_N = s.force_N;
+  r.alpha_p_master_x_m = scaling.alpha_p * x_m;
+  r.alpha_f_slave_F_N = scaling.alpha_f * s.force_N;
+  r.master_tau_N = motor;
   r.fault = safety_.tick_faults();
-  r.x_mr_m = out.master_position_mode ? out.master_position_ref_m : x_m;
+  r.master_x_ref_m = out.master_position_mode ? out.master_position_ref_m : x_m;
   r.gap_m = truth.gap_m;
   r.deflection_V = s.deflection_V;
   r.surface_height_m = truth.surface_height_m;
@@ -169,14 +169,14 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
   TeleopSnapshot& snap = snapshots_->back();
   snap.seq = ctx.index + 1;
   snap.t_s = ctx.t_s;
-  snap.x_m_m = x_m;
-  snap.F_m_N = m.F_op_N;
-  snap.tau_m_N = motor;
-  snap.x_mr_m = r.x_mr_m;
+  snap.master_x_m = x_m;
+  snap.master_F_N = m.operator_force_N;
+  snap.master_tau_N = motor;
+  snap.master_x_ref_m = r.master_x_ref_m;
   snap.cursor_m = spring_ ? spring_->cursor_m() : 0.0;
-  snap.x_s_m = x_s;
+  snap.slave_x_m = x_s;
   snap.z_command_m = z_command;
-  snap.F_s_N = s.F_s_N;
+  snap.slave_F_N = s.force_N;
   snap.deflection_V = s.deflection_V;
   snap.gap_m = truth.gap_m;
   snap.surface_height_m = truth.surface_height_m;
@@ -185,8 +185,8 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
   snap.contact = truth.contact;
   snap.alpha_p = scaling.alpha_p;
   snap.alpha_f = scaling.alpha_f;
-  snap.alpha_p_x_m_m = r.alpha_p_x_m_m;
-  snap.alpha_f_F_s_N = r.alpha_f_F_s_N;
+  snap.alpha_p_master_x_m = r.alpha_p_master_x_m;
+  snap.alpha_f_slave_F_N = r.alpha_f_slave_F_N;
   snap.faults = r.fault;
   snap.latched_faults = safety_.latched();
   snap.passivity_energy_J = passivity_.energy_J();

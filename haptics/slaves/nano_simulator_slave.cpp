@@ -95,14 +95,14 @@ void NanoSimulatorSlave::read_out() noexcept {
   sample_.z_m = r.stage_measured_m;
   sample_.deflection_V = r.deflection_V;
   sample_.deflection_saturated = r.deflection_saturated;
-  sample_.F_s_N = r.force_from_reading_N;
+  sample_.force_N = r.force_from_reading_N;
   const Eigen::Vector3d at = probe_.stage_position_m();
   truth_.gap_m = t.gap_m;
   truth_.deflection_m = t.deflection_m;
   truth_.force_N = t.force_N;
-  truth_.x_m = at[0] - offset_x_m_;
-  truth_.y_m = at[1] - offset_y_m_;
-  truth_.surface_height_m = surface_height_m(truth_.x_m, truth_.y_m);
+  truth_.tip_x_m = at[0] - offset_x_m_;
+  truth_.tip_y_m = at[1] - offset_y_m_;
+  truth_.surface_height_m = surface_height_m(truth_.tip_x_m, truth_.tip_y_m);
   truth_.contact = t.in_contact;
   truth_.stage_z_m = t.stage_position_m;
 }

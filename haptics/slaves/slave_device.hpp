@@ -28,7 +28,7 @@ struct SlaveSpecs {
 struct SlaveSample {
   double z_m = 0;               // stage position as its sensor reads it [m]
   double deflection_V = 0;      // deflection electronics output [V]
-  double F_s_N = 0;             // k_c * S * deflection_V [N]
+  double force_N = 0;             // k_c * S * deflection_V [N]
   bool deflection_saturated = false;  // |deflection_V| at the +-limit
 };
 
@@ -39,7 +39,7 @@ struct SlaveTruth {
   double force_N = 0;           // true tip-sample force [N]
   double surface_height_m = 0;  // sample height under the tip [m]
   bool contact = false;
-  double x_m = 0, y_m = 0;      // lateral tip position over the sample [m]
+  double tip_x_m = 0, tip_y_m = 0;      // lateral tip position over the sample [m]
   double stage_z_m = 0;         // true stage position (the sensor reads it with noise) [m]
 };
 

@@ -60,8 +60,8 @@ class SpringSlave final : public SlaveDevice {
     const double volts = F / (k_c_ * specs_.S_m_per_V);
     s.deflection_V = std::clamp(volts, -10.0, 10.0);
     s.deflection_saturated = std::abs(volts) >= 10.0;
-    s.F_s_N = s.deflection_V * k_c_ * specs_.S_m_per_V;
-    if (poison_) s.F_s_N = std::numeric_limits<double>::quiet_NaN();
+    s.force_N = s.deflection_V * k_c_ * specs_.S_m_per_V;
+    if (poison_) s.force_N = std::numeric_limits<double>::quiet_NaN();
     return s;
   }
   void command_z(double z) noexcept override { target_ = z, last_command_ = z; }

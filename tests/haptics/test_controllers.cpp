@@ -28,7 +28,7 @@ SteadyState settle(Controller& ctl, double F_m, double K, double c, double tau_s
   for (int i = 0; i < steps; ++i) {
     F_s = K * std::max(0.0, x_s);
     ControllerInput in;
-    in.dt_s = dt, in.x_m = x_m, in.F_m = F_m, in.x_s = x_s, in.F_s = F_s;
+    in.dt_s = dt, in.master_x_m = x_m, in.master_F_N = F_m, in.slave_x_m = x_s, in.slave_F_N = F_s;
     const ControllerOutput out = ctl.step(in);
     const double master_target = out.master_position_mode ? out.master_position_ref_m : c * out.master_force_N;
     x_m += dt / tau_s * (master_target - x_m);
@@ -97,15 +97,15 @@ TEST(Controllers, ForceReflectingServoWithLinearMotorMaster) {
     F_s = k * std::max(0.0, x_s);
     const MasterSample m = master.read();
     ControllerInput in;
-    in.dt_s = dt, in.x_m = m.x_m, in.F_m = m.F_op_N, in.x_s = x_s, in.F_s = F_s;
+    in.dt_s = dt, in.master_x_m = m.position_m, in.master_F_N = m.operator_force_N, in.slave_x_m = x_s, in.slave_F_N = F_s;
     const ControllerOutput out = frs.step(in);
     master.command_force(out.master_force_N);
     master.advance(i * dt, dt);
     x_s += dt / tau * (out.slave_command_m - x_s);
   }
   const MasterSample m = master.read();
-  EXPECT_NEAR(m.F_op_N / (s.alpha_f * F_s), 1.0, 1e-6);
-  EXPECT_NEAR(x_s / (s.alpha_p * m.x_m), 10.0 / 11.0, 1e-6);
+  EXPECT_NEAR(m.operator_force_N / (s.alpha_f * F_s), 1.0, 1e-6);
+  EXPECT_NEAR(x_s / (s.alpha_p * m.position_m), 10.0 / 11.0, 1e-6);
 }
 
 // 5.15 at its fixed point (for a stage with its own closed loop): the same
@@ -115,7 +115,7 @@ TEST(Controllers, ForceReflectingServoAtFixedPointKeeps516) {
   const LinearScaling s{0.5, 0.2};
   ForceReflectingServoController frs(g, s);
   ControllerInput in;
-  in.dt_s = 1e-3, in.x_m = 2.0, in.x_s = 123.0;  // x_s is not used
+  in.dt_s = 1e-3, in.master_x_m = 2.0, in.slave_x_m = 123.0;  // x_s is not used
   EXPECT_NEAR(frs.step(in).slave_command_m, 4.0 / 5.0 * 0.5 * 2.0, 1e-15);
   const SteadyState ss = settle(frs, 1.0, 2.0, 1.0, 5e-3, 1e-4, 100000);
   EXPECT_NEAR(ss.F_m / ss.F_s / frs_steady_force_ratio(g, s, 2.0), 1.0, 1e-6);

@@ -97,11 +97,11 @@ TEST(LinearMotor, SensorsQuantizeAndClip) {
   VirtualMasterDevice dev(LinearMotorParams{}, &hand, 0.000123);
   dev.advance(0, 1e-3);
   const MasterSample s = dev.read();
-  EXPECT_NEAR(s.x_m, 120e-6, 1e-12);  // 123 um -> 3 steps of 40 um
-  EXPECT_NEAR(s.F_op_N, 0.1, 1e-12);
+  EXPECT_NEAR(s.position_m, 120e-6, 1e-12);  // 123 um -> 3 steps of 40 um
+  EXPECT_NEAR(s.operator_force_N, 0.1, 1e-12);
   hand.F = 30;
   dev.advance(1e-3, 1e-3);
-  EXPECT_NEAR(dev.read().F_op_N, 18.0, 1e-12);
+  EXPECT_NEAR(dev.read().operator_force_N, 18.0, 1e-12);
 }
 
 // Coulomb friction holds the arm while the drive is below it.

@@ -13,8 +13,8 @@ TEST(MasterDevices, NullDeviceReadsZerosAndIgnoresCommands) {
   NullMasterDevice dev;
   dev.command_force(5);
   dev.advance(0, 1e-3);
-  EXPECT_EQ(dev.read().x_m, 0.0);
-  EXPECT_EQ(dev.read().F_op_N, 0.0);
+  EXPECT_EQ(dev.read().position_m, 0.0);
+  EXPECT_EQ(dev.read().operator_force_N, 0.0);
   EXPECT_EQ(dev.motor_force_N(), 0.0);
   EXPECT_EQ(dev.specs().name, "null");
 }

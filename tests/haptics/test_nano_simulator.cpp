@@ -31,7 +31,7 @@ TEST(NanoSimulator, FreeTipReadsNoForce) {
   o.initial_gap_m = 200e-9;
   NanoSimulatorSlave slave(si(), o);
   const SlaveSample s = slave.read();
-  EXPECT_NEAR(s.F_s_N, 0.0, 1e-12);  // beyond the 100 nm cut-off of the surface forces
+  EXPECT_NEAR(s.force_N, 0.0, 1e-12);  // beyond the 100 nm cut-off of the surface forces
   EXPECT_FALSE(slave.truth().contact);
   EXPECT_NEAR(s.z_m, slave.specs().z_max_m / 2, 10e-9);  // mid-travel, within one LVDT step
   EXPECT_DOUBLE_EQ(slave.specs().k_c_N_per_m, 8.0);
@@ -49,7 +49,7 @@ TEST(NanoSimulator, DeflectionNoise) {
   const int n = 2000;
   for (int i = 0; i < n; ++i) {
     slave.advance(i * 1e-3, 1e-3);
-    sum += slave.read().F_s_N, sum2 += slave.read().F_s_N * slave.read().F_s_N;
+    sum += slave.read().force_N, sum2 += slave.read().force_N * slave.read().force_N;
   }
   const double sigma = std::sqrt(sum2 / n - (sum / n) * (sum / n));
   EXPECT_NEAR(sigma, 0.05 / std::sqrt(12.0) * 8 * 0.033e-6, 0.08 * 3.8e-9);
@@ -67,8 +67,8 @@ TEST(NanoSimulator, PressingGivesCantileverForce) {
   run(slave, z0 + 220e-9, 0.2);
   const SlaveSample s = slave.read();
   EXPECT_TRUE(slave.truth().contact);
-  EXPECT_NEAR(s.F_s_N, 8.0 * 200e-9, 0.03 * 1.6e-6);
-  EXPECT_NEAR(s.F_s_N, slave.truth().force_N, 1e-12);  // noise off: the reading is the force
+  EXPECT_NEAR(s.force_N, 8.0 * 200e-9, 0.03 * 1.6e-6);
+  EXPECT_NEAR(s.force_N, slave.truth().force_N, 1e-12);  // noise off: the reading is the force
   EXPECT_NEAR(s.deflection_V, slave.truth().deflection_m / 0.033e-6, 1e-9);
   EXPECT_FALSE(s.deflection_saturated);
 }
@@ -81,8 +81,8 @@ TEST(NanoSimulator, DeflectionSaturatesAtTenVolts) {
   const SlaveSample s = slave.read();
   EXPECT_TRUE(s.deflection_saturated);
   EXPECT_DOUBLE_EQ(s.deflection_V, 10.0);
-  EXPECT_NEAR(s.F_s_N, 10 * 8 * 0.033e-6, 1e-15);
-  EXPECT_GT(slave.truth().force_N, s.F_s_N);
+  EXPECT_NEAR(s.force_N, 10 * 8 * 0.033e-6, 1e-15);
+  EXPECT_GT(slave.truth().force_N, s.force_N);
 }
 
 TEST(NanoSimulator, PreloadApproachesBeforeStart) {

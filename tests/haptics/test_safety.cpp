@@ -65,7 +65,7 @@ TEST(Safety, SlaveForceLimitStopsPushingDeeper) {
   const SlaveSample s = rig.slave.read();
   // Held at the limit: the stage backs off to where F_s = limit (within the
   // 10 mV deflection the chatter around it is worth, 2.6 nN).
-  EXPECT_NEAR(s.F_s_N, 0.5e-6, 3e-9);
+  EXPECT_NEAR(s.force_N, 0.5e-6, 3e-9);
   EXPECT_LE(rig.slave.last_command(), rig.slave.z() + 1e-12);
 }
 

@@ -59,7 +59,7 @@ TEST(Scenarios, TactileGratingIsFeltAsForceSteps) {
   int n_high = 0, n_low = 0;
   for (const auto& rec : r.records) {
     if (rec.t_s < 0.5) continue;
-    (rec.surface_height_m > 10e-9 ? high : low) += rec.alpha_f_F_s_N;
+    (rec.surface_height_m > 10e-9 ? high : low) += rec.alpha_f_slave_F_N;
     ++(rec.surface_height_m > 10e-9 ? n_high : n_low);
   }
   ASSERT_GT(n_high, 100);
@@ -72,8 +72,8 @@ TEST(Scenarios, SimulatedRunsAreDeterministic) {
   const ScenarioRun b = run("touch-mica", ControllerKind::VirtualImpedance);
   ASSERT_EQ(a.records.size(), b.records.size());
   for (std::size_t i = 0; i < a.records.size(); i += 97) {
-    EXPECT_EQ(a.records[i].x_m_m, b.records[i].x_m_m);
-    EXPECT_EQ(a.records[i].F_s_N, b.records[i].F_s_N);
+    EXPECT_EQ(a.records[i].master_x_m, b.records[i].master_x_m);
+    EXPECT_EQ(a.records[i].slave_F_N, b.records[i].slave_F_N);
   }
   EXPECT_EQ(a.scheduling, "simulated clock");
 }
@@ -85,10 +85,10 @@ TEST(Scenarios, SummaryOfSyntheticRecords) {
     r = {};
     r.t_s = i * 1e-3;
     r.contact = i >= 200;
-    r.x_m_m = i >= 200 ? 1e-3 : i * 5e-6;
-    r.F_m_N = i >= 200 ? 2.0 : 0.0;
-    r.x_s_m = 0.5 * 2e-3 * r.x_m_m;  // alpha_p = 2e-3, half of it
-    r.F_s_N = i >= 200 ? 1e-6 : 0.0;  // alpha_f = 1e6: F_m / (alpha_f F_s) = 2
+    r.master_x_m = i >= 200 ? 1e-3 : i * 5e-6;
+    r.master_F_N = i >= 200 ? 2.0 : 0.0;
+    r.slave_x_m = 0.5 * 2e-3 * r.master_x_m;  // alpha_p = 2e-3, half of it
+    r.slave_F_N = i >= 200 ? 1e-6 : 0.0;  // alpha_f = 1e6: F_m / (alpha_f F_s) = 2
   }
   const ScenarioSummary s = summarize(rec, {2e-3, 1e6});
   EXPECT_NEAR(s.contact_time_s, 0.2, 1e-12);

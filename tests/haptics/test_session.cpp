@@ -28,9 +28,9 @@ TEST(Session, CursorMovesTheVirtualArm) {
   EXPECT_NEAR(snap.cursor_m, 1e-3, 1e-15);
   // The arm creeps toward the cursor with the time constant b_m / ((1 + K_f) k)
   // = 2194 / (3 * 500) = 1.46 s: after 3 s it is 1 - exp(-2.05) = 87 % there.
-  EXPECT_NEAR(snap.x_m_m, 0.87e-3, 50e-6);
-  EXPECT_NEAR(snap.F_m_N, 500 * (1e-3 - 0.87e-3), 0.05);
-  EXPECT_NEAR(snap.alpha_p_x_m_m, 4e-3 * snap.x_m_m, 1e-18);
+  EXPECT_NEAR(snap.master_x_m, 0.87e-3, 50e-6);
+  EXPECT_NEAR(snap.master_F_N, 500 * (1e-3 - 0.87e-3), 0.05);
+  EXPECT_NEAR(snap.alpha_p_master_x_m, 4e-3 * snap.master_x_m, 1e-18);
   EXPECT_EQ(snap.faults, 0u);
   EXPECT_FALSE(session.latest(snap));  // nothing new
 }
