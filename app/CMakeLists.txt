@@ -4,6 +4,7 @@
 #           (assimp), vendor files through the Gwyddion subprocess, assets
 #   tasks   task-based pushing, thesis Sec. 7.5.2: rig, T1-T3, planner,
 #           calibrations, assembly session, workbench, pictures
+#   training  the course: exercises, operator models, scores, records (SQLite)
 #   cli     the subcommands;  bench  the benchmarks;  gui  the desktop app
 # main.cpp is the one `telenano` front that dispatches to them.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
@@ -22,7 +23,13 @@ target_compile_definitions(telenano_edge PRIVATE
 
 telenano_component(tasks DIRS app/tasks USES physics haptics vision edge)
 
-telenano_component(cli DIRS app/cli USES core io physics render haptics vision tasks edge)
+# The training course (issue 15): exercises, operator models, scores, trainee
+# records in SQLite (Debian's libsqlite3-dev). No GL.
+find_package(SQLite3 REQUIRED)
+telenano_component(training DIRS app/training USES physics haptics tasks edge)
+target_link_libraries(telenano_training PRIVATE SQLite::SQLite3)
+
+telenano_component(cli DIRS app/cli USES core io physics render haptics vision tasks edge training)
 target_compile_definitions(telenano_cli PRIVATE TELENANO_VERSION="${PROJECT_VERSION}")
 
 telenano_component(bench DIRS app/bench USES cli)

@@ -56,6 +56,9 @@ const std::vector<CommandGroup>& command_groups() {
         {"assemble", cmd_assemble,
          "task-based pushing on the virtual rig (Sec. 7.5.2): calibrations, T1-T3, planner, predictive display; "
          "errors"}}},
+      {"training",
+       {{"train", cmd_train,
+         "the training course: list exercises, run an attempt (scored, recorded in SQLite), progress, report"}}},
       {"tools",
        {{"bench", cmd_bench, "run the speed benchmarks (JSON figures)"},
         {"version", cmd_version, "print the version"}}},

@@ -29,6 +29,7 @@ telenano_test_dir(vision telenano_vision)
 telenano_test_dir(edge telenano_edge telenano_render)
 telenano_test_dir(tasks telenano_tasks)
 telenano_test_dir(cli telenano_cli)
+telenano_test_dir(training telenano_training)
 telenano_test_dir(gui telenano_gui)
 
 # The dependency rule (tests/architecture): the tree as it is now, and a

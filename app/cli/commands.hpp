@@ -28,5 +28,6 @@ int cmd_replay(const Argv& args);
 int cmd_push(const Argv& args);
 int cmd_tribology(const Argv& args);
 int cmd_assemble(const Argv& args);
+int cmd_train(const Argv& args);
 
 }  // namespace telenano::app

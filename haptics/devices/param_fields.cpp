@@ -58,6 +58,32 @@ const json::Value* FieldReader::object(const char* key) {
   return v;
 }
 
+const json::Value* FieldReader::array(const char* key) {
+  const json::Value* v = take(key);
+  if (v && !v->is_array()) throw InputError(source_ + ": '" + key + "' must be an array");
+  return v;
+}
+
+FieldReader& FieldReader::numbers(const char* key, std::vector<double>& values, double min, double max,
+                                  std::size_t min_count, std::size_t max_count) {
+  const json::Value* v = array(key);
+  if (!v) return *this;
+  const json::Array& items = v->as_array();
+  if (items.size() < min_count || items.size() > max_count)
+    throw InputError(source_ + ": '" + key + "' must hold " + std::to_string(min_count) + " to " +
+                     std::to_string(max_count) + " numbers, not " + std::to_string(items.size()));
+  std::vector<double> read;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const double x = items[i].is_number() ? items[i].as_number() : NAN;
+    if (!std::isfinite(x) || x < min || x > max)
+      throw InputError(source_ + ": '" + key + "'[" + std::to_string(i) + "] must be a number in [" +
+                       json::format_number(min) + ", " + json::format_number(max) + "]");
+    read.push_back(x);
+  }
+  values = std::move(read);
+  return *this;
+}
+
 void FieldReader::finish() const {
   for (const auto& [key, value] : object_.as_object()) {
     (void)value;

@@ -23,6 +23,12 @@ class FieldReader {
   FieldReader& text(const char* key, std::string& value);
   // A nested object (read by the caller); nullptr when absent.
   const json::Value* object(const char* key);
+  // An array (its items read by the caller); nullptr when absent.
+  const json::Value* array(const char* key);
+  // An array of numbers, each within [min, max], between min_count and
+  // max_count of them; `values` unchanged when absent.
+  FieldReader& numbers(const char* key, std::vector<double>& values, double min, double max, std::size_t min_count,
+                       std::size_t max_count);
   // Throws when the object has a key no call above named.
   void finish() const;
 
