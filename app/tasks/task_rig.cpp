@@ -167,7 +167,10 @@ void VirtualTaskRig::update_contact(double dt_s, const Vector2d& stage_delta) no
       if (!(h < 2 * p.radius_m)) continue;  // passes over it
       const Vector2d r = p.center_m - q_tip;
       const double cd = contact_distance_m_[std::size_t(model_of_particle_[j])];
-      if (r.norm() > cd || !(r.dot(stage_delta) < 0)) continue;  // not there, or moving apart
+      // Not there, or moving apart (this step's motion, and the smoothed
+      // direction too: sensor noise in one step must not start a "push"
+      // of a particle the tip is backing away from).
+      if (r.norm() > cd || !(r.dot(stage_delta) < 0) || !(r.dot(d) > 0)) continue;
       // Contact: the model starts at zero load; the overlap this step made
       // is handed to it as travel already done.
       contact_ = RigContact{};

@@ -29,6 +29,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kTraceEvery = 10;         // one trace row per 10 ticks (100 Hz at 1 kHz)
 constexpr double kStandoff_m = 150e-9;  // push: the tip starts this far behind the particle
 constexpr double kAfterGoal_s = 3;      // the attempt ends at most this long after the goal
+constexpr double kSlidingLost_m = 50e-9; // push: sliding this far along the tip loses the particle
 
 // A master that adds the fixture's force to the motor command (torque mode).
 class GuidedMaster final : public haptics::MasterDevice {
@@ -82,6 +83,7 @@ class Runner {
                                                               double preload_N, double x_m, double y_m);
   void build_push_slave();
   void build_operator();
+  void start_teleoperation();
   void tick(std::uint64_t index);
   void check_damage(double t_s);
   void update_task(double t_s, const haptics::TeleopRecord& r);
@@ -119,7 +121,9 @@ class Runner {
   double auto_time_s_ = 0;     // automatic moves between pushes (assemble)
   double hold_s_ = 0, best_hold_s_ = 0, goal_t_s_ = kNaN;
   bool finished_ = false, touched_ = false, lost_ = false;
-  double err_sum2_ = 0, err_n_ = 0, in_window_n_ = 0, scan_n_ = 0;
+  double sliding_m_ = 0;
+  Vector2d last_center_{0, 0};
+  double err_sum2_ = 0, err_n_ = 0, in_window_n_ = 0, scan_n_ = 0, contact_n_ = 0;
   double position_error_m_ = kNaN;
   std::size_t region_ = 0, leg_ = 0;
   double region_started_s_ = 0;
@@ -157,10 +161,7 @@ Runner::Runner(const Course& course, const Exercise& exercise, const AttemptOpti
   haptics::ForceServoGains gains{10, 0, L_.K_f, true};
   position_ratio_ = gains.K_p / (1 + gains.K_p);
   controller_ = std::make_unique<haptics::ForceReflectingServoController>(gains, scaling_);
-  haptics::TeleopConfig config;
-  config.safety.slave_force_limit_N =
-      params_.electronics.saturation_V * params_.cantilever.stiffness_N_per_m * params_.electronics.sensitivity_m_per_V;
-  teleop_ = std::make_unique<haptics::Teleoperator>(*master_, *slave_, *controller_, config);
+  start_teleoperation();
   if (ex_.kind == ExerciseKind::follow) {
     haptics::ScanPath path;
     path.enabled = true;
@@ -171,6 +172,15 @@ Runner::Runner(const Course& course, const Exercise& exercise, const AttemptOpti
     scan_end_s_ = path.t_end_s;
     teleop_->set_scan_path(path);
   }
+}
+
+// A teleoperator from the present positions of both sides (their zero).
+void Runner::start_teleoperation() {
+  haptics::TeleopConfig config;
+  config.safety.slave_force_limit_N =
+      params_.electronics.saturation_V * params_.cantilever.stiffness_N_per_m * params_.electronics.sensitivity_m_per_V;
+  controller_->reset(0.0);
+  teleop_ = std::make_unique<haptics::Teleoperator>(*master_, *slave_, *controller_, config);
 }
 
 std::unique_ptr<haptics::NanoSimulatorSlave> Runner::make_simulator(const physics::Params& params, double gap_m,
@@ -330,10 +340,15 @@ void Runner::update_task(double t, const haptics::TeleopRecord& r) {
       break;
     }
     case ExerciseKind::touch: {
+      // The steadiness of the hold: the rms force error over the hold that
+      // reached the goal (the streak in the window), and the fraction of the
+      // contact time before the goal spent in the window.
       const bool inside = truth.contact && std::abs(F - L_.target_force_N) <= L_.force_tolerance_N;
       if (truth.contact && !goal_done) {
         const double e = F - L_.target_force_N;
-        err_sum2_ += e * e, err_n_ += 1, in_window_n_ += inside;
+        contact_n_ += 1, in_window_n_ += inside;
+        if (!inside) err_sum2_ = err_n_ = 0;
+        else err_sum2_ += e * e, err_n_ += 1;
       }
       hold(inside);
       break;
@@ -375,9 +390,13 @@ void Runner::update_task(double t, const haptics::TeleopRecord& r) {
     case ExerciseKind::assemble: {
       remaining_m_ = push_->remaining_m();
       const tasks::RigContact& c = push_->rig().contact();
-      if (c.particle >= 0 && c.sliding_on_tip) lost_ = true;  // the particle slid off the tip
-      // Off the planned line by more than the target circle: lost as well.
+      // The particle slides off the tip: it moves on along the tip's edge
+      // (a touch at the reversal that slides a nanometre is not a loss).
       const auto& p = push_->rig().particles()[std::size_t(push_->particle())];
+      sliding_m_ = c.particle >= 0 && c.sliding_on_tip ? sliding_m_ + (p.center_m - last_center_).norm() : 0.0;
+      last_center_ = p.center_m;
+      if (sliding_m_ > kSlidingLost_m) lost_ = true;
+      // Off the planned line by more than the target circle: lost as well.
       const ParticleGoal& goal = L_.particles[leg_];
       const Vector2d start(goal.x_m, goal.y_m), end(goal.target_x_m, goal.target_y_m);
       const Vector2d u = (end - start).normalized(), off = p.center_m - start;
@@ -388,9 +407,15 @@ void Runner::update_task(double t, const haptics::TeleopRecord& r) {
         if (leg_ + 1 < L_.particles.size()) {
           ++leg_;
           const ParticleGoal& next = L_.particles[leg_];
-          const double travel = slave_->read().z_m;
-          auto_time_s_ += push_->begin_leg(int(leg_), Vector2d(next.target_x_m, next.target_y_m), kStandoff_m, travel);
+          const double moved_s = push_->begin_leg(int(leg_), Vector2d(next.target_x_m, next.target_y_m), kStandoff_m, 0.0);
+          auto_time_s_ += moved_s;
+          // Re-indexing: while the stage moves, the hand lets go and the
+          // arm's position loop brings it back to its centre; teleoperation
+          // starts again from there (a new zero on both sides).
           model_->start_leg();
+          device_->command_position(0);
+          for (double s = 0; s < moved_s; s += dt_) device_->advance(s, dt_);
+          start_teleoperation();
         } else {
           finished_ = true, goal_t_s_ = t;
         }
@@ -412,7 +437,7 @@ void Runner::tick(std::uint64_t index) {
   ctx.period_s = dt_;
   master_->fixture_N = last_fixture_N_;
   teleop_->tick(ctx);
-  const haptics::TeleopRecord& r = teleop_->last_record();
+  const haptics::TeleopRecord r = teleop_->last_record();  // a copy: a new leg replaces the teleoperator
   const double t = ctx.t_s + auto_time_s_;
   check_damage(t);
   if (rebuild_tip_) {
@@ -475,7 +500,7 @@ void Runner::finish_metrics() {
       extra("hold_s", best_hold_s_);
       if (ex_.kind == ExerciseKind::touch) {
         extra("force_rms_error_N", err_n_ > 0 ? std::sqrt(err_sum2_ / err_n_) : kNaN);
-        extra("in_window_fraction", err_n_ > 0 ? in_window_n_ / err_n_ : 0);
+        extra("in_window_fraction", contact_n_ > 0 ? in_window_n_ / contact_n_ : 0);
       }
       break;
     case ExerciseKind::discriminate:

@@ -12,6 +12,7 @@ namespace telenano::training {
 
 namespace {
 constexpr double kMinimumJerk = 18.973665961010276;  // sqrt(360), motion_metrics.hpp
+constexpr double kJerkDecades = 6;                   // NJ this many decades above it scores 0
 
 double unit(double x) { return std::isfinite(x) ? std::clamp(x, 0.0, 1.0) : 0.0; }
 
@@ -28,7 +29,7 @@ ScoreParts score_parts(const Exercise& ex, const ExerciseLevel& L, const Attempt
   ScoreParts p;
   p.damage_events = m.tip_damage_events;
   p.time = unit(1 - m.time_s / L.time_limit_s);
-  p.smoothness = m.normalized_jerk > 0 ? unit(1 - std::log10(std::max(m.normalized_jerk, kMinimumJerk) / kMinimumJerk) / 4) : 0;
+  p.smoothness = m.normalized_jerk > 0 ? unit(1 - std::log10(std::max(m.normalized_jerk, kMinimumJerk) / kMinimumJerk) / kJerkDecades) : 0;
   const double limit = m.extra_value("tip_limit_N", 0);
   p.economy = limit > 0 ? unit(1 - m.peak_force_N / limit) : 0;
   const double held = L.hold_s > 0 ? unit(m.extra_value("hold_s") / L.hold_s) : 0;

@@ -5,8 +5,9 @@
 //   A accuracy    the exercise's own (the gap, force, depth or particle error
 //                 against its tolerance; the answer; the time in the window),
 //   T time        1 - time / time limit,
-//   S smoothness  1 - log10(NJ / sqrt(360)) / 4: a minimum-jerk move scores 1,
-//                 four decades more normalised jerk score 0,
+//   S smoothness  1 - log10(NJ / sqrt(360)) / 6: a minimum-jerk move scores 1,
+//                 six decades more normalised jerk score 0 (NJ grows as T^2.5
+//                 with the duration, and attempts with holds last seconds),
 //   E economy     1 - peak tip force / the tip's damage limit,
 //   d             the tip-damage events (each halves the score).
 // Passed = the exercise's task criteria (course.json "pass_criteria", coded
