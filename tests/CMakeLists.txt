@@ -2,6 +2,7 @@
 # program test_<module>, discovered by ctest. Test sources find the project and
 # the shared reference folder through compile definitions.
 find_package(GTest REQUIRED)
+find_package(SQLite3 REQUIRED)  # test_training opens databases as another application would
 include(GoogleTest)
 
 function(telenano_test_dir module)
@@ -29,7 +30,7 @@ telenano_test_dir(vision telenano_vision)
 telenano_test_dir(edge telenano_edge telenano_render)
 telenano_test_dir(tasks telenano_tasks)
 telenano_test_dir(cli telenano_cli)
-telenano_test_dir(training telenano_training)
+telenano_test_dir(training telenano_training SQLite::SQLite3)
 telenano_test_dir(gui telenano_gui)
 
 # The dependency rule (tests/architecture): the tree as it is now, and a

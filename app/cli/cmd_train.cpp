@@ -155,7 +155,10 @@ int train_benchmark(const Argv& argv) {
         o.level = L.level;
         o.seed = std::uint64_t(seed);
         const Attempt a = run_attempt(course, ex, o);
-        sum += a.score, time += a.metrics.time_s, passes += a.completed && a.metrics.tip_damage_events == 0;
+        // The task criteria alone (the benchmark's own line aside).
+        bool task = true;
+        for (const std::string& f : a.failures) task = task && f.rfind("score ", 0) == 0;
+        sum += a.score, time += a.metrics.time_s, passes += task;
       }
       json::Value b;
       b["exercise"] = ex.id;

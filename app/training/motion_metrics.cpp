@@ -20,13 +20,18 @@ MotionMetrics motion_metrics(const std::vector<double>& t, const std::vector<dou
     const double u = t[j + 1] > t[j] ? std::clamp((tk - t[j]) / (t[j + 1] - t[j]), 0.0, 1.0) : 0.0;
     r.push_back(x[j] + u * (x[j + 1] - x[j]));
   }
+  // The arm is at rest before and after the trace: two samples of each end
+  // on either side, so that the third differences see the first and last
+  // moves whole.
+  r.insert(r.begin(), 2, r.front());
+  r.insert(r.end(), 2, r.back());
   // Jerk by the third difference (centred on k + 1.5), its square integrated.
   double integral = 0;
   for (std::size_t k = 0; k + 3 < r.size(); ++k) {
     const double jerk = (r[k + 3] - 3 * r[k + 2] + 3 * r[k + 1] - r[k]) / (h * h * h);
     integral += jerk * jerk * h;
   }
-  const double T = h * double(r.size() - 1);
+  const double T = m.duration_s;
   m.normalized_jerk = std::sqrt(std::pow(T, 5) / (2 * m.path_length_m * m.path_length_m) * integral);
   return m;
 }

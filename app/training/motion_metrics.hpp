@@ -11,7 +11,8 @@
 //               NJ = sqrt(360) = 18.97; hesitations, corrections and tremor
 //               raise it. The jerk is the third difference of x resampled at
 //               `resample_dt_s` (10 ms: the 1 kHz trace's sensor steps would
-//               otherwise dominate the third difference).
+//               otherwise dominate the third difference), with the arm at
+//               rest before and after the trace (an abrupt start counts).
 #pragma once
 
 #include <vector>

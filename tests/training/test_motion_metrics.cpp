@@ -19,7 +19,8 @@ void sample(double T, double (*x)(double, double), double L, std::vector<double>
 // (L/T^3)(60 - 360 s + 360 s^2), whose square integrates to 720 L^2 / T^5,
 // so NJ = sqrt(T^5/(2 L^2) * 720 L^2/T^5) = sqrt(360) = 18.974 for any L, T.
 // Path length L. The 10 ms third difference is second-order accurate and the
-// ends of the resampled trace lose 1.5 samples of 200: 1 % is ample.
+// arm rests before and after (minimum jerk starts and ends at rest with no
+// acceleration, so the padding adds nothing false): 1 % is ample.
 TEST(MotionMetrics, MinimumJerkMoveHasTheTextbookNormalisedJerk) {
   std::vector<double> t, x;
   sample(2.0, [](double s, double L) { return L * (10 * s * s * s - 15 * s * s * s * s + 6 * s * s * s * s * s); }, 5e-3, t, x);
@@ -33,14 +34,18 @@ TEST(MotionMetrics, MinimumJerkMoveHasTheTextbookNormalisedJerk) {
   EXPECT_NEAR(motion_metrics(t2, x2).normalized_jerk, m.normalized_jerk, 1e-9 * m.normalized_jerk);
 }
 
-// Constant speed: no jerk at all (third differences of a line vanish), path
-// v T = 3 mm.
-TEST(MotionMetrics, ConstantSpeedHasNoJerk) {
+// Constant speed v from rest to rest, abruptly (the arm is at rest before
+// and after the trace): at the start the third differences of ..0, 0, 0, vh,
+// 2vh.. are vh and -vh, the same at the stop, so the squared jerk integrates
+// to 4 (v/h^2)^2 h = 4 v^2/h^3 and NJ = sqrt(T^5/(2 v^2 T^2) 4 v^2/h^3) =
+// sqrt(2) (T/h)^(3/2) = sqrt(2) 150^1.5 = 2598.08 for T = 1.5 s, h = 10 ms
+// (the interior of a line has no jerk at all). Path v T = 3 mm.
+TEST(MotionMetrics, AbruptConstantSpeedMoveByHand) {
   std::vector<double> t, x;
   sample(1.5, [](double s, double L) { return L * s; }, 3e-3, t, x);
   const auto m = motion_metrics(t, x);
   EXPECT_NEAR(m.path_length_m, 3e-3, 1e-12);
-  EXPECT_LT(m.normalized_jerk, 1e-3);
+  EXPECT_NEAR(m.normalized_jerk, std::sqrt(2.0) * std::pow(150.0, 1.5), 1e-6 * 2598.08);
 }
 
 // Out and back, 1 mm each way: path 2 mm (not the 0 of the net move). A

@@ -35,19 +35,20 @@ TEST(TipDamage, NormalLimitIsTheHertzLoadOfFirstYield) {
 }
 
 // Friction mu = Q/P = 0.3, nu = 0.28: sigma_t = p0 [(1 - 0.56)/3 + 4.28 pi 0.3/8]
-// = p0 (0.146667 + 0.504230) = 0.650897 p0; at the normal limit (8 GPa)
-// 5.2072 GPa against sigma_f = 7 GPa: ratio 0.74388. At mu = 0.6 the factor is
-// 0.146667 + 1.008460 = 1.155127: 9.2410 GPa, ratio 1.32014 > 1, lateral.
+// = p0 (0.1466667 + 0.5042257) = 0.6508923 p0; at the normal limit (8 GPa)
+// 5.20714 GPa against sigma_f = 7 GPa: ratio 0.743877. At mu = 0.6 the factor
+// is 0.1466667 + 1.0084513 = 1.1551180; at 0.9 of the limit p0 = 8 GPa 0.9^(1/3)
+// = 7.723915 GPa, sigma_t = 8.922033 GPa, ratio 1.274576 > 1: lateral.
 TEST(TipDamage, LateralForceAddsTheTrailingEdgeTension) {
   const TipDamageModel tip(silicon(), 20e-9, 50e9, 0.28);
   const double P = tip.normal_limit_N();
   const DamageCheck a = tip.check({P, 0.3 * P});
-  EXPECT_NEAR(a.trailing_tension_Pa, 0.650897 * 8e9, 1e4);
-  EXPECT_NEAR(a.lateral_ratio, 0.74388, 1e-5);
+  EXPECT_NEAR(a.trailing_tension_Pa, 0.6508923 * 8e9, 1e3);
+  EXPECT_NEAR(a.lateral_ratio, 0.743877, 1e-6);
   const DamageCheck b = tip.check({0.9 * P, 0.6 * 0.9 * P});
   EXPECT_TRUE(b.damaging());
   EXPECT_STREQ(b.kind(), "lateral");
-  EXPECT_NEAR(b.lateral_ratio, 1.155127 * 8e9 * std::cbrt(0.9) / 7e9, 1e-5);
+  EXPECT_NEAR(b.lateral_ratio, 1.274576, 1e-6);
   EXPECT_FALSE(tip.check({0, 0}).damaging());  // no contact, no stress
 }
 
