@@ -78,6 +78,7 @@ docs-images: build
 	sh docs/scripts/user_guide_images.sh ./$(BUILD)/bin/telenano
 	sh docs/scripts/sample_images.sh ./$(BUILD)/bin/telenano
 	sh docs/scripts/push_images.sh ./$(BUILD)/bin/telenano
+	sh docs/scripts/training_images.sh ./$(BUILD)/bin/telenano
 	sh docs/scripts/pushing_images.sh ./$(BUILD)/bin/telenano
 
 clean:

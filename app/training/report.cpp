@@ -56,8 +56,7 @@ std::string curve_png(const Exercise& ex, const std::vector<AttemptRow>& rows, c
     guidance.x.push_back(n), guidance.y.push_back(100 * r.guidance);
   }
   if (n == 0) return "";
-  edge::write_plot_png(scratch, {{ex.title + " (" + ex.id + ")", "attempt", "score", {score, bench, guidance, passed, failed}}},
-                       640, 240);
+  edge::write_plot_png(scratch, {{"", "attempt", "score", {score, bench, guidance, passed, failed}}}, 640, 240);
   std::ifstream in(scratch, std::ios::binary);
   std::stringstream bytes;
   bytes << in.rdbuf();
@@ -111,6 +110,7 @@ void write_report_html(const std::string& path, const Course& course, const std:
   for (const Exercise& ex : course.exercises) {
     const std::string png = curve_png(ex, rows, scratch);
     if (png.empty()) continue;
+    h << "<h3>" << escape(ex.title) << " (" << escape(ex.id) << ")</h3>\n";
     h << "<img alt=\"learning curve: " << escape(ex.id) << "\" src=\"data:image/png;base64," << base64(png) << "\">\n";
   }
   h << "<h2>Attempts</h2>\n<table><tr><th>#</th><th>when (UTC)</th><th>exercise</th><th>level</th><th>operator</th>"
