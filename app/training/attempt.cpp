@@ -373,6 +373,10 @@ void Runner::update_task(double t, const haptics::TeleopRecord& r) {
         physics::Params blunted = p;
         blunted.tip.radius_m = damage_->radius_m();
         normal_->replace(make_simulator(blunted, std::max(gap_m_, 1e-9), 0, truth.tip_x_m, truth.tip_y_m));
+        // The tip's limits against this region's sample (its own E*).
+        damage_ = std::make_unique<TipDamageModel>(course_.tip, blunted.tip.radius_m,
+                                                   physics::contact_inputs(blunted).reduced_modulus_Pa,
+                                                   blunted.tip.poisson_ratio);
         if (model_) model_->next_region();
       }
       if (model_ && model_->done()) finished_ = true, goal_t_s_ = t;
