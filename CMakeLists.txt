@@ -36,6 +36,10 @@ set(TELENANO_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# Link hygiene: an executable records only the shared libraries it calls
+# (Debian's linker keeps every -l otherwise), so a command loads what it uses.
+add_link_options(LINKER:--as-needed)
+
 # Components (docs/architecture.md). Each is one static library built from the
 # .cpp files of its folders and may include and link only the components it
 # USES (and what those use in turn): that list is the dependency rule, and the

@@ -4,8 +4,11 @@
 #           (assimp), vendor files through the Gwyddion subprocess, assets
 #   tasks   task-based pushing, thesis Sec. 7.5.2: rig, T1-T3, planner,
 #           calibrations, assembly session, workbench, pictures
-#   cli     the subcommands;  bench  the benchmarks;  gui  the desktop app
-# main.cpp is the one `telenano` front that dispatches to them.
+#   cli     the subcommands without GL, OpenCV or GLFW (the front's)
+#   pictures  the commands that draw or see: snapshot, demo, assemble
+#   bench   the benchmarks;  gui  the desktop app
+# main.cpp is the one `telenano` front that dispatches to them; it is built
+# into three executables (telenano_executable below).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(assimp REQUIRED)
 
@@ -22,10 +25,12 @@ target_compile_definitions(telenano_edge PRIVATE
 
 telenano_component(tasks DIRS app/tasks USES physics haptics vision edge)
 
-telenano_component(cli DIRS app/cli USES core io physics render haptics vision tasks edge)
+telenano_component(cli DIRS app/cli USES core io physics haptics edge)
 target_compile_definitions(telenano_cli PRIVATE TELENANO_VERSION="${PROJECT_VERSION}")
 
-telenano_component(bench DIRS app/bench USES cli)
+telenano_component(pictures DIRS app/pictures USES cli render vision tasks edge)
+
+telenano_component(bench DIRS app/bench USES cli pictures render vision tasks)
 
 # The desktop app (app/gui): GLFW + Dear ImGui 1.86 over the render module.
 # Debian's ImGui backends are compiled from the source it ships, the OpenGL 3
@@ -39,9 +44,47 @@ add_library(telenano_imgui_backends STATIC ${_imgui_backend_paths})
 target_include_directories(telenano_imgui_backends SYSTEM PRIVATE /usr/include/imgui/backends)
 target_link_libraries(telenano_imgui_backends PUBLIC PkgConfig::IMGUI glfw telenano_glad)
 
-telenano_component(gui DIRS app/gui USES cli EXCLUDE ${_imgui_backends})
+telenano_component(gui DIRS app/gui USES cli render vision tasks haptics edge EXCLUDE ${_imgui_backends})
 target_include_directories(telenano_gui SYSTEM PUBLIC /usr/include/imgui /usr/include/imgui/backends)
 target_link_libraries(telenano_gui PUBLIC telenano_imgui_backends PkgConfig::IMGUI glfw)
 
-add_executable(telenano main.cpp)
-target_link_libraries(telenano PRIVATE telenano_cli telenano_bench telenano_gui telenano_warnings)
+# The executables (docs/architecture.md, "Start-up"): one main.cpp, built
+# three times. A command lives in the executable of the heaviest component
+# it needs: gui (GLFW, ImGui) in telenano-gui; render, vision or tasks
+# (OSMesa/LLVM, OpenCV) in telenano-render; everything else in the front,
+# build/bin/telenano, which execs the sibling for the others. The front may
+# not link a component that uses render, vision, tasks or gui (checked here
+# over the USES closure) and loads none of their libraries (ctest
+# architecture.front_libraries, on its ldd).
+#   telenano_executable(NAME HOME front|render|gui LINKS component... [FORBIDS component...])
+function(telenano_executable name)
+  cmake_parse_arguments(E "" "HOME" "LINKS;FORBIDS" ${ARGN})
+  set(_closure)
+  set(_todo ${E_LINKS})
+  while(_todo)
+    list(POP_FRONT _todo _c)
+    if(NOT _c IN_LIST _closure)
+      list(APPEND _closure ${_c})
+      get_property(_uses GLOBAL PROPERTY TELENANO_COMPONENT_${_c}_USES)
+      list(APPEND _todo ${_uses})
+    endif()
+  endwhile()
+  foreach(_forbidden ${E_FORBIDS})
+    if(_forbidden IN_LIST _closure)
+      message(FATAL_ERROR "telenano: the executable ${name} may not link component ${_forbidden} "
+                          "(through ${E_LINKS}); put the command in telenano-render or telenano-gui "
+                          "(app/CMakeLists.txt, docs/architecture.md)")
+    endif()
+  endforeach()
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+  string(TOUPPER ${E_HOME} _home)
+  target_compile_definitions(${name} PRIVATE TELENANO_IN_${_home}=1)
+  list(TRANSFORM E_LINKS PREPEND telenano_)
+  target_link_libraries(${name} PRIVATE ${E_LINKS} telenano_warnings)
+endfunction()
+
+telenano_executable(telenano-render HOME render LINKS pictures bench FORBIDS gui)
+telenano_executable(telenano-gui HOME gui LINKS gui)
+telenano_executable(telenano HOME front LINKS cli FORBIDS render vision tasks pictures bench gui)
+# Building (or testing) the front builds the siblings it starts.
+add_dependencies(telenano telenano-render telenano-gui)

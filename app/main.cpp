@@ -2,23 +2,60 @@
 // subcommand, in the groups `telenano --help` shows (the README's command
 // table); main() dispatches to one and turns errors into one line on stderr
 // and an exit code (DESIGN.md, "The command line").
+//
+// Start-up (docs/architecture.md): this file is built into three executables
+// of build/bin. `telenano` (the front) holds the commands whose components
+// use no GL, OpenCV or GLFW and starts in a few milliseconds; a command marked
+// IN_RENDER (offscreen GL, OpenCV: telenano-render) or IN_GUI (GLFW + ImGui:
+// telenano-gui) is handed to that sibling by exec, with the same arguments,
+// so its exit code and its one-line errors are the sibling's own.
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <vector>
 
 #include "app/bench/bench.hpp"
 #include "app/cli/commands.hpp"
 #include "app/gui/cmd_gui.hpp"
+#include "app/pictures/commands.hpp"
 #include "physics/core/error.hpp"
 
 namespace {
 
 using telenano::app::Argv;
 
+// The executable that holds a command.
+enum class Home { front, render, gui };
+const char* executable_name(Home home) {
+  return home == Home::render ? "telenano-render" : home == Home::gui ? "telenano-gui" : "telenano";
+}
+
+// A command's home and, when this executable holds it, its function (a plain
+// function in the table is a front command, linked everywhere).
+struct Runner {
+  Home home = Home::front;
+  int (*run)(const Argv& args) = nullptr;
+  Runner(int (*f)(const Argv&)) : run(f) {}  // NOLINT: implicit on purpose
+  Runner(Home h, int (*f)(const Argv&)) : home(h), run(f) {}
+};
+#ifdef TELENANO_IN_RENDER
+#define IN_RENDER(f) Runner(Home::render, f)
+#else
+#define IN_RENDER(f) Runner(Home::render, nullptr)
+#endif
+#ifdef TELENANO_IN_GUI
+#define IN_GUI(f) Runner(Home::gui, f)
+#else
+#define IN_GUI(f) Runner(Home::gui, nullptr)
+#endif
+
 struct Command {
   const char* name;
-  int (*run)(const Argv& args);
+  Runner runner;
   const char* summary;
 };
 
@@ -31,14 +68,14 @@ const std::vector<CommandGroup>& command_groups() {
   using namespace telenano::app;
   static const std::vector<CommandGroup> groups = {
       {"the app",
-       {{"gui", cmd_gui, "the desktop app (also `telenano` alone): 3-D/2-D/OM views, virtual master, live plots"},
-        {"demo", cmd_demo, "headless demo: simulated scan of latex particles -> out/demo-scan.gwy, and its info"}}},
+       {{"gui", IN_GUI(cmd_gui), "the desktop app (also `telenano` alone): 3-D/2-D/OM views, virtual master, live plots"},
+        {"demo", IN_RENDER(cmd_demo), "headless demo: simulated scan of latex particles -> out/demo-scan.gwy, and its info"}}},
       {"files and samples",
        {{"info", cmd_info, "describe a height-map file (.gwy .gsf .txt .png .tif, vendor formats via Gwyddion)"},
         {"convert", cmd_convert, "convert a height-map file between formats, optionally levelled"},
         {"sample", cmd_sample, "virtual sample and its simulated AFM scan, written to a file"}}},
       {"pictures",
-       {{"snapshot", cmd_snapshot, "render the 3-D/2-D/OM views of a file or virtual sample to a PNG (offscreen)"}}},
+       {{"snapshot", IN_RENDER(cmd_snapshot), "render the 3-D/2-D/OM views of a file or virtual sample to a PNG (offscreen)"}}},
       {"physics",
        {{"forces", cmd_forces, "surface forces (vdW, capillary, electrostatic) against the separation, CSV"},
         {"contact", cmd_contact, "contact mechanics (Hertz, DMT, JKR, Maugis-Dugdale): pull-off, radii, curve"},
@@ -53,11 +90,11 @@ const std::vector<CommandGroup>& command_groups() {
        {{"push", cmd_push, "simulate pushing a particle (Ch. 7): histories CSV, shear point, behaviour, conditions JSON"},
         {"tribology", cmd_tribology,
          "tribology from a zeta_z(t) trace: shearing peaks, mu_s, shear force, a*, behaviour"},
-        {"assemble", cmd_assemble,
+        {"assemble", IN_RENDER(cmd_assemble),
          "task-based pushing on the virtual rig (Sec. 7.5.2): calibrations, T1-T3, planner, predictive display; "
          "errors"}}},
       {"tools",
-       {{"bench", cmd_bench, "run the speed benchmarks (JSON figures)"},
+       {{"bench", IN_RENDER(cmd_bench), "run the speed benchmarks (JSON figures)"},
         {"version", cmd_version, "print the version"}}},
   };
   return groups;
@@ -82,6 +119,22 @@ void print_usage(std::ostream& out) {
   }
 }
 
+// Replaces this process by the sibling executable that holds `command`
+// (same folder as this one), passing the arguments on. Returns only when
+// the exec fails.
+int exec_sibling(const Command& command, int argc, char** argv) {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::string path = (self.parent_path() / executable_name(command.runner.home)).string();
+  std::vector<char*> args{const_cast<char*>(path.c_str()), const_cast<char*>(command.name)};
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  if (!ec) ::execv(path.c_str(), args.data());
+  std::cerr << "telenano " << command.name << ": internal error: cannot start " << path << ": "
+            << (ec ? ec.message() : std::strerror(errno)) << "\n";
+  return 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -97,9 +150,10 @@ int main(int argc, char** argv) {
     std::cerr << "telenano: unknown command '" << name << "' (telenano --help lists them)\n";
     return 2;
   }
+  if (!command->runner.run) return exec_sibling(*command, argc, argv);
   app::Argv rest(argv + (argc > 1 ? 2 : 1), argv + argc);
   try {
-    return command->run(rest);
+    return command->runner.run(rest);
   } catch (const InputError& e) {
     std::cerr << "telenano " << name << ": " << e.what() << "\n";
     return 2;

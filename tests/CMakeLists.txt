@@ -40,5 +40,8 @@ add_test(NAME architecture.forbidden_include_fails
   COMMAND ${CMAKE_COMMAND} -DRULES=${CMAKE_SOURCE_DIR}/tests/architecture/fixture/components.txt
           -DROOT=${CMAKE_SOURCE_DIR}/tests/architecture/fixture
           -P ${CMAKE_SOURCE_DIR}/tests/architecture/check_includes.cmake)
+# Start-up: the front loads none of the heavy libraries (docs/architecture.md).
+add_test(NAME architecture.front_libraries
+  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:telenano> -P ${CMAKE_SOURCE_DIR}/tests/architecture/check_front_libraries.cmake)
 set_tests_properties(architecture.forbidden_include_fails PROPERTIES
   PASS_REGULAR_EXPRESSION "physics/model.hpp: includes \"render/draw.hpp\" of component render")

@@ -30,6 +30,7 @@
 #include "app/gui/training.hpp"
 #include "app/gui/views.hpp"
 #include "app/tasks/push_workbench.hpp"
+#include "app/vision/frame_source.hpp"
 #include "app/vision/om_camera.hpp"
 #include "haptics/session/live_session.hpp"
 #include "haptics/session/recording.hpp"

@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <random>
 
 #include "app/vision/om_synthetic.hpp"
@@ -78,115 +76,6 @@ core::Image render_om_frame(const OmCamera& cam, const Vector2d& tip, const std:
       }
     }
   return out;
-}
-
-// ---------------------------------------------------------------- sources
-namespace {
-
-core::Image from_bgr(const cv::Mat& bgr) {
-  cv::Mat rgb;
-  if (bgr.channels() == 1) {
-    cv::cvtColor(bgr, rgb, cv::COLOR_GRAY2RGB);
-  } else if (bgr.channels() == 4) {
-    cv::cvtColor(bgr, rgb, cv::COLOR_BGRA2RGB);
-  } else {
-    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  }
-  core::Image out(rgb.cols, rgb.rows, 3);
-  for (int r = 0; r < rgb.rows; ++r) std::copy_n(rgb.ptr<std::uint8_t>(r), rgb.cols * 3, out.at(0, r));
-  return out;
-}
-
-class CaptureSource final : public FrameSource {
- public:
-  CaptureSource(std::unique_ptr<cv::VideoCapture> cap, std::string what, bool loop)
-      : cap_(std::move(cap)), what_(std::move(what)), loop_(loop) {}
-  bool read(core::Image& frame) override {
-    cv::Mat m;
-    if (!cap_->read(m) || m.empty()) {
-      if (!loop_) return false;
-      cap_->set(cv::CAP_PROP_POS_FRAMES, 0);  // back to the start of the file
-      if (!cap_->read(m) || m.empty()) return false;
-    }
-    frame = from_bgr(m);
-    return true;
-  }
-  std::string describe() const override { return what_; }
-
- private:
-  std::unique_ptr<cv::VideoCapture> cap_;
-  std::string what_;
-  bool loop_;
-};
-
-class FunctionSource final : public FrameSource {
- public:
-  FunctionSource(std::string what, std::function<core::Image()> f) : what_(std::move(what)), f_(std::move(f)) {}
-  bool read(core::Image& frame) override {
-    frame = f_();
-    return !frame.empty();
-  }
-  std::string describe() const override { return what_; }
-
- private:
-  std::string what_;
-  std::function<core::Image()> f_;
-};
-
-}  // namespace
-
-std::unique_ptr<FrameSource> open_camera_source(int index) {
-  auto cap = std::make_unique<cv::VideoCapture>(index);
-  if (!cap->isOpened()) throw InputError("camera " + std::to_string(index) + ": cannot open the device");
-  return std::make_unique<CaptureSource>(std::move(cap), "camera " + std::to_string(index), false);
-}
-
-std::unique_ptr<FrameSource> open_video_source(const std::string& path, bool loop) {
-  auto cap = std::make_unique<cv::VideoCapture>(path);
-  if (!cap->isOpened()) throw FileError(path, "cannot open as a video");
-  auto src = std::make_unique<CaptureSource>(std::move(cap), "video " + path, loop);
-  core::Image probe;
-  if (!src->read(probe)) throw FileError(path, "the video has no frame");
-  // Rewind so the first read() gives the first frame again.
-  auto again = std::make_unique<cv::VideoCapture>(path);
-  return std::make_unique<CaptureSource>(std::move(again), "video " + path, loop);
-}
-
-std::unique_ptr<FrameSource> synthetic_source(std::string description, std::function<core::Image()> f) {
-  if (!f) throw InputError("synthetic frame source: no renderer");
-  return std::make_unique<FunctionSource>(std::move(description), std::move(f));
-}
-
-void write_video(const std::string& path, const std::vector<core::Image>& frames, double fps) {
-  if (frames.empty()) throw InputError("video " + path + ": no frames");
-  const int w = frames[0].width, h = frames[0].height;
-  cv::VideoWriter out(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, cv::Size(w, h), true);
-  if (!out.isOpened()) throw FileError(path, "cannot open for writing as an MJPG video");
-  for (const core::Image& f : frames) {
-    if (f.width != w || f.height != h || f.channels < 3) throw InputError("video " + path + ": frames differ in size");
-    cv::Mat rgb(h, w, f.channels == 4 ? CV_8UC4 : CV_8UC3, const_cast<std::uint8_t*>(f.pixels.data()));
-    cv::Mat bgr;
-    cv::cvtColor(rgb, bgr, f.channels == 4 ? cv::COLOR_RGBA2BGR : cv::COLOR_RGB2BGR);
-    out.write(bgr);
-  }
-}
-
-std::unique_ptr<FrameSource> open_frame_source(const std::string& spec, std::function<core::Image()> synthetic) {
-  if (spec.rfind("camera:", 0) == 0) {
-    const std::string n = spec.substr(7);
-    if (n.empty() || n.size() > 3 || !std::all_of(n.begin(), n.end(), [](char c) { return c >= '0' && c <= '9'; }))
-      throw InputError("frame source '" + spec + "': camera:N needs a device index N (0-999)");
-    return open_camera_source(std::stoi(n));
-  }
-  if (spec.rfind("file:", 0) == 0) {
-    if (spec.size() == 5) throw InputError("frame source 'file:': no path");
-    return open_video_source(spec.substr(5));
-  }
-  if (spec == "synthetic") {
-    if (!synthetic) throw InputError("frame source 'synthetic': no virtual sample to show");
-    return synthetic_source("synthetic OM view", std::move(synthetic));
-  }
-  throw InputError("frame source '" + spec + "': expected camera:N, file:PATH or synthetic");
 }
 
 }  // namespace telenano::vision

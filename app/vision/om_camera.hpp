@@ -1,9 +1,8 @@
 // The optical microscope's camera on the virtual rig: the synthetic OM image
 // (app/vision/om_synthetic.hpp) seen through a camera that is rotated, skewed and
 // mirrored against the stage axes by a known OmFrame (Eq. 7.14) — the truth
-// the frame calibration must recover. Also the frame sources of the OM
-// panel: a camera by device index or a video file (OpenCV VideoCapture), or
-// this synthetic view.
+// the frame calibration must recover. The OM panel's frame sources (camera,
+// video file, this synthetic view) are in app/vision/frame_source.hpp.
 //
 // Frames: the camera's OmFrame maps pixels to the lab, the stage-axis frame
 // fixed to the AFM head with its origin at the tip (so the tip is seen at
@@ -12,10 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <functional>
-#include <memory>
 #include <optional>
-#include <string>
 #include <vector>
 
 #include "app/vision/om_frame.hpp"
@@ -55,30 +51,5 @@ struct Roi {
 core::Image render_om_frame(const OmCamera& camera, const Eigen::Vector2d& tip_on_sample_m,
                               const std::vector<core::ParticleState>& particles,
                               const std::optional<Roi>& roi = std::nullopt, std::uint64_t seed = 1);
-
-// A source of frames for the OM panel.
-class FrameSource {
- public:
-  virtual ~FrameSource() = default;
-  // The next frame (RGB); false when none came (end of a file, camera gone).
-  virtual bool read(core::Image& frame) = 0;
-  virtual std::string describe() const = 0;
-};
-
-// Camera by index (OpenCV VideoCapture); InputError when it cannot open.
-std::unique_ptr<FrameSource> open_camera_source(int device_index);
-// Video file (or image sequence pattern, as VideoCapture takes it), looped
-// when `loop`; FileError when it cannot be opened or has no frame.
-std::unique_ptr<FrameSource> open_video_source(const std::string& path, bool loop = true);
-// Frames from a function (the synthetic view of the virtual sample).
-std::unique_ptr<FrameSource> synthetic_source(std::string description,
-                                              std::function<core::Image()> render_frame);
-// Frames (RGB, equal sizes) to a video file (MJPG in an AVI container) at
-// `fps`: recordings of the OM panel. FileError when it cannot be written.
-void write_video(const std::string& path, const std::vector<core::Image>& frames, double fps = 10);
-
-// "camera:N", "file:PATH" or "synthetic" (the latter needs `synthetic`).
-std::unique_ptr<FrameSource> open_frame_source(const std::string& spec,
-                                               std::function<core::Image()> synthetic = nullptr);
 
 }  // namespace telenano::vision

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "app/edge/png_file.hpp"
+#include "app/vision/frame_source.hpp"
 #include "app/vision/om_camera.hpp"
 #include "physics/core/json.hpp"
 #include "tests/common/cli_run.hpp"

@@ -7,6 +7,7 @@
 
 #include "app/vision/accuracy.hpp"
 #include "app/vision/detect.hpp"
+#include "app/vision/frame_source.hpp"
 #include "app/vision/om_camera.hpp"
 #include "physics/core/error.hpp"
 

@@ -7,10 +7,10 @@
 #include <iostream>
 
 #include "app/cli/cli_args.hpp"
-#include "app/cli/commands.hpp"
+#include "app/pictures/commands.hpp"
 #include "app/cli/file_info.hpp"
-#include "app/cli/picture.hpp"
-#include "app/cli/picture_scene.hpp"
+#include "app/pictures/picture.hpp"
+#include "app/pictures/picture_scene.hpp"
 #include "app/cli/sample_files.hpp"
 #include "app/cli/sample_options.hpp"
 #include "app/edge/height_file.hpp"

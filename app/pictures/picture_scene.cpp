@@ -1,4 +1,4 @@
-#include "app/cli/picture_scene.hpp"
+#include "app/pictures/picture_scene.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "app/cli/cli_args.hpp"
-#include "app/cli/commands.hpp"
+#include "app/pictures/commands.hpp"
 #include "app/cli/params_cli.hpp"
 #include "app/cli/sample_options.hpp"
 #include "app/edge/assets.hpp"

@@ -5,9 +5,9 @@
 #include <iostream>
 
 #include "app/cli/cli_args.hpp"
-#include "app/cli/commands.hpp"
-#include "app/cli/picture.hpp"
-#include "app/cli/picture_scene.hpp"
+#include "app/pictures/commands.hpp"
+#include "app/pictures/picture.hpp"
+#include "app/pictures/picture_scene.hpp"
 #include "app/cli/sample_options.hpp"
 #include "physics/core/error.hpp"
 #include "render/context.hpp"

@@ -1,4 +1,4 @@
-#include "app/cli/picture.hpp"
+#include "app/pictures/picture.hpp"
 
 #include <chrono>
 #include <filesystem>

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "app/cli/picture_scene.hpp"
+#include "app/pictures/picture_scene.hpp"
 #include "physics/core/json.hpp"
 #include "render/context.hpp"
 
