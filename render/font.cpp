@@ -8,6 +8,8 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "render/mipmap.hpp"
+
 namespace telenano::render {
 
 std::string default_font_path() {
@@ -65,14 +67,11 @@ Font::Font(const std::string& path) {
   }
   glGenTextures(1, &texture_);
   glBindTexture(GL_TEXTURE_2D, texture_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kAtlas, kAtlas, 0, GL_RED, GL_UNSIGNED_BYTE, bitmap.data());
-  glGenerateMipmap(GL_TEXTURE_2D);
+  upload_mipmapped(GL_R8, GL_RED, bitmap, kAtlas, kAtlas, 1);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   check_gl("Font");
 }
 

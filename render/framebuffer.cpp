@@ -13,6 +13,26 @@ void check_complete(const char* which) {
   if (status != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error(std::string("framebuffer (") + which + ") incomplete: 0x" + std::to_string(status));
 }
+
+// One triangle over the target; each pixel the mean of its samples (what a
+// box resolve of RGBA8 gives). Internal to the framebuffer, so kept here.
+const char* const kResolveVertex = R"(#version 330 core
+void main() {
+  vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+const char* const kResolveFragment = R"(#version 330 core
+uniform sampler2DMS u_color;
+uniform int u_samples;
+out vec4 frag_color;
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec4 sum = vec4(0.0);
+  for (int i = 0; i < u_samples; ++i) sum += texelFetch(u_color, p, i);
+  frag_color = sum / float(u_samples);
+}
+)";
 }  // namespace
 
 Framebuffer::Framebuffer(int width, int height, int samples)
@@ -44,10 +64,11 @@ Framebuffer::Framebuffer(int width, int height, int samples)
   if (samples_ > 1) {
     glGenFramebuffers(1, &msaa_fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
-    glGenRenderbuffers(1, &msaa_color_);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
+    glGenTextures(1, &msaa_color_);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, msaa_color_);
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples_, GL_RGBA8, width, height, GL_TRUE);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, msaa_color_, 0);
     glGenRenderbuffers(1, &msaa_depth_);
     glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width, height);
@@ -60,9 +81,11 @@ Framebuffer::Framebuffer(int width, int height, int samples)
 
 Framebuffer::~Framebuffer() {
   const GLuint fbos[] = {fbo_, msaa_fbo_};
-  const GLuint rbs[] = {color_, depth_, msaa_color_, msaa_depth_};
+  const GLuint rbs[] = {color_, depth_, msaa_depth_};
   glDeleteFramebuffers(2, fbos);
-  glDeleteRenderbuffers(4, rbs);
+  glDeleteRenderbuffers(3, rbs);
+  glDeleteTextures(1, &msaa_color_);
+  glDeleteVertexArrays(1, &resolve_vao_);
 }
 
 void Framebuffer::bind() {
@@ -70,12 +93,45 @@ void Framebuffer::bind() {
   glViewport(0, 0, width_, height_);
 }
 
-core::Image Framebuffer::read_rgba() {
-  if (samples_ > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+// Draws the sample means into the single-sample target, leaving the state
+// it touches as it was.
+void Framebuffer::resolve() {
+  if (!resolve_) {
+    resolve_ = std::make_unique<Program>(kResolveVertex, kResolveFragment, "framebuffer resolve");
+    glGenVertexArrays(1, &resolve_vao_);
   }
+  GLint program = 0, vao = 0, active = 0, texture = 0, viewport[4] = {};
+  glGetIntegerv(GL_CURRENT_PROGRAM, &program);
+  glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
+  glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  const GLenum caps[] = {GL_DEPTH_TEST, GL_BLEND, GL_SCISSOR_TEST, GL_CULL_FACE, GL_STENCIL_TEST};
+  GLboolean enabled[5];
+  for (int i = 0; i < 5; ++i) {
+    enabled[i] = glIsEnabled(caps[i]);
+    glDisable(caps[i]);
+  }
+  glActiveTexture(GL_TEXTURE0);
+  glGetIntegerv(GL_TEXTURE_BINDING_2D_MULTISAMPLE, &texture);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, width_, height_);
+  resolve_->use();
+  resolve_->set("u_color", 0);
+  resolve_->set("u_samples", samples_);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, msaa_color_);
+  glBindVertexArray(resolve_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, GLuint(texture));
+  glBindVertexArray(GLuint(vao));
+  glUseProgram(GLuint(program));
+  glActiveTexture(GLenum(active));
+  glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  for (int i = 0; i < 5; ++i)
+    if (enabled[i]) glEnable(caps[i]);
+}
+
+core::Image Framebuffer::read_rgba() {
+  if (samples_ > 1) resolve();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   core::Image image(width_, height_, 4);
   std::vector<std::uint8_t> bottom_up(image.pixels.size());

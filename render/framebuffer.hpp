@@ -2,10 +2,18 @@
 // multisampled (resolved into a plain FBO before reading back). The renderer
 // draws into whichever framebuffer is bound, so a window's default
 // framebuffer works the same way.
+//
+// The resolve is a small shader that averages the samples, not
+// glBlitFramebuffer: on llvmpipe the blit JIT-compiles a resolve shader of
+// its own on every run (~60 ms, out of Mesa's shader cache), while this
+// one's compiled code is cached like the views' shaders.
 #pragma once
+
+#include <memory>
 
 #include "physics/core/image.hpp"
 #include "render/gl.hpp"
+#include "render/shader.hpp"
 
 namespace telenano::render {
 
@@ -31,7 +39,10 @@ class Framebuffer {
  private:
   int width_, height_, samples_;
   GLuint fbo_ = 0, color_ = 0, depth_ = 0;
-  GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
+  GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;  // msaa_color_: a multisample texture
+  GLuint resolve_vao_ = 0;
+  std::unique_ptr<Program> resolve_;  // made on the first read
+  void resolve();
 };
 
 }  // namespace telenano::render

@@ -8,6 +8,7 @@
 #include "physics/core/error.hpp"
 #include "physics/core/si_format.hpp"
 #include "render/font.hpp"
+#include "render/mipmap.hpp"
 #include "render/overlay.hpp"
 #include "render/shader.hpp"
 
@@ -115,8 +116,6 @@ void Renderer::set_height_map(const core::HeightMap& map) {
       content_zmin_[b] = std::min(content_zmin_[b], z);
       content_zmax_[b] = std::max(content_zmax_[b], z);
     }
-  glBindTexture(GL_TEXTURE_2D, terrain_->height_texture());
-  glGenerateMipmap(GL_TEXTURE_2D);
   check_gl("Renderer::set_height_map");
   map_info_ = map;
   map_info_.data.clear();
@@ -129,11 +128,7 @@ void Renderer::set_om_frame(const core::Image& frame, core::PixelOrder order) {
       frame.pixels.size() != std::size_t(frame.width) * std::size_t(frame.height) * 3)
     throw std::runtime_error("OM frame: expected 8-bit 3-channel pixels");
   glBindTexture(GL_TEXTURE_2D, om_texture_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, frame.width, frame.height, 0, order == core::PixelOrder::bgr ? GL_BGR : GL_RGB,
-               GL_UNSIGNED_BYTE, frame.pixels.data());
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glGenerateMipmap(GL_TEXTURE_2D);
+  upload_mipmapped(GL_RGB8, order == core::PixelOrder::bgr ? GL_BGR : GL_RGB, frame.pixels, frame.width, frame.height, 3);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

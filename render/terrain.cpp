@@ -1,5 +1,7 @@
 #include "render/terrain.hpp"
 
+#include "render/mipmap.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -42,8 +44,7 @@ void Terrain::upload(const std::vector<float>& heights, int xres, int yres) {
   xres_ = xres;
   yres_ = yres;
   glBindTexture(GL_TEXTURE_2D, texture_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, xres, yres, 0, GL_RED, GL_FLOAT, heights.data());
+  upload_mipmapped(GL_R32F, GL_RED, heights, xres, yres, 1);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -241,8 +242,7 @@ void Terrain::upload_gradients(const std::vector<float>& heights) {
       g[k + 1] = (1.f - w) * local[k + 1] + w * sy;
     }
   glBindTexture(GL_TEXTURE_2D, gradient_texture_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG16F, xres_, yres_, 0, GL_RG, GL_FLOAT, g.data());
-  glGenerateMipmap(GL_TEXTURE_2D);
+  upload_mipmapped(GL_RG16F, GL_RG, g, xres_, yres_, 2);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
