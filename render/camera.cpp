@@ -13,11 +13,25 @@ double rad(double deg) { return deg * kPi / 180.0; }
 
 void OrbitCamera::rotate(double d_az, double d_el) {
   azimuth_deg = std::remainder(azimuth_deg + d_az, 360.0);
-  elevation_deg = std::clamp(elevation_deg + d_el, -89.0, 90.0);
+  elevation_deg = std::clamp(elevation_deg + d_el, kMinElevationDeg, kMaxElevationDeg);
 }
 
 void OrbitCamera::zoom_by(double factor) {
-  if (factor > 0 && std::isfinite(factor)) zoom = std::clamp(zoom * factor, 0.05, 500.0);
+  if (factor > 0 && std::isfinite(factor)) zoom = std::clamp(zoom * factor, kMinZoom, kMaxZoom);
+}
+
+OrbitCamera OrbitCamera::bounded() const {
+  const OrbitCamera d;
+  const auto finite_or = [](double v, double fallback) { return std::isfinite(v) ? v : fallback; };
+  OrbitCamera c = *this;
+  c.azimuth_deg = finite_or(azimuth_deg, d.azimuth_deg);
+  // Beyond a turn, the same direction within one (1e308 degrees would overflow in radians).
+  if (std::abs(c.azimuth_deg) > kMaxAbsAzimuthDeg) c.azimuth_deg = std::remainder(c.azimuth_deg, 360.0);
+  c.elevation_deg = std::clamp(finite_or(elevation_deg, d.elevation_deg), kMinElevationDeg, kMaxElevationDeg);
+  c.zoom = std::clamp(finite_or(zoom, d.zoom), kMinZoom, kMaxZoom);
+  c.fov_y_deg = std::clamp(finite_or(fov_y_deg, d.fov_y_deg), 1.0, 170.0);
+  if (!pan.allFinite()) c.pan = d.pan;
+  return c;
 }
 
 void OrbitCamera::pan_pixels(double dx_px, double dy_px, const CameraFrame& f) {
@@ -66,8 +80,9 @@ Eigen::Matrix4f orthographic(double l, double r, double b, double t, double n, d
   return m.cast<float>();
 }
 
-CameraFrame camera_frame(const OrbitCamera& cam, const Eigen::Vector3d& orbit_center,
+CameraFrame camera_frame(const OrbitCamera& camera, const Eigen::Vector3d& orbit_center,
                          const std::vector<Eigen::Vector3d>& content, int w, int h) {
+  const OrbitCamera cam = camera.bounded();
   CameraFrame f;
   const double aspect = double(std::max(w, 1)) / double(std::max(h, 1));
   const double fov_y = rad(cam.fov_y_deg);
@@ -131,7 +146,7 @@ bool project_to_pixel(const CameraFrame& f, const Eigen::Vector3d& p, int w, int
   if (clip.w() <= 0) return false;
   const Eigen::Vector3f ndc = clip.head<3>() / clip.w();
   pixel = {(ndc.x() * 0.5 + 0.5) * w, (0.5 - ndc.y() * 0.5) * h, ndc.z()};
-  return true;
+  return pixel.allFinite();  // a point (or frame) of NaNs has no pixel
 }
 
 }  // namespace telenano::render

@@ -13,6 +13,12 @@
 namespace telenano::render {
 
 struct OrbitCamera {
+  // The ranges the command line and the app's scripts accept; rotate() and
+  // zoom_by() stay inside them too.
+  static constexpr double kMaxAbsAzimuthDeg = 360.0;
+  static constexpr double kMinElevationDeg = -89.0, kMaxElevationDeg = 90.0;
+  static constexpr double kMinZoom = 0.05, kMaxZoom = 500.0;
+
   double azimuth_deg = 30.0;
   double elevation_deg = 40.0;
   double zoom = 1.0;                          // 1 frames the whole map; 2 is twice as close
@@ -27,6 +33,10 @@ struct OrbitCamera {
   // `frame` is the current frame of this camera (camera_frame).
   void pan_pixels(double dx_px, double dy_px, const struct CameraFrame& frame);
   void reset();
+  // This camera with every value finite and in its range: a non-finite
+  // value at its default, the others clamped (camera_frame draws with it,
+  // so no input gives a frame of NaNs).
+  OrbitCamera bounded() const;
 };
 
 // Matrices and the eye for one frame, column-major like GL wants them.

@@ -60,7 +60,7 @@ std::optional<SurfacePick> pick_3d(const PickSurface& surface, const SceneScale&
   // base (the renderer's, below the lowest sample) to the highest sample.
   const double z_top = sc.surface_offset + sc.surface_scale * surface.zhat_max();
   const double z_low = sc.surface_offset + sc.surface_scale * surface.zhat_min();
-  const double z_base = std::min(z_low, -0.05 * sc.xy_range / 3.0);
+  const double z_base = std::min(z_low, reference_units(kWallsBase, sc.xy_range));
   const double pad = 1e-9 * (1.0 + std::abs(z_top));
   // A thousandth of a sample around the edges: a point on the edge, projected
   // in float, still picks back onto the map.

@@ -13,6 +13,10 @@
 
 namespace telenano::render {
 
+double enlarged_tip_radius(const View3DSettings& s, const SceneScale& scale, const core::TipState& tip) {
+  return std::max(reference_units(s.enlarged_tip_radius, s.xy_range), tip.radius_m * scale.alpha_xy);
+}
+
 namespace {
 
 // The headlight: from the eye, a little up and to the left (view space).
@@ -185,7 +189,7 @@ CameraFrame Renderer::camera(const Viewport& vp, const View3DSettings& s, const 
   const double objects_top = s.show_particles && !scene.particles.empty() ? s.z_range : 0.0;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      const double zlo = s.walls ? -0.05 * s.xy_range / 3.0
+      const double zlo = s.walls ? reference_units(kWallsBase, s.xy_range)
                                  : sc.surface_offset + content_zmin_[std::size_t(j * n + i)] * sc.surface_scale;
       const double zhi = std::max(sc.surface_offset + content_zmax_[std::size_t(j * n + i)] * sc.surface_scale,
                                   objects_top);
@@ -198,7 +202,7 @@ CameraFrame Renderer::camera(const Viewport& vp, const View3DSettings& s, const 
     }
   // Room for the axes' tick labels and the scale bar beside the edges.
   if (s.axes || s.scale_bar) {
-    const double out = (s.axes ? 0.45 : 0.25) * s.xy_range / 3.0;
+    const double out = reference_units(s.axes ? 0.45 : 0.25, s.xy_range);
     for (const double x : {-sc.half_width - out, sc.half_width + out})
       for (const double y : {-sc.half_depth - out, sc.half_depth + out}) content.emplace_back(x, y, 0.0);
     if (s.axes)
@@ -312,9 +316,9 @@ TerrainDrawStats Renderer::draw_3d(const Viewport& vp, const View3DSettings& s, 
   p.set("u_colormap", 1);
   glUniform2i(p.location("u_size"), terrain_->xres(), terrain_->yres());
   p.set("u_cell", Eigen::Vector2f(float(scale.alpha_xy * map_info_.dx_m()), float(scale.alpha_xy * map_info_.dy_m())));
-  p.set("u_z_scale", float(scale.surface_scale));
+  p.set("u_alpha_z_dz", float(scale.surface_scale));
   p.set("u_z_offset", float(scale.surface_offset));
-  p.set("u_base_z", float(-0.05 * s.xy_range / 3.0));
+  p.set("u_base_z", float(reference_units(kWallsBase, s.xy_range)));
   p.set("u_light_view", kLightView);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, terrain_->height_texture());
@@ -401,7 +405,7 @@ void Renderer::draw_objects(const CameraFrame& frame, const SceneScale& scale, c
     const Eigen::Vector3d c = scale.to_graphics(tip.apex_m + Eigen::Vector3d(0, 0, r));
     draw(*sphere_, translate_scale(c, {r * scale.alpha_xy, r * scale.alpha_xy, r * scale.alpha_z}), color, 40.f, 0.5f);
   } else {
-    const double R = std::max(s.enlarged_tip_radius * s.xy_range / 3.0, tip.radius_m * scale.alpha_xy);
+    const double R = enlarged_tip_radius(s, scale, tip);
     draw(*sphere_, translate_scale(apex + Eigen::Vector3d(0, 0, R), Eigen::Vector3d::Constant(R)), color, 40.f, 0.5f);
   }
 }
@@ -461,7 +465,7 @@ void Renderer::draw_3d_labels(const Viewport& vp, const CameraFrame& frame, cons
     return true;
   };
   const double hw = sc.half_width, hd = sc.half_depth;
-  const double unit = s.xy_range / 3.0;  // label offsets scale with the drawing
+  const double unit = reference_units(1.0, s.xy_range);  // label offsets scale with the drawing
   const double az = s.camera.azimuth_deg * 3.14159265358979323846 / 180.0;
   const Eigen::Vector2d toward_eye(std::sin(az), -std::cos(az));
   const float text_px = std::clamp(float(vp.height) / 40.f, 11.f, 20.f);

@@ -50,8 +50,8 @@ enum class TipScale { true_scale, enlarged };
 enum class TipModel { sphere, mesh };
 
 struct View3DSettings {
-  double xy_range = 3.0;  // Eq. 4.2
-  double z_range = 1.0;   // Eq. 4.3
+  double xy_range = kReferenceXyRange;  // Eq. 4.2
+  double z_range = kDefaultZRange;  // Eq. 4.3
   Colormap colormap = Colormap::gold;
   OrbitCamera camera;
   bool axes = false;
@@ -63,7 +63,7 @@ struct View3DSettings {
   TipScale tip_scale = TipScale::enlarged;
   TipModel tip_model = TipModel::sphere;
   bool show_particles = true;          // scene particles as spheres (off when the map already shows them)
-  double enlarged_tip_radius = 0.035;  // graphics units at xy_range 3
+  double enlarged_tip_radius = 0.035;  // reference units (render/scene_scale.hpp)
   bool lod = true;                     // false: the naive full-resolution mesh
   double max_error_px = 2.0;           // LOD: largest projected vertical error
   int search_steps = 6;                // LOD: ray-march steps through that error band
@@ -83,6 +83,11 @@ struct View2DSettings {
   // Mouse traces (Fig. 6.20), each a polyline in metres.
   std::vector<std::vector<Eigen::Vector2d>> traces_m;
 };
+
+// The radius [graphics units] of the tip's ball in the 3-D view when it is
+// drawn enlarged (TipScale::enlarged): `enlarged_tip_radius` reference
+// units, or the tip's own radius under α_xy when that is larger.
+double enlarged_tip_radius(const View3DSettings& settings, const SceneScale& scale, const core::TipState& tip);
 
 struct PixelRect {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;

@@ -17,9 +17,22 @@
 
 namespace telenano::render {
 
+// The drawing's reference scale: Eq. 4.2's default xy_range (3.0 graphics
+// units for the map's longer side, DESIGN.md). Sizes the views give in
+// graphics units (the enlarged tip, the block's base, the labels' offsets)
+// are stated at this reference and grow with xy_range, so that they keep
+// their share of the drawing.
+inline constexpr double kReferenceXyRange = 3.0;
+// `size` reference units in graphics units at `xy_range`.
+inline double reference_units(double size, double xy_range) { return size * xy_range / kReferenceXyRange; }
+// The block's base (the walls' bottom) below graphics z = 0, in reference units.
+inline constexpr double kWallsBase = -0.05;
+// Eq. 4.3's default z_range: the full height range spans 1.0 graphics unit.
+inline constexpr double kDefaultZRange = 1.0;
+
 struct SceneScale {
-  double xy_range = 3.0;  // graphics size of the map's longer side (Eq. 4.2)
-  double z_range = 1.0;   // graphics height of the full height range (Eq. 4.3)
+  double xy_range = kReferenceXyRange;  // graphics size of the map's longer side (Eq. 4.2)
+  double z_range = kDefaultZRange;  // graphics height of the full height range (Eq. 4.3)
   double alpha_xy = 0.0;  // graphics units per metre
   double alpha_z = 0.0;   // graphics units per z unit (α_xy when the map is flat)
   double x_center_m = 0.0, y_center_m = 0.0;

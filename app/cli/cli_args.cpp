@@ -35,6 +35,13 @@ std::string fmt(double x) {
 }
 }  // namespace
 
+std::string number_problem(const std::string& text, double min, double max) {
+  const auto v = parse_double(text);
+  if (!v) return "'" + text + "' is not a finite number";
+  if (*v < min || *v > max) return text + " is outside [" + fmt(min) + ", " + fmt(max) + "]";
+  return "";
+}
+
 Args::Args(std::string command, std::string synopsis, std::string description)
     : command_(std::move(command)), synopsis_(std::move(synopsis)), description_(std::move(description)) {
   flag("--help", "show this help and exit");
@@ -139,10 +146,8 @@ std::optional<std::string> Args::opt_str(const std::string& name) const {
 std::optional<double> Args::opt_number(const std::string& name, double min, double max) const {
   auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;
-  auto v = parse_double(it->second);
-  if (!v) fail(name + ": '" + it->second + "' is not a finite number");
-  if (*v < min || *v > max) fail(name + ": " + it->second + " is outside [" + fmt(min) + ", " + fmt(max) + "]");
-  return v;
+  if (const std::string why = number_problem(it->second, min, max); !why.empty()) fail(name + ": " + why);
+  return parse_double(it->second);
 }
 
 double Args::number(const std::string& name, double fallback, double min, double max) const {

@@ -67,6 +67,9 @@ class Args {
 
 // Parse "1e-6" or "-3.5" strictly (whole string, finite). nullopt otherwise.
 std::optional<double> parse_double(const std::string& text);
+// Why `text` is not a finite number within [min, max] ("" when it is): how
+// the command line (and the GUI's scripts) refuse a number.
+std::string number_problem(const std::string& text, double min, double max);
 std::optional<long long> parse_integer(const std::string& text);
 
 }  // namespace telenano::app

@@ -45,8 +45,8 @@ int cmd_demo(const Argv& argv) {
   const std::string views_path = (dir / "demo-views.png").string();
   json::Value views = nullptr;
   try {
-    SnapshotInputs in = sample_inputs(simulated, "particles");
-    SnapshotSettings settings;
+    PictureInputs in = sample_inputs(simulated, "particles");
+    PictureSettings settings;
     settings.view3d.show_particles = false;  // the scan shows them
     if (!simulated.sample.particles.empty()) {
       auto big = simulated.sample.particles.front();
@@ -61,7 +61,7 @@ int cmd_demo(const Argv& argv) {
                                                                  Eigen::Vector2d(big.x_m + 2.5 * big.radius_m, big.y_m)};
     }
     PictureOptions picture;
-    picture.view = "composite";
+    picture.view = PictureView::composite;
     views = render_picture(in, settings, picture, views_path);
     views["output"] = views_path;
     std::cerr << "telenano demo: wrote " << views_path << " (3-D view, 2-D view and synthetic OM image)\n";

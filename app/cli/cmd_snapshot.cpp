@@ -76,18 +76,18 @@ int cmd_snapshot(const Argv& argv) {
   const std::string view = args.choice("--view", "3d", {"3d", "2d", "om", "composite"});
   const int msaa = int(args.integer("--msaa", 4, 0, 8));
 
-  SnapshotInputs in;
+  PictureInputs in;
   if (from_sample) {
     in = sample_inputs(args.str("--sample"), args);
   } else {
     in = file_inputs(args.positional_at(0), int(args.integer("--channel", 0, 0, 1 << 20)),
                      args.choice("--level", "none", {"none", "plane", "rows"}));
   }
-  const auto settings = snapshot_settings(args);
+  const auto settings = picture_settings(args);
   in.scene = snapshot_scene(args, in);
 
   PictureOptions picture;
-  picture.view = view;
+  picture.view = *parse_picture_view(view);
   picture.width = width;
   picture.height = height;
   picture.msaa = msaa;

@@ -22,7 +22,23 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-json::Value render_picture(const SnapshotInputs& in, const SnapshotSettings& settings, const PictureOptions& o,
+const char* picture_view_name(PictureView view) {
+  switch (view) {
+    case PictureView::view2d: return "2d";
+    case PictureView::om: return "om";
+    case PictureView::composite: return "composite";
+    case PictureView::view3d: break;
+  }
+  return "3d";
+}
+
+std::optional<PictureView> parse_picture_view(const std::string& name) {
+  for (PictureView v : {PictureView::view3d, PictureView::view2d, PictureView::om, PictureView::composite})
+    if (name == picture_view_name(v)) return v;
+  return std::nullopt;
+}
+
+json::Value render_picture(const PictureInputs& in, const PictureSettings& settings, const PictureOptions& o,
                            const std::string& out_png) {
   const std::filesystem::path parent = std::filesystem::path(out_png).parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent))
@@ -37,7 +53,7 @@ json::Value render_picture(const SnapshotInputs& in, const SnapshotSettings& set
     renderer.set_tip_meshes(meshes.tip, meshes.cantilever);
   }
   renderer.set_height_map(in.map);
-  if (o.view == "om" || o.view == "composite") {
+  if (o.view == PictureView::om || o.view == PictureView::composite) {
     vision::OmOptions om;
     if (in.scene.tip) om.tip_m = in.scene.tip->apex_m.head<2>();
     renderer.set_om_frame(vision::synthesize_om_image(in.om_surface, in.scene.particles, om), core::PixelOrder::rgb);
@@ -50,13 +66,13 @@ json::Value render_picture(const SnapshotInputs& in, const SnapshotSettings& set
   target.bind();
   render::TerrainDrawStats stats;
   const render::Viewport all{0, 0, o.width, o.height};
-  if (o.view == "composite") {
+  if (o.view == PictureView::composite) {
     render::draw_composite(renderer, o.width, o.height, settings.view3d, settings.view2d, in.scene);
   } else {
     renderer.begin_frame(o.width, o.height);
-    if (o.view == "3d") stats = renderer.draw_3d(all, settings.view3d, in.scene);
-    if (o.view == "2d") renderer.draw_2d(all, settings.view2d, in.scene);
-    if (o.view == "om") renderer.draw_om(all);
+    if (o.view == PictureView::view3d) stats = renderer.draw_3d(all, settings.view3d, in.scene);
+    if (o.view == PictureView::view2d) renderer.draw_2d(all, settings.view2d, in.scene);
+    if (o.view == PictureView::om) renderer.draw_om(all);
   }
   const core::Image image = target.read_rgba();
   const double draw_ms = ms_since(t_draw);
@@ -71,7 +87,7 @@ json::Value render_picture(const SnapshotInputs& in, const SnapshotSettings& set
   out["alpha_z_per_unit"] = scale.alpha_z;
   out["xy_range"] = scale.xy_range;
   out["z_range"] = scale.z_range;
-  if (o.view == "3d") out["triangles"] = static_cast<long long>(stats.triangles);
+  if (o.view == PictureView::view3d) out["triangles"] = static_cast<long long>(stats.triangles);
   out["setup_ms"] = setup_ms;
   out["draw_ms"] = draw_ms;
   return out;

@@ -1,7 +1,6 @@
-// [SECTION] The frame: layout, top bar, fault banner, readouts, screenshots,
-// toasts and the script's actions. The modes live in app_touch.cpp,
-// app_tactile.cpp, app_viewer.cpp and app_push.cpp; sessions and replay in
-// app_session.cpp.
+// [SECTION] The frame: layout, top bar, fault banner, status bar, toasts,
+// screenshots and the script's hooks. The modes live in app/gui/mode_*.cpp,
+// the teleoperation session they share in app/gui/session_host.cpp.
 #include "app/gui/app.hpp"
 
 #include <algorithm>
@@ -9,11 +8,14 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
-#include "app/edge/assets.hpp"
-#include "app/edge/height_file.hpp"
 #include "app/edge/png_file.hpp"
+#include "app/gui/mode_push.hpp"
+#include "app/gui/mode_replay.hpp"
+#include "app/gui/mode_tactile.hpp"
+#include "app/gui/mode_touch.hpp"
+#include "app/gui/mode_viewer.hpp"
+#include "app/gui/script_actions.hpp"
 #include "app/gui/style.hpp"
 #include "app/gui/window.hpp"
 #include "haptics/control/safety.hpp"
@@ -41,64 +43,70 @@ std::string fault_list(std::uint32_t bits) {
     if (bits & (1u << k)) s += (s.empty() ? "" : ", ") + std::string(haptics::fault_name(k));
   return s;
 }
+
+// A panel's name in its top-left corner.
+void panel_label(ImDrawList* dl, const ImVec4& r, const char* text) {
+  const ImVec2 ts = ImGui::CalcTextSize(text);
+  dl->AddRectFilled({r.x + 6, r.y + 6}, {r.x + 14 + ts.x, r.y + 10 + ts.y}, IM_COL32(0, 0, 0, 120), 3);
+  dl->AddText({r.x + 10, r.y + 8}, IM_COL32(220, 225, 230, 255), text);
+}
 }  // namespace
 
-const char* mode_name(Mode mode) {
-  switch (mode) {
-    case Mode::touch: return "tele-touch";
-    case Mode::tactile: return "tactile";
-    case Mode::viewer: return "viewer";
-    case Mode::push: return "push";
-  }
-  return "?";
-}
-
-std::optional<Mode> parse_mode(const std::string& name) {
-  if (name == "tele-touch" || name == "touch") return Mode::touch;
-  if (name == "tactile") return Mode::tactile;
-  if (name == "viewer" || name == "file-viewer") return Mode::viewer;
-  if (name == "push" || name == "pushing") return Mode::push;
-  return std::nullopt;
-}
+// [SECTION] The app and its modes ---------------------------------------------------
 
 GuiApp::GuiApp(GuiWindow& window, const GuiOptions& options)
-    : window_(window),
-      options_(options),
-      params_(edge::assets_dir() + "/params"),
-      plot_positions_("positions", {"t", "s"}, {"x", "m"}),
-      plot_forces_("forces", {"t", "s"}, {"F", "N"}),
-      plot_curve_("F_s(h) near the sample", {"h", "m"}, {"F_s", "N"}),
-      plot_path_height_("heights along the path", {"s", "m"}, {"z", "m"}),
-      plot_path_force_("force along the path", {"s", "m"}, {"F", "N"}),
-      plot_profile_("profile", {"s", "m"}, {"z", "m"}),
-      plot_push_("deflection during the push (Steps 8-10)", {"t", "s"}, {"ζ_z", "V"}) {
+    : window_(window), options_(options), views_(std::make_unique<ViewPanel>()), session_(*this, options.session) {
   std::error_code ec;
   fs::create_directories(options_.out_dir, ec);
-  for (Plot* p : {&plot_positions_, &plot_forces_, &plot_curve_, &plot_path_height_, &plot_path_force_, &plot_profile_, &plot_push_})
-    p->export_dir = options_.out_dir;
-  plot_positions_.follow_window = plot_forces_.follow_window = 10;
-  views_ = std::make_unique<ViewPanel>();
-  replay_speed_ = options_.replay_speed;
+  // The modes, in kModeTable's order (app/gui/mode.cpp).
+  ModeHost& host = *this;
+  auto touch = std::make_unique<TouchMode>(host, session_);
+  auto tactile = std::make_unique<TactileMode>(host, session_);
+  auto viewer = std::make_unique<ViewerMode>(host);
+  auto replay = std::make_unique<ReplayMode>(host, session_, *touch, *tactile);
+  viewer_ = viewer.get();
+  replay_ = replay.get();
+  replay_->set_speed(options_.replay_speed);
+  modes_.push_back(std::move(touch));
+  modes_.push_back(std::move(tactile));
+  modes_.push_back(std::move(viewer));
+  modes_.push_back(std::make_unique<PushMode>(host, session_));
+  modes_.push_back(std::move(replay));
 
-  const Mode mode = parse_mode(options_.mode).value_or(Mode::touch);
+  const ModeKind first = options_.file.empty() ? options_.mode : ModeKind::viewer;
   const std::string scenario =
-      !options_.scenario.empty() ? options_.scenario : (mode == Mode::tactile ? "tactile-grating" : "touch-si");
-  mode_ = mode == Mode::push ? Mode::touch : mode;  // the training session exists for the other modes
-  load_scenario(scenario);
-  if (!options_.file.empty()) {
-    const std::string why = open_file(options_.file);
-    if (!why.empty()) toast(why, true);
-    mode_ = Mode::viewer;
-  }
-  set_mode(options_.file.empty() ? mode : mode_);
-  if (!options_.record.empty()) start_recording(options_.record);
-  if (!options_.replay.empty()) {
-    const std::string why = open_replay(options_.replay);
-    if (!why.empty()) throw InputError(why);
-  }
+      !options_.scenario.empty() ? options_.scenario : (first == ModeKind::tactile ? "tactile-grating" : "touch-si");
+  session_.load_scenario(scenario);
+  if (!options_.file.empty())
+    if (const std::string why = viewer_->open_file(options_.file); !why.empty()) toast(why, true);
+  switch_mode(first);
+  if (!options_.record.empty()) session_.start_recording(options_.record, active_->shown_as());
+  if (!options_.replay.empty())
+    if (const std::string why = open_replay(options_.replay); !why.empty()) throw InputError(why);
 }
 
-GuiApp::~GuiApp() { stop_session(); }
+// The modes go first (the workbench aborts and joins its threads), then the session.
+GuiApp::~GuiApp() = default;
+
+GuiMode& GuiApp::mode(ModeKind kind) {
+  for (const auto& m : modes_)
+    if (m->kind() == kind) return *m;
+  return *modes_.front();
+}
+
+void GuiApp::switch_mode(ModeKind kind) {
+  if (active_) active_->leave();
+  active_ = &mode(kind);
+  active_->enter();
+}
+
+std::string GuiApp::open_replay(const std::string& path) {
+  const std::string why = replay_->open(path);
+  if (why.empty() && active_ != replay_) switch_mode(ModeKind::replay);
+  return why;
+}
+
+const Fonts& GuiApp::fonts() const { return window_.fonts(); }
 
 std::string GuiApp::out_path(const std::string& stem, const std::string& extension) const {
   const std::time_t now = std::time(nullptr);
@@ -111,98 +119,85 @@ std::string GuiApp::out_path(const std::string& stem, const std::string& extensi
 
 void GuiApp::toast(const std::string& text, bool error) {
   if (in_script_action_ && !error) return;
-  toasts_.push_back({text, error, now_s_ + (error ? 8.0 : 4.0)});
+  toasts_.push_back({text, error, clock_.now_s + (error ? 8.0 : 4.0)});
+}
+
+void GuiApp::browse(FileBrowser::Mode mode, const std::string& title, const fs::path& start,
+                    std::vector<std::string> extensions, const std::string& file_name,
+                    std::function<std::string(const fs::path&)> chosen) {
+  browser_.open(mode, title, start, std::move(extensions), file_name);
+  browser_chosen_ = std::move(chosen);
 }
 
 // [SECTION] Frame ------------------------------------------------------------------
 
-void GuiApp::frame(double now_s) {
-  now_s_ = now_s;
+void GuiApp::tick_clock(double now_s) {
+  clock_.now_s = now_s;
   if (started_s_ < 0) started_s_ = now_s;
   ++frames_;
   frame_times_.push_back(now_s);
   while (frame_times_.size() > 2 && frame_times_.back() - frame_times_.front() > 2.0) frame_times_.pop_front();
   if (frame_times_.size() >= 2)
-    fps_ = double(frame_times_.size() - 1) / std::max(frame_times_.back() - frame_times_.front(), 1e-9);
-  frame_ms_ = last_frame_s_ > 0 ? 1e3 * (now_s - last_frame_s_) : 0;
+    clock_.fps = double(frame_times_.size() - 1) / std::max(frame_times_.back() - frame_times_.front(), 1e-9);
+  clock_.frame_ms = last_frame_s_ > 0 ? 1e3 * (now_s - last_frame_s_) : 0;
   last_frame_s_ = now_s;
-  probe_.begin_frame();
+}
 
-  if (replay_) advance_replay(now_s);
-  else pull_signals();
-  if (mode_ == Mode::push) push_pull();
-  update_loop_rates(now_s);
+void GuiApp::frame(double now_s) {
+  tick_clock(now_s);
+  probe_.begin_frame();
+  // News from the threads: the loop's (its finger pushes in the modes that show the master), the mode's.
+  const ModeKind shown = active_->shown_as();
+  session_.pull(active_ != replay_ && (shown == ModeKind::touch || shown == ModeKind::tactile));
+  active_->pull();
+  session_.update_loop_rate(now_s);
 
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float W = vp->Size.x, H = vp->Size.y - kStatusHeight;
   top_bar(kTopBarHeight);
   status_bar(H, kStatusHeight);
   float y = kTopBarHeight;
-  const std::uint32_t latched = have_snap_ && !replay_ ? snap_.latched_faults : 0;
-  if (latched || !session_error_.empty()) {
+  const haptics::TeleopSnapshot* snap = session_.snapshot();
+  if ((snap && snap->latched_faults) || !session_.error().empty()) {
     fault_banner(y, kBannerHeight);
     y += kBannerHeight;
   }
-  // Pushing: the OM panel is the touch panel, so the views take more room.
-  const float views_h = std::floor((H - y) * (mode_ == Mode::push ? 0.72f : 0.58f));
+  const float views_h = std::floor((H - y) * active_->layout().views_share);
 
   // Left: the mode's controls.
   place(0, y, kLeftWidth, H - y);
   ImGui::Begin("##controls", nullptr, kPanelFlags & ~ImGuiWindowFlags_NoScrollbar);
-  if (replay_) replay_controls();
-  switch (mode_) {
-    case Mode::touch: touch_controls(); break;
-    case Mode::tactile: tactile_controls(); break;
-    case Mode::viewer: viewer_controls(); break;
-    case Mode::push: push_controls(); break;
-  }
+  active_->controls();
   ImGui::End();
 
   // The views, laid out as `telenano snapshot --view composite` lays them.
-  place(kLeftWidth, y, W - kLeftWidth, views_h);
+  views_panel(kLeftWidth, y, W - kLeftWidth, views_h);
+
+  // Below the views: the plots.
+  place(kLeftWidth, y + views_h, W - kLeftWidth, H - y - views_h);
+  ImGui::Begin("##plots", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollWithMouse);
+  active_->plots(ImGui::GetContentRegionAvail());
+  ImGui::End();
+
+  floating_windows();
+  draw_toasts();
+  readouts();
+}
+
+void GuiApp::views_panel(float x, float y, float w, float h) {
+  place(x, y, w, h);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {0, 0});
   ImGui::Begin("##views", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollWithMouse);
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
-  core::Scene scene = mode_ == Mode::viewer ? core::Scene{} : mode_ == Mode::push ? push_scene() : live_scene();
-  views_->view2d.profile_m = mode_ == Mode::viewer ? profile_m_ : std::nullopt;
-  views_->view2d.traces_m.clear();
-  if (mode_ == Mode::tactile && path_m_.size() >= 2) views_->view2d.traces_m.push_back(path_m_);
-  const ViewInput2D input = views_->draw(avail, scene);
-  if (mode_ == Mode::tactile) tactile_views_input(input);
-  if (mode_ == Mode::viewer) viewer_views_input(input);
-  if (mode_ == Mode::push) push_views_input(input);
-  // A click on the 2-D view, or on the surface in the 3-D view, moves the
-  // tip there (tele-touch; tactile while no path is being followed).
-  std::optional<Eigen::Vector2d> tip_target_m = mode_ == Mode::touch ? input.clicked_m : std::nullopt;
-  if (input.clicked_3d && (mode_ == Mode::touch || (mode_ == Mode::tactile && !(live_ && live_->following_path()))))
-    tip_target_m = input.clicked_3d->position_m.head<2>();
-  if (tip_target_m && live_ && !replay_)
-    live_->post({haptics::LoopCommand::Kind::SetTipXY, tip_target_m->x(), tip_target_m->y()});
-  // Panel names and the tip's gap (the z exaggeration of Eq. 4.3 would put a
-  // far tip off screen: it is drawn at most a little above the surface).
+  const core::Scene scene = active_->scene();
+  const ViewInput2D input = views_->draw(ImGui::GetContentRegionAvail(), scene);
+  active_->views_input(input);
+  // Panel names, and the mode's marks over the views.
+  const ModeLayout layout = active_->layout();
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const auto label = [&](const ImVec4& r, const char* text) {
-    const ImVec2 ts = ImGui::CalcTextSize(text);
-    dl->AddRectFilled({r.x + 6, r.y + 6}, {r.x + 14 + ts.x, r.y + 10 + ts.y}, IM_COL32(0, 0, 0, 120), 3);
-    dl->AddText({r.x + 10, r.y + 8}, IM_COL32(220, 225, 230, 255), text);
-  };
-  label(views_->rect_3d(), "3-D  Nano Visulator");
-  label(views_->rect_2d(), mode_ == Mode::tactile  ? "2-D  (drag to draw the path)"
-                          : mode_ == Mode::viewer ? "2-D  (drag: profile)"
-                          : mode_ == Mode::push   ? "2-D  (particles: image and model)"
-                                                  : "2-D  (click: move the tip)");
-  if (mode_ == Mode::push) push_overlay(dl);
-  label(views_->rect_om(), mode_ == Mode::push ? (push_line_targets_ ? "OM  click particles, drag the target line"
-                                                                     : "OM  click a particle, then its target")
-                                               : "OM  optical microscope");
-  if (auto tip = views_->tip_pixel_3d(); tip && scene.tip && mode_ != Mode::viewer && mode_ != Mode::push && (have_snap_ || replay_)) {
-    const double gap = history_.gap.empty() ? 0.0 : history_.gap.back();
-    const bool touching = !history_.contact.empty() && history_.contact.back();
-    const std::string g = touching ? "in contact" : "gap " + core::format_si(gap, "m", 3);
-    const ImVec2 ts = ImGui::CalcTextSize(g.c_str());
-    dl->AddRectFilled({tip->x + 12, tip->y - 10}, {tip->x + 20 + ts.x, tip->y - 6 + ts.y}, IM_COL32(0, 0, 0, 150), 3);
-    dl->AddText({tip->x + 16, tip->y - 8}, IM_COL32(235, 240, 245, 255), g.c_str());
-  }
+  panel_label(dl, views_->rect_3d(), "3-D  Nano Visulator");
+  panel_label(dl, views_->rect_2d(), layout.caption_2d.c_str());
+  active_->overlay(dl);
+  panel_label(dl, views_->rect_om(), layout.caption_om.c_str());
   probe_.rect("view3d", views_->rect_3d());
   probe_.rect("view2d", views_->rect_2d());
   probe_.rect("om", views_->rect_om());
@@ -210,83 +205,64 @@ void GuiApp::frame(double now_s) {
   if (auto t = views_->tip_pixel_3d()) probe_.value("tip_pixel_3d", json::Array{double(t->x), double(t->y)});
   if (auto t = views_->tip_pixel_2d()) probe_.value("tip_pixel_2d", json::Array{double(t->x), double(t->y)});
   if (scene.tip) probe_.value("tip_m", json::Array{scene.tip->apex_m.x(), scene.tip->apex_m.y(), scene.tip->apex_m.z()});
-  if (const auto& h = input.hover_3d) {
-    probe_.value("pick_3d_m", json::Array{h->position_m.x(), h->position_m.y(), h->position_m.z()});
-    probe_.value("pick_3d_sample", json::Array{h->sample.x(), h->sample.y()});
-    probe_.value("pick_3d_on_wall", h->on_wall);
+  if (const auto& p = input.hover_3d) {
+    probe_.value("pick_3d_m", json::Array{p->position_m.x(), p->position_m.y(), p->position_m.z()});
+    probe_.value("pick_3d_sample", json::Array{p->sample.x(), p->sample.y()});
+    probe_.value("pick_3d_on_wall", p->on_wall);
   }
   if (views_->has_map()) probe_.value("map_pitch_m", json::Array{views_->map_info().dx_m(), views_->map_info().dy_m()});
-  probe_.value("camera_azimuth_deg", views_->view3d.camera.azimuth_deg);
-  probe_.value("camera_elevation_deg", views_->view3d.camera.elevation_deg);
+  probe_.value("camera_azimuth_deg", views_->view3d().camera.azimuth_deg);
+  probe_.value("camera_elevation_deg", views_->view3d().camera.elevation_deg);
   ImGui::End();
   ImGui::PopStyleVar();
+}
 
-  // Below the views: the plots.
-  place(kLeftWidth, y + views_h, W - kLeftWidth, H - y - views_h);
-  ImGui::Begin("##plots", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollWithMouse);
-  const ImVec2 plots = ImGui::GetContentRegionAvail();
-  switch (mode_) {
-    case Mode::touch: touch_plots(plots); break;
-    case Mode::tactile: tactile_plots(plots); break;
-    case Mode::viewer: viewer_plots(plots); break;
-    case Mode::push: push_plots(plots); break;
-  }
-  ImGui::End();
-
-  // Floating: the parameter editor and the file browser.
+// Floating: the parameter editor and the file browser.
+void GuiApp::floating_windows() {
   if (show_params_) {
     ImGui::SetNextWindowSize({560, 620}, ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowPos({kLeftWidth + 40, kTopBarHeight + 40}, ImGuiCond_FirstUseEver);
     if (ImGui::Begin("Parameters", &show_params_)) {
-      if (params_.draw(browser_)) {
-        start_session();
+      if (session_.params().draw(browser_)) {
+        session_.start();
         toast("session restarted with the edited parameters");
       }
     }
     ImGui::End();
   }
-  if (browser_use_ != BrowserUse::none && browser_.is_open()) {
+  if (browser_chosen_ && browser_.is_open()) {
     if (auto path = browser_.draw()) {
-      const BrowserUse use = browser_use_;
-      browser_use_ = BrowserUse::none;
-      std::string why;
-      if (use == BrowserUse::open_file) why = open_file(path->string());
-      if (use == BrowserUse::replay) why = open_replay(path->string());
-      if (use == BrowserUse::save_export) {
-        try {
-          edge::save_height_file(viewer_map_, path->string());
-          toast("exported " + path->string());
-        } catch (const std::exception& e) {
-          why = e.what();
-        }
-      }
-      if (!why.empty()) toast(why, true);
+      const auto chosen = std::move(browser_chosen_);
+      browser_chosen_ = nullptr;
+      if (const std::string why = chosen(*path); !why.empty()) toast(why, true);
     }
-    if (!browser_.is_open()) browser_use_ = BrowserUse::none;
+    if (!browser_.is_open()) browser_chosen_ = nullptr;
   }
-  draw_toasts();
+}
 
-  // Readouts for the probe.
-  probe_.value("mode", mode_name(mode_));
-  probe_.value("fps", fps_);
+// Readouts for the probe.
+void GuiApp::readouts() {
+  const SignalHistory& history = session_.history();
+  probe_.value("mode", mode_name(active_->shown_as()));
+  probe_.value("fps", clock_.fps);
   probe_.value("frames", static_cast<unsigned long long>(frames_));
   probe_.value("views_render_ms", views_->last_render_ms());
-  probe_.value("replaying", replay_ != nullptr);
-  probe_.value("contact_events", static_cast<unsigned long long>(history_.contact_times.size()));
-  probe_.value("finger_N", master_.finger_force_N());
-  if (have_snap_) {
-    probe_.value("loop_rate_hz", snap_.loop.rate_hz);
-    probe_.value("loop_measured_rate_hz", loop_rate_measured_hz_);
-    probe_.value("loop_ticks", static_cast<unsigned long long>(snap_.loop.ticks));
-    probe_.value("deadline_misses", static_cast<unsigned long long>(snap_.loop.deadline_misses));
-    probe_.value("latched_faults", fault_list(snap_.latched_faults));
-    probe_.value("contact", snap_.contact);
-    probe_.value("F_m_N", snap_.master_F_N);
-    probe_.value("F_s_N", snap_.slave_F_N);
-    probe_.value("gap_m", snap_.gap_m);
+  probe_.value("replaying", active_ == replay_);
+  probe_.value("contact_events", static_cast<unsigned long long>(history.contact_times_s.size()));
+  probe_.value("finger_N", session_.master_widget().finger_force_N());
+  if (const haptics::TeleopSnapshot* snap = session_.snapshot()) {
+    probe_.value("loop_rate_hz", snap->loop.rate_hz);
+    probe_.value("loop_measured_rate_hz", session_.measured_rate_hz());
+    probe_.value("loop_ticks", static_cast<unsigned long long>(snap->loop.ticks));
+    probe_.value("deadline_misses", static_cast<unsigned long long>(snap->loop.deadline_misses));
+    probe_.value("latched_faults", fault_list(snap->latched_faults));
+    probe_.value("contact", snap->contact);
+    probe_.value("F_m_N", snap->master_F_N);
+    probe_.value("F_s_N", snap->slave_F_N);
+    probe_.value("gap_m", snap->gap_m);
   }
-  if (live_) probe_.value("recording", live_->recording());
-  if (mode_ == Mode::push) push_readouts();
+  if (session_.live()) probe_.value("recording", session_.recording());
+  active_->readouts(probe_);
 }
 
 // [SECTION] Top bar ----------------------------------------------------------------
@@ -301,41 +277,39 @@ void GuiApp::top_bar(float height) {
   ImGui::PopFont();
   ImGui::SameLine(0, 18);
   // Modes.
-  for (Mode m : {Mode::touch, Mode::tactile, Mode::viewer, Mode::push}) {
-    const char* label = m == Mode::touch     ? "Tele-touch"
-                        : m == Mode::tactile ? "Surface tactile"
-                        : m == Mode::viewer  ? "File viewer"
-                                             : "Pushing";
-    const bool active = mode_ == m;
+  for (ModeKind m : selectable_modes()) {
+    const bool active = active_->shown_as() == m;
     if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_TabActive));
-    if (ImGui::Button(label)) set_mode(m);
+    if (ImGui::Button(mode_button(m))) switch_mode(m);
     if (active) ImGui::PopStyleColor();
     probe_.item(std::string("mode_") + mode_name(m));
     ImGui::SameLine();
   }
   ImGui::SameLine(0, 24);
   // Record, replay, screenshot.
-  const bool recording = live_ && live_->recording();
+  const bool replaying = active_ == replay_;
+  const bool recording = session_.recording();
   if (recording) ImGui::PushStyleColor(ImGuiCol_Button, IM_COL32(160, 40, 36, 255));
   std::string rec_label = recording ? "Stop recording" : "Record";
   if (recording) {
+    const haptics::TeleopSnapshot* snap = session_.snapshot();
     char buf[64];
-    std::snprintf(buf, sizeof buf, "Stop recording (%.1f s)", double(live_->recorded_samples()) / std::max(1.0, snap_.loop.rate_hz));
+    std::snprintf(buf, sizeof buf, "Stop recording (%.1f s)",
+                  double(session_.live()->recorded_samples()) / std::max(1.0, snap ? snap->loop.rate_hz : 0.0));
     rec_label = buf;
   }
-  if (replay_) ImGui::BeginDisabled();
+  if (replaying) ImGui::BeginDisabled();
   if (ImGui::Button((rec_label + "###record").c_str())) {
-    if (recording) stop_recording();
-    else start_recording(out_path("session", "tnrec"));
+    if (recording) session_.stop_recording();
+    else session_.start_recording(out_path("session", "tnrec"), active_->shown_as());
   }
-  if (replay_) ImGui::EndDisabled();
+  if (replaying) ImGui::EndDisabled();
   if (recording) ImGui::PopStyleColor();
   probe_.item("record");
   ImGui::SameLine();
-  if (ImGui::Button("Replay...")) {
-    browser_.open(FileBrowser::Mode::open, "Replay a recording", options_.out_dir, {".tnrec"});
-    browser_use_ = BrowserUse::replay;
-  }
+  if (ImGui::Button("Replay..."))
+    browse(FileBrowser::Mode::open, "Replay a recording", options_.out_dir, {".tnrec"}, "",
+           [this](const fs::path& p) { return open_replay(p.string()); });
   probe_.item("replay");
   ImGui::SameLine();
   if (ImGui::Button("Screenshot")) request_screenshot(out_path("telenano", "png"));
@@ -347,63 +321,51 @@ void GuiApp::top_bar(float height) {
   ImGui::PopStyleColor();
 }
 
+// [SECTION] Status bar and fault banner -------------------------------------------------
+
 void GuiApp::status_bar(float y, float height) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   place(0, y, vp->Size.x, height);
   ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(20, 23, 27, 255));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {10, 3});
   ImGui::Begin("##status", nullptr, kPanelFlags);
-  status_readouts();
-  ImGui::End();
-  ImGui::PopStyleVar();
-  ImGui::PopStyleColor();
-}
-
-void GuiApp::status_readouts() {
   // Graphics rate, loop rate, jitter, misses, faults; the scheduling on the right.
   char fps[48], loop[64], jitter[48], misses[48];
-  std::snprintf(fps, sizeof fps, "GUI %.1f fps", fps_);
-  if (mode_ == Mode::push && !replay_) {
-    const std::string s = push_status();
-    std::snprintf(loop, sizeof loop, "%s", s.c_str());
-    std::snprintf(jitter, sizeof jitter, "rig t = %.2f s", push_live_.sim_time_s);
+  std::snprintf(fps, sizeof fps, "GUI %.1f fps", clock_.fps);
+  const std::optional<ModeStatus> own = active_->status();
+  const haptics::TeleopSnapshot* snap = session_.snapshot();
+  if (own) {
+    std::snprintf(loop, sizeof loop, "%s", own->loop.c_str());
+    std::snprintf(jitter, sizeof jitter, "%s", own->clock.c_str());
     misses[0] = 0;
-  } else if (replay_) {
-    std::snprintf(loop, sizeof loop, "loop: replay %.3g×", replay_speed_);
-    std::snprintf(jitter, sizeof jitter, "t = %.2f s", replay_t_);
-    misses[0] = 0;
-  } else if (have_snap_) {
-    std::snprintf(loop, sizeof loop, "loop %.0f Hz (%.0f measured)", snap_.loop.rate_hz, loop_rate_measured_hz_);
-    const double p99 = haptics::LoopStats::histogram_quantile(snap_.loop.period_error_histogram, 0.99);
+  } else if (snap) {
+    std::snprintf(loop, sizeof loop, "loop %.0f Hz (%.0f measured)", snap->loop.rate_hz, session_.measured_rate_hz());
+    const double p99 = haptics::LoopStats::histogram_quantile(snap->loop.period_error_histogram, 0.99);
     std::snprintf(jitter, sizeof jitter, "jitter p99 ≤ %s", core::format_si(p99, "s", 2).c_str());
-    std::snprintf(misses, sizeof misses, "misses %llu", static_cast<unsigned long long>(snap_.loop.deadline_misses));
+    std::snprintf(misses, sizeof misses, "misses %llu", static_cast<unsigned long long>(snap->loop.deadline_misses));
   } else {
     std::snprintf(loop, sizeof loop, "loop: not running");
     jitter[0] = misses[0] = 0;
   }
-  const std::uint32_t faults = have_snap_ && !replay_ && mode_ != Mode::push ? (snap_.latched_faults | snap_.faults) : 0;
+  const std::uint32_t faults = snap && !own ? (snap->latched_faults | snap->faults) : 0;
   const std::string fault_text = faults ? "faults: " + fault_list(faults) : "faults: none";
   ImGui::PushFont(window_.fonts().mono);
   const float spacing = 26;
   ImGui::AlignTextToFramePadding();
-  ImGui::TextUnformatted(fps);
-  probe_.item("fps");
-  ImGui::SameLine(0, spacing);
-  ImGui::TextUnformatted(loop);
-  probe_.item("loop_rate");
-  ImGui::SameLine(0, spacing);
-  ImGui::TextUnformatted(jitter);
-  probe_.item("jitter");
-  ImGui::SameLine(0, spacing);
-  ImGui::TextUnformatted(misses);
-  probe_.item("misses");
+  const std::pair<const char*, const char*> fields[] = {{fps, "fps"}, {loop, "loop_rate"}, {jitter, "jitter"}, {misses, "misses"}};
+  for (std::size_t i = 0; i < std::size(fields); ++i) {
+    if (i > 0) ImGui::SameLine(0, spacing);
+    ImGui::TextUnformatted(fields[i].first);
+    probe_.item(fields[i].second);
+  }
   ImGui::SameLine(0, spacing);
   ImGui::TextColored(faults ? ImVec4(1.f, 0.45f, 0.35f, 1.f) : ImVec4(0.45f, 0.8f, 0.5f, 1.f), "%s", fault_text.c_str());
   probe_.item("faults");
   // Right: what runs the loop, and the recording.
   std::string right;
-  if (live_ && !replay_) right = live_->session().scheduling();
-  if (live_ && live_->recording()) right = "● REC " + live_->recording_path() + "   " + right;
+  const haptics::LiveSession* live = session_.live();
+  if (live && active_ != replay_) right = live->session().scheduling();
+  if (live && live->recording()) right = "● REC " + live->recording_path() + "   " + right;
   if (!right.empty()) {
     const float w = ImGui::CalcTextSize(right.c_str()).x;
     ImGui::SameLine(0, spacing);
@@ -411,6 +373,9 @@ void GuiApp::status_readouts() {
     ImGui::TextDisabled("%s", right.c_str());
   }
   ImGui::PopFont();
+  ImGui::End();
+  ImGui::PopStyleVar();
+  ImGui::PopStyleColor();
 }
 
 void GuiApp::fault_banner(float y, float height) {
@@ -419,16 +384,16 @@ void GuiApp::fault_banner(float y, float height) {
   ImGui::PushStyleColor(ImGuiCol_WindowBg, colors::fault_banner);
   ImGui::Begin("##banner", nullptr, kPanelFlags);
   ImGui::AlignTextToFramePadding();
-  if (!session_error_.empty()) {
-    ImGui::TextUnformatted(("The session could not start: " + session_error_).c_str());
+  if (!session_.error().empty()) {
+    ImGui::TextUnformatted(("The session could not start: " + session_.error()).c_str());
   } else {
-    const std::uint32_t latched = snap_.latched_faults;
+    const std::uint32_t latched = session_.snapshot()->latched_faults;
     std::string what = "FAULT latched: " + fault_list(latched);
     if (latched & haptics::kFaultsZeroingForce) what += " — the master force is zeroed and the stage holds";
     if (latched & haptics::kFaultDeflectionSaturated) what += " — the deflection saturated: the approach stopped";
     ImGui::TextUnformatted(what.c_str());
     ImGui::SameLine();
-    if (ImGui::Button("Reset faults") && live_) live_->post({haptics::LoopCommand::Kind::ResetFaults});
+    if (ImGui::Button("Reset faults")) session_.post({haptics::LoopCommand::Kind::ResetFaults});
     probe_.item("reset_faults");
   }
   probe_.rect("fault_banner", {0, y, vp->Size.x, y + height});
@@ -437,7 +402,7 @@ void GuiApp::fault_banner(float y, float height) {
 }
 
 void GuiApp::draw_toasts() {
-  toasts_.erase(std::remove_if(toasts_.begin(), toasts_.end(), [&](const Toast& t) { return t.until_s < now_s_; }),
+  toasts_.erase(std::remove_if(toasts_.begin(), toasts_.end(), [&](const Toast& t) { return t.until_s < clock_.now_s; }),
                 toasts_.end());
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   float y = vp->Size.y - kStatusHeight - 10;
@@ -451,7 +416,7 @@ void GuiApp::draw_toasts() {
   }
 }
 
-// [SECTION] Screenshots ---------------------------------------------------------------
+// [SECTION] Screenshots and exports ----------------------------------------------------------
 
 void GuiApp::request_screenshot(const std::string& path, std::optional<ImVec4> crop, bool quiet) {
   shots_.push_back({path, crop, quiet});
@@ -493,7 +458,7 @@ void GuiApp::after_render() {
   shots_.clear();
 }
 
-void GuiApp::handle_plot_exports(Plot& plot) {
+void GuiApp::export_plot(Plot& plot) {
   if (auto path = plot.take_csv_request()) {
     std::error_code ec;
     fs::create_directories(fs::path(*path).parent_path(), ec);
@@ -507,39 +472,39 @@ void GuiApp::handle_plot_exports(Plot& plot) {
 
 json::Value GuiApp::summary() const {
   json::Value s;
-  s["mode"] = mode_name(mode_);
+  s["mode"] = mode_name(active_->shown_as());
   s["frames"] = static_cast<unsigned long long>(frames_);
-  s["fps"] = fps_;
-  s["run_s"] = started_s_ >= 0 ? now_s_ - started_s_ : 0.0;
+  s["fps"] = clock_.fps;
+  s["run_s"] = started_s_ >= 0 ? clock_.now_s - started_s_ : 0.0;
   s["views_renders"] = static_cast<unsigned long long>(views_->renders());
   s["views_render_ms"] = views_->last_render_ms();
   s["gl_renderer"] = window_.gl_renderer();
-  s["contact_events"] = static_cast<unsigned long long>(history_.contact_times.size());
-  if (have_snap_) {
+  s["contact_events"] = static_cast<unsigned long long>(session_.history().contact_times_s.size());
+  if (const haptics::TeleopSnapshot* snap = session_.snapshot()) {
     json::Value loop;
-    loop["rate_hz"] = snap_.loop.rate_hz;
-    loop["measured_rate_hz"] = loop_rate_measured_hz_;
-    loop["ticks"] = static_cast<unsigned long long>(snap_.loop.ticks);
-    loop["loop_time_s"] = snap_.t_s;
-    loop["deadline_misses"] = static_cast<unsigned long long>(snap_.loop.deadline_misses);
-    loop["skipped_periods"] = static_cast<unsigned long long>(snap_.loop.skipped_periods);
-    loop["watchdog_trips"] = static_cast<unsigned long long>(snap_.loop.watchdog_trips);
-    loop["p99_period_error_s"] = haptics::LoopStats::histogram_quantile(snap_.loop.period_error_histogram, 0.99);
-    loop["max_abs_period_error_s"] = snap_.loop.max_abs_period_error_s;
-    loop["max_compute_s"] = snap_.loop.max_compute_s;
-    loop["mean_compute_s"] = snap_.loop.mean_compute_s();
-    if (live_) {
-      loop["scheduling"] = live_->session().scheduling();
-      loop["rows_received"] = static_cast<unsigned long long>(live_->rows_received());
-      loop["max_link_gap_s"] = live_->max_link_gap_s();
+    loop["rate_hz"] = snap->loop.rate_hz;
+    loop["measured_rate_hz"] = session_.measured_rate_hz();
+    loop["ticks"] = static_cast<unsigned long long>(snap->loop.ticks);
+    loop["loop_time_s"] = snap->t_s;
+    loop["deadline_misses"] = static_cast<unsigned long long>(snap->loop.deadline_misses);
+    loop["skipped_periods"] = static_cast<unsigned long long>(snap->loop.skipped_periods);
+    loop["watchdog_trips"] = static_cast<unsigned long long>(snap->loop.watchdog_trips);
+    loop["p99_period_error_s"] = haptics::LoopStats::histogram_quantile(snap->loop.period_error_histogram, 0.99);
+    loop["max_abs_period_error_s"] = snap->loop.max_abs_period_error_s;
+    loop["max_compute_s"] = snap->loop.max_compute_s;
+    loop["mean_compute_s"] = snap->loop.mean_compute_s();
+    if (const haptics::LiveSession* live = session_.live()) {
+      loop["scheduling"] = live->session().scheduling();
+      loop["rows_received"] = static_cast<unsigned long long>(live->rows_received());
+      loop["max_link_gap_s"] = live->max_link_gap_s();
     }
     s["loop"] = loop;
-    s["latched_faults"] = fault_list(snap_.latched_faults);
+    s["latched_faults"] = fault_list(snap->latched_faults);
   }
   return s;
 }
 
-// [SECTION] Script actions -----------------------------------------------------------
+// [SECTION] Script hooks and actions ----------------------------------------------------------
 
 ScriptHooks GuiApp::script_hooks() {
   ScriptHooks h;
@@ -566,90 +531,30 @@ bool GuiApp::readout_true(const std::string& name) const {
   return false;
 }
 
+// The app's own actions (mode, record, camera, params, param), then the
+// session's, then the modes' (app/gui/script_actions.hpp lists them all).
 std::string GuiApp::script_action(const std::string& name, const std::vector<std::string>& args) {
-  auto number = [&](std::size_t i, double fallback) {
-    if (i >= args.size()) return fallback;
-    char* end = nullptr;
-    const double v = std::strtod(args[i].c_str(), &end);
-    return end && *end == 0 ? v : fallback;
-  };
+  if (const std::string why = check_action(name, args); !why.empty()) return why;
   if (name == "mode") {
-    auto m = args.empty() ? std::nullopt : parse_mode(args[0]);
-    if (!m) return "mode needs tele-touch, tactile, viewer or push";
-    set_mode(*m);
-  } else if (name == "scenario") {
-    if (args.empty()) return "scenario needs a name";
-    const auto& all = training_scenarios();
-    if (std::find(all.begin(), all.end(), args[0]) == all.end()) return "unknown scenario " + args[0];
-    load_scenario(args[0]);
-    set_mode(mode_);
-  } else if (name == "finger") {
-    master_.set_held_force(number(0, 0));
-    held_force_N_ = master_.held_force_N();
-  } else if (name == "release") {
-    master_.release();
-  } else if (name == "reset-faults") {
-    if (live_) live_->post({haptics::LoopCommand::Kind::ResetFaults});
+    switch_mode(*parse_mode(args[0]));
   } else if (name == "record") {
-    if (!args.empty() && args[0] == "stop") stop_recording();
-    else start_recording(args.empty() ? out_path("session", "tnrec") : args[0]);
-  } else if (name == "replay") {
-    if (args.empty()) return "replay needs a file";
-    replay_speed_ = number(1, 1);
-    return open_replay(args[0]);
-  } else if (name == "live") {
-    close_replay();
-  } else if (name == "open") {
-    if (args.empty()) return "open needs a file";
-    const std::string why = open_file(args[0]);
-    if (!why.empty()) return why;
-    set_mode(Mode::viewer);
-  } else if (name == "path") {
-    // Fractions of the map: x0 y0 x1 y1 [x2 y2 ...].
-    if (args.size() < 4 || args.size() % 2) return "path needs pairs of map fractions (x0 y0 x1 y1 ...)";
-    const core::HeightMap& m = views_->map_info();
-    path_m_.clear();
-    for (std::size_t i = 0; i + 1 < args.size(); i += 2)
-      path_m_.emplace_back(m.xoff_m + number(i, 0) * m.xreal_m, m.yoff_m + number(i + 1, 0) * m.yreal_m);
-  } else if (name == "follow") {
-    if (path_m_.size() < 2 || !live_) return "no path to follow (draw one, or `do path ...`)";
-    if (args.size() > 0) path_speed_m_per_s_ = number(0, path_speed_m_per_s_);
-    path_history_.clear(path_m_.front());
-    live_->follow_path(path_m_, path_speed_m_per_s_);
-  } else if (name == "profile") {
-    if (args.size() != 4) return "profile needs x0 y0 x1 y1 as map fractions";
-    const core::HeightMap& m = views_->map_info();
-    profile_m_ = std::array<Eigen::Vector2d, 2>{
-        Eigen::Vector2d(m.xoff_m + number(0, 0) * m.xreal_m, m.yoff_m + number(1, 0) * m.yreal_m),
-        Eigen::Vector2d(m.xoff_m + number(2, 1) * m.xreal_m, m.yoff_m + number(3, 1) * m.yreal_m)};
+    if (!args.empty() && args[0] == "stop") session_.stop_recording();
+    else session_.start_recording(args.empty() ? out_path("session", "tnrec") : args[0], active_->shown_as());
   } else if (name == "camera") {
-    views_->view3d.camera.azimuth_deg = number(0, views_->view3d.camera.azimuth_deg);
-    views_->view3d.camera.elevation_deg = number(1, views_->view3d.camera.elevation_deg);
-    views_->view3d.camera.zoom = number(2, views_->view3d.camera.zoom);
-  } else if (name == "controller") {
-    if (args.empty() || (args[0] != "vi" && args[0] != "frs")) return "controller needs vi or frs";
-    choices_.controller = args[0] == "vi" ? haptics::ControllerKind::VirtualImpedance : haptics::ControllerKind::ForceReflectingServo;
-    start_session();
-  } else if (name == "set") {
-    for (const auto& kv : args) {
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos) return "set needs key=value";
-      const std::string why = params_.set_value(kv.substr(0, eq), kv.substr(eq + 1));
-      if (!why.empty()) return why;
-    }
-    start_session();
-  } else if (name == "push") {
-    return push_action(args);
+    render::OrbitCamera& camera = views_->edit_3d().camera;
+    if (args.size() > 0) camera.azimuth_deg = action_number(args, 0);
+    if (args.size() > 1) camera.elevation_deg = action_number(args, 1);
+    if (args.size() > 2) camera.zoom = action_number(args, 2);
   } else if (name == "params") {
     show_params_ = args.empty() || args[0] != "hide";
   } else if (name == "param") {
     // As if typed into the editor: a refusal shows on its row (not a script error).
-    if (args.size() != 2) return "param needs KEY VALUE";
     show_params_ = true;
-    params_.edit(args[0], args[1]);
+    session_.params().edit(args[0], args[1]);
   } else {
-    return "unknown action '" + name + "' (mode, scenario, finger, release, reset-faults, record, replay, live, open, "
-                                       "path, follow, profile, camera, controller, set, push, params, param)";
+    if (auto done = session_.action(name, args)) return *done;
+    for (const auto& m : modes_)
+      if (auto done = m->action(name, args)) return *done;
   }
   return "";
 }

@@ -13,6 +13,7 @@
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
 #include "app/gui/app.hpp"
+#include "app/gui/mode_replay.hpp"
 #include "app/gui/script.hpp"
 #include "app/gui/window.hpp"
 #include "physics/core/error.hpp"
@@ -46,14 +47,15 @@ int cmd_gui(const Argv& argv) {
 
   gui::GuiOptions options;
   if (!args.positionals().empty()) options.file = args.positional_at(0);
-  options.mode = args.choice("--mode", options.file.empty() ? "tele-touch" : "viewer", {"tele-touch", "tactile", "viewer", "push"});
+  options.mode = *gui::parse_mode(
+      args.choice("--mode", options.file.empty() ? "tele-touch" : "viewer", {"tele-touch", "tactile", "viewer", "push"}));
   options.scenario = args.str("--scenario", "");
   options.record = args.str("--record", "");
   options.replay = args.str("--replay", "");
-  options.replay_speed = args.number("--replay-speed", 1, 0.1, 100);
+  options.replay_speed = args.number("--replay-speed", 1, gui::kMinReplaySpeed, gui::kMaxReplaySpeed);
   options.out_dir = args.str("--out-dir", "out");
-  options.realtime_priority = !args.has("--no-realtime");
-  options.watchdog_periods = int(args.integer("--watchdog-periods", 5, 1, 1000));
+  options.session.realtime_priority = !args.has("--no-realtime");
+  options.session.watchdog_periods = int(args.integer("--watchdog-periods", 5, 1, 1000));
   const int width = int(args.integer("--width", 1600, 640, 8192));
   const int height = int(args.integer("--height", 1000, 480, 8192));
   const double max_fps = args.number("--max-fps", 60, 1, 240);

@@ -64,7 +64,7 @@ void MasterWidget::draw(const MasterView& v, ImVec2 size, bool keys, ImFont* lar
   dl->AddText({g0.x, p0.y + 4}, dim, "force");
 
   // [track] positions: 0 (teleoperation start) near the top, the sample below.
-  view_half_range_m_ = follow_scale(view_half_range_m_, std::max(std::abs(v.x_m_m), std::abs(v.cursor_m)), 0.2e-3);
+  view_half_range_m_ = follow_scale(view_half_range_m_, std::max(std::abs(v.position_m), std::abs(v.cursor_m)), 0.2e-3);
   const double range = std::min(view_half_range_m_, v.travel_m);
   const float track_h = t1.y - t0.y;
   const float y_zero = t0.y + 0.2f * track_h;
@@ -82,7 +82,7 @@ void MasterWidget::draw(const MasterView& v, ImVec2 size, bool keys, ImFont* lar
     }
   }
   // The arm (a block), the finger (a pad) and the spring between.
-  const float arm_y = std::clamp(y_of(v.x_m_m), t0.y, t1.y);
+  const float arm_y = std::clamp(y_of(v.position_m), t0.y, t1.y);
   const float finger_y = std::clamp(y_of(v.cursor_m), t0.y, t1.y);
   const float spring_x = cx + 26;
   const int coils = 7;
@@ -96,27 +96,27 @@ void MasterWidget::draw(const MasterView& v, ImVec2 size, bool keys, ImFont* lar
   dl->AddRectFilled({cx - 22, arm_y - 7}, {cx + 22, arm_y + 7}, v.contact ? colors::contact : IM_COL32(170, 180, 195, 255), 3);
   dl->AddLine({cx + 22, arm_y}, {spring_x, arm_y}, IM_COL32(200, 200, 200, 200), 1.5f);
   dl->AddCircleFilled({spring_x, finger_y}, 7, colors::master);
-  dl->AddText({t0.x, t1.y + 4}, text, ("x_m " + core::format_si(v.x_m_m, "m", 3)).c_str());
+  dl->AddText({t0.x, t1.y + 4}, text, ("x_m " + core::format_si(v.position_m, "m", 3)).c_str());
 
   // [gauge] F_m and alpha_f F_s on one scale, push (positive) downward.
-  gauge_range_N_ = follow_scale(gauge_range_N_, std::max(std::abs(v.F_m_N), std::abs(v.alpha_f_F_s_N)), 0.5);
+  gauge_range_N_ = follow_scale(gauge_range_N_, std::max(std::abs(v.operator_force_N), std::abs(v.alpha_f_slave_F_N)), 0.5);
   const float gh = g1.y - g0.y, gy0 = g0.y + 0.5f * gh;
   const float gw = (g1.x - g0.x) / 2 - 3;
   const auto gy = [&](double F) { return float(gy0 + std::clamp(F / gauge_range_N_, -1.0, 1.0) * 0.5 * gh); };
   dl->AddRectFilled(g0, g1, IM_COL32(22, 24, 28, 255), 3);
   dl->AddLine({g0.x, gy0}, {g1.x, gy0}, IM_COL32(255, 255, 255, 70));
-  dl->AddRectFilled({g0.x + 2, std::min(gy0, gy(v.F_m_N))}, {g0.x + 2 + gw, std::max(gy0, gy(v.F_m_N))}, colors::master, 2);
-  dl->AddRectFilled({g1.x - 2 - gw, std::min(gy0, gy(v.alpha_f_F_s_N))}, {g1.x - 2, std::max(gy0, gy(v.alpha_f_F_s_N))},
+  dl->AddRectFilled({g0.x + 2, std::min(gy0, gy(v.operator_force_N))}, {g0.x + 2 + gw, std::max(gy0, gy(v.operator_force_N))}, colors::master, 2);
+  dl->AddRectFilled({g1.x - 2 - gw, std::min(gy0, gy(v.alpha_f_slave_F_N))}, {g1.x - 2, std::max(gy0, gy(v.alpha_f_slave_F_N))},
                     colors::slave, 2);
   const std::string top = core::format_si(-gauge_range_N_, "N", 2), bottom = core::format_si(gauge_range_N_, "N", 2);
   dl->AddText({g0.x + 2, g0.y + 1}, dim, top.c_str());
   dl->AddText({g0.x + 2, g1.y - label_h - 1}, dim, bottom.c_str());
   // Numbers under both.
   ImGui::PushFont(large_font);
-  const std::string big = core::format_si(v.F_m_N, "N", 3);
+  const std::string big = core::format_si(v.operator_force_N, "N", 3);
   dl->AddText(large_font, large_font->FontSize, {g0.x, t1.y + 2}, colors::master, big.c_str());
   ImGui::PopFont();
-  const std::string fs = "α_f·F_s " + core::format_si(v.alpha_f_F_s_N, "N", 3);
+  const std::string fs = "α_f·F_s " + core::format_si(v.alpha_f_slave_F_N, "N", 3);
   dl->AddText({g0.x, t1.y + 6 + large_font->FontSize}, colors::slave, fs.c_str());
   const std::string finger = "finger " + core::format_si(finger_force_N(), "N", 2);
   dl->AddText({t0.x, t1.y + 6 + large_font->FontSize}, colors::master, finger.c_str());

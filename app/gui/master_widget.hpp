@@ -13,11 +13,13 @@
 
 namespace telenano::app::gui {
 
+// The master's side (positions and the force measured, no side prefix) and
+// the slave force it feels, scaled (that one names its side).
 struct MasterView {
-  double x_m_m = 0;        // arm position relative to the start [m]
-  double cursor_m = 0;     // where the finger holds the spring [m]
-  double F_m_N = 0;        // operator force measured [N]
-  double alpha_f_F_s_N = 0;  // scaled slave force [N]
+  double position_m = 0;         // arm position x_m relative to the start [m]
+  double cursor_m = 0;           // where the finger holds the spring [m]
+  double operator_force_N = 0;   // F_m, the operator force measured [N]
+  double alpha_f_slave_F_N = 0;  // α_f·F_s, the scaled slave force [N]
   double travel_m = 0.01;  // the arm's half travel (end stops) [m]
   bool contact = false;
 };
@@ -37,7 +39,8 @@ class MasterWidget {
   double newton_per_px = 0.01;   // drag gain: 100 px = 1 N
   double wheel_step_N = 0.1;
   double key_rate_N_per_s = 0.5;
-  double max_force_N = 18;       // the force sensor's range (Sec. 5.1.1)
+  static constexpr double kSensorRange_N = 18;  // the force sensor's range (Sec. 5.1.1)
+  double max_force_N = kSensorRange_N;
   ImVec4 rect() const { return rect_; }
   ImVec4 gauge_rect() const { return gauge_rect_; }
 

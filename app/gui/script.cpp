@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/cli/cli_args.hpp"
+#include "app/gui/script_actions.hpp"
 #include "physics/core/error.hpp"
 
 namespace telenano::app::gui {
@@ -33,7 +34,7 @@ bool is_button(const std::string& s) { return s == "left" || s == "right"; }
 const std::map<std::string, std::pair<std::size_t, std::size_t>>& arity() {
   static const std::map<std::string, std::pair<std::size_t, std::size_t>> a = {
       {"wait", {1, 1}},  {"frames", {1, 1}}, {"move", {1, 3}},       {"click", {1, 4}}, {"down", {0, 1}},
-      {"up", {0, 1}},    {"drag", {6, 7}},   {"until", {2, 2}},   {"wheel", {1, 4}},      {"key", {1, 2}},   {"do", {1, 8}},
+      {"up", {0, 1}},    {"drag", {6, 7}},   {"until", {2, 2}},   {"wheel", {1, 4}},      {"key", {1, 2}},   {"do", {1, 65}},
       {"screenshot", {1, 1}}, {"quit", {0, 0}}};
   return a;
 }
@@ -85,6 +86,10 @@ std::vector<ScriptStep> parse_script(const std::string& text, const std::string&
     }
     if ((step.op == "down" || step.op == "up") && !step.args.empty() && !is_button(step.args[0]))
       throw InputError(where + "button must be left or right");
+    // An action's arguments by its row in app/gui/script_actions.cpp.
+    if (step.op == "do")
+      if (const std::string why = check_action(step.args[0], {step.args.begin() + 1, step.args.end()}); !why.empty())
+        throw InputError(where + why);
     steps.push_back(std::move(step));
   }
   return steps;

@@ -17,7 +17,8 @@
 //   until NAME S               wait until the app's readout NAME is true or
 //                              non-zero (e.g. contact), failing after S seconds
 //   do ACTION [ARGS...]        an app action (mode, scenario, record, replay,
-//                              open, follow, finger, reset-faults, set ...)
+//                              open, follow, finger, reset-faults, set ...;
+//                              app/gui/script_actions.hpp checks their arguments)
 //   screenshot FILE.png        the window as PNG, plus FILE.json (widgets, readouts)
 //   quit                       close the window (exit status 0)
 #pragma once
@@ -37,8 +38,10 @@ struct ScriptStep {
   int line = 0;
 };
 
-// telenano::InputError naming `origin` and the line for an unknown command
-// or a malformed argument.
+// telenano::InputError naming `origin` and the line ("FILE:LINE: why") for
+// an unknown command or action, or a malformed argument: numbers are read
+// as strictly as the command line reads them (the whole word, finite,
+// within the action's bounds).
 std::vector<ScriptStep> parse_script(const std::string& text, const std::string& origin);
 std::vector<ScriptStep> read_script(const std::string& path);
 

@@ -12,52 +12,12 @@
 
 namespace telenano::app::gui {
 
-// [SECTION] TextureTarget ----------------------------------------------------------
-
-TextureTarget::~TextureTarget() { release(); }
-
-void TextureTarget::release() {
-  if (depth_) glDeleteRenderbuffers(1, &depth_);
-  if (texture_) glDeleteTextures(1, &texture_);
-  if (fbo_) glDeleteFramebuffers(1, &fbo_);
-  fbo_ = texture_ = depth_ = 0;
-  width_ = height_ = 0;
-}
-
-void TextureTarget::bind(int width, int height) {
-  width = std::max(width, 1), height = std::max(height, 1);
-  if (width != width_ || height != height_) {
-    release();
-    glGenTextures(1, &texture_);
-    glBindTexture(GL_TEXTURE_2D, texture_);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glGenRenderbuffers(1, &depth_);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
-    glGenFramebuffers(1, &fbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("the views' framebuffer is incomplete");
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glBindRenderbuffer(GL_RENDERBUFFER, 0);
-    width_ = width, height_ = height;
-  }
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glViewport(0, 0, width_, height_);
-}
-
 // [SECTION] ViewPanel --------------------------------------------------------------
 
 ViewPanel::ViewPanel() : renderer_(std::make_unique<render::Renderer>(render::RendererConfig{edge::shaders_dir(), ""})) {
-  view3d.colormap = render::Colormap::gold;
-  view3d.enlarged_tip_radius = 0.05;  // a ball that stays visible over a whole map
-  view2d.colormap = render::Colormap::gray;
+  view3d_.colormap = render::Colormap::gold;
+  view3d_.enlarged_tip_radius = 0.05;  // a ball that stays visible over a whole map
+  view2d_.colormap = render::Colormap::gray;
 }
 
 ViewPanel::~ViewPanel() = default;
@@ -66,14 +26,26 @@ void ViewPanel::set_map(const core::HeightMap& map, const core::Image& om_frame)
   renderer_->set_height_map(map);
   pick_surface_ = render::PickSurface(map);
   if (!om_frame.empty()) set_om_frame(om_frame);
-  last_key_.clear();
+  ++map_serial_, ++changes_;
 }
 
 void ViewPanel::set_om_frame(const core::Image& om_frame) {
   if (om_frame.empty()) return;
   renderer_->set_om_frame(om_frame, core::PixelOrder::rgb);
   om_width_ = om_frame.width, om_height_ = om_frame.height;
-  ++om_serial_;
+  ++changes_;
+}
+
+void ViewPanel::set_om_large(bool large) {
+  if (large != om_large_) om_large_ = large, ++changes_;
+}
+
+void ViewPanel::set_profile(const std::optional<std::array<Eigen::Vector2d, 2>>& profile_m) {
+  if (profile_m != view2d_.profile_m) edit_2d().profile_m = profile_m;
+}
+
+void ViewPanel::set_traces(const std::vector<std::vector<Eigen::Vector2d>>& traces_m) {
+  if (traces_m != view2d_.traces_m) edit_2d().traces_m = traces_m;
 }
 
 ImVec4 ViewPanel::om_image_rect() const {
@@ -87,55 +59,29 @@ ImVec4 ViewPanel::om_image_rect() const {
   return {float(x0), float(y0), float(x0 + fw), float(y0 + fh)};
 }
 
-namespace {
-
-// Everything that changes the picture, to skip renders of identical frames.
-std::vector<double> picture_key(int w, int h, const render::View3DSettings& v3, const render::View2DSettings& v2,
-                                const core::Scene& scene, std::uint64_t om_serial) {
-  std::vector<double> k = {double(w), double(h), v3.xy_range, v3.z_range, double(int(v3.colormap)),
-                           v3.camera.azimuth_deg, v3.camera.elevation_deg, v3.camera.zoom, v3.camera.pan.x(),
-                           v3.camera.pan.y(), v3.camera.pan.z(), double(v3.camera.orthographic), double(int(v2.colormap)),
-                           double(v3.axes), double(v3.tip_model == render::TipModel::mesh)};
-  if (scene.tip) {
-    k.insert(k.end(), {scene.tip->apex_m.x(), scene.tip->apex_m.y(), scene.tip->apex_m.z(), double(scene.tip->in_contact)});
-  }
-  k.push_back(double(om_serial));
-  for (const auto& p : scene.particles)
-    k.insert(k.end(), {p.center_m.x(), p.center_m.y(), p.center_m.z(), p.radius_m, double(p.selected)});
-  k.push_back(double(scene.trail.size()));
-  if (!scene.trail.empty()) k.insert(k.end(), {scene.trail.back().position_m.x(), scene.trail.back().position_m.y()});
-  for (const auto& t : v2.traces_m) k.push_back(double(t.size()));
-  if (v2.profile_m) k.insert(k.end(), {(*v2.profile_m)[0].x(), (*v2.profile_m)[0].y(), (*v2.profile_m)[1].x(), (*v2.profile_m)[1].y()});
-  return k;
-}
-
-}  // namespace
-
 ViewInput2D ViewPanel::draw(ImVec2 size, const core::Scene& scene) {
   ViewInput2D input;
   const int w = std::max(int(size.x), 16), h = std::max(int(size.y), 16);
   origin_ = ImGui::GetCursorScreenPos();
   layout_ = render::composite_layout(w, h);
-  if (om_large) std::swap(layout_.view3d, layout_.om);
+  if (om_large_) std::swap(layout_.view3d, layout_.om);
 
   // Render into the texture only when the picture changes.
-  std::vector<double> key = picture_key(w, h, view3d, view2d, scene, om_serial_);
-  key.push_back(double(om_large));
-  if (key != last_key_) {
+  if (changes_ != drawn_changes_ || w != drawn_width_ || h != drawn_height_ || scene != drawn_scene_) {
     const auto t0 = std::chrono::steady_clock::now();
     GLint previous = 0;
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
     target_.bind(w, h);
-    if (om_large) {
+    if (om_large_) {
       renderer_->begin_frame(w, h);
-      renderer_->draw_3d(layout_.view3d, view3d, scene);
-      renderer_->draw_2d(layout_.view2d, view2d, scene);
+      renderer_->draw_3d(layout_.view3d, view3d_, scene);
+      renderer_->draw_2d(layout_.view2d, view2d_, scene);
       renderer_->draw_om(layout_.om);
     } else {
-      render::draw_composite(*renderer_, w, h, view3d, view2d, scene);
+      render::draw_composite(*renderer_, w, h, view3d_, view2d_, scene);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
-    last_key_ = std::move(key);
+    drawn_changes_ = changes_, drawn_width_ = w, drawn_height_ = h, drawn_scene_ = scene;
     last_render_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ++renders_;
   }
@@ -152,18 +98,19 @@ ViewInput2D ViewPanel::draw(ImVec2 size, const core::Scene& scene) {
   tip_pixel_3d_.reset();
   tip_pixel_2d_.reset();
   if (scene.tip && renderer_->has_height_map()) {
-    const render::SceneScale sc = renderer_->scene_scale(view3d, scene);
-    const render::CameraFrame frame = renderer_->camera(layout_.view3d, view3d, scene);
-    const double R = std::max(view3d.enlarged_tip_radius * view3d.xy_range / 3.0, scene.tip->radius_m * sc.alpha_xy);
+    const render::SceneScale sc = renderer_->scene_scale(view3d_, scene);
+    const render::CameraFrame frame = renderer_->camera(layout_.view3d, view3d_, scene);
+    const double R = render::enlarged_tip_radius(view3d_, sc, *scene.tip);
     const Eigen::Vector3d centre = sc.to_graphics(scene.tip->apex_m) + Eigen::Vector3d(0, 0, R);
     Eigen::Vector3d px;
     if (render::project_to_pixel(frame, centre, layout_.view3d.width, layout_.view3d.height, px))
       tip_pixel_3d_ = ImVec2{origin_.x + float(layout_.view3d.x + px.x()), origin_.y + float(layout_.view3d.y + px.y())};
-    const render::PixelRect image = renderer_->image_rect_2d(layout_.view2d, view2d);
+    const render::PixelRect image = renderer_->image_rect_2d(layout_.view2d, view2d_);
     const core::HeightMap& m = renderer_->map_info();
     if (m.xreal_m > 0 && m.yreal_m > 0) {
       const double u = (scene.tip->apex_m.x() - m.xoff_m) / m.xreal_m, v = (scene.tip->apex_m.y() - m.yoff_m) / m.yreal_m;
-      tip_pixel_2d_ = ImVec2{origin_.x + float(image.x0 + u * image.width()), origin_.y + float(image.y0 + v * image.height())};
+      if (std::isfinite(u) && std::isfinite(v))  // a non-finite tip has no pixel
+        tip_pixel_2d_ = ImVec2{origin_.x + float(image.x0 + u * image.width()), origin_.y + float(image.y0 + v * image.height())};
     }
   }
 
@@ -172,37 +119,38 @@ ViewInput2D ViewPanel::draw(ImVec2 size, const core::Scene& scene) {
   const ImVec4 r3 = rect_3d(), r2 = rect_2d();
   const auto pick_3d = [&](ImVec2 p) -> std::optional<render::SurfacePick> {
     if (!renderer_->has_height_map()) return std::nullopt;
-    const render::SceneScale sc = renderer_->scene_scale(view3d, scene);
-    const render::CameraFrame frame = renderer_->camera(layout_.view3d, view3d, scene);
+    const render::SceneScale sc = renderer_->scene_scale(view3d_, scene);
+    const render::CameraFrame frame = renderer_->camera(layout_.view3d, view3d_, scene);
     return render::pick_3d(pick_surface_, sc, frame, layout_.view3d.width, layout_.view3d.height,
                            Eigen::Vector2d(p.x - r3.x, p.y - r3.y));
   };
   if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && inside(r3)) {
     dragging_3d_ = true;
     press_pick_3d_ = pick_3d(mouse);
-    press_camera_ = view3d.camera;
+    press_camera_ = view3d_.camera;
   }
   if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && inside(r3)) dragging_3d_ = true;
+  const bool moved = io.MouseDelta.x != 0 || io.MouseDelta.y != 0;
   if (dragging_3d_) {
     if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-      view3d.camera.rotate(-0.4 * io.MouseDelta.x, 0.3 * io.MouseDelta.y);
+      if (moved) edit_3d().camera.rotate(-0.4 * io.MouseDelta.x, 0.3 * io.MouseDelta.y);
     } else if (ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
-      const render::CameraFrame frame = renderer_->camera(layout_.view3d, view3d, scene);
-      view3d.camera.pan_pixels(io.MouseDelta.x, io.MouseDelta.y, frame);
+      const render::CameraFrame frame = renderer_->camera(layout_.view3d, view3d_, scene);
+      if (moved) edit_3d().camera.pan_pixels(io.MouseDelta.x, io.MouseDelta.y, frame);
     } else {
       dragging_3d_ = false;
       // Released within 4 px of the press: a click, not an orbit.
       const ImVec2 d = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.f);
       if (press_pick_3d_ && std::abs(d.x) + std::abs(d.y) < 4) {
-        view3d.camera = press_camera_;
+        edit_3d().camera = press_camera_;
         input.clicked_3d = press_pick_3d_;
       }
       press_pick_3d_.reset();
     }
   }
-  if (hovered && inside(r3) && io.MouseWheel != 0) view3d.camera.zoom_by(std::pow(1.15, double(io.MouseWheel)));
+  if (hovered && inside(r3) && io.MouseWheel != 0) edit_3d().camera.zoom_by(std::pow(1.15, double(io.MouseWheel)));
   if (hovered && inside(r3) && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
-    view3d.camera.reset();
+    edit_3d().camera.reset();
     press_pick_3d_.reset();  // a double-click resets the view and moves nothing
   }
   // The surface point under the mouse, with its readout at the cursor.
@@ -223,7 +171,7 @@ ViewInput2D ViewPanel::draw(ImVec2 size, const core::Scene& scene) {
 
   // 2-D: clicks and drags in sample metres.
   const auto pick = [&](ImVec2 p) {
-    return renderer_->pick_2d(layout_.view2d, view2d, Eigen::Vector2d(p.x - origin_.x, p.y - origin_.y));
+    return renderer_->pick_2d(layout_.view2d, view2d_, Eigen::Vector2d(p.x - origin_.x, p.y - origin_.y));
   };
   if (hovered && inside(r2)) input.hover_m = pick(mouse);
   if (hovered && inside(r2) && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {

@@ -8,11 +8,19 @@
 // (with an "x, y, z" readout at the cursor); the 2-D view reports clicks
 // and drags in sample metres (the owner decides what they mean: a tip
 // position, a path, a profile).
+//
+// Redraws: the views are drawn into their texture only when something that
+// changes the picture changed: the size, the scene (compared field by field,
+// core::Scene's operator==), or the change counter, which every change of
+// the views' settings, map or OM frame bumps (edit_3d(), edit_2d() and the
+// setters below are the only ways to change them).
 #pragma once
 
 #include <imgui.h>
 
 #include <Eigen/Core>
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -23,27 +31,9 @@
 #include "render/layout.hpp"
 #include "render/pick.hpp"
 #include "render/renderer.hpp"
+#include "render/texture_target.hpp"
 
 namespace telenano::app::gui {
-
-// A colour texture (RGBA8) with a depth/stencil buffer, for the renderer.
-class TextureTarget {
- public:
-  TextureTarget() = default;
-  ~TextureTarget();
-  TextureTarget(const TextureTarget&) = delete;
-  TextureTarget& operator=(const TextureTarget&) = delete;
-  // (Re)allocate when the size changes; binds the framebuffer for drawing.
-  void bind(int width, int height);
-  unsigned texture() const { return texture_; }
-  int width() const { return width_; }
-  int height() const { return height_; }
-
- private:
-  void release();
-  unsigned fbo_ = 0, texture_ = 0, depth_ = 0;
-  int width_ = 0, height_ = 0;
-};
 
 struct ViewInput2D {
   std::optional<Eigen::Vector2d> clicked_m;   // left click (no drag) on the map
@@ -74,16 +64,28 @@ class ViewPanel {
   // A new OM frame only (a live camera, the pushing mode's view).
   void set_om_frame(const core::Image& om_frame);
   const core::HeightMap& map_info() const { return renderer_->map_info(); }
+  // Counts set_map() calls: a mode that set the map knows whether it still shows.
+  std::uint64_t map_serial() const { return map_serial_; }
 
   // Render (when something changed) and show the views filling `size` at
   // the cursor. Returns the 2-D view's mouse input.
   ViewInput2D draw(ImVec2 size, const core::Scene& scene);
 
-  render::View3DSettings view3d;
-  render::View2DSettings view2d;
+  // The settings, read freely; edit_3d() and edit_2d() hand them out for a
+  // change (and bump the change counter: call them where a setting changes).
+  const render::View3DSettings& view3d() const { return view3d_; }
+  const render::View2DSettings& view2d() const { return view2d_; }
+  render::View3DSettings& edit_3d() { return ++changes_, view3d_; }
+  render::View2DSettings& edit_2d() { return ++changes_, view2d_; }
   // The OM panel in the large slot and the 3-D view in its place (the
   // pushing mode, where the OM panel is the touch panel).
-  bool om_large = false;
+  bool om_large() const { return om_large_; }
+  void set_om_large(bool large);
+  // The 2-D overlays a mode keeps in step with its own state every frame (a
+  // line profile, mouse traces): the counter moves only when they differ.
+  void set_profile(const std::optional<std::array<Eigen::Vector2d, 2>>& profile_m);
+  void set_traces(const std::vector<std::vector<Eigen::Vector2d>>& traces_m);
+  std::uint64_t changes() const { return changes_; }
 
   // Screen rectangles of the three panels (last draw), and where the tip's
   // ball is drawn in the 3-D view (screen pixels), for probes and overlays.
@@ -109,17 +111,22 @@ class ViewPanel {
   render::PickSurface pick_surface_;  // the drawn surface, for 3-D picks
   std::optional<render::SurfacePick> press_pick_3d_;  // picked where the left button went down
   render::OrbitCamera press_camera_;                  // the camera then (a click leaves it as it was)
-  TextureTarget target_;
+  render::TextureTarget target_;
+  render::View3DSettings view3d_;
+  render::View2DSettings view2d_;
+  bool om_large_ = false;
   render::CompositeLayout layout_{};
   ImVec2 origin_{0, 0};
   std::optional<ImVec2> tip_pixel_3d_, tip_pixel_2d_;
-  std::vector<double> last_key_;
+  // What the texture holds: drawn at this counter, size and scene.
+  std::uint64_t changes_ = 1, drawn_changes_ = 0, map_serial_ = 0;
+  int drawn_width_ = 0, drawn_height_ = 0;
+  core::Scene drawn_scene_;
   double last_render_ms_ = 0;
   std::uint64_t renders_ = 0;
   bool dragging_2d_ = false, dragging_3d_ = false, dragging_om_ = false;
   std::optional<Eigen::Vector2d> om_drag_from_;
   int om_width_ = 0, om_height_ = 0;
-  std::uint64_t om_serial_ = 0;
 };
 
 }  // namespace telenano::app::gui

@@ -171,22 +171,47 @@ void write_video(const std::string& path, const std::vector<core::Image>& frames
   }
 }
 
-std::unique_ptr<FrameSource> open_frame_source(const std::string& spec, std::function<core::Image()> synthetic) {
-  if (spec.rfind("camera:", 0) == 0) {
-    const std::string n = spec.substr(7);
+FrameSourceSpec FrameSourceSpec::parse(const std::string& text) {
+  FrameSourceSpec spec;
+  if (text.rfind("camera:", 0) == 0) {
+    const std::string n = text.substr(7);
     if (n.empty() || n.size() > 3 || !std::all_of(n.begin(), n.end(), [](char c) { return c >= '0' && c <= '9'; }))
-      throw InputError("frame source '" + spec + "': camera:N needs a device index N (0-999)");
-    return open_camera_source(std::stoi(n));
+      throw InputError("frame source '" + text + "': camera:N needs a device index N (0-999)");
+    spec.kind = Kind::camera;
+    spec.camera_index = std::stoi(n);
+    return spec;
   }
-  if (spec.rfind("file:", 0) == 0) {
-    if (spec.size() == 5) throw InputError("frame source 'file:': no path");
-    return open_video_source(spec.substr(5));
+  if (text.rfind("file:", 0) == 0) {
+    if (text.size() == 5) throw InputError("frame source 'file:': no path");
+    spec.kind = Kind::file;
+    spec.path = text.substr(5);
+    return spec;
   }
-  if (spec == "synthetic") {
-    if (!synthetic) throw InputError("frame source 'synthetic': no virtual sample to show");
-    return synthetic_source("synthetic OM view", std::move(synthetic));
+  if (text == "synthetic") return spec;
+  throw InputError("frame source '" + text + "': expected camera:N, file:PATH or synthetic");
+}
+
+std::string FrameSourceSpec::to_string() const {
+  switch (kind) {
+    case Kind::camera: return "camera:" + std::to_string(camera_index);
+    case Kind::file: return "file:" + path;
+    case Kind::synthetic: break;
   }
-  throw InputError("frame source '" + spec + "': expected camera:N, file:PATH or synthetic");
+  return "synthetic";
+}
+
+std::unique_ptr<FrameSource> open_frame_source(const FrameSourceSpec& spec, std::function<core::Image()> synthetic) {
+  switch (spec.kind) {
+    case FrameSourceSpec::Kind::camera: return open_camera_source(spec.camera_index);
+    case FrameSourceSpec::Kind::file: return open_video_source(spec.path);
+    case FrameSourceSpec::Kind::synthetic: break;
+  }
+  if (!synthetic) throw InputError("frame source 'synthetic': no virtual sample to show");
+  return synthetic_source("synthetic OM view", std::move(synthetic));
+}
+
+std::unique_ptr<FrameSource> open_frame_source(const std::string& spec, std::function<core::Image()> synthetic) {
+  return open_frame_source(FrameSourceSpec::parse(spec), std::move(synthetic));
 }
 
 }  // namespace telenano::vision

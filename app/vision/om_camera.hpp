@@ -77,7 +77,23 @@ std::unique_ptr<FrameSource> synthetic_source(std::string description,
 // `fps`: recordings of the OM panel. FileError when it cannot be written.
 void write_video(const std::string& path, const std::vector<core::Image>& frames, double fps = 10);
 
-// "camera:N", "file:PATH" or "synthetic" (the latter needs `synthetic`).
+// Where the OM panel's frames come from: the virtual rig's synthetic view,
+// a camera by device index, or a video file; written "synthetic",
+// "camera:N", "file:PATH" in scripts and readouts.
+struct FrameSourceSpec {
+  enum class Kind { synthetic, camera, file };
+  Kind kind = Kind::synthetic;
+  int camera_index = 0;  // camera: the device index, 0-999
+  std::string path;      // file: the video (or image sequence)
+  // telenano::InputError naming what is wrong with `text`.
+  static FrameSourceSpec parse(const std::string& text);
+  std::string to_string() const;
+};
+
+// Opens a source (synthetic needs `synthetic`, the function that renders a frame).
+std::unique_ptr<FrameSource> open_frame_source(const FrameSourceSpec& spec,
+                                               std::function<core::Image()> synthetic = nullptr);
+// The same from its text ("camera:N", "file:PATH" or "synthetic").
 std::unique_ptr<FrameSource> open_frame_source(const std::string& spec,
                                                std::function<core::Image()> synthetic = nullptr);
 

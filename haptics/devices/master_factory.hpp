@@ -1,6 +1,6 @@
-// Choosing the master device: "virtual" (the linear-motor model with a
-// simulated operator), "comedi" (the rig; falls back to virtual, saying why,
-// when it cannot be opened) or "null".
+// Choosing the master device: the virtual one (the linear-motor model with a
+// simulated operator), Comedi (the rig; falls back to the virtual one,
+// saying why, when it cannot be opened) or the null device.
 #pragma once
 
 #include <memory>
@@ -12,15 +12,21 @@
 
 namespace telenano::haptics {
 
+enum class MasterKind { virtual_motor, comedi, null };
+// "virtual", "comedi", "null": the names files and options use.
+const char* master_kind_name(MasterKind kind);
+// telenano::InputError for any other name.
+MasterKind parse_master_kind(const std::string& name);
+
 struct MasterChoice {
   std::unique_ptr<MasterDevice> device;
-  std::string kind;      // what was opened: virtual | comedi | null
+  MasterKind kind = MasterKind::virtual_motor;  // what was opened
   std::string message;   // one line for the user (why a fallback happened), or ""
   bool fell_back = false;
 };
 
 // `hand` drives the virtual device (not owned; may be null).
-MasterChoice open_master(const std::string& kind, const LinearMotorParams& model, Operator* hand,
+MasterChoice open_master(MasterKind kind, const LinearMotorParams& model, Operator* hand,
                          const ComediMasterConfig& comedi = {});
 
 }  // namespace telenano::haptics

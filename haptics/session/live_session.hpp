@@ -43,6 +43,7 @@ class LiveSession {
   LiveSession& operator=(const LiveSession&) = delete;
 
   haptics::TeleopSession& session() { return *session_; }
+  const haptics::TeleopSession& session() const { return *session_; }
   // UI thread: the newest snapshot (false: none new since the last call).
   bool latest(haptics::TeleopSnapshot& out) { return session_->latest(out); }
 

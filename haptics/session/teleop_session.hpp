@@ -22,6 +22,7 @@
 #include "haptics/devices/comedi_device.hpp"
 #include "haptics/devices/linear_motor.hpp"
 #include "haptics/devices/master_device.hpp"
+#include "haptics/devices/master_factory.hpp"
 #include "haptics/devices/operators.hpp"
 #include "haptics/loop/fixed_rate_loop.hpp"
 #include "haptics/session/teleoperator.hpp"
@@ -31,7 +32,7 @@
 namespace telenano::haptics {
 
 struct SessionConfig {
-  std::string master_kind = "virtual";  // virtual | comedi | null
+  MasterKind master_kind = MasterKind::virtual_motor;
   LinearMotorParams master;
   ComediMasterConfig comedi;
   // The virtual operator: a spring from the cursor to the arm (and a damper).
@@ -52,7 +53,7 @@ class TeleopSession {
   ~TeleopSession();
 
   // The device opened, and why a fallback happened ("" when none).
-  const std::string& master_kind() const { return master_kind_; }
+  MasterKind master_kind() const { return master_kind_; }
   const std::string& device_message() const { return device_message_; }
 
   void start() { loop_->start(); }
@@ -83,7 +84,8 @@ class TeleopSession {
   std::unique_ptr<Controller> controller_;
   std::unique_ptr<Teleoperator> teleop_;
   std::unique_ptr<FixedRateLoop> loop_;
-  std::string master_kind_, device_message_;
+  MasterKind master_kind_ = MasterKind::virtual_motor;
+  std::string device_message_;
 };
 
 }  // namespace telenano::haptics

@@ -115,6 +115,8 @@ HeightMap crop(const HeightMap& map, int col0, int row0, int width, int height) 
 }
 
 double sample_bilinear(const HeightMap& map, double x_m, double y_m) {
+  // No sample is nearest to a non-finite point (its index would be NaN).
+  if (!std::isfinite(x_m) || !std::isfinite(y_m) || map.empty()) return std::numeric_limits<double>::quiet_NaN();
   // Continuous sample index, clamped to the sample centres.
   const double fc = std::clamp((x_m - map.xoff_m) / map.dx_m() - 0.5, 0.0, double(map.xres - 1));
   const double fr = std::clamp((y_m - map.yoff_m) / map.dy_m() - 0.5, 0.0, double(map.yres - 1));

@@ -35,6 +35,7 @@ HeightMap crop(const HeightMap& map, int col0, int row0, int width, int height);
 HeightMap resample_bilinear(const HeightMap& map, int new_xres, int new_yres);
 
 // Bilinear value at physical (x, y); clamps to the map's sample centres.
+// NaN for a non-finite x or y, or an empty map.
 double sample_bilinear(const HeightMap& map, double x_m, double y_m);
 
 struct ProfilePoint {

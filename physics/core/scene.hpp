@@ -15,12 +15,14 @@ struct TipState {
   Eigen::Vector3d apex_m = Eigen::Vector3d::Zero();  // the tip's lowest point
   double radius_m = 20e-9;                           // apex radius (Fig. 4.6 draws it as a ball)
   bool in_contact = false;                           // views may highlight it
+  bool operator==(const TipState&) const = default;
 };
 
 // One past position of the tip; `age_s` is how long ago it was there.
 struct TrailPoint {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   double age_s = 0.0;
+  bool operator==(const TrailPoint&) const = default;
 };
 
 struct ParticleState {
@@ -31,6 +33,7 @@ struct ParticleState {
   // Drawn in a neutral grey: known to the system but not the operator's
   // (e.g. the pushing mode's particles detected on the image, not picked).
   bool neutral = false;
+  bool operator==(const ParticleState&) const = default;
 };
 
 struct Scene {
@@ -38,6 +41,9 @@ struct Scene {
   std::vector<TrailPoint> trail;  // oldest first
   double trail_duration_s = 5.0;  // points older than this are not drawn
   std::vector<ParticleState> particles;
+  // Field by field (the app redraws its views when the scene differs from
+  // the one drawn last).
+  bool operator==(const Scene&) const = default;
 };
 
 }  // namespace telenano::core

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "physics/core/error.hpp"
 #include "physics/core/height_map_ops.hpp"
@@ -101,4 +102,20 @@ TEST(HeightMapOps, LineProfileFollowsTheLine) {
   ASSERT_EQ(p.size(), 31u);
   EXPECT_DOUBLE_EQ(p.back().s_m, 3e-6);
   for (const auto& q : p) EXPECT_NEAR(q.z, 1e-3 * q.x_m, 1e-18);
+}
+
+// Issue 13's `do profile nan nan nan nan`: a non-finite point has no nearest
+// sample (its index would be NaN, read out of bounds), so the value is NaN;
+// finite points far off the map clamp to its edge as before.
+TEST(HeightMapOps, SamplingANonFinitePointGivesNaNNotARead) {
+  const HeightMap m = tilted_plane(0, 1e-3, 0);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(std::isnan(sample_bilinear(m, nan, 1e-6)));
+  EXPECT_TRUE(std::isnan(sample_bilinear(m, 1e-6, nan)));
+  EXPECT_TRUE(std::isnan(sample_bilinear(m, inf, 1e-6)));
+  EXPECT_TRUE(std::isnan(sample_bilinear(HeightMap{}, 0, 0)));
+  EXPECT_DOUBLE_EQ(sample_bilinear(m, 1e308, 1e-6), sample_bilinear(m, m.x_of_col(m.xres - 1), 1e-6));
+  const auto p = line_profile(m, nan, nan, nan, nan, 5);
+  ASSERT_EQ(p.size(), 5u);
+  for (const auto& q : p) EXPECT_TRUE(std::isnan(q.z));
 }

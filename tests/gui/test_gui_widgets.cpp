@@ -14,40 +14,14 @@
 #include "app/gui/file_browser.hpp"
 #include "app/gui/param_editor.hpp"
 #include "app/gui/plot.hpp"
+#include "tests/gui/imgui_frames.hpp"
 
 using namespace telenano;
 using namespace telenano::app::gui;
 
 namespace {
 
-// One ImGui context for a test; frame() runs one frame around `body`.
-class ImGuiFrames {
- public:
-  ImGuiFrames() {
-    ctx_ = ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = {1200, 800};
-    io.DeltaTime = 1.f / 60;
-    io.IniFilename = nullptr;
-    unsigned char* pixels;
-    int w, h;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-  }
-  ~ImGuiFrames() { ImGui::DestroyContext(ctx_); }
-  void frame(const std::function<void()>& body) {
-    ImGui::NewFrame();
-    ImGui::SetNextWindowPos({0, 0});
-    ImGui::SetNextWindowSize({1200, 800});
-    ImGui::Begin("test", nullptr, ImGuiWindowFlags_NoDecoration);
-    body();
-    ImGui::End();
-    ImGui::Render();
-  }
-  ImGuiIO& io() { return ImGui::GetIO(); }
-
- private:
-  ImGuiContext* ctx_;
-};
+using test::ImGuiFrames;
 
 Plot time_plot() {
   Plot p("forces", {"t", "s"}, {"F", "N"});

@@ -67,6 +67,27 @@ int count(const core::Image& img, Rect r, Pred pred) {
 // still count; the series' red (g/r = 0.41), blue and the text do not.
 bool amber(int r, int g, int b) { return r > 140 && g > 0.55 * r && g < 0.85 * r && b < 0.45 * r; }
 
+// Writes `text` to DIR/NAME and plays it in the window under Xvfb (its
+// out-dir DIR/out), with `more` options.
+test_cli::Result play(const fs::path& dir, const std::string& name, const std::string& text,
+                      const std::vector<std::string>& more = {}) {
+  const fs::path script = dir / name;
+  std::ofstream(script) << text;
+  std::vector<std::string> args = {"gui", "--script", script.string(), "--out-dir", (dir / "out").string()};
+  args.insert(args.end(), more.begin(), more.end());
+  return test_cli::run(args, kXvfb);
+}
+
+// The pushing mode, `setup` lines, a wait, then calibrated and parked.
+std::string calibrated_push(const std::string& setup, const char* wait_s) {
+  return "do mode push\n" + setup + "wait " + wait_s + "\nclick @push_calibrate\nuntil push_calibrated 200\n";
+}
+
+// Run the plan to its end and take DIR/done.png.
+std::string run_to_the_end(const fs::path& dir) {
+  return "click @push_run\nuntil push_done 200\nwait 0.3\nscreenshot " + (dir / "done.png").string() + "\nquit\n";
+}
+
 // One scripted session: idle, then a press on the virtual master while
 // recording, then a replay of that recording in the app.
 struct GuiSession {
@@ -96,7 +117,10 @@ struct GuiSession {
     run_ = (test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir_ / "out").string(), "--watchdog-periods", "100"},
                           kXvfb));
     const fs::path replay = dir_ / "replay.txt";
-    std::ofstream(replay) << "wait 2.0\nscreenshot " << (dir_ / "replay.png").string() << "\nquit\n";
+    // Then a mode picked in the top bar ends the replay (replay is a mode of its own).
+    std::ofstream(replay) << "wait 2.0\nscreenshot " << (dir_ / "replay.png").string()
+                          << "\nclick @mode_tactile\nwait 1.5\nscreenshot " << (dir_ / "after-replay.png").string()
+                          << "\nquit\n";
     replay_run_ = (test_cli::run({"gui", "--replay", (dir_ / "session.tnrec").string(), "--replay-speed",
                                                       "5", "--script", replay.string(), "--out-dir", (dir_ / "out").string()},
                                                      kXvfb));
@@ -182,6 +206,13 @@ void app_replays_the_recording(const fs::path& dir_, const test_cli::Result& rep
   const json::Value doc = read_json(dir_ / "replay.json");
   EXPECT_EQ(value(doc, "replaying"), 1);
   EXPECT_GE(value(doc, "contact_events"), 1);
+  // The recording's mode is the one shown, and the top bar says so.
+  EXPECT_EQ(doc.find("values")->find("mode")->as_string(), "tele-touch");
+  // Picking the tactile mode ended the replay: the live tactile session runs.
+  const json::Value after = read_json(dir_ / "after-replay.json");
+  EXPECT_EQ(value(after, "replaying"), 0);
+  EXPECT_EQ(after.find("values")->find("mode")->as_string(), "tactile");
+  EXPECT_GT(value(after, "loop_ticks"), 100);
 }
 
 TEST(GuiWindow, ScriptedSessionUnderXvfb) {
@@ -230,14 +261,11 @@ TEST(GuiNoDisplay, SaysSoInOneLineAndNamesTheHeadlessCommands) {
 TEST(GuiWindow, PushingModeClickParticleClickTargetRun) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push");
-  const fs::path script = dir / "push.txt";
   // Particle 3 of the pushing mode's sample (seed 3) has a clear way down:
   // its screen rectangle is one diameter (2 um) wide, so fraction 2.5 is
   // 4 um below its centre. The clicks are real clicks on the OM panel.
-  std::ofstream(script) << "do mode push\n"
-                           "wait 0.5\n"
-                           "click @push_calibrate\n"
-                           "until push_calibrated 200\n"
+  std::ostringstream script;
+  script << calibrated_push("", "0.5") <<
                            "click @om_particle_3 0.7 0.35\n"
                            "wait 0.3\n"
                            "click @om_particle_3 0.5 2.5\n"
@@ -252,7 +280,7 @@ TEST(GuiWindow, PushingModeClickParticleClickTargetRun) {
                            "wait 0.5\n"
                            "screenshot " << (dir / "pushed.png").string() << "\n"
                            "quit\n";
-  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string()}, kXvfb);
+  const auto run = play(dir, "push.txt", script.str());
   ASSERT_EQ(run.status, 0) << run.err;
 
   // The plan: the click found the particle, the target is set, one move;
@@ -324,26 +352,16 @@ TEST(GuiWindow, PushingModeClickParticleClickTargetRun) {
 TEST(GuiWindow, PushingModeTwoParticlesIntoADraggedLine) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push-line");
-  const fs::path script = dir / "line.txt";
-  std::ofstream(script) << "do mode push\n"
-                           "do push speed 0\n"
-                           "do push targets line\n"
-                           "wait 0.3\n"
-                           "click @push_calibrate\n"
-                           "until push_calibrated 200\n"
+  std::ostringstream script;
+  script << calibrated_push("do push speed 0\ndo push targets line\n", "0.3") <<
                            "click @om_particle_3 0.6 0.4\n"
                            "wait 0.2\n"
                            "click @om_particle_1 0.5 0.5\n"
                            "wait 0.2\n"
                            "drag @om_particle_3 -2 2.5 3 2.5 0.5\n"
                            "wait 0.5\n"
-                           "screenshot " << (dir / "line.png").string() << "\n"
-                           "click @push_run\n"
-                           "until push_done 200\n"
-                           "wait 0.3\n"
-                           "screenshot " << (dir / "done.png").string() << "\n"
-                           "quit\n";
-  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string()}, kXvfb);
+                           "screenshot " << (dir / "line.png").string() << "\n" << run_to_the_end(dir);
+  const auto run = play(dir, "line.txt", script.str());
   ASSERT_EQ(run.status, 0) << run.err;
   const json::Value line = read_json(dir / "line.json");
   EXPECT_EQ(value(line, "push_picks"), 2);
@@ -376,15 +394,15 @@ TEST(GuiWindow, PushingModeDetectsOnAVideoFile) {
   const fs::path video = dir / "om.avi";
   vision::write_video(video.string(), frames, 5);
   const Eigen::Vector2d truth = cam.pixel_of(particle, tip);
-  const fs::path script = dir / "video.txt";
-  std::ofstream(script) << "do mode push\n"
+  std::ostringstream script;
+  script << "do mode push\n"
                            "do push source file:" << video.string() << "\n"
                            "wait 0.5\n"
                            "click @om_image " << (truth.x() + 4) / cam.width << " " << (truth.y() - 3) / cam.height << "\n"
                            "wait 0.3\n"
                            "screenshot " << (dir / "video.png").string() << "\n"
                            "quit\n";
-  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string()}, kXvfb);
+  const auto run = play(dir, "video.txt", script.str());
   ASSERT_EQ(run.status, 0) << run.err;
   const json::Value doc = read_json(dir / "video.json");
   EXPECT_EQ(doc.find("values")->find("push_source")->as_string(), "file:" + video.string());
@@ -402,27 +420,19 @@ TEST(GuiWindow, PushingModeDetectsOnAVideoFile) {
 TEST(GuiWindow, PushingModeDetoursAroundAnObstacle) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push-detour");
-  const fs::path script = dir / "detour.txt";
+
   // Particle 4 lies about 3.4 diameters to the right of particle 0 on screen;
   // the target is 6 diameters to the right, behind it.
-  std::ofstream(script) << "do mode push\n"
-                           "do push speed 0\n"
-                           "wait 0.3\n"
-                           "click @push_calibrate\n"
-                           "until push_calibrated 200\n"
+  std::ostringstream script;
+  script << calibrated_push("do push speed 0\n", "0.3") <<
                            "click @om_particle_4 0.5 0.5 right\n"
                            "wait 0.2\n"
                            "click @om_particle_0 0.5 0.5\n"
                            "wait 0.2\n"
                            "click @om_particle_0 6.5 0.5\n"
                            "wait 0.5\n"
-                           "screenshot " << (dir / "plan.png").string() << "\n"
-                           "click @push_run\n"
-                           "until push_done 200\n"
-                           "wait 0.3\n"
-                           "screenshot " << (dir / "done.png").string() << "\n"
-                           "quit\n";
-  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string()}, kXvfb);
+                           "screenshot " << (dir / "plan.png").string() << "\n" << run_to_the_end(dir);
+  const auto run = play(dir, "detour.txt", script.str());
   ASSERT_EQ(run.status, 0) << run.err;
   const json::Value plan = read_json(dir / "plan.json");
   EXPECT_EQ(value(plan, "push_picks"), 2);  // the obstacle and the particle
@@ -443,8 +453,8 @@ TEST(GuiWindow, PushingModeDetoursAroundAnObstacle) {
 TEST(GuiWindow, ClickOnThe3dViewMovesTheTip) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test_cli::scratch_dir("telenano-test-gui-pick");
-  const fs::path script = dir / "pick.txt";
-  std::ofstream(script) << "wait 1.5\n"
+  std::ostringstream script;
+  script << "wait 1.5\n"
                            "move @view3d 0.50 0.456\n"
                            "frames 3\n"
                            "screenshot " << (dir / "hover.png").string() << "\n"
@@ -455,8 +465,7 @@ TEST(GuiWindow, ClickOnThe3dViewMovesTheTip) {
                            "wait 0.5\n"
                            "screenshot " << (dir / "dragged.png").string() << "\n"
                            "quit\n";
-  const auto run = test_cli::run({"gui", "--script", script.string(), "--out-dir", (dir / "out").string(),
-                                  "--watchdog-periods", "100"}, kXvfb);
+  const auto run = play(dir, "pick.txt", script.str(), {"--watchdog-periods", "100"});
   ASSERT_EQ(run.status, 0) << run.err;
   const json::Value hover = read_json(dir / "hover.json"), clicked = read_json(dir / "clicked.json"),
                     dragged = read_json(dir / "dragged.json");
@@ -490,4 +499,29 @@ TEST(GuiWindow, ClickOnThe3dViewMovesTheTip) {
   // A drag orbits and leaves the tip where it was.
   EXPECT_GT(std::abs(value(dragged, "camera_azimuth_deg") - value(clicked, "camera_azimuth_deg")), 5.0);
   EXPECT_LT(std::hypot(tip2[0] - tip1[0], tip2[1] - tip1[1]), 0.5 * dx);
+}
+
+// The script language is as strict as the command line (issue 11), and
+// issue 13's crash lines are refused before the window opens: exit 2, one
+// line naming the script and the line. A good line sets what it says.
+TEST(GuiWindow, ScriptRefusesABadLineWithItsNumberAndRunsAGoodOne) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-script");
+  for (const char* line : {"do camera nan 40 1", "do camera 30 40 0", "do camera 1e308 -1e308 1",
+                           "do profile nan nan nan nan", "do finger 1.5x"}) {
+    SCOPED_TRACE(line);
+    const auto run = play(dir, "bad.txt", std::string("wait 0.2\n") + line + "\nquit\n");
+    EXPECT_EQ(run.status, 2) << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    EXPECT_NE(run.err.find((dir / "bad.txt").string() + ":2: "), std::string::npos) << run.err;
+    EXPECT_TRUE(run.out.empty()) << "no window, so no summary: " << run.out;
+  }
+  const auto run = play(dir, "good.txt",
+                        "wait 0.5\ndo camera 75 20 1.5\nwait 0.3\nscreenshot " + (dir / "camera.png").string() + "\nquit\n",
+                        {"--watchdog-periods", "100"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json::Value doc = read_json(dir / "camera.json");
+  EXPECT_EQ(value(doc, "camera_azimuth_deg"), 75);
+  EXPECT_EQ(value(doc, "camera_elevation_deg"), 20);
+  fs::remove_all(dir);
 }

@@ -20,16 +20,18 @@ TEST(MasterDevices, NullDeviceReadsZerosAndIgnoresCommands) {
 }
 
 TEST(MasterDevices, VirtualSpecsInSI) {
-  const MasterChoice c = open_master("virtual", LinearMotorParams{}, nullptr);
+  const MasterChoice c = open_master(MasterKind::virtual_motor, LinearMotorParams{}, nullptr);
   const MasterSpecs& s = c.device->specs();
-  EXPECT_EQ(c.kind, "virtual");
+  EXPECT_EQ(c.kind, MasterKind::virtual_motor);
   EXPECT_DOUBLE_EQ(s.range_m(), 0.02);
   EXPECT_DOUBLE_EQ(s.max_force_N, 18.0);
   EXPECT_NEAR(s.bandwidth_Hz, 1.3178, 1e-4);
   EXPECT_DOUBLE_EQ(s.position_resolution_m, 40e-6);
   EXPECT_DOUBLE_EQ(s.force_resolution_N, 0.1);
   EXPECT_TRUE(s.simulated);
-  EXPECT_THROW(open_master("phantom", LinearMotorParams{}, nullptr), InputError);
+  EXPECT_THROW(parse_master_kind("phantom"), InputError);
+  for (MasterKind k : {MasterKind::virtual_motor, MasterKind::comedi, MasterKind::null})
+    EXPECT_EQ(parse_master_kind(master_kind_name(k)), k);
 }
 
 TEST(MasterDevices, BackendCompiledWhenComediIsInstalled) {
@@ -43,9 +45,9 @@ TEST(MasterDevices, BackendCompiledWhenComediIsInstalled) {
 // Without a /dev/comedi* node the factory says why and falls back.
 TEST(MasterDevices, ComediFallsBackToVirtualWithAReason) {
   if (!comedi_device_nodes().empty()) GTEST_SKIP() << "a Comedi board is attached here";
-  const MasterChoice c = open_master("comedi", LinearMotorParams{}, nullptr);
+  const MasterChoice c = open_master(MasterKind::comedi, LinearMotorParams{}, nullptr);
   ASSERT_TRUE(c.device);
-  EXPECT_EQ(c.kind, "virtual");
+  EXPECT_EQ(c.kind, MasterKind::virtual_motor);
   EXPECT_TRUE(c.fell_back);
   if (comedi_backend_compiled())
     EXPECT_NE(c.message.find("no /dev/comedi"), std::string::npos) << c.message;

@@ -19,7 +19,7 @@ TEST(Session, CursorMovesTheVirtualArm) {
   SessionConfig c;
   c.slave.initial_gap_m = 5e-6;  // far from the sample
   TeleopSession session(si(), c);
-  EXPECT_EQ(session.master_kind(), "virtual");
+  EXPECT_EQ(session.master_kind(), MasterKind::virtual_motor);
   ASSERT_TRUE(session.send({LoopCommand::Kind::SetCursor, 1e-3}));
   session.run_simulated(3000);
   TeleopSnapshot snap;
@@ -38,9 +38,9 @@ TEST(Session, CursorMovesTheVirtualArm) {
 TEST(Session, ComediFallsBackWithAMessage) {
   if (!comedi_device_nodes().empty()) GTEST_SKIP() << "a Comedi board is attached here";
   SessionConfig c;
-  c.master_kind = "comedi";
+  c.master_kind = MasterKind::comedi;
   TeleopSession session(si(), c);
-  EXPECT_EQ(session.master_kind(), "virtual");
+  EXPECT_EQ(session.master_kind(), MasterKind::virtual_motor);
   EXPECT_FALSE(session.device_message().empty());
 }
 

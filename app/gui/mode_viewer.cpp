@@ -1,14 +1,12 @@
-// [SECTION] File viewer: open an AFM file with the browser, pick a channel,
-// level it, draw a line profile on the 2-D view, export the channel or the
-// profile.
+#include "app/gui/mode_viewer.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "app/edge/height_file.hpp"
-#include "app/gui/app.hpp"
+#include "app/gui/script_actions.hpp"
 #include "app/gui/style.hpp"
-#include "app/gui/window.hpp"
 #include "app/vision/om_synthetic.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/height_map_ops.hpp"
@@ -25,9 +23,14 @@ const std::vector<std::string>& afm_extensions() {
   return e;
 }
 const char* kLevels[] = {"none", "plane", "rows (median)"};
+const char* kColormaps[] = {"gray", "gold", "uniform"};
 }  // namespace
 
-std::string GuiApp::open_file(const std::string& path) {
+ViewerMode::ViewerMode(ModeHost& host) : host_(host), plot_profile_("profile", {"s", "m"}, {"z", "m"}) {
+  plot_profile_.export_dir = host.out_dir();
+}
+
+std::string ViewerMode::open_file(const std::string& path) {
   try {
     core::AfmFile f = edge::load_height_file(path);
     if (f.channels.empty()) return path + ": no channels";
@@ -35,8 +38,8 @@ std::string GuiApp::open_file(const std::string& path) {
     file_.path = path;
     channel_ = 0;
     profile_m_.reset();
-    if (!file_.warnings.empty()) toast(file_.warnings.front(), true);
-    show_viewer_channel();
+    if (!file_.warnings.empty()) host_.toast(file_.warnings.front(), true);
+    show_channel();
     return "";
   } catch (const FileError& e) {
     return e.what();
@@ -45,20 +48,32 @@ std::string GuiApp::open_file(const std::string& path) {
   }
 }
 
-void GuiApp::show_viewer_channel() {
-  if (file_.channels.empty() || mode_ != Mode::viewer) return;
-  channel_ = std::clamp(channel_, 0, int(file_.channels.size()) - 1);
-  viewer_map_ = file_.channels[std::size_t(channel_)];
-  if (level_ == 1) core::level_plane(viewer_map_);
-  if (level_ == 2) core::level_rows_median(viewer_map_);
-  vision::OmOptions om;
-  om.cantilever = false;
-  views_->set_map(viewer_map_, vision::synthesize_om_image(viewer_map_, {}, om));
-  training_views_shown_ = false;
+void ViewerMode::enter() {
+  active_ = true;
+  show_channel();
 }
 
-void GuiApp::viewer_controls() {
-  ImGui::PushFont(window_.fonts().large);
+void ViewerMode::leave() {
+  active_ = false;
+  host_.views().set_profile(std::nullopt);
+}
+
+void ViewerMode::pull() { host_.views().set_profile(profile_m_); }
+
+void ViewerMode::show_channel() {
+  if (file_.channels.empty() || !active_) return;
+  channel_ = std::clamp(channel_, 0, int(file_.channels.size()) - 1);
+  map_ = file_.channels[std::size_t(channel_)];
+  if (level_ == Level::plane) core::level_plane(map_);
+  if (level_ == Level::rows_median) core::level_rows_median(map_);
+  vision::OmOptions om;
+  om.cantilever = false;
+  host_.views().set_map(map_, vision::synthesize_om_image(map_, {}, om));
+}
+
+void ViewerMode::controls() {
+  UiProbe& probe = host_.probe();
+  ImGui::PushFont(host_.fonts().large);
   ImGui::TextUnformatted("File viewer");
   ImGui::PopFont();
   ImGui::PushTextWrapPos(0);
@@ -66,10 +81,10 @@ void GuiApp::viewer_controls() {
   ImGui::PopTextWrapPos();
   if (ImGui::Button("Open file...", {-1, 0})) {
     const fs::path start = file_.path.empty() ? fs::current_path() : fs::path(file_.path).parent_path();
-    browser_.open(FileBrowser::Mode::open, "Open an AFM file", start, afm_extensions());
-    browser_use_ = BrowserUse::open_file;
+    host_.browse(FileBrowser::Mode::open, "Open an AFM file", start, afm_extensions(), "",
+                 [this](const fs::path& p) { return open_file(p.string()); });
   }
-  probe_.item("open_file");
+  probe.item("open_file");
   if (file_.channels.empty()) {
     ImGui::PushTextWrapPos(0);
     ImGui::TextDisabled("No file open. `telenano demo` writes out/demo-scan.gwy to try; `telenano gui FILE` opens one at start.");
@@ -88,21 +103,23 @@ void GuiApp::viewer_controls() {
   };
   if (ImGui::BeginCombo("##channel", title(channel_).c_str())) {
     for (int i = 0; i < int(file_.channels.size()); ++i)
-      if (ImGui::Selectable(title(i).c_str(), i == channel_)) channel_ = i, show_viewer_channel();
+      if (ImGui::Selectable(title(i).c_str(), i == channel_)) channel_ = i, show_channel();
     ImGui::EndCombo();
   }
   ImGui::TextDisabled("level");
   ImGui::SameLine(110);
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::Combo("##level", &level_, kLevels, 3)) show_viewer_channel();
+  int level = int(level_);
+  if (ImGui::Combo("##level", &level, kLevels, 3)) level_ = Level(level), show_channel();
   ImGui::TextDisabled("colour");
   ImGui::SameLine(110);
-  int cmap = int(views_->view2d.colormap);
+  ViewPanel& views = host_.views();
+  int cmap = int(views.view2d().colormap);
   ImGui::SetNextItemWidth(-1);
-  const char* maps[] = {"gray", "gold", "uniform"};
-  if (ImGui::Combo("##colormap", &cmap, maps, 3)) views_->view2d.colormap = views_->view3d.colormap = render::Colormap(cmap);
+  if (ImGui::Combo("##colormap", &cmap, kColormaps, 3))
+    views.edit_2d().colormap = views.edit_3d().colormap = render::Colormap(cmap);
   // What the map is.
-  const core::HeightMap& m = viewer_map_;
+  const core::HeightMap& m = map_;
   if (!m.empty()) {
     const auto [lo, hi] = std::minmax_element(m.data.begin(), m.data.end());
     ImGui::Separator();
@@ -110,32 +127,43 @@ void GuiApp::viewer_controls() {
                 core::format_si(m.yreal_m, "m").c_str());
     ImGui::Text("z: %s .. %s", core::format_si(*lo, m.z_unit).c_str(), core::format_si(*hi, m.z_unit).c_str());
   }
-  // 3-D exaggeration (Eq. 4.3).
-  float z_range = float(views_->view3d.z_range);
-  ImGui::TextDisabled("z range");
+  // The vertical scaling α_z of Eq. 4.3, as the factor `--alpha-z` gives
+  // (z_range = render::kDefaultZRange times it).
+  float alpha_z = float(views.view3d().z_range / render::kDefaultZRange);
+  ImGui::TextDisabled("α_z");
   ImGui::SameLine(110);
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::SliderFloat("##zrange", &z_range, 0.1f, 4.f, "%.2f (Eq. 4.3)")) views_->view3d.z_range = z_range;
+  if (ImGui::SliderFloat("##alpha_z", &alpha_z, 0.1f, 4.f, "×%.2f (Eq. 4.3)"))
+    views.edit_3d().z_range = render::kDefaultZRange * alpha_z;
+  host_.probe().item("alpha_z");
   ImGui::Separator();
   ImGui::PushTextWrapPos(0);
   ImGui::TextDisabled("Drag on the 2-D view to draw a profile; right-click the plot to export it.");
   ImGui::PopTextWrapPos();
   if (ImGui::Button("Export channel...", {-1, 0})) {
-    browser_.open(FileBrowser::Mode::save, "Export the channel", options_.out_dir, {".gsf", ".gwy", ".txt", ".png", ".tif"},
-                  fs::path(file_.path).stem().string() + "-ch" + std::to_string(channel_) + ".gsf");
-    browser_use_ = BrowserUse::save_export;
+    host_.browse(FileBrowser::Mode::save, "Export the channel", host_.out_dir(), {".gsf", ".gwy", ".txt", ".png", ".tif"},
+                 fs::path(file_.path).stem().string() + "-ch" + std::to_string(channel_) + ".gsf",
+                 [this](const fs::path& p) -> std::string {
+                   try {
+                     edge::save_height_file(map_, p.string());
+                     host_.toast("exported " + p.string());
+                     return "";
+                   } catch (const std::exception& e) {
+                     return e.what();
+                   }
+                 });
   }
-  probe_.item("export_channel");
+  probe.item("export_channel");
 }
 
-void GuiApp::viewer_views_input(const ViewInput2D& input) {
+void ViewerMode::views_input(const ViewInput2D& input) {
   if (input.drag_started && input.drag_m) profile_m_ = std::array<Eigen::Vector2d, 2>{*input.drag_m, *input.drag_m};
   else if (input.drag_m && profile_m_) (*profile_m_)[1] = *input.drag_m;
   if (input.drag_ended && profile_m_ && ((*profile_m_)[1] - (*profile_m_)[0]).norm() <= 0) profile_m_.reset();
 }
 
-void GuiApp::viewer_plots(ImVec2 size) {
-  const core::HeightMap& m = viewer_map_;
+void ViewerMode::plots(ImVec2 size) {
+  const core::HeightMap& m = map_;
   const float gap = ImGui::GetStyle().ItemSpacing.x;
   const float w1 = std::floor((size.x - gap) * 0.64f);
   // The profile.
@@ -154,12 +182,12 @@ void GuiApp::viewer_plots(ImVec2 size) {
                            {"s", "m"}, {"z", m.z_unit.empty() ? "m" : m.z_unit});
   plot_profile_.series = {profile};
   plot_profile_.draw("##profile", {w1, size.y});
-  probe_.rect("plot_profile", plot_profile_.rect());
-  handle_plot_exports(plot_profile_);
+  host_.probe().rect("plot_profile", plot_profile_.rect());
+  host_.export_plot(plot_profile_);
   ImGui::SameLine();
   // The height distribution.
   Plot hist("height distribution", {"z", m.z_unit.empty() ? "m" : m.z_unit}, {"share", "%"});
-  hist.export_dir = options_.out_dir;
+  hist.export_dir = host_.out_dir();
   if (!m.empty()) {
     const auto [lo, hi] = std::minmax_element(m.data.begin(), m.data.end());
     constexpr int bins = 128;
@@ -171,7 +199,25 @@ void GuiApp::viewer_plots(ImVec2 size) {
     hist.series = {{"pixels", "share_percent", colors::extra, centres, counts}};
   }
   hist.draw("##hist", {size.x - w1 - gap, size.y});
-  handle_plot_exports(hist);
+  host_.export_plot(hist);
+}
+
+std::optional<std::string> ViewerMode::action(const std::string& name, const std::vector<std::string>& args) {
+  if (name == "open") {
+    const std::string why = open_file(args[0]);
+    if (!why.empty()) return why;
+    host_.switch_mode(ModeKind::viewer);
+    return "";
+  }
+  if (name == "profile") {
+    const core::HeightMap& m = host_.views().map_info();
+    const auto at = [&](std::size_t i) {
+      return Eigen::Vector2d(m.xoff_m + action_number(args, i) * m.xreal_m, m.yoff_m + action_number(args, i + 1) * m.yreal_m);
+    };
+    profile_m_ = std::array<Eigen::Vector2d, 2>{at(0), at(2)};
+    return "";
+  }
+  return std::nullopt;
 }
 
 }  // namespace telenano::app::gui
