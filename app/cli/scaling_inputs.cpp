@@ -37,17 +37,7 @@ ScalingInputs read_scaling_options(const Args& args) {
     // From a parameter set: the cantilever, the electronics and the stage.
     const physics::Params p = params_from_args(args);
     in.preset = p.preset.empty() ? p.origin : p.preset;
-    s.k_c_N_per_m = p.cantilever.stiffness_N_per_m;
-    s.S_m_per_V = p.electronics.sensitivity_m_per_V;
-    s.deflection_limit_V = p.electronics.saturation_V;
-    s.noise_pp_V = p.electronics.noise_pp_V;
-    s.closed_loop = p.stage.control == physics::StageControl::closed_loop;
-    s.delta_p_m = s.closed_loop ? p.stage.sensor_resolution_m : p.stage.open_loop_resolution_m;
-    // The thesis' "typical" span -0.6 .. 2.6 uN is 10 V k_c S with the
-    // attractive side at 0.6/2.6 of it; scaled to this cantilever.
-    s.f_s_max_N = s.deflection_limit_V * s.k_c_N_per_m * s.S_m_per_V;
-    s.f_s_min_N = -s.f_s_max_N * 0.6 / 2.6;
-    s.delta_max_m = std::min(s.delta_max_m, s.deflection_limit_V * s.S_m_per_V);
+    s = haptics::slave_limits(p);
   }
   haptics::MasterLimits& m = in.master;
   s.H_m = args.number("--H-m", s.H_m, 0, 1e-3);

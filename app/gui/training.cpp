@@ -128,16 +128,7 @@ TrainingSetup make_training_setup(const TrainingChoices& c, const physics::Param
       haptics::reachable_surface(spec, t.params.tip.radius_m, t.params.tip.half_angle_deg));
 
   // Scaling rules of Sec. 5.1.1 for this cantilever, electronics and stage.
-  haptics::SlaveLimits sl;
-  sl.k_c_N_per_m = t.params.cantilever.stiffness_N_per_m;
-  sl.S_m_per_V = t.params.electronics.sensitivity_m_per_V;
-  sl.deflection_limit_V = t.params.electronics.saturation_V;
-  sl.noise_pp_V = t.params.electronics.noise_pp_V;
-  sl.closed_loop = t.params.stage.control == physics::StageControl::closed_loop;
-  sl.delta_p_m = std::max(1e-12, sl.closed_loop ? t.params.stage.sensor_resolution_m : t.params.stage.open_loop_resolution_m);
-  sl.f_s_max_N = sl.deflection_limit_V * sl.k_c_N_per_m * sl.S_m_per_V;
-  sl.f_s_min_N = -sl.f_s_max_N * 0.6 / 2.6;
-  sl.delta_max_m = std::min(sl.delta_max_m, sl.deflection_limit_V * sl.S_m_per_V);
+  haptics::SlaveLimits sl = haptics::slave_limits(t.params);
   sl.H_m = c.initial_gap_m > 0 ? c.initial_gap_m : t.scenario.initial_gap_m;
   haptics::MasterLimits ml;
   ml.bandwidth_Hz = haptics::position_loop(t.scenario.master).bandwidth_Hz();
@@ -150,7 +141,7 @@ TrainingSetup make_training_setup(const TrainingChoices& c, const physics::Param
 
   // The session.
   haptics::SessionConfig& cfg = t.config;
-  cfg.master_kind = "virtual";
+  cfg.master_kind = haptics::MasterKind::virtual_motor;
   cfg.master = t.scenario.master;
   // A travel the mouse can use: the arm may need more than the Table 4.1
   // range at small alpha_p (the scenario notes say when).

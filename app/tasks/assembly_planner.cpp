@@ -103,8 +103,9 @@ bool inside(const Vec2& p, const PlannerOptions& o) {
 }  // namespace
 
 bool leg_is_clear(const PushLeg& leg, int moving, const std::vector<Vec2>& positions, const std::vector<double>& radii,
-                  double tip_radius_m, double clearance_m, const PlannerOptions& options, int* blocker) {
+                  double clearance_m, const PlannerOptions& options, int* blocker) {
   if (blocker) *blocker = -1;
+  const double tip_radius_m = options.tip_radius_m;
   const double ri = radii[std::size_t(moving)];
   const Vec2 tip_start = leg.landing_point_m;
   const Vec2 tip_end = leg.to_m - (ri + tip_radius_m) * leg.direction;
@@ -192,7 +193,7 @@ AssemblyPlan plan_assembly(const std::vector<PlannerParticle>& particles, const 
     for (int t : remaining) {
       const int p = plan.particle_of_target[std::size_t(t)];
       const PushLeg leg = straight(t);
-      if (!leg_is_clear(leg, p, pos, radii, rt, clearance, options)) continue;
+      if (!leg_is_clear(leg, p, pos, radii, clearance, options)) continue;
       // How many of the other remaining straight legs the particle at its
       // target would block.
       std::vector<Vec2> after = pos;
@@ -202,7 +203,7 @@ AssemblyPlan plan_assembly(const std::vector<PlannerParticle>& particles, const 
         if (u == t) continue;
         const int q = plan.particle_of_target[std::size_t(u)];
         const PushLeg other = make_leg(after[std::size_t(q)], targets[std::size_t(u)], radii[std::size_t(q)], rt);
-        if (!leg_is_clear(other, q, after, radii, rt, clearance, options)) ++blocks;
+        if (!leg_is_clear(other, q, after, radii, clearance, options)) ++blocks;
       }
       if (best < 0 || blocks < best_blocks || (blocks == best_blocks && leg.length_m < best_length)) {
         best = t, best_blocks = blocks, best_length = leg.length_m, best_legs = {leg};
@@ -214,7 +215,7 @@ AssemblyPlan plan_assembly(const std::vector<PlannerParticle>& particles, const 
         const int p = plan.particle_of_target[std::size_t(t)];
         const PushLeg leg = straight(t);
         int blocker = -1;
-        leg_is_clear(leg, p, pos, radii, rt, clearance, options, &blocker);
+        leg_is_clear(leg, p, pos, radii, clearance, options, &blocker);
         std::vector<Vec2> candidates;
         const Vec2 normal(-leg.direction.y(), leg.direction.x());
         for (std::size_t j = 0; j < pos.size(); ++j) {
@@ -227,11 +228,11 @@ AssemblyPlan plan_assembly(const std::vector<PlannerParticle>& particles, const 
         }
         for (const Vec2& w : candidates) {
           const PushLeg a = make_leg(pos[std::size_t(p)], w, radii[std::size_t(p)], rt);
-          if (a.length_m < in_place || !leg_is_clear(a, p, pos, radii, rt, clearance, options)) continue;
+          if (a.length_m < in_place || !leg_is_clear(a, p, pos, radii, clearance, options)) continue;
           std::vector<Vec2> mid = pos;
           mid[std::size_t(p)] = w;
           const PushLeg b = make_leg(w, targets[std::size_t(t)], radii[std::size_t(p)], rt);
-          if (!leg_is_clear(b, p, mid, radii, rt, clearance, options)) continue;
+          if (!leg_is_clear(b, p, mid, radii, clearance, options)) continue;
           const double length = a.length_m + b.length_m;
           if (best < 0 || length < best_length) best = t, best_length = length, best_legs = {a, b};
         }
@@ -241,7 +242,7 @@ AssemblyPlan plan_assembly(const std::vector<PlannerParticle>& particles, const 
       const int t = remaining.front();
       const int p = plan.particle_of_target[std::size_t(t)];
       int blocker = -1;
-      leg_is_clear(straight(t), p, pos, radii, rt, clearance, options, &blocker);
+      leg_is_clear(straight(t), p, pos, radii, clearance, options, &blocker);
       plan.why = "particle " + std::to_string(p) + " cannot reach target " + std::to_string(t) +
                  (blocker >= 0 ? ": particle " + std::to_string(blocker) + " is in the way"
                                : ": the push leaves the workspace") +

@@ -40,7 +40,9 @@ struct PlannerParticle {
 };
 
 struct PlannerOptions {
-  double tip_radius_m = 30e-9;
+  // R_t: the caller's parameter set has it (tip_radius_m); no default here.
+  explicit PlannerOptions(double tip_radius) : tip_radius_m(tip_radius) {}
+  double tip_radius_m;
   double clearance_m = -1;        // < 0: a quarter of the smallest radius
   double in_place_m = -1;         // a particle this close to its target needs no push; < 0: clearance / 2
   // Workspace (sample coordinates), when the particles must stay inside.
@@ -71,16 +73,17 @@ struct AssemblyPlan {
 };
 
 AssemblyPlan plan_assembly(const std::vector<PlannerParticle>& particles, const std::vector<Eigen::Vector2d>& targets,
-                           const PlannerOptions& options = {});
+                           const PlannerOptions& options);
 
 // A straight leg of particle `moving` from its position in `positions` to `to`.
 PushLeg make_leg(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double particle_radius_m,
                  double tip_radius_m);
-// Whether the leg is clear of the other particles (at `positions`); the
-// first one in the way in *blocker (-1 when clear).
+// Whether the leg is clear of the other particles (at `positions`), the tip
+// of options.tip_radius_m included; the first one in the way in *blocker
+// (-1 when clear).
 bool leg_is_clear(const PushLeg& leg, int moving, const std::vector<Eigen::Vector2d>& positions,
-                  const std::vector<double>& radii, double tip_radius_m, double clearance_m,
-                  const PlannerOptions& options, int* blocker = nullptr);
+                  const std::vector<double>& radii, double clearance_m, const PlannerOptions& options,
+                  int* blocker = nullptr);
 
 // Targets spread evenly along a polyline (at least 2 vertices), both ends
 // included; count >= 1 (one target: the polyline's middle by length).

@@ -22,7 +22,6 @@ using Eigen::Vector3d;
 
 namespace {
 
-constexpr double kDt_s = 1e-3;  // the task loop's tick (1 kHz, as the haptics loop)
 constexpr double kPi = 3.14159265358979323846;
 
 json::Value vec(const Vector2d& v) { return json::Array{json::Value(v.x()), json::Value(v.y())}; }
@@ -103,11 +102,11 @@ Vector2d AssemblySession::simulated_click(const Vector2d& sample_m, double radiu
 }
 
 void AssemblySession::publish(const char* activity, int pushing, const physics::PushPredictor* predictor, bool force) {
-  if (!on_snapshot_) return;
+  if (!on_progress_) return;
   const double t = rig_->read().time_s;
-  if (!force && t - last_snapshot_s_ < snapshot_interval_s_) return;
-  last_snapshot_s_ = t;
-  SessionSnapshot s;
+  if (!force && t - last_progress_s_ < progress_interval_s_) return;
+  last_progress_s_ = t;
+  SessionProgress s;
   s.time_s = t;
   s.activity = activity;
   s.tip_over_sample_m = rig_->tip_over_sample_m();
@@ -121,18 +120,60 @@ void AssemblySession::publish(const char* activity, int pushing, const physics::
     s.predicted_hxy_m = sample_of_world(predictor->hxy_position_m());
   }
   s.targets_m = setup_.targets_m;
-  if (!on_snapshot_(s)) aborted_ = true;
+  if (!on_progress_(s)) aborted_ = true;
 }
 
 template <class Task>
-void AssemblySession::run_task(Task& task, const char* activity, int pushing, physics::PushPredictor* predictor) {
-  long guard = 0;
-  while (!task.finished() && !aborted_ && guard++ < 2000000) {
-    ref_ = task.tick(kDt_s, rig_->read());
-    rig_->step(kDt_s, ref_);
-    publish(activity, pushing, predictor);
+void AssemblySession::run_task(Task& task, const char* activity, long limit) {
+  for (long ticks = 0; !task.finished() && !aborted_ && ticks < limit; ++ticks) {
+    ref_ = task.tick(kTaskTick_s, rig_->read());
+    rig_->step(kTaskTick_s, ref_);
+    publish(activity, -1, nullptr);
   }
-  if (aborted_) throw InputError("assembly aborted");
+}
+
+// ------------------------------------------------ one T3 leg
+void AssemblySession::start_leg(const tasks::PushLeg& leg, double ra, const core::Image& image,
+                                vision::DetectMethod method) {
+  // The predictive display's model for this radius (the rig particles' own,
+  // or one made for it).
+  std::size_t model = 0;
+  while (model < impl_->nominal.size() && impl_->nominal[model]->particle_radius_m != ra) ++model;
+  if (model == impl_->nominal.size()) {
+    physics::Params p = setup_.params;
+    p.particle.radius_m = ra;
+    impl_->nominal.push_back(std::make_unique<physics::PushModel>(physics::make_push_model(p)));
+    impl_->hxy_settle.push_back(tasks::task_settings_for(setup_.params, *impl_->nominal.back()).hxy_settle_m);
+  }
+  leg_ = std::make_unique<RunningLeg>(settings_);
+  RunningLeg& l = *leg_;
+  l.settings.hxy_settle_m = impl_->hxy_settle[model];
+  l.predictor = std::make_unique<physics::PushPredictor>(*impl_->nominal[model], l.settings.hxy_settle_m,
+                                                         0.5 * l.settings.scale_m_per_V * l.settings.noise_pp_V);
+  // Click on the particle where it should be.
+  vision::DetectOptions od;
+  od.method = method;
+  od.expected_radius_px = ra / frame_.scale_m_per_px;
+  const vision::Detection d = vision::detect_particle(image, pixel_of_world(leg.from_m), od);
+  l.from_world_m = d.found ? world_of_pixel(d.center_px) : leg.from_m;
+  tasks::PushTaskInput in(setup_.params.tip.radius_m, ra);
+  in.tip_M_m = Vector2d::Zero();
+  in.particle_O_m = l.from_world_m;
+  in.target_T_m = leg.to_m;
+  in.frozen_stage_m = frozen_stage_;
+  in.parked_z_m = parked_z_;
+  in.parked_at_m = parked_at_;
+  l.task.start(in, l.settings, ref_, l.predictor.get());
+  l.start_s = rig_->read().time_s;
+}
+
+bool AssemblySession::step_leg() {
+  RunningLeg& l = *leg_;
+  if (aborted_ || l.over()) return false;
+  ++l.ticks;
+  ref_ = l.task.tick(kTaskTick_s, rig_->read());
+  rig_->step(kTaskTick_s, ref_);
+  return true;
 }
 
 void AssemblySession::move_stage_to(const Vector2d& xy, const char* activity) {
@@ -172,6 +213,7 @@ json::Value AssemblySession::calibrate_frame() {
   const int half = int(std::ceil(3 * r_px)) + 16;
   for (const Vector2d& x : grid) {
     move_stage_to(x, "frame calibration: controlled xy scan (Fig. 7.7)");
+    if (aborted_) return out;
     const vision::Roi roi{int(click.x()) - half, int(click.y()) - half, 2 * half, 2 * half};
     const core::Image img = frame(roi);
     const vision::Detection d = vision::detect_particle(img, click - Vector2d(roi.x0, roi.y0), o);
@@ -180,6 +222,7 @@ json::Value AssemblySession::calibrate_frame() {
     impl_->scan_obs.push_back({x, click});
   }
   move_stage_to(start, "frame calibration: back");
+  if (aborted_) return out;
   const vision::FrameCalibration cal = vision::calibrate_om_frame(impl_->scan_obs);
   const vision::OmFrame& truth = setup_.camera.frame;
   out["particle"] = pick;
@@ -221,6 +264,7 @@ json::Value AssemblySession::calibrate_tilt() {
     tasks::ContactLineScan scan;
     scan.start(ref_, lines[k][1], 101, settings_, 2e-6, 2.5e-6);
     run_task(scan, k == 0 ? "tilt calibration: contact-mode line along x" : "tilt calibration: contact-mode line along y");
+    if (aborted_) return {};
     if (scan.failed()) throw InputError("tilt calibration: the contact-mode line failed");
     impl_->tilt_s[k].clear(), impl_->tilt_z[k].clear();
     const Vector2d axis = k == 0 ? Vector2d(1, 0) : Vector2d(0, 1);
@@ -231,6 +275,7 @@ json::Value AssemblySession::calibrate_tilt() {
     }
   }
   move_stage_to(start, "tilt calibration: back");
+  if (aborted_) return {};
   const tasks::SurfaceTilt t =
       tasks::calibrate_surface_tilt(impl_->tilt_s[0], impl_->tilt_z[0], impl_->tilt_s[1], impl_->tilt_z[1]);
   impl_->tilt = t;
@@ -277,13 +322,14 @@ json::Value AssemblySession::calibrate_tip() {
   const Vector2d wanted_px = guess + frame_.pixel_delta(wanted_rel);
   const Vector2d move = frame_.world_delta(wanted_px - d.center_px);
   move_stage_to(start + move, "tip calibration: T2, particle to the cantilever's end");
+  if (aborted_) return {};
   click = d.center_px + frame_.pixel_delta(move);
   d = vision::detect_particle(frame(), click, o);
   if (!d.found) throw InputError("tip calibration: lost the particle after the move (" + d.why + ")");
   // Tapping-mode image 15 x 15 um around where the particle should be.
   physics::ScanOptions scan;
   scan.mode = physics::ScanMode::tapping;
-  scan.tip.apex_radius_m = setup_.params.tip.radius_m;
+  scan.tip = physics::TipShape::sphere(setup_.params.tip.radius_m);
   scan.noise_m = 1e-9;
   scan.seed = setup_.seed;
   const Vector2d q_tip_now = rig_->sample_under_tip(Vector2d(ref_.x(), ref_.y()));
@@ -298,6 +344,7 @@ json::Value AssemblySession::calibrate_tip() {
   const Vector2d m_printed = tasks::eq_7_15_tip_pixel(d.center_px, rel, frame_.scale_m_per_px);
   const Vector2d m_true = setup_.camera.tip_pixel();
   move_stage_to(start, "tip calibration: back");
+  if (aborted_) return {};
   json::Value out;
   out["particle"] = pick;
   out["particle_pixel"] = vec(d.center_px);
@@ -319,6 +366,7 @@ json::Value AssemblySession::park() {
   tasks::ParkTask t1;
   t1.start(ref_, settings_);
   run_task(t1, "T1: park R_a above the substrate");
+  if (aborted_) return {};
   if (t1.failed()) throw InputError("T1 found no surface");
   parked_z_ = t1.parked_z_m();
   parked_at_ = Vector2d(ref_.x(), ref_.y());
@@ -335,9 +383,9 @@ json::Value AssemblySession::park() {
 }
 
 // ------------------------------------------------ the whole pipeline
-AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double interval) {
-  on_snapshot_ = on_snapshot;
-  snapshot_interval_s_ = interval;
+AssemblyResult AssemblySession::run(const ProgressCallback& on_progress, double interval) {
+  on_progress_ = on_progress;
+  progress_interval_s_ = interval;
   const auto wall0 = std::chrono::steady_clock::now();
   AssemblyResult result;
   json::Value& rep = result.report;
@@ -348,10 +396,15 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
     impl_->pictures.push_back(name);
   };
 
-  rep["frame_calibration"] = calibrate_frame();
-  rep["tilt_calibration"] = calibrate_tilt();
-  rep["tip_calibration"] = calibrate_tip();
-  rep["park"] = park();
+  const std::pair<const char*, json::Value (AssemblySession::*)()> steps[] = {
+      {"frame_calibration", &AssemblySession::calibrate_frame},
+      {"tilt_calibration", &AssemblySession::calibrate_tilt},
+      {"tip_calibration", &AssemblySession::calibrate_tip},
+      {"park", &AssemblySession::park}};
+  for (const auto& [key, step] : steps) {
+    rep[key] = (this->*step)();
+    if (aborted_) return result.aborted = true, result;
+  }
 
   // 5. The frozen image: clicks on every particle, then the targets.
   const core::Image frozen = frame();
@@ -404,8 +457,7 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
     targets_world.push_back(world_of_pixel(targets_px.back()));
     region_points.push_back(targets_px.back());
   }
-  tasks::PlannerOptions po;
-  po.tip_radius_m = setup_.params.tip.radius_m;
+  const tasks::PlannerOptions po(setup_.params.tip.radius_m);
   const tasks::AssemblyPlan plan = tasks::plan_assembly(planner, targets_world, po);
   result.feasible = plan.feasible;
   json::Value pj;
@@ -456,39 +508,21 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
       const tasks::PushLeg& leg = m.legs[li];
       LegResult lr;
       lr.particle = rig_index, lr.target = m.target, lr.leg = int(li);
-      // Freeze the image and click on the particle where it should be.
-      const core::Image before = frame();
-      vision::DetectOptions od = o;
-      od.expected_radius_px = ra / frame_.scale_m_per_px;
-      const vision::Detection d = vision::detect_particle(before, pixel_of_world(leg.from_m), od);
-      const Vector2d from_w = d.found ? world_of_pixel(d.center_px) : leg.from_m;
-      lr.from_world_m = from_w;
+      // Freeze the image, click on the particle where it should be, push.
+      start_leg(leg, ra, frame(), setup_.method);
+      const RunningLeg& running = *leg_;
+      const tasks::PushTask& t3 = running.task;
+      const physics::PushPredictor& predictor = *running.predictor;
+      const tasks::TaskSettings& s = running.settings;
+      lr.from_world_m = running.from_world_m;
       lr.to_world_m = leg.to_m;
-      tasks::TaskSettings s = settings_;
-      s.hxy_settle_m = impl_->hxy_settle[std::size_t(rig_index)];
-      physics::PushPredictor predictor(*impl_->nominal[std::size_t(rig_index)], s.hxy_settle_m,
-                                       0.5 * s.scale_m_per_V * s.noise_pp_V);
-      tasks::PushTaskInput in;
-      in.tip_M_m = Vector2d::Zero();
-      in.particle_O_m = from_w;
-      in.target_T_m = leg.to_m;
-      in.tip_radius_m = setup_.params.tip.radius_m;
-      in.particle_radius_m = ra;
-      in.frozen_stage_m = frozen_stage_;
-      in.parked_z_m = parked_z_;
-      in.parked_at_m = parked_at_;
-      tasks::PushTask t3;
-      t3.start(in, s, ref_, &predictor);
-      const double t0 = rig_->read().time_s;
+      const double t0 = running.start_s;
       const bool picture_this = pictures && result.legs.empty() && setup_.predictive_frames > 0;
       int pictures_taken = 0;
       double push_t0 = -1;
       const double push_len_s = leg.length_m / s.push_speed_m_per_s;
       std::string activity;
-      long guard = 0;
-      while (!t3.finished() && !aborted_ && guard++ < 3000000) {
-        ref_ = t3.tick(kDt_s, rig_->read());
-        rig_->step(kDt_s, ref_);
+      while (step_leg()) {
         std::ostringstream a;
         a << "T3 particle " << rig_index << ": step " << t3.step() << ", " << t3.phase_name();
         if (a.str() != activity) activity = a.str();
@@ -517,7 +551,7 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
           ++pictures_taken;
         }
       }
-      if (aborted_) throw InputError("assembly aborted");
+      if (aborted_) return result.aborted = true, result;
       lr.task = t3.result();
       lr.failed = t3.failed();
       lr.simulated_s = rig_->read().time_s - t0;
@@ -526,6 +560,8 @@ AssemblyResult AssemblySession::run(const SnapshotCallback& on_snapshot, double 
       lr.true_m = ps[std::size_t(rig_index)].center_m;
       // The post-push image: where did it go?
       const core::Image after = frame();
+      vision::DetectOptions od = o;
+      od.expected_radius_px = ra / frame_.scale_m_per_px;
       const vision::Detection da = vision::detect_particle(after, pixel_of_world(predictor.model_position_m()), od);
       lr.detected = da.found;
       if (da.found) lr.detected_m = sample_of_world(world_of_pixel(da.center_px));

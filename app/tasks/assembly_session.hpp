@@ -38,8 +38,15 @@
 #include "physics/core/json.hpp"
 #include "physics/imaging/virtual_sample.hpp"
 #include "physics/params/params.hpp"
+#include "physics/pushing/push_predictor.hpp"
 
 namespace telenano::tasks {
+
+// The task loop's tick (1 kHz, as the haptics loop) and the most ticks one
+// T3 leg may take (50 simulated minutes: a leg that has not ended by then
+// never will).
+inline constexpr double kTaskTick_s = 1e-3;
+inline constexpr long kLegTickLimit = 3000000;
 
 struct AssemblySetup {
   physics::Params params;            // the nominal set: the tasks' and the predictive display's
@@ -63,7 +70,7 @@ struct AssemblySetup {
 };
 
 // What the views draw while the pipeline runs (copied out to a UI thread).
-struct SessionSnapshot {
+struct SessionProgress {
   double time_s = 0;
   std::string activity;                        // e.g. "T3 particle 2: step 8, find contact"
   Eigen::Vector2d tip_over_sample_m{0, 0};
@@ -75,8 +82,8 @@ struct SessionSnapshot {
   Eigen::Vector2d predicted_model_m{0, 0}, predicted_hxy_m{0, 0};  // sample frame
   std::vector<Eigen::Vector2d> targets_m;
 };
-// Called every `snapshot_interval_s` of simulated time; return false to abort.
-using SnapshotCallback = std::function<bool(const SessionSnapshot&)>;
+// Called every `progress_interval_s` of simulated time; return false to abort.
+using ProgressCallback = std::function<bool(const SessionProgress&)>;
 
 struct LegResult {
   int particle = -1, target = -1, leg = 0;
@@ -92,6 +99,7 @@ struct LegResult {
 
 struct AssemblyResult {
   json::Value report;          // everything below, as JSON (the CLI's result.json)
+  bool aborted = false;        // the callback asked to stop: the report holds what was done
   bool feasible = false;
   std::vector<LegResult> legs;
   std::vector<double> final_error_m;  // per target
@@ -104,7 +112,9 @@ class AssemblySession {
   ~AssemblySession();
 
   // The whole pipeline (1.-6.). Throws InputError for a setup it cannot run.
-  AssemblyResult run(const SnapshotCallback& on_snapshot = nullptr, double snapshot_interval_s = 0.05);
+  // When the callback returns false the pipeline stops at its next tick and
+  // returns with `aborted` set.
+  AssemblyResult run(const ProgressCallback& on_progress = nullptr, double progress_interval_s = 0.05);
 
   // Pieces, for the desktop app and the tests.
   core::Image frame(const std::optional<vision::Roi>& roi = std::nullopt);  // what the camera sees now
@@ -123,26 +133,52 @@ class AssemblySession {
   json::Value calibrate_tip();
   json::Value park();
 
-  // For a caller that runs its own T3 legs stepwise (the desktop app's
-  // pushing mode, app/tasks/push_workbench.hpp): the rig, the stage reference it
-  // holds, the task settings (with the calibrated tilt) and T1's result.
-  tasks::VirtualTaskRig& rig_mutable() { return *rig_; }
-  Eigen::Vector3d& reference() { return ref_; }
-  const tasks::TaskSettings& task_settings() const { return settings_; }
+  // One T3 leg, stepped by its caller: run() drives every leg of its plan
+  // with these, and so does the desktop app's workbench (paced to a multiple
+  // of real time and published live, app/tasks/push_workbench.hpp).
+  //   start_leg(): a click on the particle in `image` where the leg starts
+  //     (detected by `detect`, expecting `particle_radius_m`), then T3 from
+  //     there to the leg's end with the predictive display
+  //     (physics/pushing/push_predictor.hpp) of that radius;
+  //   step_leg(): one tick of kTaskTick_s; false once the leg is over
+  //     (finished, aborted, or kLegTickLimit ticks gone);
+  //   leg(): the running task, its predictor and settings, the ticks so far.
+  struct RunningLeg {
+    explicit RunningLeg(const tasks::TaskSettings& s) : settings(s) {}
+    tasks::PushTask task;
+    std::unique_ptr<physics::PushPredictor> predictor;
+    tasks::TaskSettings settings;
+    Eigen::Vector2d from_world_m{0, 0};  // where the click found the particle (the plan's point when it did not)
+    long ticks = 0;
+    double start_s = 0;                  // the rig's time at the start
+    bool over() const { return task.finished() || ticks >= kLegTickLimit; }
+  };
+  void start_leg(const tasks::PushLeg& leg, double particle_radius_m, const core::Image& image,
+                 vision::DetectMethod detect);
+  bool step_leg();
+  const RunningLeg& leg() const { return *leg_; }
+
+  // Stops what runs (a calibration, T1, a leg, the pipeline) at its next
+  // tick: they return early and start nothing more. (Also what a callback
+  // returning false does.)
+  void abort() { aborted_ = true; }
+  bool aborted() const { return aborted_; }
+
   Eigen::Vector2d frozen_stage_m() const { return frozen_stage_; }
+  // The stage's reference now (x, y, z).
+  const Eigen::Vector3d& reference() const { return ref_; }
   bool parked() const { return parked_; }
-  double parked_z_m() const { return parked_z_; }
-  Eigen::Vector2d parked_at_m() const { return parked_at_; }
-  // Snapshots during the calibrations and T1 (run() sets its own).
-  void set_snapshot_callback(SnapshotCallback cb, double interval_s = 0.05) {
-    on_snapshot_ = std::move(cb);
-    snapshot_interval_s_ = interval_s;
+  // Progress reports during the calibrations and T1 (run() sets its own).
+  void set_progress_callback(ProgressCallback cb, double interval_s = 0.05) {
+    on_progress_ = std::move(cb);
+    progress_interval_s_ = interval_s;
   }
 
  private:
   struct Impl;
+  // Ticks `task` until it finishes (or the session aborts, or `limit` ticks).
   template <class Task>
-  void run_task(Task& task, const char* activity, int pushing = -1, physics::PushPredictor* predictor = nullptr);
+  void run_task(Task& task, const char* activity, long limit = 2000000);
   void move_stage_to(const Eigen::Vector2d& xy, const char* activity);
   void publish(const char* activity, int pushing, const physics::PushPredictor* predictor, bool force = false);
   Eigen::Vector2d simulated_click(const Eigen::Vector2d& sample_m, double radius_m);
@@ -158,8 +194,9 @@ class AssemblySession {
   Eigen::Vector2d parked_at_{0, 0};
   bool parked_ = false;
   std::unique_ptr<Impl> impl_;
-  SnapshotCallback on_snapshot_;
-  double snapshot_interval_s_ = 0.05, last_snapshot_s_ = -1;
+  std::unique_ptr<RunningLeg> leg_;
+  ProgressCallback on_progress_;
+  double progress_interval_s_ = 0.05, last_progress_s_ = -1;
   bool aborted_ = false;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/core/error.hpp"
 #include "physics/pushing/push_run.hpp"
 
 namespace telenano::tasks {
@@ -30,7 +31,8 @@ TaskSettings task_settings_for(const physics::Params& p, const physics::PushMode
   s.noise_pp_V = p.electronics.noise_pp_V;
   s.saturation_V = p.electronics.saturation_V;
   s.park_height_m = m.particle_radius_m;
-  s.push_speed_m_per_s = m.speed_m_per_s > 0 ? m.speed_m_per_s : s.push_speed_m_per_s;
+  if (!(m.speed_m_per_s > 0)) throw InputError("push tasks: push_speed_m_per_s must be > 0 (a push at rest never ends)");
+  s.push_speed_m_per_s = m.speed_m_per_s;
   physics::PushRunOptions o;
   o.distance_m = 0.6e-6;
   o.sample_step_m = o.distance_m / 400.0;

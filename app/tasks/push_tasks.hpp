@@ -31,6 +31,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -46,32 +47,36 @@ namespace telenano::tasks {
 enum class PushControl { hxy, open };
 
 struct TaskSettings {
+  // From the parameter set and the particle's pushing model: only
+  // task_settings_for() sets them (NaN before: no second default here).
+  static constexpr double kFromParams = std::numeric_limits<double>::quiet_NaN();
+  double scale_m_per_V = kFromParams;         // S, for deflections from volts
+  double noise_pp_V = kFromParams;            // the deflection's noise, peak to peak
+  double saturation_V = kFromParams;          // stop (Sec. 7.5.4)
+  double park_height_m = kFromParams;         // h_set = R_a
+  double push_speed_m_per_s = kFromParams;    // V of Sec. 7.5.4
+  double particle_threshold_V = kFromParams;  // Step 8: tip-particle contact
+  double hxy_settle_m = kFromParams;          // y° - y(0) for H_xy (physics::settling_offset_m)
+  // The tasks' own (Sec. 7.5.4).
   double surface_threshold_V = 1.3;      // T1 zeta_set (Sec. 7.5.4: -0.2 V free, -1.5 V set)
-  double particle_threshold_V = 0.1;     // Step 8: tip-particle contact
   double touch_threshold_V = 0;          // first touch (H_xy, predictor); 0: noise pp
   double approach_speed_m_per_s = 2e-6;  // Sec. 7.5.4: V ~ 2 um/s
   double retract_speed_m_per_s = 5e-6;
   double move_speed_m_per_s = 10e-6;
-  double push_speed_m_per_s = 1e-6;      // V of Sec. 7.5.4
-  double park_height_m = 1e-6;           // h_set = R_a
   bool retract_adds_deflection = true;
   double max_approach_m = 20e-6;         // T1 fails beyond this
   double settle_s = 0.03;                // after each move (25 ms stage settling)
   double baseline_s = 0.01;              // free deflection averaged before a detection
-  double saturation_V = 10;              // stop (Sec. 7.5.4)
   PushControl control = PushControl::hxy;
-  double hxy_settle_m = 0;               // y° - y(0) for H_xy (physics::settling_offset_m)
   std::optional<tasks::SurfaceTilt> tilt;  // z follows the plane during xy moves
   bool repark_each_push = true;          // Step 7 every time
-  double scale_m_per_V = 0.033e-6;       // S, for deflections from volts
-  double noise_pp_V = 0.05;
 };
 
 // Settings for a rig's parameter set and the pushing model of the particle
-// radius: S, noise and saturation of the electronics, h_set = R_a, and
+// radius: S, noise and saturation of the electronics, h_set = R_a, V, and
 // from a short model push (0.6 um) the particle threshold of Step 8 (half
 // the first deflection peak, at least twice the noise) and the H_xy settling
-// offset (physics::settling_offset_m).
+// offset (physics::settling_offset_m). InputError for a push speed of 0.
 TaskSettings task_settings_for(const physics::Params& params, const physics::PushModel& model);
 
 // A straight reference ramp at a speed, then a hold.
@@ -137,10 +142,12 @@ double parked_z_at(const TaskSettings& s, double parked_z_m, const Eigen::Vector
 
 // ------------------------------------------------------------------ T3
 struct PushTaskInput {
+  // R_t (the parameter set's tip_radius_m) and R_a (the particle's): no defaults here.
+  PushTaskInput(double tip_radius, double particle_radius) : tip_radius_m(tip_radius), particle_radius_m(particle_radius) {}
+  double tip_radius_m, particle_radius_m;
   // World positions at the frozen frame (the OM frame's linear part applied
   // to the pixels, Eq. 7.14): tip M, particle O, target T.
   Eigen::Vector2d tip_M_m{0, 0}, particle_O_m{0, 0}, target_T_m{0, 0};
-  double tip_radius_m = 30e-9, particle_radius_m = 1e-6;
   Eigen::Vector2d frozen_stage_m{0, 0};  // stage xy when the image was frozen
   double parked_z_m = 0;                 // T1's parked z ...
   Eigen::Vector2d parked_at_m{0, 0};     // ... at this stage xy
@@ -182,7 +189,7 @@ class PushTask {
   double park_z(const Eigen::Vector2d& xy) const noexcept;
   void follow_live(double dt_s, const TaskRigReading& r) noexcept;
 
-  PushTaskInput in_;
+  PushTaskInput in_{TaskSettings::kFromParams, TaskSettings::kFromParams};  // start() sets it
   TaskSettings s_;
   physics::PushPredictor* predictor_ = nullptr;
   physics::HxyEstimator hxy_{0.0};

@@ -16,7 +16,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr double kDt_s = 1e-3;          // the task loop's tick, as AssemblySession's
 constexpr double kPublishWall_s = 1.0 / 30;  // live data to the UI
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -47,8 +46,6 @@ vision::OmCamera PushWorkbench::live_camera() const {
 
 PushWorkbench::PushWorkbench(const AssemblySetup& setup) : setup_(setup) {
   session_ = std::make_unique<AssemblySession>(setup_);
-  physics::Params p = setup_.params;
-  nominal_.push_back(std::make_unique<physics::PushModel>(physics::make_push_model(p)));
   frozen_ = vision::render_om_frame(setup_.camera, session_->rig().tip_over_sample_m(), session_->rig().particle_states(),
                             std::nullopt, setup_.seed * 7919 + 1);
   live_frame_ = frozen_;
@@ -136,7 +133,16 @@ void PushWorkbench::publish_frame(core::Image frame, const Vector2d& shift_px) {
   ++live_.frame_serial;
 }
 
-void PushWorkbench::start_job(const char* job, std::function<void()> work) {
+const char* push_job_name(PushJob job) {
+  switch (job) {
+    case PushJob::calibration: return "calibration";
+    case PushJob::push: return "push";
+    case PushJob::none: break;
+  }
+  return "";
+}
+
+void PushWorkbench::start_job(PushJob job, std::function<void()> work) {
   if (worker_.joinable()) worker_.join();
   busy_.store(true);
   {
@@ -156,7 +162,7 @@ void PushWorkbench::start_job(const char* job, std::function<void()> work) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       live_.error = error;
-      live_.job.clear();
+      live_.job = PushJob::none;
       live_.activity = error.empty() ? "idle" : "stopped";
       live_.pushing_pick = -1;
       live_.predicted = live_.model_started = false;
@@ -167,7 +173,7 @@ void PushWorkbench::start_job(const char* job, std::function<void()> work) {
 
 bool PushWorkbench::calibrate() {
   if (busy_.load() || spent_.load()) return false;
-  start_job("calibration", [this] { calibrate_job(); });
+  start_job(PushJob::calibration, [this] { calibrate_job(); });
   return true;
 }
 
@@ -178,7 +184,7 @@ bool PushWorkbench::run(const PushPlanView& plan, const std::vector<PushPick>& p
     live_.legs.clear();
     live_.trace_t_s.clear(), live_.trace_measured_V.clear(), live_.trace_model_V.clear();
   }
-  start_job("push", [this, plan, picks, method] { run_job(plan, picks, method); });
+  start_job(PushJob::push, [this, plan, picks, method] { run_job(plan, picks, method); });
   return true;
 }
 
@@ -187,8 +193,8 @@ void PushWorkbench::calibrate_job() {
   auto wall_frame = Clock::now();
   const auto t0 = Clock::now();
   // The session publishes its tasks' state; the OM view follows at 15 Hz.
-  session_->set_snapshot_callback(
-      [&](const SessionSnapshot& s) {
+  session_->set_progress_callback(
+      [&](const SessionProgress& s) {
         {
           std::lock_guard<std::mutex> lock(mutex_);
           live_.activity = s.activity;
@@ -211,10 +217,11 @@ void PushWorkbench::calibrate_job() {
       0.02);
   json::Value cal;
   cal["frame"] = session_->calibrate_frame();
-  cal["tilt"] = session_->calibrate_tilt();
-  cal["tip"] = session_->calibrate_tip();
-  cal["park"] = session_->park();
-  session_->set_snapshot_callback(nullptr);
+  if (!session_->aborted()) cal["tilt"] = session_->calibrate_tilt();
+  if (!session_->aborted()) cal["tip"] = session_->calibrate_tip();
+  if (!session_->aborted()) cal["park"] = session_->park();
+  session_->set_progress_callback(nullptr);
+  if (session_->aborted()) return;  // stopped by abort(): the rig is spent
   flush_camera();
   frozen_ = vision::render_om_frame(setup_.camera, session_->rig().tip_over_sample_m(), session_->rig().particle_states(),
                             std::nullopt, setup_.seed * 7919 + 2);
@@ -275,29 +282,30 @@ std::optional<PushPlanView> PushWorkbench::plan(const std::vector<PushPick>& pic
   }
   std::vector<Vector2d> targets_w;
   for (const Vector2d& t : v.targets_px) targets_w.push_back(session_->world_of_pixel(t));
-  tasks::PlannerOptions po;
-  po.tip_radius_m = setup_.params.tip.radius_m;
+  const tasks::PlannerOptions po(setup_.params.tip.radius_m);
   v.plan = tasks::plan_assembly(particles, targets_w, po);
   if (!v.plan.feasible) why = v.plan.why;
   return v;
 }
 
 // ------------------------------------------------ T3 for every leg
+// The session steps each leg (AssemblySession::start_leg, step_leg); this
+// loop paces it to `speed` times real time and publishes it live.
 void PushWorkbench::run_job(PushPlanView view, std::vector<PushPick> picks, vision::DetectMethod method) {
-  tasks::VirtualTaskRig& rig = session_->rig_mutable();
-  Vector3d& ref = session_->reference();
+  const tasks::VirtualTaskRig& rig = session_->rig();
   const vision::OmFrame& frame = session_->frame_calibration();
   const Vector2d frozen_stage = session_->frozen_stage_m();
-  const tasks::TaskSettings base = session_->task_settings();
   const double ra = setup_.params.particle.radius_m;
-  const physics::PushModel& model = *nominal_.front();
-  const double settle_m = tasks::task_settings_for(setup_.params, model).hxy_settle_m;
   vision::DetectOptions od;
   od.method = method;
   od.expected_radius_px = ra / frame.scale_m_per_px;
   std::uint64_t frame_seed = setup_.seed * 7919 + 1000;
   auto camera_now = [&] {
     return vision::render_om_frame(setup_.camera, rig.tip_over_sample_m(), rig.particle_states(), std::nullopt, frame_seed++);
+  };
+  const auto stage_shift_px = [&] {
+    const Vector3d& ref = session_->reference();
+    return frame.pixel_delta(Vector2d(ref.x(), ref.y()) - frozen_stage);
   };
   int legs_total = 0;
   for (const auto& m : view.plan.moves) legs_total += int(m.legs.size());
@@ -307,27 +315,15 @@ void PushWorkbench::run_job(PushPlanView view, std::vector<PushPick> picks, visi
     const int pick = view.pick_of_particle[std::size_t(m.particle)];
     for (std::size_t li = 0; li < m.legs.size(); ++li) {
       const tasks::PushLeg& leg = m.legs[li];
-      if (abort_.load()) throw InputError("aborted");
+      if (abort_.load()) return;
       PushLegReport rep;
       rep.move = int(mi), rep.leg = int(li), rep.legs = int(m.legs.size()), rep.pick = pick;
       rep.goal_px = session_->pixel_of_world(leg.to_m);
-      // Freeze the image and click on the particle where it should be.
-      const core::Image before = camera_now();
-      const vision::Detection d = vision::detect_particle(before, session_->pixel_of_world(leg.from_m), od);
-      tasks::TaskSettings s = base;
-      s.hxy_settle_m = settle_m;
-      physics::PushPredictor predictor(model, settle_m, 0.5 * s.scale_m_per_V * s.noise_pp_V);
-      tasks::PushTaskInput in;
-      in.tip_M_m = Vector2d::Zero();
-      in.particle_O_m = d.found ? session_->world_of_pixel(d.center_px) : leg.from_m;
-      in.target_T_m = leg.to_m;
-      in.tip_radius_m = setup_.params.tip.radius_m;
-      in.particle_radius_m = ra;
-      in.frozen_stage_m = frozen_stage;
-      in.parked_z_m = session_->parked_z_m();
-      in.parked_at_m = session_->parked_at_m();
-      tasks::PushTask t3;
-      t3.start(in, s, ref, &predictor);
+      // Freeze the image, click on the particle where it should be, push.
+      session_->start_leg(leg, ra, camera_now(), method);
+      const AssemblySession::RunningLeg& running = session_->leg();
+      const tasks::PushTask& t3 = running.task;
+      const physics::PushPredictor& predictor = *running.predictor;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         live_.pushing_pick = pick, live_.move = int(mi), live_.leg = int(li), live_.legs_total = legs_total;
@@ -337,20 +333,18 @@ void PushWorkbench::run_job(PushPlanView view, std::vector<PushPick> picks, visi
       const double sim0 = rig.read().time_s;
       const auto wall0 = Clock::now();
       auto last_publish = wall0 - std::chrono::seconds(1), next_frame = wall0;
-      long guard = 0;
       std::vector<double> tt, tv, tm;  // the deflection trace, 100 Hz
       std::size_t published_trace = 0;
-      while (!t3.finished() && guard++ < 3000000) {
-        ref = t3.tick(kDt_s, rig.read());
-        rig.step(kDt_s, ref);
+      while (session_->step_leg()) {
+        const long tick = running.ticks;
         const double sim = rig.read().time_s - sim0;
-        if (t3.pushing() && guard % 10 == 0) {
+        if (t3.pushing() && tick % 10 == 0) {
           tt.push_back(sim);
           tv.push_back(rig.read().deflection_V);
-          tm.push_back(predictor.started() ? predictor.model_zeta_z_m() / s.scale_m_per_V : 0.0);
+          tm.push_back(predictor.started() ? predictor.model_zeta_z_m() / running.settings.scale_m_per_V : 0.0);
         }
-        if (guard % 10) continue;
-        if (abort_.load()) throw InputError("aborted");
+        if (tick % 10) continue;
+        if (abort_.load()) session_->abort();
         // Pace: `speed` simulated seconds per wall second.
         const double speed = speed_.load();
         if (speed > 0)
@@ -363,7 +357,7 @@ void PushWorkbench::run_job(PushPlanView view, std::vector<PushPick> picks, visi
           CameraPost post;
           post.tip_over_sample_m = rig.tip_over_sample_m();
           post.particles = rig.particle_states();
-          post.shift_px = frame.pixel_delta(Vector2d(ref.x(), ref.y()) - frozen_stage);
+          post.shift_px = stage_shift_px();
           post.predicted = predictor.started();
           if (predictor.started()) {
             post.predicted_px = session_->pixel_of_world(predictor.model_position_m());
@@ -386,7 +380,7 @@ void PushWorkbench::run_job(PushPlanView view, std::vector<PushPick> picks, visi
         live_.real_time_factor = sim / std::max(seconds_since(wall0), 1e-6);
         live_.truth = rig.particles();
         live_.model_started = predictor.started();
-        live_.shift_now_px = frame.pixel_delta(Vector2d(ref.x(), ref.y()) - frozen_stage);
+        live_.shift_now_px = stage_shift_px();
         if (predictor.started()) {
           live_.predicted_m = session_->sample_of_world(predictor.model_position_m());
           live_.predicted_now_px = session_->pixel_of_world(predictor.model_position_m());
@@ -396,6 +390,7 @@ void PushWorkbench::run_job(PushPlanView view, std::vector<PushPick> picks, visi
         live_.trace_model_V.insert(live_.trace_model_V.end(), tm.begin() + long(published_trace), tm.end());
         published_trace = tt.size();
       }
+      if (session_->aborted()) return;
       rep.failed = t3.failed() || !t3.finished();
       if (rep.failed) rep.why = t3.finished() ? t3.result().failure : "the push did not finish";
       rep.simulated_s = rig.read().time_s - sim0;

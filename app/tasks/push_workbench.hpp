@@ -50,10 +50,14 @@ struct PushLegReport {
   double simulated_s = 0, wall_s = 0;
 };
 
+// The workbench's jobs; push_job_name: "calibration", "push", "" (none).
+enum class PushJob { none, calibration, push };
+const char* push_job_name(PushJob job);
+
 // What the views draw (copied out to the UI thread).
 struct PushLive {
   bool busy = false;
-  std::string job;                   // "calibration" | "push" | ""
+  PushJob job = PushJob::none;
   std::string activity;              // e.g. "T3: step 10, push"
   std::string error;                 // the last job's failure ("" none)
   std::uint64_t frame_serial = 0;    // changes with each new frame (frame_if_new)
@@ -108,7 +112,9 @@ class PushWorkbench {
   PushWorkbench(const PushWorkbench&) = delete;
   PushWorkbench& operator=(const PushWorkbench&) = delete;
 
-  // Simulated seconds per wall second for the pushes (<= 0: as fast as it goes).
+  // Simulated seconds per wall second for the pushes (<= 0: as fast as it
+  // goes), up to kMaxSpeed.
+  static constexpr double kMaxSpeed = 1000;
   void set_speed(double factor) { speed_.store(factor); }
   double speed() const { return speed_.load(); }
 
@@ -120,6 +126,8 @@ class PushWorkbench {
   // Jobs; false (and nothing starts) while one runs.
   bool calibrate();
   bool run(const PushPlanView& plan, const std::vector<PushPick>& picks, vision::DetectMethod method);
+  // Stops the running job at its next tick (a flag the worker polls; the
+  // session stops through its own abort state, not an exception).
   void abort() {
     if (busy_.load()) abort_.store(true);
   }
@@ -145,7 +153,7 @@ class PushWorkbench {
   const core::Image& frozen() const { return frozen_; }  // idle only
 
  private:
-  void start_job(const char* job, std::function<void()> work);
+  void start_job(PushJob job, std::function<void()> work);
   void publish_frame(core::Image frame, const Eigen::Vector2d& shift_px);
   vision::OmCamera live_camera() const;
   // The live view's camera thread: the worker posts the rig's state (and
@@ -167,7 +175,6 @@ class PushWorkbench {
   AssemblySetup setup_;
   std::unique_ptr<AssemblySession> session_;
   core::Image frozen_;
-  std::vector<std::unique_ptr<physics::PushModel>> nominal_;  // per distinct radius, the predictor's model
   mutable std::mutex mutex_;
   PushLive live_;
   core::Image live_frame_;  // the OM camera now (RGB), frame_serial in live_

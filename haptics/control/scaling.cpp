@@ -1,9 +1,11 @@
 #include "haptics/control/scaling.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "physics/core/error.hpp"
 #include "physics/core/json.hpp"
+#include "physics/params/params.hpp"
 
 namespace telenano::haptics {
 
@@ -17,6 +19,23 @@ void require_positive(const char* name, double v) {
   if (!(v > 0) || !std::isfinite(v)) throw InputError(std::string(name) + " = " + json::format_number(v) + " must be > 0");
 }
 }  // namespace
+
+SlaveLimits slave_limits(const physics::Params& p) {
+  // The thesis' typical span -0.6 .. 2.6 uN is 10 V k_c S with the
+  // attractive side at 0.6/2.6 of it (Sec. 5.1.1).
+  constexpr double kAttractiveShare = 0.6 / 2.6;
+  SlaveLimits s;
+  s.k_c_N_per_m = p.cantilever.stiffness_N_per_m;
+  s.S_m_per_V = p.electronics.sensitivity_m_per_V;
+  s.deflection_limit_V = p.electronics.saturation_V;
+  s.noise_pp_V = p.electronics.noise_pp_V;
+  s.closed_loop = p.stage.control == physics::StageControl::closed_loop;
+  s.delta_p_m = std::max(1e-12, s.closed_loop ? p.stage.sensor_resolution_m : p.stage.open_loop_resolution_m);
+  s.f_s_max_N = s.deflection_limit_V * s.k_c_N_per_m * s.S_m_per_V;
+  s.f_s_min_N = -s.f_s_max_N * kAttractiveShare;
+  s.delta_max_m = std::min(s.delta_max_m, s.deflection_limit_V * s.S_m_per_V);
+  return s;
+}
 
 ScalingReport compute_scaling(const SlaveLimits& s, const MasterLimits& m, double feature_length_m) {
   require_positive("H_m + delta_max_m", s.H_m + s.delta_max_m);

@@ -13,6 +13,10 @@
 // figure; with the stage in closed loop, delta_f adds k_c delta_p.
 #pragma once
 
+namespace telenano::physics {
+struct Params;
+}
+
 namespace telenano::haptics {
 
 struct LinearScaling {
@@ -43,6 +47,16 @@ struct SlaveLimits {
   double f_s_min_N = -0.6e-6;        // typical slave force span used by the heuristic rule
   double f_s_max_N = 2.6e-6;
 };
+
+// The slave's limits a parameter set gives (Sec. 5.1.1): k_c of the
+// cantilever; S, the saturation and the noise of the deflection
+// electronics; the stage's control and its resolution (closed loop: the
+// sensor's, open loop: the open-loop one; at least 1e-12 m). The slave
+// force span is the thesis' "typical" -0.6 .. 2.6 uN scaled to this
+// cantilever: f_s_max is the force at saturation (saturation k_c S), f_s_min
+// -0.6/2.6 of it; delta_max is at most the saturation's deflection. H_m
+// keeps its default (the caller's start gap).
+SlaveLimits slave_limits(const physics::Params& params);
 
 // The master's limits (Sec. 5.1.1 for the linear-motor device).
 struct MasterLimits {

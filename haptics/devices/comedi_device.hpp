@@ -2,7 +2,7 @@
 // arm position and the operator force come in through A/D channels, the
 // motor voltage goes out through a D/A channel (thesis Fig. 6.15). Which
 // subdevice, channel, range and reference each signal uses, its conversion to
-// SI, and the board calibration are parameters (assets/params/master-comedi.json).
+// SI, and the board calibration are parameters (assets/params/haptics/master-comedi.json).
 //
 // The backend is compiled only when libcomedi-dev is present
 // (TELENANO_HAVE_COMEDI); without it, or without a /dev/comedi* node, opening

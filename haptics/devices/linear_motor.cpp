@@ -9,22 +9,35 @@
 
 namespace telenano::haptics {
 
-void validate(const LinearMotorParams& p) {
-  auto positive = [](const char* name, double v) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw InputError(std::string("linear motor: ") + name + " = " + json::format_number(v) + " must be > 0");
+namespace {
+
+// The arm's parameters, one row each (the file's keys are the struct's fields).
+const std::vector<FieldRow<LinearMotorParams>>& linear_motor_rows() {
+  using P = LinearMotorParams;
+  static const std::vector<FieldRow<P>> rows = {
+      {{"K_m_rad_per_s_per_V", "rad/(s V)", 1e-6, 1e6, "motor speed constant K_m (Table 4.1)"}, &P::K_m_rad_per_s_per_V},
+      {{"K_p_m_per_rad", "m/rad", 1e-12, 1, "transmission K_p, motor angle to arm travel (Table 4.1)"}, &P::K_p_m_per_rad},
+      {{"T_m_s", "s", 1e-6, 10, "motor time constant T_m (Table 4.1)"}, &P::T_m_s},
+      {{"G_V_per_m", "V/m", 1e-3, 1e9, "position-loop gain G (Sec. 4.2)"}, &P::G_V_per_m},
+      {{"amplifier_limit_V", "V", 1e-3, 1e5, "armature voltage saturation"}, &P::amplifier_limit_V},
+      {{"force_constant_N_per_V", "N/V", 1e-6, 1e4, "force constant K_e (an assumption, docs/haptics.md)"},
+       &P::force_constant_N_per_V},
+      {{"coulomb_friction_N", "N", 0, 1e3, "Coulomb friction (Table 4.1 lists +-3.15 Nm; off by default)"},
+       &P::coulomb_friction_N},
+      {{"min_position_m", "m", -10, 10, "lower end of the travel (20 mm, Sec. 5.1.1)"}, &P::min_position_m},
+      {{"max_position_m", "m", -10, 10, "upper end of the travel"}, &P::max_position_m},
+      {{"position_resolution_m", "m", 0, 1, "position sensor step (0.004 cm, Sec. 5.1.1)"}, &P::position_resolution_m},
+      {{"force_resolution_N", "N", 0, 100, "force sensor step (strain gauges, Sec. 5.1.1)"}, &P::force_resolution_N},
+      {{"force_sensor_range_N", "N", 1e-6, 1e4, "force sensor range (+-18 N, Sec. 5.1.1)"}, &P::force_sensor_range_N},
+      {{"max_substep_s", "s", 1e-7, 1e-2, "integration step inside advance()"}, &P::max_substep_s},
   };
-  positive("K_m_rad_per_s_per_V", p.K_m_rad_per_s_per_V);
-  positive("K_p_m_per_rad", p.K_p_m_per_rad);
-  positive("T_m_s", p.T_m_s);
-  positive("G_V_per_m", p.G_V_per_m);
-  positive("amplifier_limit_V", p.amplifier_limit_V);
-  positive("force_constant_N_per_V", p.force_constant_N_per_V);
-  positive("force_sensor_range_N", p.force_sensor_range_N);
-  positive("max_substep_s", p.max_substep_s);
-  if (!(p.coulomb_friction_N >= 0)) throw InputError("linear motor: coulomb_friction_N must be >= 0");
-  if (!(p.position_resolution_m >= 0) || !(p.force_resolution_N >= 0))
-    throw InputError("linear motor: sensor resolutions must be >= 0");
+  return rows;
+}
+
+}  // namespace
+
+void validate(const LinearMotorParams& p) {
+  check_fields(linear_motor_rows(), p, "linear motor");
   if (!(p.max_position_m > p.min_position_m))
     throw InputError("linear motor: max_position_m must be greater than min_position_m");
 }
@@ -32,20 +45,7 @@ void validate(const LinearMotorParams& p) {
 LinearMotorParams linear_motor_params_from_json(const json::Value& object, const std::string& source) {
   LinearMotorParams p;
   FieldReader r(object, source);
-  r.number("K_m_rad_per_s_per_V", p.K_m_rad_per_s_per_V, 1e-6, 1e6)
-      .number("K_p_m_per_rad", p.K_p_m_per_rad, 1e-12, 1)
-      .number("T_m_s", p.T_m_s, 1e-6, 10)
-      .number("G_V_per_m", p.G_V_per_m, 1e-3, 1e9)
-      .number("amplifier_limit_V", p.amplifier_limit_V, 1e-3, 1e3)
-      .number("force_constant_N_per_V", p.force_constant_N_per_V, 1e-6, 1e4)
-      .number("coulomb_friction_N", p.coulomb_friction_N, 0, 1e3)
-      .number("min_position_m", p.min_position_m, -10, 10)
-      .number("max_position_m", p.max_position_m, -10, 10)
-      .boolean("end_stops", p.end_stops)
-      .number("position_resolution_m", p.position_resolution_m, 0, 1)
-      .number("force_resolution_N", p.force_resolution_N, 0, 100)
-      .number("force_sensor_range_N", p.force_sensor_range_N, 1e-6, 1e4)
-      .number("max_substep_s", p.max_substep_s, 1e-7, 1e-2);
+  r.numbers(linear_motor_rows(), p).boolean("end_stops", p.end_stops);
   r.finish();
   validate(p);
   return p;
@@ -53,22 +53,12 @@ LinearMotorParams linear_motor_params_from_json(const json::Value& object, const
 
 json::Value to_json(const LinearMotorParams& p) {
   json::Value v;
-  v["K_m_rad_per_s_per_V"] = p.K_m_rad_per_s_per_V;
-  v["K_p_m_per_rad"] = p.K_p_m_per_rad;
-  v["T_m_s"] = p.T_m_s;
-  v["G_V_per_m"] = p.G_V_per_m;
-  v["amplifier_limit_V"] = p.amplifier_limit_V;
-  v["force_constant_N_per_V"] = p.force_constant_N_per_V;
-  v["coulomb_friction_N"] = p.coulomb_friction_N;
-  v["min_position_m"] = p.min_position_m;
-  v["max_position_m"] = p.max_position_m;
+  fields_to_json(linear_motor_rows(), p, v);
   v["end_stops"] = p.end_stops;
-  v["position_resolution_m"] = p.position_resolution_m;
-  v["force_resolution_N"] = p.force_resolution_N;
-  v["force_sensor_range_N"] = p.force_sensor_range_N;
-  v["max_substep_s"] = p.max_substep_s;
   return v;
 }
+
+std::vector<physics::NumberField> linear_motor_fields() { return fields_of(linear_motor_rows()); }
 
 // ---- Eq. 4.5 ------------------------------------------------------------
 

@@ -15,9 +15,11 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "haptics/devices/master_device.hpp"
 #include "physics/core/json.hpp"
+#include "physics/params/field_schema.hpp"
 
 namespace telenano::haptics {
 
@@ -42,8 +44,12 @@ struct LinearMotorParams {
   double max_force_N() const { return force_constant_N_per_V * amplifier_limit_V; }
 };
 
-// Check ranges; telenano::InputError naming the value otherwise.
+// Check every field against its row (key, unit, range, doc:
+// linear_motor_fields()); telenano::InputError naming the key, the value
+// and the range otherwise.
 void validate(const LinearMotorParams& p);
+// The rows (for docs and tools); end_stops is the one boolean beside them.
+std::vector<physics::NumberField> linear_motor_fields();
 // Read a parameter object (keys as the struct fields, e.g. "T_m_s"); unknown
 // keys and out-of-range values are errors naming the key.
 LinearMotorParams linear_motor_params_from_json(const json::Value& object, const std::string& source);

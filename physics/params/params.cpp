@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "physics/core/error.hpp"
+#include "physics/params/field_schema.hpp"
 
 namespace telenano::physics {
 
@@ -30,33 +31,13 @@ std::string choices_text(const ParamSpec& s) {
 
 std::string allowed_text(const ParamSpec& s) {
   if (!s.choices.empty()) return "one of " + choices_text(s);
-  return "[" + num(s.min) + ", " + num(s.max) + "] " + s.unit;
-}
-
-// Levenshtein distance, for "did you mean" on unknown keys.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
+  return range_text(s.min, s.max, s.unit);
 }
 
 [[noreturn]] void unknown_key(const RawParam& raw) {
-  std::string best;
-  std::size_t best_d = 1000;
-  for (const auto& s : param_schema()) {
-    const std::size_t d = edit_distance(raw.key, s.key);
-    if (d < best_d) best_d = d, best = s.key;
-  }
-  std::string hint = best_d <= 4 ? "; did you mean '" + best + "'?" : "";
+  std::vector<std::string_view> keys;
+  for (const auto& s : param_schema()) keys.emplace_back(s.key);
+  const std::string hint = did_you_mean(raw.key, keys);
   throw InputError(raw.origin + ": unknown key '" + raw.key + "' = " + shown(raw.value) +
                    " (not a parameter; docs/physics.md lists the keys" + hint + ")");
 }
@@ -248,7 +229,7 @@ std::string param_schema_markdown() {
       def = s.choices[static_cast<std::size_t>(s.default_value)];
     else
       def = num(s.default_value);
-    std::string allowed = s.choices.empty() ? "[" + num(s.min) + ", " + num(s.max) + "]" : choices_text(s);
+    std::string allowed = s.choices.empty() ? bounds_text(s.min, s.max) : choices_text(s);
     out << "| `" << s.key << "` | " << s.group << " | " << (s.unit[0] ? s.unit : "-") << " | " << allowed << " | "
         << def << " | " << s.doc << " |\n";
   }

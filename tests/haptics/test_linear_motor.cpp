@@ -131,3 +131,44 @@ TEST(LinearMotor, ParameterFilesAreStrict) {
     EXPECT_NE(std::string(e.what()).find("G_V_per_m"), std::string::npos);
   }
 }
+
+// The arm's reader runs on the parameter schema's machinery
+// (physics/params/field_schema.hpp): a value out of range is refused with
+// the range, its unit and the field's meaning; a misspelt key gets the
+// nearest known one; a struct built in code is held to the same rows, and
+// to_json writes every row back.
+TEST(LinearMotor, ParameterRowsGiveRangeUnitMeaningAndNearestKey) {
+  const auto message = [](const char* text) -> std::string {
+    try {
+      linear_motor_params_from_json(json::parse(text), "motor.json");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string range = message(R"({"T_m_s": 20})");
+  EXPECT_NE(range.find("motor.json: key 'T_m_s' = 20 is out of range (allowed range [1e-06, 10] s"), std::string::npos)
+      << range;
+  EXPECT_NE(range.find("Table 4.1"), std::string::npos) << range;
+  const std::string typo = message(R"({"T_m": 0.001})");
+  EXPECT_NE(typo.find("unknown key 'T_m'"), std::string::npos) << typo;
+  EXPECT_NE(typo.find("did you mean 'T_m_s'?"), std::string::npos) << typo;
+  EXPECT_NE(message(R"({"end_stops": 1})").find("true or false"), std::string::npos);
+
+  LinearMotorParams p;
+  p.G_V_per_m = 0;  // was "must be > 0"; now the row's range
+  try {
+    validate(p);
+    FAIL() << "a zero loop gain was taken";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'G_V_per_m' = 0 is out of range (allowed range [0.001, 1000000000] V/m"),
+              std::string::npos)
+        << e.what();
+  }
+  const json::Value v = to_json(LinearMotorParams{});
+  for (const auto& f : linear_motor_fields()) EXPECT_NE(v.find(f.key), nullptr) << f.key;
+  EXPECT_EQ(linear_motor_fields().size() + 1, v.as_object().size());  // and end_stops
+  const LinearMotorParams back = linear_motor_params_from_json(v, "round trip");
+  EXPECT_EQ(back.T_m_s, LinearMotorParams{}.T_m_s);
+  EXPECT_EQ(back.max_position_m, LinearMotorParams{}.max_position_m);
+}

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "haptics/control/scaling.hpp"
+#include "physics/params/params.hpp"
 #include "physics/core/error.hpp"
 
 using namespace telenano;
@@ -81,4 +82,41 @@ TEST(Scaling, RejectsImpossibleLimits) {
   MasterLimits m;
   m.range_m = -1;
   EXPECT_THROW(compute_scaling(SlaveLimits{}, m, 0), InputError);
+}
+
+// The slave's limits from a parameter set (the CLI's `scaling --preset` and
+// the app's training sessions both read them here): Sec. 5.1.1's rig gives
+// the section's own numbers, the force span scales with the cantilever.
+TEST(Scaling, SlaveLimitsFromAParameterSet) {
+  physics::Params p;
+  p.cantilever.stiffness_N_per_m = 8;
+  p.electronics.sensitivity_m_per_V = 0.033e-6;
+  p.electronics.saturation_V = 10;
+  p.electronics.noise_pp_V = 0.05;
+  p.stage.control = physics::StageControl::closed_loop;
+  p.stage.sensor_resolution_m = 10e-9;
+  p.stage.open_loop_resolution_m = 1e-9;
+  SlaveLimits s = slave_limits(p);
+  const SlaveLimits thesis;
+  EXPECT_EQ(s.k_c_N_per_m, thesis.k_c_N_per_m);
+  EXPECT_EQ(s.delta_p_m, thesis.delta_p_m);
+  EXPECT_TRUE(s.closed_loop);
+  // 10 V k_c S = 2.64 uN, and -0.6/2.6 of it (the thesis rounds to 2.6 and -0.6 uN).
+  EXPECT_NEAR(s.f_s_max_N, 2.64e-6, 1e-18);
+  EXPECT_NEAR(s.f_s_min_N, -2.64e-6 * 0.6 / 2.6, 1e-18);
+  EXPECT_NEAR(s.f_s_min_N / s.f_s_max_N, -0.6 / 2.6, 1e-15);
+  EXPECT_EQ(s.delta_max_m, thesis.delta_max_m);  // 0.3 um is under 10 S = 0.33 um
+  EXPECT_EQ(s.H_m, thesis.H_m);
+  // A softer cantilever: the span shrinks with k_c, the indentation cap with S.
+  p.cantilever.stiffness_N_per_m = 0.2;
+  p.electronics.sensitivity_m_per_V = 0.01e-6;
+  s = slave_limits(p);
+  EXPECT_NEAR(s.f_s_max_N, 10 * 0.2 * 0.01e-6, 1e-21);
+  EXPECT_NEAR(s.delta_max_m, 10 * 0.01e-6, 1e-21);
+  // Open loop: the open-loop resolution; a zero resolution is floored at 1 pm.
+  p.stage.control = physics::StageControl::open_loop;
+  EXPECT_EQ(slave_limits(p).delta_p_m, 1e-9);
+  EXPECT_FALSE(slave_limits(p).closed_loop);
+  p.stage.open_loop_resolution_m = 0;
+  EXPECT_EQ(slave_limits(p).delta_p_m, 1e-12);
 }

@@ -13,6 +13,11 @@ using namespace telenano;
 
 using Eigen::Vector2d;
 
+namespace {
+// The planner's options for a 30 nm tip (the thesis' R_t of Sec. 7.5.4).
+const tasks::PlannerOptions kTip(30e-9);
+}  // namespace
+
 TEST(PushTaskGeometry, Eq716To718) {
   const Vector2d M(0, 0), O(10e-6, 5e-6), T(7e-6, 9e-6);
   const double rt = 30e-9, ra = 1e-6;
@@ -67,7 +72,7 @@ TEST(AssemblyPlanner, TargetsOnAPolyline) {
 TEST(AssemblyPlanner, StraightPushesWhenNothingIsInTheWay) {
   const std::vector<tasks::PlannerParticle> p = {{Vector2d(2e-6, 2e-6), 0.5e-6}, {Vector2d(2e-6, 10e-6), 0.5e-6}};
   const std::vector<Vector2d> t = {Vector2d(6e-6, 5e-6), Vector2d(6e-6, 7e-6)};
-  const tasks::AssemblyPlan plan = tasks::plan_assembly(p, t);
+  const tasks::AssemblyPlan plan = tasks::plan_assembly(p, t, kTip);
   ASSERT_TRUE(plan.feasible) << plan.why;
   ASSERT_EQ(plan.moves.size(), 2u);
   // Least total length: the upper particle to the upper target.
@@ -86,7 +91,7 @@ TEST(AssemblyPlanner, OrdersPushesSoThatPlacedParticlesDoNotBlockLaterOnes) {
   const double r = 0.5e-6;
   const std::vector<tasks::PlannerParticle> p = {{Vector2d(0, 0), r}, {Vector2d(0, 0.3e-6 + 4 * r), r}};
   const std::vector<Vector2d> t = {Vector2d(6e-6, 0), Vector2d(10e-6, 0)};
-  const tasks::AssemblyPlan plan = tasks::plan_assembly(p, t);
+  const tasks::AssemblyPlan plan = tasks::plan_assembly(p, t, kTip);
   ASSERT_TRUE(plan.feasible) << plan.why;
   // Whatever the assignment, replay the plan and check every leg was clear
   // when it ran, and that the far target (10 um) was filled first.
@@ -95,7 +100,7 @@ TEST(AssemblyPlanner, OrdersPushesSoThatPlacedParticlesDoNotBlockLaterOnes) {
   EXPECT_EQ(plan.moves.front().target, 1);
   for (const auto& m : plan.moves) {
     for (const auto& leg : m.legs) {
-      EXPECT_TRUE(tasks::leg_is_clear(leg, m.particle, pos, radii, 30e-9, plan.clearance_m, {}));
+      EXPECT_TRUE(tasks::leg_is_clear(leg, m.particle, pos, radii, plan.clearance_m, kTip));
       pos[std::size_t(m.particle)] = leg.to_m;
     }
   }
@@ -108,14 +113,14 @@ TEST(AssemblyPlanner, DetoursAroundAnObstacle) {
   // An immovable particle right on the straight path.
   std::vector<tasks::PlannerParticle> p = {{Vector2d(0, 0), r}, {Vector2d(4e-6, 0), r, false}};
   const std::vector<Vector2d> t = {Vector2d(8e-6, 0)};
-  const tasks::AssemblyPlan plan = tasks::plan_assembly(p, t);
+  const tasks::AssemblyPlan plan = tasks::plan_assembly(p, t, kTip);
   ASSERT_TRUE(plan.feasible) << plan.why;
   ASSERT_EQ(plan.moves.size(), 1u);
   ASSERT_EQ(plan.moves[0].legs.size(), 2u);
   const std::vector<double> radii = {r, r};
   std::vector<Vector2d> pos = {p[0].center_m, p[1].center_m};
   for (const auto& leg : plan.moves[0].legs) {
-    EXPECT_TRUE(tasks::leg_is_clear(leg, 0, pos, radii, 30e-9, plan.clearance_m, {}));
+    EXPECT_TRUE(tasks::leg_is_clear(leg, 0, pos, radii, plan.clearance_m, kTip));
     // The swept disc keeps its distance from the obstacle.
     EXPECT_GE(core::distance_to_segment(p[1].center_m, leg.from_m, leg.to_m), 2 * r + plan.clearance_m);
     pos[0] = leg.to_m;
@@ -127,13 +132,13 @@ TEST(AssemblyPlanner, DetoursAroundAnObstacle) {
 TEST(AssemblyPlanner, InfeasibleProblemsSayWhy) {
   const double r = 0.5e-6;
   const std::vector<tasks::PlannerParticle> p = {{Vector2d(0, 0), r}};
-  EXPECT_FALSE(tasks::plan_assembly(p, {Vector2d(5e-6, 0), Vector2d(9e-6, 0)}).feasible);
+  EXPECT_FALSE(tasks::plan_assembly(p, {Vector2d(5e-6, 0), Vector2d(9e-6, 0)}, kTip).feasible);
   // A target inside a fixed particle cannot be reached.
   const std::vector<tasks::PlannerParticle> q = {{Vector2d(0, 0), r}, {Vector2d(5e-6, 0), r, false}};
-  const tasks::AssemblyPlan plan = tasks::plan_assembly(q, {Vector2d(5.2e-6, 0)});
+  const tasks::AssemblyPlan plan = tasks::plan_assembly(q, {Vector2d(5.2e-6, 0)}, kTip);
   EXPECT_FALSE(plan.feasible);
   EXPECT_NE(plan.why.find("particle 1"), std::string::npos) << plan.why;
   // Targets closer than two radii.
   const std::vector<tasks::PlannerParticle> two = {{Vector2d(0, 0), r}, {Vector2d(0, 5e-6), r}};
-  EXPECT_FALSE(tasks::plan_assembly(two, {Vector2d(9e-6, 0), Vector2d(9e-6, 0.6e-6)}).feasible);
+  EXPECT_FALSE(tasks::plan_assembly(two, {Vector2d(9e-6, 0), Vector2d(9e-6, 0.6e-6)}, kTip).feasible);
 }

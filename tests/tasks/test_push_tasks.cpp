@@ -121,12 +121,10 @@ PushOutcome push_once(const tp::Params& p, const Vector2d& particle, const Vecto
   const Vector2d frozen(ref.x(), ref.y());
   // World positions at the frozen frame: relative to the tip.
   const Vector2d q_tip = rig.sample_under_tip(frozen);
-  tasks::PushTaskInput in;
+  tasks::PushTaskInput in(p.tip.radius_m, p.particle.radius_m);
   in.tip_M_m = Vector2d::Zero();
   in.particle_O_m = particle - q_tip;
   in.target_T_m = target - q_tip;
-  in.tip_radius_m = p.tip.radius_m;
-  in.particle_radius_m = p.particle.radius_m;
   in.frozen_stage_m = frozen;
   in.parked_z_m = t1.parked_z_m();
   in.parked_at_m = frozen;
