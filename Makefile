@@ -9,14 +9,15 @@ JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_BUILD_TYPE ?= RelWithDebInfo
 SUDO    := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
-# Debian 12 packages needed to build, test and run (see docs/building.md).
+# Debian 12 packages needed to build, test and run (README.md).
 PACKAGES := build-essential cmake pkg-config git \
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev \
   libosmesa6-dev libegl-dev libgl-dev libglfw3-dev libimgui-dev libstb-dev python3-glad \
   libopencv-dev libassimp-dev libcomedi-dev fonts-dejavu-core \
   xvfb xauth gwyddion
-# Extra packages for `make docs-images` only (the plots of docs/physics.md).
-DOCS_PACKAGES := python3-matplotlib
+# Extra packages for `make docs-images` only (the plots of docs/physics.md,
+# the component graph of docs/architecture.md).
+DOCS_PACKAGES := python3-matplotlib graphviz
 # Extra packages for `make fuzz` only.
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 
@@ -68,7 +69,8 @@ fuzz: deps
 	cmake --build $(BUILD)-fuzz -j $(JOBS) --target fuzz_all
 	./tests/fuzz/run-smoke.sh $(BUILD)-fuzz
 
-# Re-draw the pictures of docs/physics.md from the telenano commands.
+# Re-draw the pictures of docs/ (docs/images) from the telenano commands and
+# the build's component table.
 docs-images: build
 	$(call install_missing,$(DOCS_PACKAGES))
 	/usr/bin/python3 docs/scripts/plot_forces_contact.py ./$(BUILD)/bin/telenano
@@ -78,6 +80,7 @@ docs-images: build
 	sh docs/scripts/user_guide_images.sh ./$(BUILD)/bin/telenano
 	sh docs/scripts/sample_images.sh ./$(BUILD)/bin/telenano
 	sh docs/scripts/push_images.sh ./$(BUILD)/bin/telenano
+	sh docs/scripts/architecture_diagram.sh $(BUILD)/components.txt docs/images/architecture.png
 	sh docs/scripts/pushing_images.sh ./$(BUILD)/bin/telenano
 
 clean:

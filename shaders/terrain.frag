@@ -12,7 +12,7 @@ uniform sampler2D u_colormap;
 uniform sampler2D u_gradients;  // dẑ/dcol, dẑ/drow
 uniform ivec2 u_size;
 uniform vec2 u_cell;
-uniform float u_z_scale;   // graphics z per unit of ẑ
+uniform float u_alpha_z_dz;  // α_z·Δz (Eq. 4.3): graphics z per unit of ẑ
 uniform float u_z_offset;
 uniform mat4 u_view;
 uniform vec3 u_light_view;   // direction towards the light, view space
@@ -38,7 +38,7 @@ vec2 to_sample(vec3 p) {
   return vec2(p.x / u_cell.x + 0.5 * float(u_size.x - 1), -p.y / u_cell.y + 0.5 * float(u_size.y - 1));
 }
 // Exact heights (level 0) for the ray march.
-float surface_z(vec2 s) { return u_z_offset + u_z_scale * textureLod(u_heights, (s + 0.5) / vec2(u_size), 0.0).r; }
+float surface_z(vec2 s) { return u_z_offset + u_alpha_z_dz * textureLod(u_heights, (s + 0.5) / vec2(u_size), 0.0).r; }
 
 // A coarse patch's triangles lie within v_search_error of the true surface.
 // March the eye ray through that band to where it crosses the full-resolution
@@ -46,7 +46,7 @@ float surface_z(vec2 s) { return u_z_offset + u_z_scale * textureLod(u_heights, 
 vec2 refine(vec2 s0) {
   vec3 d = normalize(v_world_pos - u_eye);
   vec2 g = textureLod(u_gradients, (s0 + 0.5) / vec2(u_size), 0.0).rg;
-  vec3 n = vec3(-g.x * u_z_scale / u_cell.x, g.y * u_z_scale / u_cell.y, 1.0);
+  vec3 n = vec3(-g.x * u_alpha_z_dz / u_cell.x, g.y * u_alpha_z_dz / u_cell.y, 1.0);
   float rate = -dot(d, n);  // how fast the ray sinks into the surface
   float half_span = v_search_error / max(rate, 0.25);
   // How far the ray moves across the map within the band, in samples: below
@@ -84,7 +84,7 @@ void main() {
   if (v_side < 0) {
     // Rows grow down the image while graphics y grows up.
     vec2 g = texture(u_gradients, uv).rg;
-    n_world = normalize(vec3(-g.x * u_z_scale / u_cell.x, g.y * u_z_scale / u_cell.y, 1.0));
+    n_world = normalize(vec3(-g.x * u_alpha_z_dz / u_cell.x, g.y * u_alpha_z_dz / u_cell.y, 1.0));
     // Colour at the height of the drawn point: on a triangle that spans a
     // cliff the bilinear texture height differs from the triangle's own, and
     // the colour would stripe along a staircased wall. Only where the ray

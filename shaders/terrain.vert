@@ -1,8 +1,8 @@
 #version 330 core
 // The height map surface (render/terrain.cpp): vertices displaced from the
 // normalized height texture ẑ (Eq. 4.1), laid out with the scaling of
-// Eq. 4.2-4.3 (u_cell = α_xy·Δx, α_xy·Δy; graphics z = u_z_offset + u_z_scale·ẑ,
-// u_z_scale = z_range for a map alone).
+// Eq. 4.2-4.3 (u_cell = α_xy·Δx, α_xy·Δy; graphics z = u_z_offset + u_alpha_z_dz·ẑ
+// with u_alpha_z_dz = α_z·Δz, which is z_range for a map alone).
 // Mode 0: a chunk's grid from gl_VertexID, heights fetched from the texture.
 // Mode 1: the side walls. Mode 2: the naive mesh, vertices from a buffer.
 
@@ -11,7 +11,7 @@ uniform mat4 u_view;
 uniform sampler2D u_heights;
 uniform ivec2 u_size;            // samples (xres, yres)
 uniform vec2 u_cell;             // graphics size of one sample step
-uniform float u_z_scale;
+uniform float u_alpha_z_dz;      // α_z·Δz (Eq. 4.3): graphics z per unit of ẑ
 uniform float u_z_offset;
 uniform float u_base_z;          // bottom of the walls
 uniform int u_mode;
@@ -75,7 +75,7 @@ void main() {
     v_side = -1;
     v_height = h;
   }
-  float z = (u_mode == 1 && a_vertex.z > 0.5) ? u_base_z : u_z_offset + h * u_z_scale;
+  float z = (u_mode == 1 && a_vertex.z > 0.5) ? u_base_z : u_z_offset + h * u_alpha_z_dz;
   vec3 p = vec3((s.x - 0.5 * float(u_size.x - 1)) * u_cell.x, -(s.y - 0.5 * float(u_size.y - 1)) * u_cell.y, z);
   v_sample = s;
   v_view_pos = (u_view * vec4(p, 1.0)).xyz;

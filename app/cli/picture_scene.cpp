@@ -40,12 +40,12 @@ std::vector<std::vector<double>> parse_groups(const Args& args, const std::strin
 
 }  // namespace
 
-SnapshotInputs file_inputs(const std::string& path, int channel, const std::string& level) {
+PictureInputs file_inputs(const std::string& path, int channel, const std::string& level) {
   core::AfmFile file = edge::load_height_file(path);
   if (channel < 0 || std::size_t(channel) >= file.channels.size())
     throw InputError("--channel " + std::to_string(channel) + ": " + path + " has " +
                      std::to_string(file.channels.size()) + " channel(s)");
-  SnapshotInputs in;
+  PictureInputs in;
   in.map = std::move(file.channels[std::size_t(channel)]);
   if (level == "plane") core::level_plane(in.map);
   if (level == "rows") core::level_rows_median(in.map);
@@ -57,12 +57,12 @@ SnapshotInputs file_inputs(const std::string& path, int channel, const std::stri
   return in;
 }
 
-SnapshotInputs sample_inputs(const std::string& kind, const Args& args) {
+PictureInputs sample_inputs(const std::string& kind, const Args& args) {
   return sample_inputs(simulate_sample(kind, args), kind);
 }
 
-SnapshotInputs sample_inputs(const SimulatedSample& s, const std::string& kind) {
-  SnapshotInputs in;
+PictureInputs sample_inputs(const SimulatedSample& s, const std::string& kind) {
+  PictureInputs in;
   in.map = s.scan;
   in.om_surface = s.sample.surface;
   for (std::size_t i = 0; i < s.sample.particles.size(); ++i) {
@@ -74,14 +74,15 @@ SnapshotInputs sample_inputs(const SimulatedSample& s, const std::string& kind) 
   return in;
 }
 
-SnapshotSettings snapshot_settings(const Args& args) {
-  SnapshotSettings s;
+PictureSettings picture_settings(const Args& args) {
+  PictureSettings s;
   auto& v3 = s.view3d;
-  v3.xy_range = 3.0 * args.number("--alpha-xy", 1.0, 1e-3, 1e3);
-  v3.z_range = 1.0 * args.number("--alpha-z", 1.0, 1e-3, 1e3);
-  v3.camera.azimuth_deg = args.number("--azimuth-deg", v3.camera.azimuth_deg, -360, 360);
-  v3.camera.elevation_deg = args.number("--elevation-deg", v3.camera.elevation_deg, -89, 90);
-  v3.camera.zoom = args.number("--zoom", 1.0, 0.05, 500);
+  v3.xy_range = render::kReferenceXyRange * args.number("--alpha-xy", 1.0, 1e-3, 1e3);
+  v3.z_range = render::kDefaultZRange * args.number("--alpha-z", 1.0, 1e-3, 1e3);
+  using Camera = render::OrbitCamera;
+  v3.camera.azimuth_deg = args.number("--azimuth-deg", v3.camera.azimuth_deg, -Camera::kMaxAbsAzimuthDeg, Camera::kMaxAbsAzimuthDeg);
+  v3.camera.elevation_deg = args.number("--elevation-deg", v3.camera.elevation_deg, Camera::kMinElevationDeg, Camera::kMaxElevationDeg);
+  v3.camera.zoom = args.number("--zoom", 1.0, Camera::kMinZoom, Camera::kMaxZoom);
   v3.camera.orthographic = args.has("--orthographic") && args.boolean("--orthographic", false);
   v3.axes = args.has("--axes") && args.boolean("--axes", false);
   v3.scale_bar = !args.has("--scale-bar") || args.boolean("--scale-bar", true);
@@ -111,7 +112,7 @@ SnapshotSettings snapshot_settings(const Args& args) {
   return s;
 }
 
-core::Scene snapshot_scene(const Args& args, const SnapshotInputs& in) {
+core::Scene snapshot_scene(const Args& args, const PictureInputs& in) {
   core::Scene scene = in.scene;
   const double radius = args.number("--tip-radius-m", in.tip_radius_m, 1e-12, 1e-3);
   const auto surface_z = [&](double x, double y) {

@@ -13,7 +13,7 @@
 
 namespace telenano::app {
 
-struct SnapshotInputs {
+struct PictureInputs {
   core::HeightMap map;          // what the 3-D and 2-D views show
   core::HeightMap om_surface;   // what the synthetic OM image sees (the true surface)
   core::Scene scene;            // particles (samples); tip and trail from options
@@ -22,19 +22,19 @@ struct SnapshotInputs {
 };
 
 // FILE's channel, levelled as asked ("none" | "plane" | "rows").
-SnapshotInputs file_inputs(const std::string& path, int channel, const std::string& level);
+PictureInputs file_inputs(const std::string& path, int channel, const std::string& level);
 // A virtual sample and its simulated scan (app/cli/sample_options.hpp).
-SnapshotInputs sample_inputs(const std::string& kind, const Args& args);
-SnapshotInputs sample_inputs(const struct SimulatedSample& simulated, const std::string& kind);
+PictureInputs sample_inputs(const std::string& kind, const Args& args);
+PictureInputs sample_inputs(const struct SimulatedSample& simulated, const std::string& kind);
 
-struct SnapshotSettings {
+struct PictureSettings {
   render::View3DSettings view3d;
   render::View2DSettings view2d;
 };
 // --alpha-xy --alpha-z --azimuth-deg --elevation-deg --zoom --orthographic
 // --colormap --tip-scale --tip-model --axes --scale-bar --lod --profile-m --trace-m.
-SnapshotSettings snapshot_settings(const Args& args);
+PictureSettings picture_settings(const Args& args);
 // in.scene plus --tip-m (Z from the surface when omitted), --tip-radius-m, --trail-m.
-core::Scene snapshot_scene(const Args& args, const SnapshotInputs& inputs);
+core::Scene snapshot_scene(const Args& args, const PictureInputs& inputs);
 
 }  // namespace telenano::app

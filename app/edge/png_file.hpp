@@ -1,5 +1,5 @@
 // 8-bit PNG pictures of rendered views (OpenCV at the app edge): the
-// snapshot output, golden images in tests.
+// snapshot command's pictures, golden images in tests.
 #pragma once
 
 #include <string>

@@ -1,7 +1,6 @@
 // The surface a tip apex can reach over a virtual sample: the sample dilated
-// by a cone-and-sphere tip (ERRATA "AFM imaging"). Kept in its own file:
-// physics/imaging/tip_shape.hpp's TipShape and physics/params/params.hpp's TipShape are
-// different types with the same name and cannot meet in one translation unit.
+// by a cone-and-sphere tip (physics/imaging/tip_shape.hpp, ERRATA "AFM
+// imaging"): the slave's tip rides on it in the tactile scenarios.
 #pragma once
 
 #include "physics/core/height_map.hpp"
