@@ -31,6 +31,7 @@ std::string ReplayMode::open(const std::string& path) {
   // A recording replays a teleoperation mode.
   const std::optional<ModeKind> kind = mode && mode->is_string() ? parse_mode(mode->as_string()) : std::nullopt;
   recorded_ = kind == ModeKind::tactile ? &tactile_ : &touch_;
+  session_.show_views(host_.views());  // the recorded scenario's sample, now
   if (!rec->tail.empty()) host_.toast("recording ends early: " + rec->tail, true);
   recording_ = std::move(rec);
   path_ = path;

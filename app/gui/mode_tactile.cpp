@@ -29,6 +29,7 @@ TactileMode::TactileMode(ModeHost& host, SessionHost& session)
 void TactileMode::enter() {
   if (!session_.tactile_scenario()) session_.load_scenario("tactile-grating");
   else if (!session_.live() && session_.error().empty()) session_.start();
+  session_.show_views(host_.views());  // now, not in the first frame
 }
 
 void TactileMode::leave() { host_.views().set_traces({}); }
