@@ -14,7 +14,7 @@ PACKAGES := build-essential cmake pkg-config git \
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev \
   libosmesa6-dev libegl-dev libgl-dev libglfw3-dev libimgui-dev libstb-dev python3-glad \
   libopencv-dev libassimp-dev libcomedi-dev fonts-dejavu-core \
-  xvfb xauth gwyddion
+  xvfb xauth gwyddion libsqlite3-dev
 # Extra packages for `make docs-images` only (the plots of docs/physics.md,
 # the component graph of docs/architecture.md).
 DOCS_PACKAGES := python3-matplotlib graphviz
@@ -80,6 +80,7 @@ docs-images: build
 	sh docs/scripts/user_guide_images.sh ./$(BUILD)/bin/telenano
 	sh docs/scripts/sample_images.sh ./$(BUILD)/bin/telenano
 	sh docs/scripts/push_images.sh ./$(BUILD)/bin/telenano
+	sh docs/scripts/training_images.sh ./$(BUILD)/bin/telenano
 	sh docs/scripts/architecture_diagram.sh $(BUILD)/components.txt docs/images/architecture.png
 	sh docs/scripts/pushing_images.sh ./$(BUILD)/bin/telenano
 

@@ -40,6 +40,10 @@ class FieldReader {
 
   // Read the field into `value` when present (within its range).
   FieldReader& number(const physics::NumberField& field, double& value);
+  // The same for a key with bounds only (no unit or doc to say).
+  FieldReader& number(const char* key, double& value, double min, double max) {
+    return number(physics::NumberField{key, "", min, max, ""}, value);
+  }
   // Every row of `rows` into `object`.
   template <class T>
   FieldReader& numbers(const std::vector<FieldRow<T>>& rows, T& object) {
@@ -51,6 +55,12 @@ class FieldReader {
   FieldReader& text(const char* key, std::string& value);
   // A nested object (read by the caller); nullptr when absent.
   const json::Value* object(const char* key);
+  // An array (its items read by the caller); nullptr when absent.
+  const json::Value* array(const char* key);
+  // An array of numbers, each within [min, max], between min_count and
+  // max_count of them; `values` unchanged when absent.
+  FieldReader& numbers(const char* key, std::vector<double>& values, double min, double max, std::size_t min_count,
+                       std::size_t max_count);
   // Throws when the object has a key no call above named (with the nearest known one).
   void finish() const;
 

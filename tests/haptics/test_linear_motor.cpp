@@ -147,7 +147,7 @@ TEST(LinearMotor, ParameterRowsGiveRangeUnitMeaningAndNearestKey) {
     return "";
   };
   const std::string range = message(R"({"T_m_s": 20})");
-  EXPECT_NE(range.find("motor.json: key 'T_m_s' = 20 is out of range (allowed range [1e-06, 10] s"), std::string::npos)
+  EXPECT_NE(range.find("motor.json: 'T_m_s' = 20 is outside [1e-06, 10] s (motor time constant"), std::string::npos)
       << range;
   EXPECT_NE(range.find("Table 4.1"), std::string::npos) << range;
   const std::string typo = message(R"({"T_m": 0.001})");
@@ -161,8 +161,7 @@ TEST(LinearMotor, ParameterRowsGiveRangeUnitMeaningAndNearestKey) {
     validate(p);
     FAIL() << "a zero loop gain was taken";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'G_V_per_m' = 0 is out of range (allowed range [0.001, 1000000000] V/m"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("'G_V_per_m' = 0 is outside [0.001, 1000000000] V/m"), std::string::npos)
         << e.what();
   }
   const json::Value v = to_json(LinearMotorParams{});
