@@ -53,7 +53,7 @@ add_library(telenano_imgui_backends STATIC ${_imgui_backend_paths})
 target_include_directories(telenano_imgui_backends SYSTEM PRIVATE /usr/include/imgui/backends)
 target_link_libraries(telenano_imgui_backends PUBLIC PkgConfig::IMGUI glfw telenano_glad)
 
-telenano_component(gui DIRS app/gui USES cli render vision tasks haptics edge EXCLUDE ${_imgui_backends})
+telenano_component(gui DIRS app/gui USES cli render vision tasks haptics edge training EXCLUDE ${_imgui_backends})
 target_include_directories(telenano_gui SYSTEM PUBLIC /usr/include/imgui /usr/include/imgui/backends)
 target_link_libraries(telenano_gui PUBLIC telenano_imgui_backends PkgConfig::IMGUI glfw)
 
@@ -93,7 +93,7 @@ function(telenano_executable name)
 endfunction()
 
 telenano_executable(telenano-render HOME render LINKS pictures training bench FORBIDS gui)
-telenano_executable(telenano-gui HOME gui LINKS gui)
+telenano_executable(telenano-gui HOME gui LINKS gui training)
 telenano_executable(telenano HOME front LINKS cli FORBIDS render vision tasks pictures training bench gui)
 # Building (or testing) the front builds the siblings it starts.
 add_dependencies(telenano telenano-render telenano-gui)

@@ -14,6 +14,7 @@
 #include "app/gui/mode_replay.hpp"
 #include "app/gui/mode_tactile.hpp"
 #include "app/gui/mode_touch.hpp"
+#include "app/gui/mode_train.hpp"
 #include "app/gui/mode_viewer.hpp"
 #include "app/gui/script_actions.hpp"
 #include "app/gui/style.hpp"
@@ -71,6 +72,7 @@ GuiApp::GuiApp(GuiWindow& window, const GuiOptions& options)
   modes_.push_back(std::move(tactile));
   modes_.push_back(std::move(viewer));
   modes_.push_back(std::make_unique<PushMode>(host, session_));
+  modes_.push_back(std::make_unique<TrainMode>(host, session_));
   modes_.push_back(std::move(replay));
 
   const ModeKind first = options_.file.empty() ? options_.mode : ModeKind::viewer;

@@ -14,11 +14,12 @@ struct ModeRow {
   const char* alias;
   const char* button;
 };
-constexpr std::array<ModeRow, 5> kModeTable = {{
+constexpr std::array<ModeRow, 6> kModeTable = {{
     {ModeKind::touch, "tele-touch", "touch", "Tele-touch"},
     {ModeKind::tactile, "tactile", "tactile", "Surface tactile"},
     {ModeKind::viewer, "viewer", "file-viewer", "File viewer"},
     {ModeKind::push, "push", "pushing", "Pushing"},
+    {ModeKind::train, "training", "train", "Training"},
     {ModeKind::replay, "replay", "replay", nullptr},
 }};
 

@@ -95,6 +95,12 @@ void stroke(ImDrawList* dl, const std::vector<ImVec2>& pts, ImU32 color, float t
 
 }  // namespace
 
+std::string si_text(double value, const std::string& unit, int decimals) {
+  if (!std::isfinite(value)) return "-";
+  const Prefix p = si_prefix(std::abs(value));
+  return fixed(value / p.scale, decimals) + " " + p.symbol + unit;
+}
+
 AxisTicks axis_ticks(const PlotRange& range, const std::string& unit, int target_ticks) {
   AxisTicks t;
   if (!(range.span() > 0) || !finite(range.span())) return t;

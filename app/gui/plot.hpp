@@ -54,6 +54,8 @@ struct AxisTicks {
   std::vector<std::string> labels;
 };
 AxisTicks axis_ticks(const PlotRange& range, const std::string& unit, int target_ticks);
+// A value with the prefix of its magnitude, as the axes write it: "62.5 nm".
+std::string si_text(double value, const std::string& unit, int decimals = 1);
 
 class Plot {
  public:

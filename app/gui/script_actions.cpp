@@ -80,10 +80,37 @@ std::string check_push(const std::vector<std::string>& a) {
   return "unknown push action '" + sub + "' (calibrate, run, abort, clear, restart, method, targets, speed, source)";
 }
 
+// `train` takes a sub-action first (app/gui/mode_train.cpp); its arguments are checked here.
+std::string check_train(const std::vector<std::string>& a) {
+  const std::string& sub = a[0];
+  const auto args_for = [&](std::size_t lo, std::size_t hi) -> std::string {
+    if (a.size() >= lo + 1 && a.size() <= hi + 1) return "";
+    return "'train " + sub + "' takes " + (lo == hi ? std::to_string(lo) : std::to_string(lo) + " to " + std::to_string(hi)) +
+           " argument" + (hi == 1 ? "" : "s");
+  };
+  if (sub == "start" || sub == "stop") return args_for(0, 0);
+  if (sub == "trainee" || sub == "db") return args_for(1, 1);
+  if (sub == "guidance") {
+    if (auto why = args_for(1, 1); !why.empty()) return why;
+    return one_of(a[1], {"auto", "on", "off"}, "a guidance");
+  }
+  if (sub == "answer") {
+    if (auto why = args_for(1, 1); !why.empty()) return why;
+    const std::string why = number_problem(a[1], 1, 6);
+    return why.empty() ? "" : "train answer (the region, 1-based): " + why;
+  }
+  if (sub == "exercise") {
+    if (auto why = args_for(1, 2); !why.empty()) return why;
+    const std::string why = a.size() > 2 ? number_problem(a[2], 1, 20) : "";
+    return why.empty() ? "" : "train exercise's level: " + why;
+  }
+  return "unknown train action '" + sub + "' (start, stop, exercise, trainee, db, guidance, answer)";
+}
+
 const std::vector<ActionSpec>& actions() {
   using Camera = render::OrbitCamera;
   static const std::vector<ActionSpec> table = {
-      {"mode", "tele-touch|tactile|viewer|push", 1, 1, {},
+      {"mode", "tele-touch|tactile|viewer|push|training", 1, 1, {},
        [](const auto& a) { return one_of(a[0], mode_words(), "a mode"); }},
       {"scenario", "NAME", 1, 1, {}, [](const auto& a) { return one_of(a[0], training_scenarios(), "a scenario"); }},
       {"finger", "F_N", 1, 1, {{0, 1, -MasterWidget::kSensorRange_N, MasterWidget::kSensorRange_N}}, nullptr},
@@ -112,6 +139,7 @@ const std::vector<ActionSpec>& actions() {
       {"push", "calibrate|run|abort|clear|restart|method M|targets pairs|line|speed X|source S", 1, 2, {}, check_push},
       {"params", "[hide]", 0, 1, {}, [](const auto& a) { return a.empty() ? "" : one_of(a[0], {"hide"}, "params' word"); }},
       {"param", "KEY VALUE", 2, 2, {}, nullptr},
+      {"train", "start|stop|exercise ID [LEVEL]|trainee NAME|db FILE|guidance auto|on|off|answer K", 1, 3, {}, check_train},
   };
   return table;
 }

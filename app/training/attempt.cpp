@@ -70,11 +70,23 @@ int true_answer(const ExerciseLevel& L) {
   return int(it - v.begin());
 }
 
+}  // namespace
+
+namespace detail {
+
 // The state of one attempt while it runs.
 class Runner {
  public:
-  Runner(const Course& course, const Exercise& exercise, const AttemptOptions& options);
-  Attempt run();
+  Runner(const Course& course, const Exercise& exercise, const AttemptOptions& options, haptics::Operator* hand);
+  // One tick; false once the attempt is over (the loop of run_attempt, a tick at a time).
+  bool step();
+  bool over() const { return over_; }
+  double time_s() const { return double(i_) * dt_ + auto_time_s_; }
+  const AttemptSample& latest() const { return latest_; }
+  int damage_events() const { return int(a_.damage.size()) + (overloaded_ ? 1 : 0); }
+  const ExerciseLevel& level() const { return L_; }
+  void set_answer(int region) { opt_.answer = region; }
+  Attempt finish();
 
  private:
   bool is_push() const { return ex_.kind == ExerciseKind::push || ex_.kind == ExerciseKind::assemble; }
@@ -94,8 +106,12 @@ class Runner {
   const Exercise& ex_;
   const ExerciseLevel& L_;
   AttemptOptions opt_;
+  haptics::Operator* hand_ = nullptr;  // the caller's hand (not owned), else the options' operator
   Attempt a_;
   double dt_ = 1e-3;
+  std::uint64_t i_ = 0, max_ticks_ = 0;
+  bool over_ = false;
+  AttemptSample latest_;
   physics::Params params_;
   // The slave side (one of the two).
   std::unique_ptr<ReplaceableSlave> normal_;
@@ -135,8 +151,8 @@ class Runner {
   std::vector<double> arm_t_, arm_x_;
 };
 
-Runner::Runner(const Course& course, const Exercise& exercise, const AttemptOptions& options)
-    : course_(course), ex_(exercise), L_(level_of(exercise, options.level)), opt_(options) {
+Runner::Runner(const Course& course, const Exercise& exercise, const AttemptOptions& options, haptics::Operator* hand)
+    : course_(course), ex_(exercise), L_(level_of(exercise, options.level)), opt_(options), hand_(hand) {
   if (L_.link_delay_s > 0)
     throw InputError("exercise '" + ex_.id + "' level " + std::to_string(L_.level) + " asks for a link delay of " +
                      json::format_number(L_.link_delay_s) +
@@ -144,6 +160,7 @@ Runner::Runner(const Course& course, const Exercise& exercise, const AttemptOpti
   if (!(opt_.rate_hz >= 100 && opt_.rate_hz <= 10000)) throw InputError("--rate-hz must be in [100, 10000]");
   if (!(opt_.guidance >= 0 && opt_.guidance <= 1)) throw InputError("guidance must be in [0, 1]");
   dt_ = 1.0 / opt_.rate_hz;
+  max_ticks_ = static_cast<std::uint64_t>(std::ceil(L_.time_limit_s / dt_));
   a_.exercise = ex_.id;
   a_.level = L_.level;
   a_.seed = opt_.seed;
@@ -235,8 +252,10 @@ void Runner::build_push_slave() {
 
 void Runner::build_operator() {
   const std::string prefix = "builtin:";
-  haptics::Operator* hand = nullptr;
-  if (opt_.operator_spec.rfind(prefix, 0) == 0) {
+  haptics::Operator* hand = hand_;
+  if (hand) {
+    // the caller's hand (the app's master): no model, the criteria of a force script
+  } else if (opt_.operator_spec.rfind(prefix, 0) == 0) {
     TaskGoal g;
     g.kind = ex_.kind;
     g.alpha_p = L_.alpha_p, g.alpha_f = L_.alpha_f;
@@ -472,15 +491,15 @@ void Runner::tick(std::uint64_t index) {
     p.goal_reached = std::isfinite(goal_t_s_);
     model_->observe(p, dt_);
   }
-  if (index % kTraceEvery == 0) {
-    AttemptSample s;
+  {
+    AttemptSample& s = latest_;
     s.t_s = t;
     s.master_x_m = r.master_x_m, s.hand_F_N = r.master_F_N, s.felt_F_N = r.alpha_f_slave_F_N, s.fixture_F_N = last_fixture_N_;
     s.slave_F_N = truth.force_N, s.gap_m = gap_m_, s.depth_m = depth_m_, s.remaining_m = remaining_m_;
     s.tip_radius_m = damage_->radius_m();
     s.region = int(region_);
     s.contact = truth.contact;
-    a_.trace.push_back(s);
+    if (index % kTraceEvery == 0) a_.trace.push_back(s);
   }
 }
 
@@ -533,14 +552,22 @@ void Runner::finish_metrics() {
   }
 }
 
-Attempt Runner::run() {
-  const auto max_ticks = static_cast<std::uint64_t>(std::ceil(L_.time_limit_s / dt_));
-  std::uint64_t i = 0;
-  for (; i < max_ticks && !finished_; ++i) {
-    tick(i);
-    if (double(i) * dt_ + auto_time_s_ >= L_.time_limit_s) break;
-  }
+bool Runner::step() {
+  if (over_) return false;
+  if (i_ >= max_ticks_ || finished_) return !(over_ = true);
+  tick(i_);
+  // The time limit: the attempt ends on this tick (its index is the time).
+  if (double(i_) * dt_ + auto_time_s_ >= L_.time_limit_s) return !(over_ = true);
+  ++i_;
+  over_ = finished_ || i_ >= max_ticks_;
+  return !over_;
+}
+
+Attempt Runner::finish() {
+  over_ = true;
+  const std::uint64_t i = i_;
   if (overloaded_) {
+    overloaded_ = false;
     episode_.radius_after_m = damage_->blunt(episode_.peak_ratio);
     a_.damage.push_back(episode_);
   }
@@ -551,7 +578,7 @@ Attempt Runner::run() {
   return a_;
 }
 
-}  // namespace
+}  // namespace detail
 
 double AttemptMetrics::extra_value(const std::string& key, double fallback) const {
   for (const auto& [k, v] : extra)
@@ -560,9 +587,24 @@ double AttemptMetrics::extra_value(const std::string& key, double fallback) cons
 }
 
 Attempt run_attempt(const Course& course, const Exercise& exercise, const AttemptOptions& options) {
-  Runner runner(course, exercise, options);
-  return runner.run();
+  detail::Runner runner(course, exercise, options, nullptr);
+  while (runner.step()) {
+  }
+  return runner.finish();
 }
+
+AttemptRun::AttemptRun(const Course& course, const Exercise& exercise, const AttemptOptions& options,
+                       haptics::Operator& hand)
+    : runner_(std::make_unique<detail::Runner>(course, exercise, options, &hand)) {}
+AttemptRun::~AttemptRun() = default;
+bool AttemptRun::step() { return runner_->step(); }
+bool AttemptRun::over() const { return runner_->over(); }
+double AttemptRun::time_s() const { return runner_->time_s(); }
+const AttemptSample& AttemptRun::latest() const { return runner_->latest(); }
+int AttemptRun::damage_events() const { return runner_->damage_events(); }
+const ExerciseLevel& AttemptRun::level() const { return runner_->level(); }
+void AttemptRun::set_answer(int region) { runner_->set_answer(region); }
+Attempt AttemptRun::finish() { return runner_->finish(); }
 
 std::string attempt_trace_csv_header() {
   return "t_s,master_x_m,hand_F_N,felt_F_N,fixture_F_N,slave_F_N,gap_m,depth_m,remaining_m,tip_radius_m,region,contact";

@@ -12,12 +12,14 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "app/training/course.hpp"
 #include "app/training/tip_damage.hpp"
+#include "haptics/devices/master_device.hpp"
 
 namespace telenano::training {
 
@@ -71,6 +73,36 @@ struct Attempt {
 
 // Runs one attempt. InputError for a bad level, operator or option.
 Attempt run_attempt(const Course& course, const Exercise& exercise, const AttemptOptions& options);
+
+namespace detail {
+class Runner;
+}
+
+// An attempt stepped by its caller, with the caller's hand on the master
+// (the app's Training mode: a person drives the virtual master, a frame's
+// worth of ticks at a time). The criteria are those of a force script
+// (discriminate: regions change on the time slots, set_answer() names the
+// region judged; push/assemble: the first particle's leg, judged at the end).
+// run_attempt() is the same stepping with the options' operator.
+class AttemptRun {
+ public:
+  // `hand` (not owned) outlives the run. InputError as run_attempt.
+  AttemptRun(const Course& course, const Exercise& exercise, const AttemptOptions& options, haptics::Operator& hand);
+  ~AttemptRun();
+  AttemptRun(const AttemptRun&) = delete;
+  AttemptRun& operator=(const AttemptRun&) = delete;
+  bool step();                           // one tick; false once over (goal done, time limit)
+  bool over() const;
+  double time_s() const;                 // the attempt's clock
+  const AttemptSample& latest() const;   // the last tick's instant
+  int damage_events() const;             // so far (an overload going on counts)
+  const ExerciseLevel& level() const;
+  void set_answer(int region);           // discriminate: the region judged (0-based)
+  Attempt finish();                      // ends it: metrics, damage, score
+
+ private:
+  std::unique_ptr<detail::Runner> runner_;
+};
 
 // The attempt as JSON (without the trace) and the trace as CSV.
 std::string attempt_trace_csv_header();

@@ -90,7 +90,7 @@ int train_run(const Argv& argv) {
   opt.level = int(args.integer("--level", trainee.empty() ? 1 : progress.level_reached, 1, 20));
   level_of(ex, opt.level);
   opt.guidance = guidance == "on" ? 1.0 : guidance == "off" || trainee.empty() ? 0.0
-                 : opt.level == progress.level_reached ? progress.guidance : 0.0;
+                 : attempt_guidance(progress, opt.level);
   const Attempt attempt = run_attempt(course, ex, opt);
   if (args.has("--output")) write_attempt_csv(args.str("--output"), attempt);
   json::Value out = attempt_to_json(ex, attempt, trainee);

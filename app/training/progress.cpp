@@ -29,6 +29,10 @@ ExerciseProgress exercise_progress(const Exercise& ex, const std::vector<Attempt
   return p;
 }
 
+double attempt_guidance(const ExerciseProgress& progress, int level) {
+  return level == progress.level_reached ? progress.guidance : 0.0;
+}
+
 std::vector<ExerciseProgress> course_progress(const Course& course, const std::vector<AttemptRow>& rows) {
   std::vector<ExerciseProgress> out;
   for (const Exercise& e : course.exercises) out.push_back(exercise_progress(e, rows));

@@ -31,6 +31,9 @@ struct ExerciseProgress {
 // From the attempts (oldest first); attempts at a level other than the one
 // open at that time count toward nothing but the totals.
 ExerciseProgress exercise_progress(const Exercise& exercise, const std::vector<AttemptRow>& attempts);
+// The fixtures' strength of an attempt at `level`: the progress' guidance at
+// the open level, none at a level already mastered.
+double attempt_guidance(const ExerciseProgress& progress, int level);
 std::vector<ExerciseProgress> course_progress(const Course& course, const std::vector<AttemptRow>& attempts);
 
 // `telenano train progress`: {"trainee", "attempts": [...], "exercises": [...]}.

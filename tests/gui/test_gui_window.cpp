@@ -526,3 +526,103 @@ TEST(GuiWindow, ScriptRefusesABadLineWithItsNumberAndRunsAGoodOne) {
   EXPECT_EQ(value(doc, "camera_elevation_deg"), 20);
   fs::remove_all(dir);
 }
+
+// The Training mode (issue 15): a trainee picks `touch` level 1, runs it with
+// the virtual master (the finger's force held by `do finger`), sees the
+// result card and their record. A steady 0.5 N press passes (the headless
+// `train run` with the same force passes too, in the same time); a 5 N press
+// breaks the tip and fails. Both attempts are in the SQLite record, and the
+// guidance of the next attempt follows them (fades after the pass, back to
+// full after the fail).
+TEST(GuiWindow, TrainingModeRunsTouchWithTheMasterAndRecordsIt) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-train");
+  const std::string db = (dir / "training.sqlite").string();
+  std::ostringstream script;
+  script << "do mode training\n"
+            "do train db " << db << "\n"
+            "do train trainee ada\n"
+            "do train exercise touch 1\n"
+            "do train guidance off\n"
+            "wait 0.3\n"
+            "screenshot " << (dir / "before.png").string() << "\n"
+            "click @train_start\n"
+            "frames 2\n"
+            "do finger 0.5\n"
+            "wait 1.5\n"
+            "screenshot " << (dir / "live.png").string() << "\n"
+            "until train_result 60\n"
+            "frames 3\n"
+            "screenshot " << (dir / "passed.png").string() << "\n"
+            "do train start\n"
+            "do finger 5\n"
+            "until train_damage 30\n"
+            "wait 0.3\n"
+            "click @train_stop\n"
+            "frames 3\n"
+            "screenshot " << (dir / "failed.png").string() << "\n"
+            "quit\n";
+  const auto run = play(dir, "train.txt", script.str());
+  ASSERT_EQ(run.status, 0) << run.err;
+
+  // Before: the course's exercise and a new trainee (no attempts, full guidance).
+  const json::Value before = read_json(dir / "before.json");
+  EXPECT_EQ(before.find("values")->find("train_exercise")->as_string(), "touch");
+  EXPECT_EQ(value(before, "train_attempts"), 0);
+  EXPECT_EQ(value(before, "train_running"), 0);
+  EXPECT_EQ(value(before, "train_next_guidance"), 1);
+  // While it runs: the attempt's clock advances and the live readouts are there.
+  const json::Value live = read_json(dir / "live.json");
+  EXPECT_EQ(value(live, "train_running"), 1);
+  EXPECT_GT(value(live, "train_t_s"), 0.2);
+  EXPECT_EQ(value(live, "train_damage"), 0);
+
+  // The pass: the card says so (its green text), the record has it, the
+  // streak is 1 of 3 and the next attempt's guidance 1 - 1/3 (progress.hpp).
+  const json::Value passed = read_json(dir / "passed.json");
+  EXPECT_EQ(value(passed, "train_passed"), 1);
+  EXPECT_EQ(value(passed, "train_damage_events"), 0);
+  EXPECT_EQ(value(passed, "train_attempts"), 1);
+  EXPECT_EQ(value(passed, "train_streak"), 1);
+  EXPECT_NEAR(value(passed, "train_next_guidance"), 2.0 / 3.0, 1e-12);
+  const core::Image pass_img = edge::read_png((dir / "passed.png").string());
+  const auto green = [](int r, int g, int b) { return g > 170 && r < 150 && b < 150; };  // colors::ok
+  EXPECT_GT(count(pass_img, widget(passed, "train_card"), green), 30);
+  // The headless trainer with the same steady force: the same outcome in the
+  // same time. The window steps the attempt a frame at a time and the finger
+  // lands two frames after the start: at most 0.1 s (kMaxFrameStep_s) of
+  // attempt a frame, so 0.3 s covers the offset.
+  const fs::path hand = dir / "hand.csv";
+  std::ofstream(hand) << "t_s,F_N\n0,0.5\n100,0.5\n";
+  const auto cli = test_cli::run({"train", "run", "touch", "--operator", hand.string(), "--guidance", "off"});
+  ASSERT_EQ(cli.status, 0) << cli.err;
+  const json::Value headless = json::parse(cli.out, "train run");
+  EXPECT_TRUE(headless.find("passed")->as_bool());
+  EXPECT_NEAR(value(passed, "train_time_s"), headless.find("metrics")->find("time_s")->as_number(), 0.3);
+
+  // The crash: the tip breaks, the attempt fails, the streak starts again
+  // (full guidance next time), the card in the fault's red.
+  const json::Value failed = read_json(dir / "failed.json");
+  EXPECT_EQ(value(failed, "train_passed"), 0);
+  EXPECT_GE(value(failed, "train_damage_events"), 1);
+  EXPECT_EQ(value(failed, "train_attempts"), 2);
+  EXPECT_EQ(value(failed, "train_streak"), 0);
+  EXPECT_EQ(value(failed, "train_next_guidance"), 1);
+  const core::Image fail_img = edge::read_png((dir / "failed.png").string());
+  const auto red = [](int r, int g, int b) { return r > 200 && g < 110 && b < 100; };  // colors::fault
+  EXPECT_GT(count(fail_img, widget(failed, "train_card"), red), 30);
+
+  // The record, as `telenano train progress` reads it.
+  const auto progress = test_cli::run({"train", "progress", "--trainee", "ada", "--db", db});
+  ASSERT_EQ(progress.status, 0) << progress.err;
+  const json::Value doc = json::parse(progress.out, "train progress");
+  const auto& attempts = doc.find("attempts")->as_array();
+  ASSERT_EQ(attempts.size(), 2u);
+  EXPECT_TRUE(attempts[0].find("passed")->as_bool());
+  EXPECT_FALSE(attempts[1].find("passed")->as_bool());
+  EXPECT_GE(attempts[1].find("tip_damage_events")->as_number(), 1);
+  for (const auto& a : attempts) {
+    EXPECT_EQ(a.find("exercise")->as_string(), "touch");
+    EXPECT_EQ(a.find("operator")->as_string(), "gui:virtual-master");
+  }
+}
