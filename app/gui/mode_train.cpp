@@ -326,8 +326,8 @@ void TrainMode::plots(ImVec2 size) {
                                     {L.target_force_N - L.force_tolerance_N, L.target_force_N - L.force_tolerance_N},
                                     true});
     }
-    PlotSeries score{"score", "score", colors::master, {}, {}}, passed{"passed", "passed_score", colors::ok, {}, {},
-                                                                          false, true};
+    PlotSeries score{"score", "score", colors::master, {}, {}, false, true},
+        passed{"passed", "passed_score", colors::ok, {}, {}, false, true};
     for (const training::AttemptRow& r : rows_)
       if (r.exercise == exercise().id) {
         const double n = double(score.x.size() + 1);
@@ -335,10 +335,13 @@ void TrainMode::plots(ImVec2 size) {
         if (r.passed) passed.x.push_back(n), passed.y.push_back(r.score);
       }
     const double pass = training::pass_score(exercise().id, level_);
-    // The pass line half an attempt wider on each side: the first and last points inside the frame.
+    // Scores 0..100 over the attempts, half an attempt of margin each side:
+    // every point inside the frame, below the legend.
     const double last = std::max(1.0, double(score.x.size())) + 0.5;
     plot_curve_.series = {score, passed, {"pass L" + std::to_string(level_), "pass_score", colors::warn, {0.5, last},
                                           {pass, pass}, true}};
+    plot_curve_.auto_fit_y = false;
+    plot_curve_.set_view({0.5, last}, {0, 115});
   }
   UiProbe& probe = host_.probe();
   const float gap = ImGui::GetStyle().ItemSpacing.x;

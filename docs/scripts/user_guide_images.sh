@@ -22,6 +22,7 @@ gui --script "$scripts/tactile.txt"
 gui --script "$scripts/viewer.txt"
 gui --script "$scripts/params.txt"
 gui --script "$scripts/push.txt"
+gui --script "$scripts/training.txt"
 # The OM camera's noise makes these large: 256-colour palettes.
 /usr/bin/python3 "$shrink" shots/guide-push-*.png
 for f in shots/*.png; do cp "$f" "$images/"; done
