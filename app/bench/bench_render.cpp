@@ -10,9 +10,8 @@
 #include <sys/resource.h>
 
 #include "app/bench/bench.hpp"
+#include "app/bench/bench_maps.hpp"
 #include "app/edge/assets.hpp"
-#include "physics/imaging/afm_imaging.hpp"
-#include "physics/imaging/virtual_sample.hpp"
 #include "render/context.hpp"
 #include "render/framebuffer.hpp"
 #include "render/gl.hpp"
@@ -21,19 +20,6 @@
 namespace telenano::app {
 
 namespace {
-
-// A realistic large scan: the default particles sample (radii 1, 0.5 and
-// 0.242 µm on 10 µm) imaged in contact mode by a 30 nm tip, with 0.3 nm of
-// scan noise, or its true surface (vertical particle flanks: the hard case).
-core::HeightMap bench_map(int pixels, bool true_surface, double noise_m) {
-  physics::SampleSpec spec = physics::default_spec(physics::SampleKind::particles);
-  spec.xres = spec.yres = pixels;
-  const physics::VirtualSample sample = physics::make_sample(spec);
-  physics::ScanOptions scan;
-  scan.mode = true_surface ? physics::ScanMode::true_surface : physics::ScanMode::contact;
-  scan.noise_m = noise_m;
-  return physics::simulate_scan(sample, scan);
-}
 
 // CPU seconds of this process, llvmpipe's rendering threads included: less
 // sensitive than the wall clock to other jobs on a shared machine.
@@ -108,10 +94,10 @@ json::Value bench_render(const BenchOptions& options) {
   out["height"] = kHeight;
   out["map_pixels"] = 1024;
   // The requirement: a 1024² map, LOD against the naive mesh in one run.
-  out["contact_scan_1024"] = compare(renderer, fb, bench_map(1024, false, 0.3e-9), reps);
-  if (!options.quick) out["true_surface_1024_noise_1nm"] = compare(renderer, fb, bench_map(1024, true, 1e-9), reps);
+  out["contact_scan_1024"] = compare(renderer, fb, particles_scan(1024, false, 0.3e-9), reps);
+  if (!options.quick) out["true_surface_1024_noise_1nm"] = compare(renderer, fb, particles_scan(1024, true, 1e-9), reps);
   // A 4096² map loads (normalization, textures, LOD tables) and draws.
-  const core::HeightMap big = bench_map(options.quick ? 2048 : 4096, true, 0.3e-9);
+  const core::HeightMap big = particles_scan(options.quick ? 2048 : 4096, true, 0.3e-9);
   double t0 = now_s();
   renderer.set_height_map(big);
   glFinish();
@@ -121,6 +107,60 @@ json::Value bench_render(const BenchOptions& options) {
   const Timed large = time_frames(renderer, fb, s, options.quick ? 1 : 3);
   out["large_map_draw_ms_median"] = large.median_ms;
   out["large_map_triangles"] = static_cast<long long>(large.stats.triangles);
+  return out;
+}
+
+}  // namespace telenano::app
+
+namespace telenano::app {
+
+// Benchmark `render-large`: does the level of detail's cost follow the
+// screen, not the map? The same sample at 1024x1024 and 4096x4096
+// (--quick: 512 and 1024), as a contact-mode scan and as its true surface
+// (vertical flanks), drawn at 1280x800 with the view's defaults, the two
+// sizes taking turns frame by frame (one renderer each) so that load on a
+// shared machine falls on both alike. Goal (issue 12): the large frame
+// <= 1.3x the small one. The pixel bound against the naive mesh is bench
+// render's (1024x1024; the naive mesh stops at 2048x2048).
+json::Value bench_render_large(const BenchOptions& options) {
+  auto context = render::create_headless_context();
+  constexpr int kWidth = 1280, kHeight = 800;
+  render::Framebuffer fb(kWidth, kHeight, 0);
+  const int small = options.quick ? 512 : 1024, large = options.quick ? 1024 : 4096;
+  const int reps = options.quick ? 2 : 7;
+  json::Value out;
+  out["renderer"] = render::gl_renderer();
+  out["width"] = kWidth;
+  out["height"] = kHeight;
+  out["small_pixels"] = small;
+  out["large_pixels"] = large;
+  for (const bool true_surface : {false, true}) {
+    render::Renderer a({edge::shaders_dir(), ""}), b({edge::shaders_dir(), ""});
+    a.set_height_map(particles_scan(small, true_surface, 0.3e-9));
+    b.set_height_map(particles_scan(large, true_surface, 0.3e-9));
+    const render::View3DSettings s;
+    std::vector<double> ms_a, ms_b, cpu_a, cpu_b;
+    Timed ta, tb;
+    for (int i = 0; i < reps; ++i) {
+      ta = time_frames(a, fb, s, 1);
+      tb = time_frames(b, fb, s, 1);
+      ms_a.push_back(ta.median_ms), cpu_a.push_back(ta.cpu_median_ms);
+      ms_b.push_back(tb.median_ms), cpu_b.push_back(tb.cpu_median_ms);
+    }
+    json::Value r;
+    r["small_ms_median"] = percentiles(ms_a).median;
+    r["large_ms_median"] = percentiles(ms_b).median;
+    r["large_over_small"] = percentiles(ms_b).median / std::max(percentiles(ms_a).median, 1e-9);
+    r["small_cpu_ms_median"] = percentiles(cpu_a).median;
+    r["large_cpu_ms_median"] = percentiles(cpu_b).median;
+    r["large_over_small_cpu"] = percentiles(cpu_b).median / std::max(percentiles(cpu_a).median, 1e-9);
+    r["small_patches"] = ta.stats.patches;
+    r["large_patches"] = tb.stats.patches;
+    r["small_triangles"] = static_cast<long long>(ta.stats.triangles);
+    r["large_triangles"] = static_cast<long long>(tb.stats.triangles);
+    out[true_surface ? "true_surface" : "contact_scan"] = r;
+  }
+  out["goal_large_over_small"] = 1.3;
   return out;
 }
 

@@ -13,6 +13,11 @@ json::Value bench_realtime(const BenchOptions& options);
 json::Value bench_render(const BenchOptions& options);
 json::Value bench_push(const BenchOptions& options);
 json::Value bench_detect(const BenchOptions& options);
+json::Value bench_startup(const BenchOptions& options);
+json::Value bench_convert(const BenchOptions& options);
+json::Value bench_snapshot(const BenchOptions& options);
+json::Value bench_render_large(const BenchOptions& options);
+json::Value bench_pick(const BenchOptions& options);
 
 const std::vector<Benchmark>& benchmarks() {
   static const std::vector<Benchmark> table = {
@@ -31,6 +36,14 @@ const std::vector<Benchmark>& benchmarks() {
        bench_push},
       {"detect", "OM particle detectors at a click on the synthetic view: error vs the true centre, ms per detection",
        bench_detect},
+      {"startup", "telenano info of an 8x8 .gsf and --help against gwyddion --convert-to-gwy/--identify of it",
+       bench_startup},
+      {"convert", "telenano convert of a 4096x4096 .gsf to .gwy against Gwyddion and cp (time, peak memory)",
+       bench_convert},
+      {"snapshot", "telenano snapshot --sample particles at 320x240 (3-D, OM, composite), wall clock", bench_snapshot},
+      {"render-large", "3-D view at 1280x800: a 4096x4096 map's LOD frame against the 1024x1024 one",
+       bench_render_large},
+      {"pick", "3-D picks on a 32x20 pixel grid at 1280x800 on 4096x4096 and 1024x1024 maps", bench_pick},
   };
   return table;
 }
