@@ -330,7 +330,9 @@ TerrainDrawStats Terrain::draw(Program& program, const Frame& f) {
   };
   const int bx = (xres_ - 1 + kPatchCells - 1) / kPatchCells, by = (yres_ - 1 + kPatchCells - 1) / kPatchCells;
   leaf_stride_.assign(std::size_t(bx) * std::size_t(by), 0);
-  std::vector<float> leaf_error(leaf_stride_.size(), 0.f);
+  leaf_error_.assign(leaf_stride_.size(), 0.f);
+  std::vector<float>& leaf_error = leaf_error_;
+  const double cell_units = std::max(cell_x, cell_y);
   instances_.clear();
   std::vector<Node> stack;
   const Level& top = levels_.back();
@@ -351,7 +353,8 @@ TerrainDrawStats Terrain::draw(Program& program, const Frame& f) {
     }
     const double distance = std::max(double((eye.cwiseMax(lo).cwiseMin(hi) - eye).norm()), 1e-9);
     const double px_per_unit = f.ortho_px_per_unit > 0 ? f.ortho_px_per_unit : f.focal_px / distance;
-    if (n.level == 0 || L.error[id] * px_scale * px_per_unit <= f.max_error_px) {
+    const bool sub_pixel = double(1 << n.level) * cell_units * px_per_unit <= f.min_cell_px;
+    if (n.level == 0 || sub_pixel || L.error[id] * px_scale * px_per_unit <= f.max_error_px) {
       Instance in{col0, row0, 1 << n.level, 0, 0, 0, 0, 0, float(L.error[id] * f.z_scale)};
       instances_.push_back(in);
       for (int b = row0 / kPatchCells; b < std::min((row0 + L.size) / kPatchCells, by); ++b)

@@ -68,6 +68,10 @@ class Terrain {
     double focal_px = 1.0;          // perspective: pixels per (size / distance)
     double ortho_px_per_unit = 0.0; // orthographic: pixels per graphics unit
     double max_error_px = 2.0;
+    // A node whose cells project smaller than this is drawn whatever its
+    // error: finer triangles would be sub-pixel (the LOD's cost follows the
+    // screen, not the map).
+    double min_cell_px = 1.0;
     bool naive = false;
   };
   TerrainDrawStats draw(Program& program, const Frame& frame);
@@ -103,7 +107,8 @@ class Terrain {
   GLuint wall_vao_ = 0, wall_vbo_ = 0;
   int wall_vertex_count_ = 0;
   std::vector<Instance> instances_;       // per frame
-  std::vector<std::int32_t> leaf_stride_; // per frame: stride of the patch covering each 8x8 cell block
+  std::vector<std::int32_t> leaf_stride_; // per frame: stride of the patch covering each 4x4 cell block
+  std::vector<float> leaf_error_;         // per frame: that patch's error
 };
 
 }  // namespace telenano::render
