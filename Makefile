@@ -14,7 +14,7 @@ PACKAGES := build-essential cmake pkg-config git \
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev \
   libosmesa6-dev libegl-dev libgl-dev libglfw3-dev libimgui-dev libstb-dev python3-glad \
   libopencv-dev libassimp-dev libcomedi-dev fonts-dejavu-core \
-  xvfb xauth gwyddion time
+  xvfb xauth gwyddion libsqlite3-dev time
 # Extra packages for `make docs-images` only (the plots of docs/physics.md).
 DOCS_PACKAGES := python3-matplotlib
 # Extra packages for `make fuzz` only.
@@ -78,6 +78,7 @@ docs-images: build
 	sh docs/scripts/user_guide_images.sh ./$(BUILD)/bin/telenano
 	sh docs/scripts/sample_images.sh ./$(BUILD)/bin/telenano
 	sh docs/scripts/push_images.sh ./$(BUILD)/bin/telenano
+	sh docs/scripts/training_images.sh ./$(BUILD)/bin/telenano
 	sh docs/scripts/pushing_images.sh ./$(BUILD)/bin/telenano
 
 clean:

@@ -6,6 +6,8 @@
 #           calibrations, assembly session, workbench, pictures
 #   cli     the subcommands without GL, OpenCV or GLFW (the front's)
 #   pictures  the commands that draw or see: snapshot, demo, assemble
+#   training  the course: exercises, operator models, scores, records
+#           (SQLite), and its command `train`
 #   bench   the benchmarks;  gui  the desktop app
 # main.cpp is the one `telenano` front that dispatches to them; it is built
 # into three executables (telenano_executable below).
@@ -29,6 +31,13 @@ telenano_component(cli DIRS app/cli USES core io physics haptics edge)
 target_compile_definitions(telenano_cli PRIVATE TELENANO_VERSION="${PROJECT_VERSION}")
 
 telenano_component(pictures DIRS app/pictures USES cli render vision tasks edge)
+
+# The training course (issue 15): exercises, operator models, scores, trainee
+# records in SQLite (Debian's libsqlite3-dev), and `telenano train`. No GL, but
+# the push exercises use the task rig (tasks, OpenCV): it lives in telenano-render.
+find_package(SQLite3 REQUIRED)
+telenano_component(training DIRS app/training USES cli physics haptics tasks edge)
+target_link_libraries(telenano_training PRIVATE SQLite::SQLite3)
 
 telenano_component(bench DIRS app/bench USES cli pictures render vision tasks)
 
@@ -83,8 +92,8 @@ function(telenano_executable name)
   target_link_libraries(${name} PRIVATE ${E_LINKS} telenano_warnings)
 endfunction()
 
-telenano_executable(telenano-render HOME render LINKS pictures bench FORBIDS gui)
+telenano_executable(telenano-render HOME render LINKS pictures training bench FORBIDS gui)
 telenano_executable(telenano-gui HOME gui LINKS gui)
-telenano_executable(telenano HOME front LINKS cli FORBIDS render vision tasks pictures bench gui)
+telenano_executable(telenano HOME front LINKS cli FORBIDS render vision tasks pictures training bench gui)
 # Building (or testing) the front builds the siblings it starts.
 add_dependencies(telenano telenano-render telenano-gui)

@@ -22,6 +22,7 @@
 #include "app/cli/commands.hpp"
 #include "app/gui/cmd_gui.hpp"
 #include "app/pictures/commands.hpp"
+#include "app/training/cmd_train.hpp"
 #include "physics/core/error.hpp"
 
 namespace {
@@ -93,6 +94,9 @@ const std::vector<CommandGroup>& command_groups() {
         {"assemble", IN_RENDER(cmd_assemble),
          "task-based pushing on the virtual rig (Sec. 7.5.2): calibrations, T1-T3, planner, predictive display; "
          "errors"}}},
+      {"training",
+       {{"train", IN_RENDER(cmd_train),
+         "the training course: list exercises, run an attempt (scored, recorded in SQLite), progress, report"}}},
       {"tools",
        {{"bench", IN_RENDER(cmd_bench), "run the speed benchmarks (JSON figures)"},
         {"version", cmd_version, "print the version"}}},
