@@ -29,7 +29,7 @@ find_package(SQLite3 REQUIRED)
 telenano_component(training DIRS app/training USES physics haptics tasks edge)
 target_link_libraries(telenano_training PRIVATE SQLite::SQLite3)
 
-telenano_component(cli DIRS app/cli USES core io physics render haptics vision tasks edge training)
+telenano_component(cli DIRS app/cli USES core io physics render haptics vision tasks edge training link)
 target_compile_definitions(telenano_cli PRIVATE TELENANO_VERSION="${PROJECT_VERSION}")
 
 telenano_component(bench DIRS app/bench USES cli)

@@ -32,3 +32,11 @@ if(COMEDI_FOUND)
 else()
   message(STATUS "telenano: Comedi backend for the master device: off (libcomedi-dev not found)")
 endif()
+
+# haptics/link (component link): the network link and the delay-robust
+# schemes (docs/network.md): wire format, ChaCha20-Poly1305 and HKDF from
+# OpenSSL's libcrypto (Debian libssl-dev), the emulator, the schemes' two
+# halves, the two ends, sockets, the server and the master's net slave.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+telenano_component(link DIRS haptics/link USES haptics physics)
+target_link_libraries(telenano_link PRIVATE OpenSSL::Crypto)

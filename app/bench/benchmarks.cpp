@@ -13,6 +13,7 @@ json::Value bench_realtime(const BenchOptions& options);
 json::Value bench_render(const BenchOptions& options);
 json::Value bench_push(const BenchOptions& options);
 json::Value bench_detect(const BenchOptions& options);
+json::Value bench_link(const BenchOptions& options);
 
 const std::vector<Benchmark>& benchmarks() {
   static const std::vector<Benchmark> table = {
@@ -31,6 +32,8 @@ const std::vector<Benchmark>& benchmarks() {
        bench_push},
       {"detect", "OM particle detectors at a click on the synthetic view: error vs the true centre, ms per detection",
        bench_detect},
+      {"link", "teleoperation over the link: touch-si/touch-mica x scheme x round trip x loss (docs/network.md)",
+       bench_link},
   };
   return table;
 }

@@ -7,9 +7,11 @@
 
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/link_cli.hpp"
 #include "app/edge/assets.hpp"
 #include "app/edge/line_plot.hpp"
 #include "haptics/session/scenarios.hpp"
+#include "haptics/session/teleoperator.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/json.hpp"
 
@@ -127,7 +129,10 @@ int cmd_teleop(const Argv& argv) {
       .option("--output", "FILE", "log CSV to write")
       .option("--plot", "FILE.png", "also draw the logged curves to a PNG")
       .option("--set", "KEY=VALUE[,...]", "override parameters of the scenario's preset (after its own overrides)")
-      .option("--master-resolution-m", "M", "position sensor step of the virtual master (default 40e-6, Sec. 5.1.1; 0: exact)");
+      .option("--master-resolution-m", "M", "position sensor step of the virtual master (default 40e-6, Sec. 5.1.1; 0: exact)")
+      .option("--slave", "sim|net://HOST:PORT",
+              "the slave: the in-process simulator (default) or a telenano slave-serve across the link");
+  add_link_options(args);
   args.alias("-o", "--output");
   if (!args.parse(argv)) return 0;
   if (!args.has("--scenario")) args.fail("--scenario is required");
@@ -151,7 +156,22 @@ int cmd_teleop(const Argv& argv) {
   }
   const physics::Params params = physics::load_params(edge::preset_path(setup.preset), overrides);
 
+  // Across the network link (docs/network.md): --slave net://HOST:PORT.
+  std::unique_ptr<NetSession> net;
+  const std::string slave_text = args.str("--slave", "sim");
+  if (auto server = net_slave_address(slave_text)) {
+    std::string set = setup.preset_overrides;
+    if (auto more = args.opt_str("--set")) set += (set.empty() ? "" : ",") + *more;
+    net = open_net_session(args, *server, setup, params, set);
+    options.slave = net->slave.get();
+    options.attach = [&](haptics::Teleoperator& t) { net->slave->watch_master(&t.last_record()); };
+  } else {
+    if (slave_text != "sim") args.fail("--slave " + slave_text + ": expected sim or net://HOST:PORT");
+    refuse_link_options_without_net(args);
+  }
+
   const haptics::ScenarioRun run = haptics::run_scenario(setup, params, options);
+  if (net) net->slave->close();
   if (auto path = args.opt_str("--output")) write_log_csv(*path, run.records);
   if (auto path = args.opt_str("--plot")) write_plot(*path, setup, options.controller, run.records);
 
@@ -183,6 +203,7 @@ int cmd_teleop(const Argv& argv) {
   json::Array warnings;
   for (const auto& w : run.warnings) warnings.emplace_back(w);
   out["notes"] = json::Value(warnings);
+  if (net) out["link"] = link_json(*net->slave, net->server, net->scheme, net->emulator);
   std::cout << out.dump_pretty() << "\n";
   return 0;
 }

@@ -29,5 +29,6 @@ int cmd_push(const Argv& args);
 int cmd_tribology(const Argv& args);
 int cmd_assemble(const Argv& args);
 int cmd_train(const Argv& args);
+int cmd_slave_serve(const Argv& args);
 
 }  // namespace telenano::app

@@ -33,6 +33,20 @@ void check_travel(ScenarioSetup& s, double slave_excursion_m) {
 }
 }  // namespace
 
+NanoSimulatorOptions scenario_slave_options(const ScenarioSetup& setup, const physics::Params& params,
+                                            core::HeightMap& surface) {
+  NanoSimulatorOptions sim;
+  sim.initial_gap_m = setup.initial_gap_m;
+  sim.contact_model = params.interaction.contact_model;
+  sim.preload_N = setup.preload_N;
+  if (setup.tactile) {
+    surface = reachable_surface(setup.sample, params.tip.radius_m, params.tip.half_angle_deg);
+    sim.surface = &surface;
+    sim.x0_m = setup.scan_x0_m, sim.y0_m = setup.scan_y_m;
+  }
+  return sim;
+}
+
 const char* scenario_names() { return "touch-si|touch-mica|tactile-grating|tactile-qdots"; }
 
 ScenarioSetup scenario_setup(const std::string& name) {
@@ -213,18 +227,17 @@ ScenarioRun run_scenario(const ScenarioSetup& setup, const physics::Params& para
   ScenarioRun run;
   run.warnings = setup.notes;
 
-  // The sample under the tip (tactile): the surface its apex can reach.
+  // The slave: the scenario's Nano Simulator unless another one is given.
   core::HeightMap reachable;
-  NanoSimulatorOptions sim;
-  sim.initial_gap_m = setup.initial_gap_m;
-  sim.contact_model = params.interaction.contact_model;
-  sim.preload_N = setup.preload_N;
-  if (setup.tactile) {
-    reachable = reachable_surface(setup.sample, params.tip.radius_m, params.tip.half_angle_deg);
-    sim.surface = &reachable;
-    sim.x0_m = setup.scan_x0_m, sim.y0_m = setup.scan_y_m;
+  std::unique_ptr<NanoSimulatorSlave> own;
+  SlaveDevice* slave_ptr = opt.slave;
+  if (!slave_ptr) {
+    own = std::make_unique<NanoSimulatorSlave>(params, scenario_slave_options(setup, params, reachable));
+    slave_ptr = own.get();
   }
-  NanoSimulatorSlave slave(params, sim);
+  SlaveDevice& slave = *slave_ptr;
+  const bool realtime = opt.realtime || !slave.specs().simulated;
+  if (realtime && !opt.realtime) run.warnings.push_back("the slave runs in real time: the loop ran on the wall clock");
   VirtualMasterDevice master(setup.master, opt.hand);
   std::unique_ptr<Controller> controller;
   if (opt.controller == ControllerKind::VirtualImpedance)
@@ -234,6 +247,7 @@ ScenarioRun run_scenario(const ScenarioSetup& setup, const physics::Params& para
   TeleopConfig config;
   config.safety = setup.safety;
   Teleoperator teleop(master, slave, *controller, config);
+  if (opt.attach) opt.attach(teleop);
   if (setup.tactile) {
     ScanPath path;
     path.enabled = true;
@@ -257,7 +271,7 @@ ScenarioRun run_scenario(const ScenarioSetup& setup, const physics::Params& para
   auto drain = [&] {
     for (TeleopRecord r; records->pop(r);) run.records.push_back(r);
   };
-  if (opt.realtime) {
+  if (realtime) {
     // The loop thread runs; this thread drains the log and stops it on time.
     loop.start();
     run.scheduling = loop.scheduling();

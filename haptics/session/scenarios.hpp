@@ -12,6 +12,7 @@
 // contact, steady-state ratios against the ideal response of Eq. 5.11).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,10 +23,14 @@
 #include "haptics/devices/operators.hpp"
 #include "haptics/loop/loop_stats.hpp"
 #include "haptics/session/teleop_snapshot.hpp"
+#include "haptics/slaves/nano_simulator_slave.hpp"
+#include "haptics/slaves/slave_device.hpp"
 #include "physics/imaging/virtual_sample.hpp"
 #include "physics/params/params.hpp"
 
 namespace telenano::haptics {
+
+class Teleoperator;
 
 struct ScenarioSetup {
   std::string name;
@@ -60,6 +65,11 @@ struct ScenarioRunOptions {
   bool realtime = false;
   int cpu = -1;              // real time: pin the loop thread to this CPU (-1: no)
   Operator* hand = nullptr;  // the operator (not owned)
+  // Another slave than the in-process Nano Simulator (not owned; docs/network.md).
+  // A slave that is not simulated runs the loop on the wall clock.
+  SlaveDevice* slave = nullptr;
+  // Called with the teleoperator before the loop runs (a link slave watches its record).
+  std::function<void(Teleoperator&)> attach;
 };
 
 struct ScenarioSummary {
@@ -85,6 +95,13 @@ struct ScenarioRun {
   std::uint64_t dropped_records = 0;
   std::vector<std::string> warnings;
 };
+
+// The Nano Simulator's options for a scenario (its gap, preload, contact
+// model; for a tactile one the reachable surface, computed into `surface`,
+// which must outlive the options): the in-process slave's, and a
+// model-mediated slave's model.
+NanoSimulatorOptions scenario_slave_options(const ScenarioSetup& setup, const physics::Params& params,
+                                            core::HeightMap& surface);
 
 // Runs the scenario with the parameter set already loaded (the preset of
 // the setup, with its overrides). Throws telenano::InputError for bad options.

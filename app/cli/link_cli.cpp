@@ -1,0 +1,113 @@
+#include "app/cli/link_cli.hpp"
+
+#include "haptics/link/link_experiment.hpp"
+
+namespace telenano::app {
+
+void add_link_options(Args& args) {
+  args.option("--scheme", link::scheme_names(),
+              "with --slave net://: how the loop is closed across the link (default none; docs/network.md)")
+      .option("--link-delay-ms", "D", "emulate a network: one-way delay each direction [ms] (0 to 1000)")
+      .option("--link-jitter-ms", "J", "emulate: +-J ms of uniform jitter on the delay (at most D)")
+      .option("--link-loss", "P", "emulate: loss per datagram each direction, 0 to 0.5")
+      .option("--link-seed", "N", "emulate: the seed of the emulator's random numbers (default 1)")
+      .option("--key-file", "FILE", "pre-shared key, 64 hex digits, mode 600 (required beyond loopback)");
+}
+
+std::optional<link::HostPort> net_slave_address(const std::string& text) {
+  const std::string prefix = "net://";
+  if (text.rfind(prefix, 0) != 0) return std::nullopt;
+  return link::parse_host_port(text.substr(prefix.size()), "--slave net://HOST:PORT");
+}
+
+void refuse_link_options_without_net(const Args& args) {
+  for (const char* o : {"--scheme", "--link-delay-ms", "--link-jitter-ms", "--link-loss", "--link-seed", "--key-file"})
+    if (args.has(o)) args.fail(std::string(o) + " needs --slave net://HOST:PORT");
+}
+
+link::Key link_key(const Args& args, const std::string& host, const std::string& what) {
+  if (auto file = args.opt_str("--key-file")) return link::load_key_file(*file);
+  if (!link::is_loopback_host(host))
+    args.fail(what + " " + host + " is not a loopback address: a --key-file is required (docs/network.md)");
+  return link::loopback_key();
+}
+
+link::EmulatorConfig link_emulator(const Args& args) {
+  link::EmulatorConfig e;
+  e.delay_s = args.number("--link-delay-ms", 0, 0, 1000) * 1e-3;
+  e.jitter_s = args.number("--link-jitter-ms", 0, 0, 1000) * 1e-3;
+  if (e.jitter_s > e.delay_s) args.fail("--link-jitter-ms must not exceed --link-delay-ms");
+  e.loss = args.number("--link-loss", 0, 0, 0.5);
+  e.seed = static_cast<std::uint64_t>(args.integer("--link-seed", 1, 0, 1ll << 62));
+  return e;
+}
+
+link::Scheme link_scheme(const Args& args) { return link::parse_scheme(args.str("--scheme", "none")); }
+
+std::unique_ptr<NetSession> open_net_session(const Args& args, const link::HostPort& server,
+                                             const haptics::ScenarioSetup& setup, const physics::Params& params,
+                                             const std::string& set) {
+  auto s = std::make_unique<NetSession>();
+  s->server = server;
+  s->scheme = link_scheme(args);
+  s->emulator = link_emulator(args);
+  link::NetSlaveConfig c;
+  c.server = server;
+  c.key = link_key(args, server.host, "--slave net://");
+  c.scheme = link::scenario_scheme_params(setup, s->scheme);
+  c.emulator = s->emulator;
+  c.force_limit_N = setup.safety.slave_force_limit_N;
+  c.simulator["scenario"] = setup.name;
+  c.simulator["preset"] = setup.preset;
+  c.simulator["set"] = set;
+  if (s->scheme == link::Scheme::model_mediated) {
+    s->model = link::scenario_local_model(setup, params, s->model_surface);
+    c.model = &s->model;
+  }
+  s->slave = std::make_unique<link::NetSlave>(c);
+  return s;
+}
+
+json::Value link_counters_json(const link::LinkCounters& c) {
+  json::Value o;
+  o["received"] = c.received;
+  o["accepted"] = c.accepted;
+  o["malformed"] = c.malformed;
+  o["unauthenticated"] = c.unauthenticated;
+  o["wrong_session"] = c.wrong_session;
+  o["stale"] = c.stale;
+  o["overflow"] = c.overflow;
+  o["sent"] = c.sent;
+  o["bytes_sent"] = c.bytes_sent;
+  o["bytes_received"] = c.bytes_received;
+  o["emulator_lost"] = c.emulator_lost;
+  return o;
+}
+
+json::Value link_json(const link::NetSlave& slave, const link::HostPort& server, link::Scheme scheme,
+                      const link::EmulatorConfig& emulator) {
+  const link::MasterEndpointStats& s = slave.stats();
+  json::Value o;
+  o["server"] = server.host + ":" + std::to_string(server.port);
+  o["scheme"] = link::scheme_name(scheme);
+  json::Value rtt;
+  rtt["mean"] = s.rtt_count ? json::Value(s.rtt_sum_s / double(s.rtt_count) * 1e3) : json::Value(nullptr);
+  rtt["max"] = s.max_rtt_s * 1e3;
+  rtt["last"] = s.rtt_s >= 0 ? json::Value(s.rtt_s * 1e3) : json::Value(nullptr);
+  o["rtt_ms"] = rtt;
+  if (emulator.enabled()) {
+    json::Value e;
+    e["delay_ms"] = emulator.delay_s * 1e3;
+    e["jitter_ms"] = emulator.jitter_s * 1e3;
+    e["loss"] = emulator.loss;
+    e["seed"] = static_cast<unsigned long long>(emulator.seed);
+    o["emulator"] = e;
+  }
+  o["datagrams"] = link_counters_json(slave.counters());
+  o["slave_datagrams"] = s.slave_datagrams;
+  o["dead_ticks"] = s.dead_ticks;
+  o["slave"] = slave.slave_summary().is_object() ? slave.slave_summary() : json::Value(nullptr);
+  return o;
+}
+
+}  // namespace telenano::app

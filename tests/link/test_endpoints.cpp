@@ -1,0 +1,169 @@
+// The two ends of a session without sockets: the slave's own safety (the
+// force limit on what it measures, the retreat after a dead link, latched),
+// the master's dead-link rule, and whole scenarios through the in-process
+// link (linked_slave.hpp) against the single-process path they must equal
+// when the link is perfect.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "haptics/link/link_experiment.hpp"
+#include "haptics/link/linked_slave.hpp"
+#include "haptics/link/master_endpoint.hpp"
+#include "haptics/link/slave_endpoint.hpp"
+#include "haptics/session/scenarios.hpp"
+#include "haptics/slaves/nano_simulator_slave.hpp"
+#include "physics/params/params.hpp"
+
+namespace tl = telenano::link;
+namespace th = telenano::haptics;
+
+namespace {
+
+telenano::physics::Params scenario_params(const th::ScenarioSetup& setup) {
+  telenano::physics::ParamOverrides o;
+  if (!setup.preset_overrides.empty()) o = telenano::physics::parse_overrides(setup.preset_overrides);
+  return telenano::physics::load_params(std::string(TELENANO_SOURCE_DIR) + "/assets/params/" + setup.preset + ".json", o);
+}
+
+tl::Received master_datagram(double z_command_m, double t_s) {
+  tl::Received r;
+  r.header.type = tl::DatagramType::master_stream;
+  r.header.t_send_s = t_s;
+  r.master.z_command_m = z_command_m;
+  return r;
+}
+
+}  // namespace
+
+TEST(LinkSlaveEndpoint, ForceLimitHoldsOnTheMeasuredForceWhateverTheMasterCommands) {
+  const th::ScenarioSetup setup = th::scenario_setup("touch-si");
+  const auto params = scenario_params(setup);
+  telenano::core::HeightMap surface;
+  th::NanoSimulatorSlave sim(params, th::scenario_slave_options(setup, params, surface));
+  tl::SchemeParams p;
+  tl::SlaveSafetySettings safety;
+  safety.force_limit_N = 1e-6;  // 1 uN, well inside the deflection range (2.64 uN)
+  tl::SlaveEndpoint e(sim, p, safety);
+  e.begin(0);
+  const double z0 = sim.read().z_m;
+  tl::SlaveStream out;
+  tl::DatagramHeader h;
+  double max_force = 0;
+  // The master asks for 3 um into the sample (0.6 um gap): 19 uN on k_c = 8 N/m.
+  for (int i = 0; i < 3000; ++i) {
+    const double t = i * 1e-3;
+    e.receive(master_datagram(z0 + std::min(3e-6, 3e-6 * t), t), t);
+    e.tick(t, 1e-3, out, h);
+    max_force = std::max(max_force, sim.truth().force_N);
+  }
+  EXPECT_EQ(e.faults(), 0u);
+  // The predictive bound leaves the force at the limit (stage noise of the
+  // closed-loop stage: 20 nm pp on 8 N/m is 0.16 uN; allow 10 %).
+  EXPECT_LE(max_force, 1.1e-6);
+  EXPECT_GT(max_force, 0.8e-6) << "it did press up to the limit";
+}
+
+TEST(LinkSlaveEndpoint, DeadLinkIsAFaultWithinThreeHeartbeatsAndTheSlaveRetreatsLatched) {
+  const th::ScenarioSetup setup = th::scenario_setup("touch-si");
+  const auto params = scenario_params(setup);
+  telenano::core::HeightMap surface;
+  th::NanoSimulatorSlave sim(params, th::scenario_slave_options(setup, params, surface));
+  tl::SchemeParams p;
+  tl::SlaveSafetySettings safety;
+  safety.heartbeat_s = 0.05;
+  tl::SlaveEndpoint e(sim, p, safety);
+  e.begin(0);
+  const double z0 = sim.read().z_m;
+  tl::SlaveStream out;
+  tl::DatagramHeader h;
+  double t = 0;
+  for (int i = 0; i < 500; ++i, t += 1e-3) {
+    e.receive(master_datagram(z0 + 0.5e-6 * t / 0.5, t), t);
+    e.tick(t, 1e-3, out, h);
+  }
+  const double z_at_loss = e.z_reference_m(), t_loss = t;
+  // The master falls silent.
+  double t_fault = -1;
+  std::vector<double> z;
+  for (int i = 0; i < 300; ++i, t += 1e-3) {
+    e.tick(t, 1e-3, out, h);
+    if (t_fault < 0 && e.faults()) t_fault = t;
+    z.push_back(e.z_reference_m());
+  }
+  ASSERT_GT(t_fault, 0);
+  EXPECT_TRUE(e.faults() & tl::kLinkFaultDead);
+  EXPECT_LE(t_fault - t_loss, 3 * 0.05 + 2e-3) << "within 3 heartbeat periods (plus a tick)";
+  // Hold first (retreat_hold_s), then away from the sample.
+  const std::size_t fault_index = static_cast<std::size_t>(std::lround((t_fault - t_loss) / 1e-3));
+  EXPECT_NEAR(z[fault_index + 10], z_at_loss, 1e-12) << "holding";
+  EXPECT_LT(z.back(), z_at_loss - 0.5e-6) << "moved away (20 um/s for the last ~0.1 s)";
+  // A master datagram now does not move it: latched until a new session.
+  e.receive(master_datagram(z0 + 1e-6, t), t);
+  e.tick(t, 1e-3, out, h);
+  EXPECT_TRUE(out.flags & tl::kSlaveFlagRetreating);
+  EXPECT_LT(e.z_reference_m(), z_at_loss);
+  e.reset_faults();
+  EXPECT_TRUE(e.faults() & tl::kLinkFaultDead) << "a dead link is not reset by a command, only by a new session";
+}
+
+TEST(LinkMasterEndpoint, RendersNonFiniteOnceTheSlaveIsSilentForThreeHeartbeats) {
+  th::SlaveSpecs specs;
+  specs.k_c_N_per_m = 8, specs.S_m_per_V = 33e-9;
+  tl::SchemeParams p;
+  tl::MasterEndpoint m(p, specs, nullptr, 0.05, 3);
+  tl::SlaveStream first;
+  first.z_m = 1e-6, first.force_N = 1e-8;
+  m.begin(first, 0);
+  tl::MasterStream out;
+  tl::DatagramHeader h;
+  m.step(0.149, 1e-3, 1e-6, nullptr, out, h);
+  EXPECT_TRUE(std::isfinite(m.rendered().force_N));
+  m.step(0.151, 1e-3, 1e-6, nullptr, out, h);
+  EXPECT_FALSE(std::isfinite(m.rendered().force_N)) << "the teleoperator latches non_finite: force zero, stage held";
+  EXPECT_TRUE(m.dead());
+}
+
+TEST(LinkedSlave, PerfectLinkWithNoneReproducesTheSingleProcessRun) {
+  const th::ScenarioSetup setup = th::scenario_setup("touch-si");
+  const auto params = scenario_params(setup);
+  const tl::LinkReference reference = tl::run_reference(setup, params);
+  tl::LinkCellOptions o;
+  o.scheme = tl::Scheme::none;
+  o.scheme_params = tl::scenario_scheme_params(setup, o.scheme);
+  const tl::LinkCellResult r = tl::run_link_cell(setup, params, o, reference);
+  const th::ScenarioSummary s = th::summarize(reference.records, setup.scaling);
+  ASSERT_TRUE(r.contact);
+  // One tick of transport each way (the slave reads the command in the
+  // master's tick, the master the slave's state in the next): the contact
+  // within 2 ms, the steady ratios within 0.5 % of the single-process run.
+  EXPECT_NEAR(r.contact_time_s, s.contact_time_s, 2.5e-3);
+  EXPECT_NEAR(r.steady_force_ratio, s.steady_force_ratio, 0.005 * s.steady_force_ratio);
+  EXPECT_NEAR(r.steady_position_ratio, s.steady_position_ratio, 0.005 * s.steady_position_ratio);
+  EXPECT_TRUE(r.stable);
+  EXPECT_TRUE(r.within_limit);
+}
+
+TEST(LinkedSlave, EverySchemeKeepsTheTipSafeAt200MsAnd10PercentLoss) {
+  for (const char* name : {"touch-si", "touch-mica"}) {
+    const th::ScenarioSetup setup = th::scenario_setup(name);
+    const auto params = scenario_params(setup);
+    const tl::LinkReference reference = tl::run_reference(setup, params);
+    for (tl::Scheme scheme : {tl::Scheme::none, tl::Scheme::wave, tl::Scheme::tdpa, tl::Scheme::model_mediated}) {
+      tl::LinkCellOptions o;
+      o.scheme = scheme;
+      o.rtt_s = 0.2;
+      o.loss = 0.1;
+      o.scheme_params = tl::scenario_scheme_params(setup, scheme);
+      const tl::LinkCellResult r = tl::run_link_cell(setup, params, o, reference);
+      SCOPED_TRACE(std::string(name) + " " + tl::scheme_name(scheme));
+      EXPECT_TRUE(r.within_limit) << r.max_slave_force_N << " N against " << r.force_limit_N;
+      EXPECT_NEAR(r.mean_rtt_s, 0.2, 0.003) << "the emulator's round trip, as the master measures it";
+      if (scheme != tl::Scheme::none) {
+        EXPECT_TRUE(r.stable) << "a passive or local scheme";
+      }
+      EXPECT_EQ(r.slave_faults & tl::kLinkFaultDead, 0u) << "10 % loss never silences the link for 3 heartbeats";
+    }
+  }
+}
