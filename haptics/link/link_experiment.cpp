@@ -53,9 +53,15 @@ SchemeParams scenario_scheme_params(const haptics::ScenarioSetup& setup, Scheme 
   p.alpha_f = setup.scaling.alpha_f;
   // The wave impedance as the operator feels it in free motion: of the
   // order of the master's own damping as the controller leaves it (FRS:
-  // the arm's b_m / (1 + K_f); VI: B_v).
+  // the arm's b_m / (1 + K_f); VI: B_v / (1 + K_f)). Both controllers feed
+  // the felt force back with the gain (1 + K_f) (Eq. 5.9, 5.12), so the
+  // wave damping b acts as (1 + K_f) b on the master, explicitly (one tick
+  // late): divided by (1 + K_f) it adds B_v to the virtual mass, well
+  // inside the explicit bound 2 M_v / dt (VI, touch-mica: B_v = 20 N s/m
+  // against 200 N s/m), where b = B_v itself went unstable (21 B_v dt /
+  // M_v = 4.2 > 2).
   if (setup.controller == haptics::ControllerKind::VirtualImpedance)
-    p.wave_impedance_N_s_per_m = setup.vi.B_v_N_s_per_m;
+    p.wave_impedance_N_s_per_m = setup.vi.B_v_N_s_per_m / (1 + setup.vi.K_f);
   else
     p.wave_impedance_N_s_per_m = setup.master.damping_N_s_per_m() / (1 + setup.frs.K_f);
   return p;

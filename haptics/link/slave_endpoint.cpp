@@ -89,10 +89,16 @@ void SlaveEndpoint::tick(double t_s, double dt_s, SlaveStream& out, DatagramHead
       z = fault_z_m_;
     } else {
       // The force limit on the measured force: no deeper than where the
-      // cantilever's stiffness would take the force to the limit, and back
-      // off while above it (SafetyMonitor); a saturated deflection stops the approach.
+      // cantilever's stiffness would take the force to the limit less the
+      // reading's noise (its peak-to-peak, force_resolution_N: the true
+      // force may be that far above the reading), counted from the lower
+      // of the stage's reading and the last reference (the reading is
+      // noisy, the reference may lead a lagging stage), and back off while
+      // above the limit (SafetyMonitor); a saturated deflection stops the approach.
       const double k_c = specs.k_c_N_per_m;
-      if (k_c > 0) z = std::min(z, s.z_m + std::max(0.0, settings_.force_limit_N - s.force_N) / k_c);
+      const double headroom_N = settings_.force_limit_N - specs.force_resolution_N - s.force_N;
+      const double from_m = std::min(s.z_m, z_reference_m_);
+      if (k_c > 0) z = std::min(z, from_m + std::max(0.0, headroom_N) / k_c);
       z = safety_.limit_slave(z, s.z_m, s.force_N, s.deflection_saturated, k_c);
       if (safety_.tick_faults() & haptics::kFaultSlaveForceLimit) out.flags |= kSlaveFlagForceLimit;
       if (safety_.latched() & haptics::kFaultDeflectionSaturated) faults_ |= kLinkFaultDeflection;

@@ -56,7 +56,10 @@ TEST(LinkEmulator, LosesTheFractionPAndReproducesWithItsSeed) {
     same += ka == kb;
     while (a.deliver(i * 1e-3, out, n)) due_a.push_back(i * 1e-3 + 1e3 * out[0]);
     while (b.deliver(i * 1e-3, out, n)) due_b.push_back(i * 1e-3 + 1e3 * out[0]);
+    while (other_direction.deliver(i * 1e-3, out, n)) {
+    }
   }
+  EXPECT_EQ(a.overflowed() + other_direction.overflowed(), 0u) << "drained every tick: never full";
   // Binomial(1e5, 0.1): sd = 95; 5 sd either side.
   EXPECT_NEAR(lost_a, 10000, 475);
   EXPECT_NEAR(lost_other, 10000, 475);
@@ -110,9 +113,18 @@ TEST(LinkWave, ReconstructionFollowsTheIntegralButNeverSpendsEnergyNotReceived) 
     spent += w * w * dt;
     ASSERT_LE(spent, E * (1 + 1e-12) + 1e-15) << "tick " << i;
   }
+  // What the energy bound held back is caught up only with energy from
+  // elsewhere (the slave's reservoir, its matching damper's dissipation):
+  // given enough, the integral is passed on whole, and exactly the extra
+  // energy is drawn from the reservoir.
   r.receive(U, E);
-  for (int i = 0; i < 100; ++i) r.next(dt);
-  EXPECT_LT(std::abs(r.withheld()), 0.05 * std::abs(U) + 1e-3) << "the integral is caught up once updates arrive";
+  const double before_J = r.energy_used_J(), lag = r.withheld();
+  double reservoir_J = 10.0;
+  r.next(dt, &reservoir_J);
+  EXPECT_NEAR(r.withheld(), 0.0, 1e-12) << "lag was " << lag;
+  const double drawn_J = 10.0 - reservoir_J, spent_J = r.energy_used_J() - before_J;
+  EXPECT_NEAR(spent_J, lag * lag / dt, 1e-9 * spent_J) << "one tick: w = lag / dt";
+  EXPECT_NEAR(drawn_J, spent_J - std::max(0.0, E - before_J), 1e-9 * spent_J) << "only what the budget lacked";
 }
 
 TEST(LinkWave, PortsKeepThePowerIdentityAndAMatchedSlaveReflectsNothingInFreeSpace) {
@@ -128,9 +140,10 @@ TEST(LinkWave, PortsKeepThePowerIdentityAndAMatchedSlaveReflectsNothingInFreeSpa
   tl::MasterStream m;
   tl::SlaveStream s;
   // Free space (F_e = 0): the slave sends no wave back, and moves as the master.
+  // The master's first command is where the slave starts (z = 0): from
+  // there on the slave moves as the master.
   double z = 0;
-  for (int i = 0; i < 200; ++i) {
-    z += 1e-3 * 1e-3;  // 1 mm/s
+  for (int i = 0; i < 200; ++i, z += 1e-3 * 1e-3) {  // 1 mm/s
     master.step(z, 1e-3, m);
     slave.receive(m);
     s = tl::SlaveStream{};
@@ -179,7 +192,11 @@ TEST(LinkTdpa, SlaveNeverGivesOutMoreEnergyThanTheMasterPutInDelayed) {
     backward.back().force_N = s.force_N;
     if (i >= delay) master.receive(backward[i - delay]);
     const double master_in_delayed = i >= delay ? forward[i - delay].energy_in_J : 0.0;
-    ASSERT_LE(slave.energy_out_J(), master_in_delayed + 1e-18) << "tick " << i;
+    // The observer books a move at the force after it, the controller
+    // allowed it at the force before: on the 10 N/m spring they differ by
+    // k dz^2 for one move, dz <= 5 nm per tick (1e-6 * 0.005 m/tick), and
+    // the excess never accumulates (each budget is what the observer booked).
+    ASSERT_LE(slave.energy_out_J(), master_in_delayed + 10.0 * 5e-9 * 5e-9) << "tick " << i;
     const double slave_in_delayed = i >= delay ? backward[i - delay].energy_in_J : 0.0;
     // The master's controller acts one tick late: allow one tick's worth.
     ASSERT_LE(master.energy_out_J(), slave_in_delayed + 1e-3 * 10.0 * 1e-6 * 1e-6 * 1.0 + 1e-15) << "tick " << i;
