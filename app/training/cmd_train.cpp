@@ -10,6 +10,7 @@
 
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
+#include "app/training/cmd_train.hpp"
 #include "app/training/attempt.hpp"
 #include "app/training/course.hpp"
 #include "app/training/progress.hpp"
