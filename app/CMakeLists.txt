@@ -27,7 +27,7 @@ target_compile_definitions(telenano_edge PRIVATE
 
 telenano_component(tasks DIRS app/tasks USES physics haptics vision edge)
 
-telenano_component(cli DIRS app/cli USES core io physics haptics edge)
+telenano_component(cli DIRS app/cli USES core io physics haptics edge link)
 target_compile_definitions(telenano_cli PRIVATE TELENANO_VERSION="${PROJECT_VERSION}")
 
 telenano_component(pictures DIRS app/pictures USES cli render vision tasks edge)
