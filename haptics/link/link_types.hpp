@@ -48,6 +48,10 @@ struct EmulatorConfig {
   bool enabled() const { return delay_s > 0 || jitter_s > 0 || loss > 0; }
 };
 
+// How long either end of a session waits for the other's first datagram
+// before the link is dead [s]; afterwards the heartbeat rule applies.
+constexpr double kFirstDatagramTimeout_s = 3.0;
+
 struct HostPort {
   std::string host;
   int port = 0;

@@ -6,17 +6,21 @@
 namespace telenano::link {
 
 MasterEndpoint::MasterEndpoint(const SchemeParams& params, const haptics::SlaveSpecs& slave, const LocalModel* model,
-                               double heartbeat_s, int dead_heartbeats)
-    : half_(make_master_half(params, slave, model)), heartbeat_s_(heartbeat_s), dead_heartbeats_(dead_heartbeats) {}
+                               double heartbeat_s, int dead_heartbeats, double first_datagram_s)
+    : half_(make_master_half(params, slave, model)),
+      heartbeat_s_(heartbeat_s),
+      dead_heartbeats_(dead_heartbeats),
+      first_datagram_s_(first_datagram_s) {}
 
 void MasterEndpoint::begin(const SlaveStream& first, double t_s) noexcept {
   half_->begin(first);
   last_rx_s_ = echo_rx_s_ = t_s;
-  dead_ = false;
+  dead_ = heard_ = false;
 }
 
 void MasterEndpoint::receive(const Received& r, double t_s) noexcept {
   last_rx_s_ = t_s;
+  heard_ = true;
   echo_s_ = r.header.t_send_s, echo_rx_s_ = t_s;
   if (r.header.t_echo_s >= 0) {
     stats_.rtt_s = t_s - r.header.t_echo_s - r.header.hold_s;
@@ -40,7 +44,7 @@ void MasterEndpoint::step(double t_s, double dt_s, double z_command_m, const hap
     out.master_F_N = master->master_F_N;
     out.felt_F_N = master->alpha_f_slave_F_N;
   }
-  dead_ = t_s - last_rx_s_ > dead_heartbeats_ * heartbeat_s_;
+  dead_ = t_s - last_rx_s_ > (heard_ ? dead_heartbeats_ * heartbeat_s_ : first_datagram_s_);
   if (dead_) ++stats_.dead_ticks;
   stats_.age_s = std::max(0.0, stats_.rtt_s) / 2 + (t_s - last_rx_s_);
   ++stats_.ticks;

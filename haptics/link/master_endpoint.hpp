@@ -1,10 +1,14 @@
 // The master end of a link session, one call per master loop tick (inside
 // the slave device the controller drives: the socket link's NetSlave or
 // the in-process LinkedSlave): the scheme's master half, the round trip
-// from the echoed clocks, and the dead-link rule - no authentic slave
-// datagram for `dead_heartbeats` heartbeat periods and the rendered sample
-// turns non-finite, which the teleoperator's safety latches as a fault
-// (master force zero, the stage held; haptics/control/safety.hpp).
+// from the echoed clocks, and the dead-link rule - once the first slave
+// datagram has arrived, no authentic slave datagram for `dead_heartbeats`
+// heartbeat periods and the rendered sample turns non-finite, which the
+// teleoperator's safety latches as a fault (master force zero, the stage
+// held; haptics/control/safety.hpp). Before the first datagram (it needs a
+// round trip's share plus the slave loop's start, 100 ms more on an
+// emulated 200 ms link) the set-up's timeout `first_datagram_s` applies,
+// and the controller sees the slave's first state.
 // Nothing here allocates after construction.
 #pragma once
 
@@ -28,7 +32,7 @@ struct MasterEndpointStats {
 class MasterEndpoint {
  public:
   MasterEndpoint(const SchemeParams& params, const haptics::SlaveSpecs& slave, const LocalModel* model,
-                 double heartbeat_s, int dead_heartbeats);
+                 double heartbeat_s, int dead_heartbeats, double first_datagram_s = kFirstDatagramTimeout_s);
 
   // The session starts at t_s with the slave's first stream.
   void begin(const SlaveStream& first, double t_s) noexcept;
@@ -51,6 +55,8 @@ class MasterEndpoint {
   std::unique_ptr<MasterHalf> half_;
   double heartbeat_s_;
   int dead_heartbeats_;
+  double first_datagram_s_;
+  bool heard_ = false;  // a slave datagram has arrived this session
   MasterEndpointStats stats_;
   bool dead_ = false, xy_ = false;
   double last_rx_s_ = 0, echo_s_ = -1, echo_rx_s_ = 0, x_m_ = 0, y_m_ = 0;

@@ -32,6 +32,7 @@ void SlaveEndpoint::begin(double t_s) noexcept {
   faults_ = 0;
   safety_.reset();
   live_ = true;
+  heard_ = false;
   last_rx_s_ = t_s;
   echo_s_ = -1;
   stats_ = {};
@@ -40,6 +41,7 @@ void SlaveEndpoint::begin(double t_s) noexcept {
 void SlaveEndpoint::receive(const Received& r, double t_s) noexcept {
   if (!live_) return;
   last_rx_s_ = t_s;
+  heard_ = true;
   echo_s_ = r.header.t_send_s, echo_rx_s_ = t_s;
   if (r.header.t_echo_s >= 0) {
     stats_.rtt_s = t_s - r.header.t_echo_s - r.header.hold_s;
@@ -72,7 +74,8 @@ void SlaveEndpoint::tick(double t_s, double dt_s, SlaveStream& out, DatagramHead
   const haptics::SlaveSpecs& specs = device_.specs();
   safety_.begin_tick();
   if (!std::isfinite(s.z_m) || !std::isfinite(s.force_N) || !std::isfinite(s.deflection_V)) latch(kLinkFaultNonFinite);
-  if (live_ && t_s - last_rx_s_ > settings_.dead_heartbeats * settings_.heartbeat_s) latch(kLinkFaultDead);
+  const double silence_s = heard_ ? settings_.dead_heartbeats * settings_.heartbeat_s : settings_.first_datagram_s;
+  if (live_ && t_s - last_rx_s_ > silence_s) latch(kLinkFaultDead);
   if (!live_ && !faults_) latch(kLinkFaultEnded);  // no session: keep the tip away
 
   double z = z_reference_m_;
@@ -94,14 +97,22 @@ void SlaveEndpoint::tick(double t_s, double dt_s, SlaveStream& out, DatagramHead
       // force may be that far above the reading), counted from the lower
       // of the stage's reading and the last reference (the reading is
       // noisy, the reference may lead a lagging stage), and back off while
-      // above the limit (SafetyMonitor); a saturated deflection stops the approach.
+      // above the limit (SafetyMonitor); a saturated deflection stops the
+      // approach. A limit beyond the deflection's range is the range's end
+      // (a saturated reading cannot show how far past it the force went).
+      // Each tick goes at most half the way to that depth: a jump of the
+      // whole way (a delayed command can ask for hundreds of nm in one
+      // tick) rings the stage (450 Hz) and its overshoot pressed the tip
+      // past the limit; halving converges on it in a few ticks.
       const double k_c = specs.k_c_N_per_m;
-      const double headroom_N = settings_.force_limit_N - specs.force_resolution_N - s.force_N;
+      const double range_N = specs.deflection_limit_V * k_c * specs.S_m_per_V;
+      const double limit_N = range_N > 0 ? std::min(settings_.force_limit_N, range_N) : settings_.force_limit_N;
+      const double headroom_N = limit_N - specs.force_resolution_N - s.force_N;
       const double from_m = std::min(s.z_m, z_reference_m_);
-      if (k_c > 0) z = std::min(z, from_m + std::max(0.0, headroom_N) / k_c);
+      if (k_c > 0) z = std::min(z, from_m + 0.5 * std::max(0.0, headroom_N) / k_c);
       z = safety_.limit_slave(z, s.z_m, s.force_N, s.deflection_saturated, k_c);
       if (safety_.tick_faults() & haptics::kFaultSlaveForceLimit) out.flags |= kSlaveFlagForceLimit;
-      if (safety_.latched() & haptics::kFaultDeflectionSaturated) faults_ |= kLinkFaultDeflection;
+      if (safety_.latched() & haptics::kFaultDeflectionSaturated) latch(kLinkFaultDeflection);
       if (master_.flags & kMasterFlagXY) x_m_ = master_.x_m, y_m_ = master_.y_m, device_.set_xy(x_m_, y_m_);
     }
   }

@@ -8,8 +8,10 @@
 //    force would reach the limit on the cantilever's stiffness, and backs
 //    off while it is above (haptics::SafetyMonitor's rule); a saturated
 //    deflection stops the approach (latched);
-//  - a dead link: no authentic master datagram for `dead_heartbeats`
-//    heartbeat periods is a fault: the reference holds where the fault
+//  - a dead link: once the first master datagram has arrived, none
+//    authentic for `dead_heartbeats` heartbeat periods is a fault (before
+//    the first, the set-up's `first_datagram_s`; the slave holds where it
+//    is meanwhile): the reference holds where the fault
 //    found the stage for `retreat_hold_s`, then ramps away from the sample
 //    by `retreat_distance_m` at `retreat_speed_m_per_s`, and stays there,
 //    latched until a new session (or the master's reset with the link up);
@@ -42,6 +44,7 @@ struct SlaveSafetySettings {
   double force_limit_N = 2.64e-6;        // the slave's force limit [N]
   double heartbeat_s = 0.05;             // the link's heartbeat period [s]
   int dead_heartbeats = 3;               // a dead link after this many periods without a datagram
+  double first_datagram_s = kFirstDatagramTimeout_s;  // ... or this long without the first one [s]
   double retreat_hold_s = 0.05;          // the retreat holds this long first [s]
   double retreat_distance_m = 1e-6;      // then moves z away from the sample by this [m]
   double retreat_speed_m_per_s = 20e-6;  // at this speed [m/s]
@@ -96,9 +99,9 @@ class SlaveEndpoint {
   SlaveStream out_;
   SlaveEndpointStats stats_;
   std::uint32_t faults_ = 0;
-  bool live_ = false;
+  bool live_ = false, heard_ = false;
   double last_rx_s_ = 0, echo_s_ = -1, echo_rx_s_ = 0;
-  double z_reference_m_ = 0, fault_z_m_ = 0, fault_t_s_ = 0;
+  double z_reference_m_ = 0, fault_z_m_ = 0, fault_t_s_ = -1;
   double x_m_ = 0, y_m_ = 0;
 };
 

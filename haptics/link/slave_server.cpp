@@ -103,7 +103,11 @@ void SessionLoop::tick(const haptics::TickContext& ctx) noexcept {
   s_.frames.publish(e.frame(now));
   s_.faults.store(e.faults(), std::memory_order_release);
   const double since = e.stats().retreat_started_s;
-  if (since >= 0 && now - since >= s_.retreat_time_s) s_.retreat_done.store(true, std::memory_order_release);
+  // A session ends once its retreat is done, for a dead link or its end;
+  // other faults (a saturated deflection, a non-finite reading) stay
+  // latched in a live session until the master resets them.
+  const bool ending = (e.faults() & (kLinkFaultDead | kLinkFaultEnded)) != 0;
+  if (ending && since >= 0 && now - since >= s_.retreat_time_s) s_.retreat_done.store(true, std::memory_order_release);
 }
 
 struct Observer {

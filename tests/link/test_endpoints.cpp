@@ -65,6 +65,36 @@ TEST(LinkSlaveEndpoint, ForceLimitHoldsOnTheMeasuredForceWhateverTheMasterComman
   EXPECT_GT(max_force, 0.8e-6) << "it did press up to the limit";
 }
 
+TEST(LinkSlaveEndpoint, ALimitBeyondTheDeflectionRangeStopsAtTheRangeUnsaturated) {
+  const th::ScenarioSetup setup = th::scenario_setup("touch-si");
+  const auto params = scenario_params(setup);
+  telenano::core::HeightMap surface;
+  th::NanoSimulatorSlave sim(params, th::scenario_slave_options(setup, params, surface));
+  tl::SchemeParams p;
+  tl::SlaveSafetySettings safety;
+  safety.force_limit_N = 5e-6;  // above the deflection range (10 V x 0.033 um/V x 8 N/m = 2.64 uN)
+  tl::SlaveEndpoint e(sim, p, safety);
+  e.begin(0);
+  const double z0 = sim.read().z_m, range_N = 10 * 0.033e-6 * 8;
+  tl::SlaveStream out;
+  tl::DatagramHeader h;
+  double max_force = 0;
+  bool saturated = false;
+  for (int i = 0; i < 3000; ++i) {
+    const double t = i * 1e-3;
+    e.receive(master_datagram(z0 + std::min(3e-6, 3e-6 * t), t), t);
+    e.tick(t, 1e-3, out, h);
+    max_force = std::max(max_force, sim.truth().force_N);
+    saturated = saturated || sim.read().deflection_saturated;
+  }
+  // A saturated reading would hide how far past the range the force went:
+  // the slave stops short of it (by the reading's noise, 13 nN pp).
+  EXPECT_FALSE(saturated);
+  EXPECT_EQ(e.faults(), 0u);
+  EXPECT_LT(max_force, range_N);
+  EXPECT_GT(max_force, range_N - 0.1e-6) << "it did press up to the range (3 um asked: 19 uN)";
+}
+
 TEST(LinkSlaveEndpoint, DeadLinkIsAFaultWithinThreeHeartbeatsAndTheSlaveRetreatsLatched) {
   const th::ScenarioSetup setup = th::scenario_setup("touch-si");
   const auto params = scenario_params(setup);
@@ -106,6 +136,16 @@ TEST(LinkSlaveEndpoint, DeadLinkIsAFaultWithinThreeHeartbeatsAndTheSlaveRetreats
   EXPECT_LT(e.z_reference_m(), z_at_loss);
   e.reset_faults();
   EXPECT_TRUE(e.faults() & tl::kLinkFaultDead) << "a dead link is not reset by a command, only by a new session";
+  // A new session waits the set-up's timeout for the master's first
+  // datagram (a round trip's share away), holding meanwhile.
+  tl::SlaveEndpoint fresh(sim, p, safety);
+  fresh.begin(t);
+  const double z_start = fresh.z_reference_m();
+  fresh.tick(t + 1.0, 1e-3, out, h);
+  EXPECT_EQ(fresh.faults(), 0u) << "1 s without a first datagram is not dead yet";
+  EXPECT_NEAR(fresh.z_reference_m(), z_start, 1e-12) << "holding";
+  fresh.tick(t + tl::kFirstDatagramTimeout_s + 0.001, 1e-3, out, h);
+  EXPECT_TRUE(fresh.faults() & tl::kLinkFaultDead);
 }
 
 TEST(LinkMasterEndpoint, RendersNonFiniteOnceTheSlaveIsSilentForThreeHeartbeats) {
@@ -118,6 +158,19 @@ TEST(LinkMasterEndpoint, RendersNonFiniteOnceTheSlaveIsSilentForThreeHeartbeats)
   m.begin(first, 0);
   tl::MasterStream out;
   tl::DatagramHeader h;
+  // Before the slave's first datagram (a round trip and the slave's start
+  // away) the set-up's timeout applies: silent for 1 s is not dead yet.
+  m.step(1.0, 1e-3, 1e-6, nullptr, out, h);
+  EXPECT_TRUE(std::isfinite(m.rendered().force_N));
+  EXPECT_FALSE(m.dead());
+  m.step(tl::kFirstDatagramTimeout_s + 0.001, 1e-3, 1e-6, nullptr, out, h);
+  EXPECT_TRUE(m.dead()) << "no first datagram within the set-up's timeout";
+  // Once the link is up, 3 heartbeats of silence are dead.
+  m.begin(first, 0);
+  tl::Received r;
+  r.header.type = tl::DatagramType::slave_stream;
+  r.slave = first;
+  m.receive(r, 0);
   m.step(0.149, 1e-3, 1e-6, nullptr, out, h);
   EXPECT_TRUE(std::isfinite(m.rendered().force_N));
   m.step(0.151, 1e-3, 1e-6, nullptr, out, h);
