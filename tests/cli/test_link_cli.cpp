@@ -1,0 +1,210 @@
+// The link across two processes on loopback (docs/network.md): `telenano
+// slave-serve` in one, `telenano teleop --slave net://` in another - each
+// scheme through the master's emulator at a 200 ms round trip and 10 % loss,
+// the undelayed baseline, and a wrong key refused. The server is started
+// with --sessions N so that it ends by itself; a guard kills it (by its pid)
+// if a test fails first. Every run is bounded (a few seconds, loopback only).
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include "physics/core/json.hpp"
+#include "tests/common/cli_run.hpp"
+
+using namespace telenano;
+using telenano::test_cli::run_line;
+
+namespace {
+
+// `telenano slave-serve ARGS`, its stdout on a pipe; killed on destruction if still running.
+class ServerProcess {
+ public:
+  explicit ServerProcess(const std::vector<std::string>& args) {
+    int fds[2];
+    if (::pipe(fds) != 0) return;
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::dup2(fds[1], STDOUT_FILENO);
+      ::close(fds[0]);
+      ::close(fds[1]);
+      std::vector<std::string> all = {TELENANO_BINARY, "slave-serve"};
+      all.insert(all.end(), args.begin(), args.end());
+      std::vector<char*> argv;
+      for (auto& a : all) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(TELENANO_BINARY, argv.data());
+      ::_exit(127);
+    }
+    ::close(fds[1]);
+    out_ = fds[0];
+  }
+  ~ServerProcess() {
+    if (pid_ > 0 && !exited_) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+    if (out_ >= 0) ::close(out_);
+  }
+  // The next line of its stdout, waiting at most `timeout_s` (empty: none).
+  std::string line(double timeout_s) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    for (;;) {
+      if (const auto nl = buffer_.find('\n'); nl != std::string::npos) {
+        std::string l = buffer_.substr(0, nl);
+        buffer_.erase(0, nl + 1);
+        return l;
+      }
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now());
+      if (left.count() <= 0) return {};
+      pollfd p{out_, POLLIN, 0};
+      if (::poll(&p, 1, int(left.count())) <= 0) return {};
+      char chunk[4096];
+      const ssize_t n = ::read(out_, chunk, sizeof chunk);
+      if (n <= 0) return {};
+      buffer_.append(chunk, std::size_t(n));
+    }
+  }
+  // Waits for it to exit by itself (true) within `timeout_s`.
+  bool exits_within(double timeout_s) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (std::chrono::steady_clock::now() < end) {
+      int status = 0;
+      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+        exited_ = true;
+        status_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        return true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return false;
+  }
+  int status() const { return status_; }
+  bool started() const { return pid_ > 0 && out_ >= 0; }
+
+ private:
+  pid_t pid_ = -1;
+  int out_ = -1, status_ = -1;
+  bool exited_ = false;
+  std::string buffer_;
+};
+
+// The listening line's port (0 when the line is not one).
+int listening_port(const std::string& line) {
+  if (line.empty()) return 0;
+  const json::Value v = json::parse(line);
+  const json::Value* port = v.find("tcp_port");
+  return port && port->is_number() ? int(port->as_number()) : 0;
+}
+
+std::string key_file(const std::string& name, const std::string& hex) {
+  const std::string path = ::testing::TempDir() + name + "-" + std::to_string(::getpid()) + ".key";
+  std::ofstream(path) << hex << "\n";
+  ::chmod(path.c_str(), 0600);
+  return path;
+}
+
+}  // namespace
+
+TEST(CliLink, EachSchemeAcrossTwoProcessesThroughA200MsLossyLinkKeepsTheTipSafe) {
+  const std::vector<std::string> schemes = {"none", "wave", "tdpa", "model-mediated"};
+  ServerProcess server({"--listen", "127.0.0.1:0", "--sessions", std::to_string(schemes.size())});
+  ASSERT_TRUE(server.started());
+  const int port = listening_port(server.line(10));
+  ASSERT_GT(port, 0) << "slave-serve prints its listening line";
+  for (const std::string& scheme : schemes) {
+    SCOPED_TRACE(scheme);
+    const auto r = run_line("teleop --scenario touch-si --duration-s 1.5 --slave net://127.0.0.1:" +
+                            std::to_string(port) + " --scheme " + scheme +
+                            " --link-delay-ms 100 --link-loss 0.1 --link-seed 7");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json::Value v = json::parse(r.out);
+    const json::Value& link = *v.find("link");
+    EXPECT_EQ(link.find("scheme")->as_string(), scheme);
+    // The master measures the emulated round trip (2 x 100 ms) plus the
+    // loopback's and the two loops' share: a few ms on a loaded machine.
+    EXPECT_NEAR(link.find("rtt_ms")->find("mean")->as_number(), 200, 15);
+    EXPECT_EQ(link.find("dead_ticks")->as_number(), 0) << "10 % loss never silences the link for 3 heartbeats";
+    const json::Value& datagrams = *link.find("datagrams");
+    EXPECT_EQ(datagrams.find("unauthenticated")->as_number(), 0);
+    EXPECT_EQ(datagrams.find("malformed")->as_number(), 0);
+    // 10 % of both directions' datagrams lost, ~3000 each way: binomial sd
+    // ~ 24 on ~ 600; 6 sd either side.
+    EXPECT_NEAR(datagrams.find("emulator_lost")->as_number(), 0.1 * (datagrams.find("sent")->as_number() / 0.9 +
+                                                                      datagrams.find("received")->as_number() / 0.9),
+                150);
+    // The slave's own summary: it ended with the master's bye, its measured
+    // force never above its limit.
+    const json::Value& slave = *link.find("slave");
+    ASSERT_TRUE(slave.is_object()) << "the slave's summary came back over TCP";
+    EXPECT_EQ(slave.find("end")->as_string(), "bye");
+    EXPECT_LE(slave.find("max_force_N")->as_number(), slave.find("force_limit_N")->as_number());
+    EXPECT_GT(slave.find("master_datagrams")->as_number(), 1000) << "the stream arrived (1.5 s at 1 kHz, 10 % lost)";
+    // The server prints each session's summary as it ends.
+    const std::string summary = server.line(10);
+    ASSERT_FALSE(summary.empty());
+    EXPECT_EQ(json::parse(summary).find("scheme")->as_string(), scheme);
+  }
+  const std::string bye = server.line(10);
+  ASSERT_FALSE(bye.empty());
+  const json::Value stopped = json::parse(bye);
+  EXPECT_TRUE(stopped.find("stopped")->as_bool());
+  EXPECT_EQ(stopped.find("sessions")->as_number(), double(schemes.size()));
+  ASSERT_TRUE(server.exits_within(10)) << "--sessions ends the server";
+  EXPECT_EQ(server.status(), 0);
+}
+
+TEST(CliLink, UndelayedAcrossTwoProcessesTouchesAsTheSingleProcessRun) {
+  ServerProcess server({"--listen", "127.0.0.1:0", "--sessions", "1"});
+  ASSERT_TRUE(server.started());
+  const int port = listening_port(server.line(10));
+  ASSERT_GT(port, 0);
+  const auto local = run_line("teleop --scenario touch-si --duration-s 1.5");
+  const auto remote = run_line("teleop --scenario touch-si --duration-s 1.5 --slave net://127.0.0.1:" + std::to_string(port));
+  ASSERT_EQ(local.status, 0) << local.err;
+  ASSERT_EQ(remote.status, 0) << remote.err;
+  const json::Value a = json::parse(local.out), b = json::parse(remote.out);
+  EXPECT_LT(b.find("link")->find("rtt_ms")->find("mean")->as_number(), 10) << "loopback, no emulator";
+  EXPECT_EQ(b.find("link")->find("dead_ticks")->as_number(), 0);
+  EXPECT_FALSE(a.find("link")) << "the single-process path has no link object";
+  // 1.5 s at 1 kHz: simulated ticks here, wall-clock ticks there (the stop lands a few ticks late).
+  EXPECT_NEAR(a.find("loop")->find("ticks")->as_number(), b.find("loop")->find("ticks")->as_number(), 15);
+  // Across the link the loop runs on the wall clock; a wake 5 periods late
+  // latches the master's watchdog (force zero, the stage held: the session
+  // is then not comparable). On this shared 2-core machine that happens in
+  // some runs; when it does not, contact comes within 20 ms of the
+  // single-process run's (about a tick each way on loopback).
+  if (b.find("faults")->find("watchdog")->as_number() == 0) {
+    ASSERT_TRUE(b.find("contact_time_s")->is_number()) << "contact reached across the link";
+    EXPECT_NEAR(b.find("contact_time_s")->as_number(), a.find("contact_time_s")->as_number(), 0.02);
+  }
+  ASSERT_TRUE(server.exits_within(10));
+}
+
+TEST(CliLink, AWrongKeyIsRefusedInOneLineAndTheRightOneIsServed) {
+  const std::string right = key_file("right", std::string(64, 'a')), wrong = key_file("wrong", std::string(64, 'b'));
+  ServerProcess server({"--listen", "127.0.0.1:0", "--sessions", "1", "--key-file", right});
+  ASSERT_TRUE(server.started());
+  const int port = listening_port(server.line(10));
+  ASSERT_GT(port, 0);
+  const std::string slave = " --slave net://127.0.0.1:" + std::to_string(port);
+  const auto refused = run_line("teleop --scenario touch-si --duration-s 0.3" + slave + " --key-file " + wrong);
+  test_cli::expect_one_line_refusal(refused, "wrong key", "127.0.0.1:" + std::to_string(port));
+  const auto loopback = run_line("teleop --scenario touch-si --duration-s 0.3" + slave);
+  EXPECT_EQ(loopback.status, 2) << "the published loopback key is not this server's key";
+  const auto served = run_line("teleop --scenario touch-si --duration-s 0.3" + slave + " --key-file " + right);
+  ASSERT_EQ(served.status, 0) << served.err;
+  EXPECT_EQ(json::parse(served.out).find("link")->find("slave")->find("end")->as_string(), "bye");
+  server.line(10);  // the session's summary
+  const json::Value stopped = json::parse(server.line(10));
+  EXPECT_GE(stopped.find("refused_connections")->as_number(), 2) << "both wrong keys counted";
+  ASSERT_TRUE(server.exits_within(10));
+  std::remove(right.c_str());
+  std::remove(wrong.c_str());
+}
