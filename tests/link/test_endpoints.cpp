@@ -35,64 +35,59 @@ tl::Received master_datagram(double z_command_m, double t_s) {
   return r;
 }
 
-}  // namespace
-
-TEST(LinkSlaveEndpoint, ForceLimitHoldsOnTheMeasuredForceWhateverTheMasterCommands) {
+// touch-si's slave end under a master asking for 3 um into the sample
+// (0.6 um gap: 19 uN on k_c = 8 N/m) for 3 s, with the force limit given.
+struct Pressed {
+  double max_force_N = 0;  // the largest true force
+  bool saturated = false;  // the deflection reading saturated at some tick
+  std::uint32_t faults = 0;
+};
+Pressed press_3um_deep(double force_limit_N) {
   const th::ScenarioSetup setup = th::scenario_setup("touch-si");
   const auto params = scenario_params(setup);
   telenano::core::HeightMap surface;
   th::NanoSimulatorSlave sim(params, th::scenario_slave_options(setup, params, surface));
   tl::SchemeParams p;
   tl::SlaveSafetySettings safety;
-  safety.force_limit_N = 1e-6;  // 1 uN, well inside the deflection range (2.64 uN)
+  safety.force_limit_N = force_limit_N;
   tl::SlaveEndpoint e(sim, p, safety);
   e.begin(0);
   const double z0 = sim.read().z_m;
   tl::SlaveStream out;
   tl::DatagramHeader h;
-  double max_force = 0;
-  // The master asks for 3 um into the sample (0.6 um gap): 19 uN on k_c = 8 N/m.
+  Pressed r;
   for (int i = 0; i < 3000; ++i) {
     const double t = i * 1e-3;
     e.receive(master_datagram(z0 + std::min(3e-6, 3e-6 * t), t), t);
     e.tick(t, 1e-3, out, h);
-    max_force = std::max(max_force, sim.truth().force_N);
+    r.max_force_N = std::max(r.max_force_N, sim.truth().force_N);
+    r.saturated = r.saturated || sim.read().deflection_saturated;
   }
-  EXPECT_EQ(e.faults(), 0u);
+  r.faults = e.faults();
+  return r;
+}
+
+}  // namespace
+
+TEST(LinkSlaveEndpoint, ForceLimitHoldsOnTheMeasuredForceWhateverTheMasterCommands) {
+  const Pressed r = press_3um_deep(1e-6);  // 1 uN, well inside the deflection range (2.64 uN)
+  EXPECT_EQ(r.faults, 0u);
   // The predictive bound leaves the force at the limit (stage noise of the
   // closed-loop stage: 20 nm pp on 8 N/m is 0.16 uN; allow 10 %).
-  EXPECT_LE(max_force, 1.1e-6);
-  EXPECT_GT(max_force, 0.8e-6) << "it did press up to the limit";
+  EXPECT_LE(r.max_force_N, 1.1e-6);
+  EXPECT_GT(r.max_force_N, 0.8e-6) << "it did press up to the limit";
 }
 
 TEST(LinkSlaveEndpoint, ALimitBeyondTheDeflectionRangeStopsAtTheRangeUnsaturated) {
-  const th::ScenarioSetup setup = th::scenario_setup("touch-si");
-  const auto params = scenario_params(setup);
-  telenano::core::HeightMap surface;
-  th::NanoSimulatorSlave sim(params, th::scenario_slave_options(setup, params, surface));
-  tl::SchemeParams p;
-  tl::SlaveSafetySettings safety;
-  safety.force_limit_N = 5e-6;  // above the deflection range (10 V x 0.033 um/V x 8 N/m = 2.64 uN)
-  tl::SlaveEndpoint e(sim, p, safety);
-  e.begin(0);
-  const double z0 = sim.read().z_m, range_N = 10 * 0.033e-6 * 8;
-  tl::SlaveStream out;
-  tl::DatagramHeader h;
-  double max_force = 0;
-  bool saturated = false;
-  for (int i = 0; i < 3000; ++i) {
-    const double t = i * 1e-3;
-    e.receive(master_datagram(z0 + std::min(3e-6, 3e-6 * t), t), t);
-    e.tick(t, 1e-3, out, h);
-    max_force = std::max(max_force, sim.truth().force_N);
-    saturated = saturated || sim.read().deflection_saturated;
-  }
-  // A saturated reading would hide how far past the range the force went:
+  // Above the deflection range (10 V x 0.033 um/V x 8 N/m = 2.64 uN): a
+  // saturated reading would hide how far past the range the force went, so
   // the slave stops short of it (by the reading's noise, 13 nN pp).
-  EXPECT_FALSE(saturated);
-  EXPECT_EQ(e.faults(), 0u);
-  EXPECT_LT(max_force, range_N);
-  EXPECT_GT(max_force, range_N - 0.1e-6) << "it did press up to the range (3 um asked: 19 uN)";
+  const double range_N = 10 * 0.033e-6 * 8;
+  const Pressed r = press_3um_deep(5e-6);
+  EXPECT_FALSE(r.saturated);
+  EXPECT_EQ(r.faults, 0u);
+  EXPECT_LT(r.max_force_N, range_N);
+  EXPECT_GT(r.max_force_N, range_N - 0.1e-6) << "it did press up to the range (3 um asked: 19 uN)";
 }
 
 TEST(LinkSlaveEndpoint, DeadLinkIsAFaultWithinThreeHeartbeatsAndTheSlaveRetreatsLatched) {
