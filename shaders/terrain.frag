@@ -37,35 +37,53 @@ vec3 to_srgb(vec3 c) { return sqrt(clamp(c, 0.0, 1.0)); }
 vec2 to_sample(vec3 p) {
   return vec2(p.x / u_cell.x + 0.5 * float(u_size.x - 1), -p.y / u_cell.y + 0.5 * float(u_size.y - 1));
 }
-// Exact heights (level 0) for the ray march.
-float surface_z(vec2 s) { return u_z_offset + u_z_scale * textureLod(u_heights, (s + 0.5) / vec2(u_size), 0.0).r; }
+// Heights for the ray march at the mip level `lod` of the pixel's footprint:
+// level 0 (exact) while a pixel covers less than two samples; on a map
+// finer than the screen, the samples averaged over the pixel, which is what
+// the pixel can show (and what keeps the march cache-friendly: its cost
+// follows the screen, not the map).
+float surface_z(vec2 s, float lod) {
+  return u_z_offset + u_z_scale * textureLod(u_heights, (s + 0.5) / vec2(u_size), lod).r;
+}
 
 // A coarse patch's triangles lie within v_search_error of the true surface.
 // March the eye ray through that band to where it crosses the full-resolution
 // surface, so colour and normal are those the naive mesh would show here.
-vec2 refine(vec2 s0) {
+// `footprint`: samples per pixel (at least 1); the band is marched in steps
+// of half a footprint, so a finer map does not take more steps.
+vec2 refine(vec2 s0, float footprint) {
+  float lod = floor(log2(footprint));
   vec3 d = normalize(v_world_pos - u_eye);
-  vec2 g = textureLod(u_gradients, (s0 + 0.5) / vec2(u_size), 0.0).rg;
+  vec2 g = textureLod(u_gradients, (s0 + 0.5) / vec2(u_size), lod).rg;
   vec3 n = vec3(-g.x * u_z_scale / u_cell.x, g.y * u_z_scale / u_cell.y, 1.0);
   float rate = -dot(d, n);  // how fast the ray sinks into the surface
   float half_span = v_search_error / max(rate, 0.25);
-  // How far the ray moves across the map within the band, in samples: below
-  // a quarter sample the coarse hit is as good; otherwise steps of at most
-  // half a sample (up to u_search_steps).
-  float travel = 2.0 * half_span * length(d.xy) / min(u_cell.x, u_cell.y);
+  // How far the ray moves across the map within the band, in footprints:
+  // below a quarter the coarse hit is as good; otherwise steps of at most
+  // half a footprint (up to u_search_steps).
+  float travel = 2.0 * half_span * length(d.xy) / (min(u_cell.x, u_cell.y) * footprint);
   if (travel < 0.25) return s0;
   int steps = min(int(ceil(travel / 0.5)), u_search_steps);
   float t = -half_span;
   float step_t = 2.0 * half_span / float(steps);
   vec3 p = v_world_pos + t * d;
-  float f_prev = p.z - surface_z(to_sample(p));
+  float f_prev = p.z - surface_z(to_sample(p), lod);
   if (f_prev <= 0.0) return s0;
   for (int i = 1; i <= steps; ++i) {
     float tn = -half_span + step_t * float(i);
     vec3 q = v_world_pos + tn * d;
-    float f = q.z - surface_z(to_sample(q));
+    float f = q.z - surface_z(to_sample(q), lod);
     if (f <= 0.0) {
-      float tc = t + step_t * f_prev / (f_prev - f);  // secant between the bracketing steps
+      // Bisect the bracketing step (a flank makes the secant land mid-way),
+      // then the secant between the last bracket.
+      float ta = t, tb = tn, fa = f_prev, fb = f;
+      for (int k = 0; k < 3; ++k) {
+        float tm = 0.5 * (ta + tb);
+        vec3 m = v_world_pos + tm * d;
+        float fm = m.z - surface_z(to_sample(m), lod);
+        if (fm <= 0.0) { tb = tm; fb = fm; } else { ta = tm; fa = fm; }
+      }
+      float tc = ta + (tb - ta) * fa / (fa - fb);
       return to_sample(v_world_pos + tc * d);
     }
     t = tn;
@@ -76,20 +94,27 @@ vec2 refine(vec2 s0) {
 
 void main() {
   vec2 sample_at = v_sample;
-  if (v_search_error > 0.0 && v_side < 0) sample_at = refine(v_sample);
+  // Samples per pixel here (derivatives taken before any branch).
+  float footprint = max(max(length(dFdx(v_sample)), length(dFdy(v_sample))), 1.0);
+  if (v_search_error > 0.0 && v_side < 0) sample_at = refine(v_sample, footprint);
   vec2 uv = (sample_at + 0.5) / vec2(u_size);
   vec3 n_world;
   float h;
   float shade = 1.0;
   if (v_side < 0) {
     // Rows grow down the image while graphics y grows up.
-    vec2 g = texture(u_gradients, uv).rg;
+    // Mip level from the unrefined sample coordinates' footprint: the
+    // refined ones jump between neighbouring pixels (a march that lands
+    // across a flank), and their derivatives would pick a far too coarse
+    // level there.
+    float lod = log2(footprint);
+    vec2 g = textureLod(u_gradients, uv, lod).rg;
     n_world = normalize(vec3(-g.x * u_z_scale / u_cell.x, g.y * u_z_scale / u_cell.y, 1.0));
     // Colour at the height of the drawn point: on a triangle that spans a
     // cliff the bilinear texture height differs from the triangle's own, and
     // the colour would stripe along a staircased wall. Only where the ray
     // march moved the point is the texture (the surface it marched) right.
-    h = sample_at == v_sample ? v_height : texture(u_heights, uv).r;
+    h = sample_at == v_sample ? v_height : textureLod(u_heights, uv, lod).r;
   } else {
     n_world = v_side == 0 ? vec3(-1, 0, 0) : v_side == 1 ? vec3(1, 0, 0) : v_side == 2 ? vec3(0, 1, 0) : vec3(0, -1, 0);
     h = v_height;

@@ -7,6 +7,8 @@
 
 #include "physics/core/height_map_ops.hpp"
 #include "render/camera.hpp"
+#include "app/edge/png_file.hpp"
+#include <cstdlib>
 #include "render_fixture.hpp"
 
 using namespace telenano;
@@ -211,4 +213,49 @@ TEST(Views3d, LevelOfDetailMatchesFullMesh) {
   const core::Image naive = test::render_3d(m, s, 640, 400, {}, &naive_stats);
   EXPECT_LT(lod_stats.triangles, naive_stats.triangles / 2);
   EXPECT_LT(core::fraction_differing(lod, naive, 8), 0.01);
+}
+
+// A map finer than the screen (1024² samples at 320x200: about four samples
+// per pixel), where the LOD draws patches coarser than the map and marches
+// the eye ray on the mip level of the pixel's footprint. The flat ground and
+// the caps match the naive mesh; the vertical walls of the particles (a
+// cliff inside one coarse triangle) do not everywhere: measured 1.6 % of the
+// pixels off by more than 8/255 (4.4 % before the footprint march), all on
+// the walls. Bound 2 %: the requirement's 1 % holds where a pixel covers
+// about one sample (Views3d.LevelOfDetailMatchesFullMesh, bench render), not
+// yet on walls finer than the screen. TELENANO_DUMP=PREFIX writes the two
+// pictures and their difference.
+TEST(Views3d, LevelOfDetailNearTheFullMeshOnAMapFinerThanTheScreen) {
+  constexpr int n = 1024;
+  core::HeightMap m(n, n, 20e-6, 20e-6);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) {
+      double z = 1e-9 * std::sin(0.31 * c + 0.17 * r);
+      for (const auto& [x, y, rad] : {std::tuple{280.0, 320.0, 120.0}, std::tuple{680.0, 600.0, 180.0}}) {
+        const double d2 = (c - x) * (c - x) + (r - y) * (r - y);
+        if (d2 < rad * rad) z = std::max(z, 5e-9 * (rad + std::sqrt(rad * rad - d2)));
+      }
+      m.at(c, r) = z;
+    }
+  render::View3DSettings s;
+  s.scale_bar = false;
+  render::TerrainDrawStats lod_stats, naive_stats;
+  const core::Image lod = test::render_3d(m, s, 320, 200, {}, &lod_stats);
+  s.lod = false;
+  const core::Image naive = test::render_3d(m, s, 320, 200, {}, &naive_stats);
+  if (const char* dump = std::getenv("TELENANO_DUMP")) {
+    edge::write_png(lod, std::string(dump) + "_lod.png");
+    edge::write_png(naive, std::string(dump) + "_naive.png");
+    core::Image diff(lod.width, lod.height, 3);
+    for (int y = 0; y < lod.height; ++y)
+      for (int x = 0; x < lod.width; ++x) {
+        int d = 0;
+        for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(lod.at(x, y)[k]) - int(naive.at(x, y)[k])));
+        diff.at(x, y)[0] = std::uint8_t(d > 8 ? 255 : 0);
+        diff.at(x, y)[1] = std::uint8_t(std::min(255, d * 8));
+      }
+    edge::write_png(diff, std::string(dump) + "_diff.png");
+  }
+  EXPECT_LT(lod_stats.triangles, naive_stats.triangles / 20);
+  EXPECT_LT(core::fraction_differing(lod, naive, 8), 0.02);
 }
