@@ -13,7 +13,7 @@ SUDO    := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 PACKAGES := build-essential cmake pkg-config git \
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev \
   libosmesa6-dev libegl-dev libgl-dev libglfw3-dev libimgui-dev libstb-dev python3-glad \
-  libopencv-dev libassimp-dev libcomedi-dev fonts-dejavu-core \
+  libopencv-dev libpng-dev libtiff-dev libassimp-dev libcomedi-dev fonts-dejavu-core \
   xvfb xauth gwyddion libsqlite3-dev time
 # Extra packages for `make docs-images` only (the plots of docs/physics.md).
 DOCS_PACKAGES := python3-matplotlib

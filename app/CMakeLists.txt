@@ -11,7 +11,11 @@
 #   bench   the benchmarks;  gui  the desktop app
 # main.cpp is the one `telenano` front that dispatches to them; it is built
 # into three executables (telenano_executable below).
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
+# Pictures and 16-bit height images: libpng and libtiff, not OpenCV's codec
+# stack (GDAL, DICOM, HEIF ...: ~110 libraries at every start; issue 12).
+find_package(PNG REQUIRED)
+find_package(TIFF REQUIRED)
 find_package(assimp REQUIRED)
 
 telenano_component(vision DIRS app/vision USES core)
@@ -20,7 +24,7 @@ target_link_libraries(telenano_vision PRIVATE opencv_core opencv_imgproc opencv_
 
 telenano_component(edge DIRS app/edge USES core io)
 target_include_directories(telenano_edge SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(telenano_edge PRIVATE opencv_core opencv_imgproc opencv_imgcodecs assimp::assimp)
+target_link_libraries(telenano_edge PRIVATE opencv_core opencv_imgproc PNG::PNG TIFF::TIFF assimp::assimp)
 target_compile_definitions(telenano_edge PRIVATE
   TELENANO_ASSETS_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/assets"
   TELENANO_SHADERS_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/shaders")

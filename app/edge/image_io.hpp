@@ -1,4 +1,4 @@
-// 16-bit PNG and TIFF height maps (OpenCV). An image holds only grey levels,
+// 16-bit PNG and TIFF height maps (libpng, libtiff: app/edge/png_codec, tiff_codec). An image holds only grey levels,
 // so the physical size and z range travel beside it, in a sidecar JSON file
 // IMAGE.json (e.g. scan.png.json), or come from options:
 //

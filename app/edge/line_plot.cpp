@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "app/edge/png_codec.hpp"
 #include "physics/core/error.hpp"
 
 namespace telenano::edge {
@@ -129,13 +129,15 @@ void write_plot_png(const std::string& path, const std::vector<PlotPanel>& panel
   cv::Mat img(panel_height * std::max<int>(1, int(panels.size())), width, CV_8UC3, cv::Scalar(255, 255, 255));
   for (std::size_t i = 0; i < panels.size(); ++i)
     draw_panel(img, panels[i], cv::Rect(0, int(i) * panel_height, width, panel_height));
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, img, {cv::IMWRITE_PNG_COMPRESSION, 9});
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) throw FileError(path, "cannot write the PNG plot");
+  // OpenCV draws in BGR order; the PNG is RGB.
+  Raster r{img.cols, img.rows, 3, 8, {}};
+  r.samples.reserve(std::size_t(img.cols) * std::size_t(img.rows) * 3);
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const cv::Vec3b& p = img.at<cv::Vec3b>(y, x);
+      r.samples.insert(r.samples.end(), {p[2], p[1], p[0]});
+    }
+  encode_png(r, path, 9);
 }
 
 }  // namespace telenano::edge

@@ -1,37 +1,35 @@
 #include "app/edge/png_file.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
-#include <cstring>
-
+#include "app/edge/png_codec.hpp"
 #include "physics/core/error.hpp"
+#include "physics/io/file_bytes.hpp"
 
 namespace telenano::edge {
 
+// The picture is written as RGB (alpha dropped: views are opaque).
 void write_png(const core::Image& image, const std::string& path) {
   if (image.channels != 3 && image.channels != 4) throw FileError(path, "only RGB or RGBA images are written");
-  const cv::Mat src(image.height, image.width, image.channels == 4 ? CV_8UC4 : CV_8UC3,
-                    const_cast<std::uint8_t*>(image.pixels.data()));
-  cv::Mat bgr;
-  cv::cvtColor(src, bgr, image.channels == 4 ? cv::COLOR_RGBA2BGR : cv::COLOR_RGB2BGR);
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, bgr, {cv::IMWRITE_PNG_COMPRESSION, 6});
-  } catch (const cv::Exception& e) {
-    throw FileError(path, std::string("cannot write PNG: ") + e.what());
-  }
-  if (!ok) throw FileError(path, "cannot write PNG (folder missing or not writable?)");
+  Raster r{image.width, image.height, 3, 8, {}};
+  r.samples.resize(std::size_t(image.width) * std::size_t(image.height) * 3);
+  std::size_t k = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.at(x, y);
+      r.samples[k++] = p[0], r.samples[k++] = p[1], r.samples[k++] = p[2];
+    }
+  encode_png(r, path, 6);
 }
 
 core::Image read_png(const std::string& path) {
-  const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
-  if (bgr.empty()) throw FileError(path, "cannot read as an image");
-  cv::Mat rgba;
-  cv::cvtColor(bgr, rgba, cv::COLOR_BGR2RGBA);
-  core::Image out(rgba.cols, rgba.rows, 4);
-  for (int y = 0; y < rgba.rows; ++y)
-    std::memcpy(out.at(0, y), rgba.ptr(y), std::size_t(rgba.cols) * 4);
+  const Raster r = decode_png(io::read_file_bytes(path, std::uint64_t(1) << 30), path, PngTarget::rgb8);
+  core::Image out(r.width, r.height, 4);
+  std::size_t k = 0;
+  for (int y = 0; y < r.height; ++y)
+    for (int x = 0; x < r.width; ++x) {
+      std::uint8_t* p = out.at(x, y);
+      p[0] = std::uint8_t(r.samples[k++]), p[1] = std::uint8_t(r.samples[k++]), p[2] = std::uint8_t(r.samples[k++]);
+      p[3] = 255;
+    }
   return out;
 }
 

@@ -8,7 +8,7 @@ bin=${1:-$here/../../build/bin/telenano}
 out=$here/corpus
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-mkdir -p "$out/gwy" "$out/gsf" "$out/text_matrix" "$out/json"
+mkdir -p "$out/gwy" "$out/gsf" "$out/text_matrix" "$out/json" "$out/png" "$out/tiff"
 
 # Small scans of three kinds; the .gwy ones hold two channels (scan + true surface).
 "$bin" sample grating -o "$tmp/grating.gwy" --pixels 6,4 >/dev/null
@@ -28,5 +28,11 @@ printf '# Channel: Height\n# Width: 80.000 \302\265m\n# Height: 40 \302\265m\n# 
 # A sidecar and a parameter-like document for the JSON reader.
 "$bin" convert "$tmp/flat.gwy" "$tmp/flat.png" --channel 0 >/dev/null
 cp "$tmp/flat.png.json" "$out/json/sidecar.json"
+# 16-bit grey images as telenano writes them (the image decoders' seeds).
+for f in grating particles; do
+  "$bin" convert "$tmp/$f.gwy" "$out/png/$f.png" --channel 0 >/dev/null
+  "$bin" convert "$tmp/$f.gwy" "$out/tiff/$f.tif" --channel 0 >/dev/null
+done
+rm -f "$out"/png/*.json "$out"/tiff/*.json
 printf '{"a": [1, -2.5e-9, true, null, "\\u00b5m"], "b": {"c": {}}}' > "$out/json/mixed.json"
 ls -l "$out"/*
