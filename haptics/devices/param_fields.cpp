@@ -7,6 +7,18 @@
 
 namespace telenano::haptics {
 
+namespace {
+// "[MIN, MAX] UNIT (DOC)", the unit and the doc when the field has them.
+std::string allowed(const physics::NumberField& f) {
+  return physics::bounds_text(f.min, f.max) + (*f.unit ? std::string(" ") + f.unit : "") +
+         (*f.doc ? std::string(" (") + f.doc + ")" : "");
+}
+}  // namespace
+
+void throw_out_of_range(const std::string& source, const physics::NumberField& f, double value) {
+  throw InputError(source + ": '" + f.key + "' = " + json::format_number(value) + " is outside " + allowed(f));
+}
+
 FieldReader::FieldReader(const json::Value& object, std::string source) : object_(object), source_(std::move(source)) {
   if (!object_.is_object()) throw InputError(source_ + ": expected a JSON object");
 }
@@ -16,22 +28,22 @@ const json::Value* FieldReader::take(const char* key) {
   return object_.find(key);
 }
 
-FieldReader& FieldReader::number(const char* key, double& value, double min, double max) {
-  const json::Value* v = take(key);
+FieldReader& FieldReader::number(const physics::NumberField& f, double& value) {
+  const json::Value* v = take(f.key);
   if (!v) return *this;
-  if (!v->is_number()) throw InputError(source_ + ": '" + key + "' must be a number");
+  if (!v->is_number()) throw InputError(source_ + ": '" + f.key + "' must be a number in " + allowed(f));
   const double x = v->as_number();
-  if (!std::isfinite(x) || x < min || x > max)
-    throw InputError(source_ + ": '" + key + "' = " + json::format_number(x) + " is outside [" +
-                     json::format_number(min) + ", " + json::format_number(max) + "]");
+  if (!std::isfinite(x) || x < f.min || x > f.max) throw_out_of_range(source_, f, x);
   value = x;
   return *this;
 }
 
 FieldReader& FieldReader::integer(const char* key, int& value, int min, int max) {
-  double x = value;
-  number(key, x, min, max);
-  if (x != std::floor(x)) throw InputError(source_ + ": '" + key + "' must be an integer");
+  const json::Value* v = take(key);
+  if (!v) return *this;
+  const double x = v->is_number() ? v->as_number() : NAN;
+  if (!(x >= min && x <= max) || x != std::floor(x))
+    throw InputError(source_ + ": '" + key + "' must be an integer in " + physics::bounds_text(min, max));
   value = static_cast<int>(x);
   return *this;
 }
@@ -90,8 +102,9 @@ void FieldReader::finish() const {
     if (key.rfind("_", 0) == 0 || key == "doc") continue;  // comments: "_note", "doc"
     if (std::find(known_.begin(), known_.end(), key) == known_.end()) {
       std::string list;
-      for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;
-      throw InputError(source_ + ": unknown key '" + key + "' (known: " + list + ")");
+      std::vector<std::string_view> names;
+      for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k, names.emplace_back(k);
+      throw InputError(source_ + ": unknown key '" + key + "' (known: " + list + physics::did_you_mean(key, names) + ")");
     }
   }
 }
