@@ -54,7 +54,7 @@ int cmd_convert(const Argv& argv) {
   core::AfmFile result;
   result.path = out;
   for (std::size_t k : picked) {
-    core::HeightMap map = file.channels[k];
+    core::HeightMap map = std::move(file.channels[k]);  // each picked once: no copy of the samples
     if (level == "plane") core::level_plane(map);
     if (level == "rows") core::level_rows_median(map);
     result.channels.push_back(std::move(map));

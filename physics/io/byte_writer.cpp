@@ -2,8 +2,15 @@
 
 #include <bit>
 #include <cfloat>
+#include <algorithm>
 #include <cmath>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <memory>
+#include <stdexcept>
+
+#include "physics/core/error.hpp"
 
 namespace telenano::io {
 
@@ -60,10 +67,50 @@ std::size_t ByteWriter::begin_size() {
 }
 
 bool ByteWriter::end_size(std::size_t pos) {
-  const std::size_t size = bytes_.size() - pos - 4;
+  std::size_t size = bytes_.size() - pos - 4;
+  for (const Ref& r : refs_)
+    if (r.at > pos) size += r.values.size() * 8;
   if (size > 0xFFFFFFFFu) return false;
   for (int k = 0; k < 4; ++k) bytes_[pos + std::size_t(k)] = std::uint8_t(size >> (8 * k));
   return true;
+}
+
+void ByteWriter::f64_array_ref(std::span<const double> values) {
+  refs_.push_back({bytes_.size(), values});
+  ref_bytes_ += values.size() * 8;
+}
+
+std::vector<std::uint8_t>& ByteWriter::bytes() {
+  if (!refs_.empty()) throw std::logic_error("ByteWriter::bytes: arrays held by reference (use write_file)");
+  return bytes_;
+}
+
+void ByteWriter::write_file(const std::string& path) const {
+  const auto fail = [&] { return FileError(path, std::string("write failed: ") + std::strerror(errno)); };
+  const auto close = [](std::FILE* f) { std::fclose(f); };
+  std::unique_ptr<std::FILE, decltype(close)> file(std::fopen(path.c_str(), "wb"), close);
+  if (!file) throw FileError(path, std::string("cannot open for writing: ") + std::strerror(errno));
+  const auto put = [&](const void* data, std::size_t n) {
+    if (n > 0 && std::fwrite(data, 1, n, file.get()) != n) throw fail();
+  };
+  std::size_t done = 0;
+  std::vector<std::uint8_t> chunk;
+  for (const Ref& r : refs_) {
+    put(bytes_.data() + done, r.at - done);
+    done = r.at;
+    if constexpr (std::endian::native == std::endian::little) {
+      put(r.values.data(), r.values.size() * 8);
+    } else {
+      constexpr std::size_t kChunk = 8192;  // values per conversion to little-endian
+      for (std::size_t k = 0; k < r.values.size(); k += kChunk) {
+        ByteWriter w;
+        w.f64_array(r.values.subspan(k, std::min(kChunk, r.values.size() - k)));
+        put(w.bytes_.data(), w.bytes_.size());
+      }
+    }
+  }
+  put(bytes_.data() + done, bytes_.size() - done);
+  if (std::fclose(file.release()) != 0) throw fail();
 }
 
 }  // namespace telenano::io

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -27,12 +28,27 @@ class ByteWriter {
   // that exceeds 2^32 - 1.
   bool end_size(std::size_t pos);
 
+  // A large float64 array by reference, not copied into the buffer: its
+  // bytes count in the sizes and go out in place with write_file (a 4096²
+  // map's 128 MB are not held twice). The values must outlive the writer.
+  // bytes() is not available once one is added.
+  void f64_array_ref(std::span<const double> values);
+
   void reserve(std::size_t n) { bytes_.reserve(n); }
-  std::size_t size() const { return bytes_.size(); }
-  std::vector<std::uint8_t>& bytes() { return bytes_; }
+  std::size_t size() const { return bytes_.size() + ref_bytes_; }
+  std::vector<std::uint8_t>& bytes();
+  // The buffer and the referenced arrays, in order, to `path` (replacing it);
+  // telenano::FileError on failure.
+  void write_file(const std::string& path) const;
 
  private:
+  struct Ref {
+    std::size_t at;  // position in bytes_ where the array goes
+    std::span<const double> values;
+  };
   std::vector<std::uint8_t> bytes_;
+  std::vector<Ref> refs_;
+  std::size_t ref_bytes_ = 0;
 };
 
 }  // namespace telenano::io

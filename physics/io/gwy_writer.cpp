@@ -3,7 +3,6 @@
 // /N/meta (a GwyContainer of strings) - what Gwyddion itself writes.
 #include "physics/core/error.hpp"
 #include "physics/io/byte_writer.hpp"
-#include "physics/io/file_bytes.hpp"
 #include "physics/io/gwy.hpp"
 
 namespace telenano::io {
@@ -12,9 +11,13 @@ namespace {
 
 class GwyWriter {
  public:
-  std::vector<std::uint8_t> write(std::span<const core::HeightMap> channels) {
+  // by_reference: the data arrays stay in the maps and are streamed by
+  // ByteWriter::write_file (no second copy of the samples).
+  explicit GwyWriter(bool by_reference) : by_reference_(by_reference) {}
+
+  ByteWriter& write(std::span<const core::HeightMap> channels) {
     std::size_t total = 64;
-    for (const auto& map : channels) total += map.data.size() * 8 + 512;
+    for (const auto& map : channels) total += (by_reference_ ? 0 : map.data.size() * 8) + 512;
     w_.reserve(total);
     w_.raw("GWYP");
     const std::size_t top = begin_object("GwyContainer");
@@ -37,10 +40,11 @@ class GwyWriter {
       }
     }
     end_object(top);
-    return std::move(w_.bytes());
+    return w_;
   }
 
  private:
+  bool by_reference_;
   ByteWriter w_;
 
   void component(std::string_view name, char type) {
@@ -79,25 +83,39 @@ class GwyWriter {
     si_unit("si_unit_z", map.z_unit);
     component("data", 'D');
     w_.u32(std::uint32_t(map.data.size()));
-    w_.f64_array(map.data);
+    if (by_reference_) w_.f64_array_ref(map.data);
+    else w_.f64_array(map.data);
     end_object(obj);
   }
 };
 
 }  // namespace
 
-std::vector<std::uint8_t> gwy_bytes(std::span<const core::HeightMap> channels) {
+namespace {
+
+void check_channels(std::span<const core::HeightMap> channels) {
   if (channels.empty()) throw InputError("gwy: nothing to write (no channels)");
   for (const auto& map : channels) map.validate();
-  return GwyWriter().write(channels);
 }
 
-void write_gwy(const core::AfmFile& file, const std::string& path) {
-  write_file_bytes(path, gwy_bytes(file.channels));
+// The samples go from the maps straight to the file (one pass, no buffer of
+// the output's size).
+void stream_gwy(std::span<const core::HeightMap> channels, const std::string& path) {
+  check_channels(channels);
+  GwyWriter writer(true);
+  writer.write(channels).write_file(path);
 }
 
-void write_gwy(const core::HeightMap& map, const std::string& path) {
-  write_file_bytes(path, gwy_bytes(std::span(&map, 1)));
+}  // namespace
+
+std::vector<std::uint8_t> gwy_bytes(std::span<const core::HeightMap> channels) {
+  check_channels(channels);
+  GwyWriter writer(false);
+  return std::move(writer.write(channels).bytes());
 }
+
+void write_gwy(const core::AfmFile& file, const std::string& path) { stream_gwy(file.channels, path); }
+
+void write_gwy(const core::HeightMap& map, const std::string& path) { stream_gwy(std::span(&map, 1), path); }
 
 }  // namespace telenano::io
