@@ -72,7 +72,9 @@ FileBytes::FileBytes(const std::string& path, std::uint64_t max_bytes) {
     throw FileError(path, "file of " + std::to_string(st.st_size) + " bytes is larger than the " +
                               std::to_string(max_bytes) + "-byte limit");
   }
-  void* map = ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+  // MAP_POPULATE: every reader reads the whole file, so its pages are mapped
+  // in one call rather than by a page fault each (16384 for a 64 MB .gsf).
+  void* map = ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
   ::close(fd);
   if (map == MAP_FAILED) {
     buffer_ = read_file_bytes(path, max_bytes);
@@ -88,6 +90,15 @@ FileBytes::FileBytes(const std::string& path, std::uint64_t max_bytes) {
 
 FileBytes::~FileBytes() {
   if (mapping_) ::munmap(mapping_, size_);
+}
+
+void reserve_samples(std::vector<double>& data, std::size_t count) {
+  data.clear();
+  data.reserve(count);
+  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data.data()) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data.data() + count)) & ~(kHuge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // advice only
 }
 
 void write_file_bytes(const std::string& path, std::span<const std::uint8_t> bytes) {

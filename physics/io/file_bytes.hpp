@@ -39,6 +39,12 @@ class FileBytes {
   std::vector<std::uint8_t> buffer_;
 };
 
+// Room for `count` samples in `data` (emptied), backed by transparent huge
+// pages where the kernel offers them on request (THP "madvise"): a 4096²
+// map's 128 MB then take 64 page faults instead of 32768, and the samples
+// are appended without the zero-fill a resize does first.
+void reserve_samples(std::vector<double>& data, std::size_t count);
+
 // Write `bytes` to `path` (replacing it); telenano::FileError on failure.
 void write_file_bytes(const std::string& path, std::span<const std::uint8_t> bytes);
 

@@ -100,10 +100,10 @@ core::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::str
                     "file ends inside the data: " + std::to_string(xres) + "x" + std::to_string(yres) +
                         " float32 samples need " + std::to_string(count * 4) + " bytes, " +
                         std::to_string(bytes.size() - data_at) + " are there");
-  map.data.resize(count);
+  reserve_samples(map.data, count);
   const double z_scale = pow10_int(z.power10);
   const std::uint8_t* p = bytes.data() + data_at;
-  for (std::size_t k = 0; k < count; ++k) map.data[k] = double(load_f32le(p + 4 * k)) * z_scale;
+  for (std::size_t k = 0; k < count; ++k) map.data.push_back(double(load_f32le(p + 4 * k)) * z_scale);
 
   core::AfmFile file;
   file.path = path;
