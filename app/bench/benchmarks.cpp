@@ -18,6 +18,7 @@ json::Value bench_convert(const BenchOptions& options);
 json::Value bench_snapshot(const BenchOptions& options);
 json::Value bench_render_large(const BenchOptions& options);
 json::Value bench_pick(const BenchOptions& options);
+json::Value bench_link(const BenchOptions& options);
 
 const std::vector<Benchmark>& benchmarks() {
   static const std::vector<Benchmark> table = {
@@ -44,6 +45,8 @@ const std::vector<Benchmark>& benchmarks() {
       {"render-large", "3-D view at 1280x800: a 4096x4096 map's LOD frame against the 1024x1024 one",
        bench_render_large},
       {"pick", "3-D picks on a 32x20 pixel grid at 1280x800 on 4096x4096 and 1024x1024 maps", bench_pick},
+      {"link", "teleoperation over the link: touch-si/touch-mica x scheme x round trip x loss (docs/network.md)",
+       bench_link},
   };
   return table;
 }
