@@ -13,7 +13,7 @@ SUDO    := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 PACKAGES := build-essential cmake pkg-config git \
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev \
   libosmesa6-dev libegl-dev libgl-dev libglfw3-dev libimgui-dev libstb-dev python3-glad \
-  libopencv-dev libassimp-dev libcomedi-dev fonts-dejavu-core \
+  libopencv-dev libassimp-dev libcomedi-dev libsiconos-numerics-dev fonts-dejavu-core \
   xvfb xauth gwyddion
 # Extra packages for `make docs-images` only (the plots of docs/physics.md).
 DOCS_PACKAGES := python3-matplotlib

@@ -23,6 +23,17 @@ endfunction()
 telenano_test_dir(core telenano_core)
 telenano_test_dir(io telenano_io)
 telenano_test_dir(physics telenano_physics)
+# Siconos (Debian libsiconos-numerics-dev) as the reference LCP solver of
+# tests/physics/test_lcp.cpp. Its CMake package also resets the C++
+# standard, so the library and headers are looked up directly.
+find_library(SICONOS_NUMERICS_LIBRARY siconos_numerics)
+find_path(SICONOS_NUMERICS_INCLUDE siconos/numerics/LCP_Solvers.h)
+if(SICONOS_NUMERICS_LIBRARY AND SICONOS_NUMERICS_INCLUDE)
+  target_link_libraries(test_physics PRIVATE ${SICONOS_NUMERICS_LIBRARY})
+  target_include_directories(test_physics SYSTEM PRIVATE ${SICONOS_NUMERICS_INCLUDE}/siconos
+                             ${SICONOS_NUMERICS_INCLUDE}/siconos/numerics)
+  target_compile_definitions(test_physics PRIVATE TELENANO_HAVE_SICONOS=1)
+endif()
 telenano_test_dir(render telenano_render telenano_vision telenano_edge)
 telenano_test_dir(haptics telenano_haptics)
 telenano_test_dir(vision telenano_vision)

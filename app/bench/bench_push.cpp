@@ -33,9 +33,11 @@ json::Value time_push(const std::string& overrides, int reps) {
   out["faster_than_real_time"] = median > 0 ? run.final_state.time_s / median : 0.0;
   out["behaviour"] = physics::push_behaviour_name(run.motion.behaviour);
   out["quasi_static_steps"] = run.final_state.quasi_static_steps;
+  out["rejected_steps"] = run.final_state.rejected_steps;
   out["slip_events"] = run.final_state.events;
   out["event_substeps"] = run.final_state.event_substeps;
-  out["newton_iterations"] = run.final_state.newton_iterations;
+  out["lcp_pivots"] = run.final_state.lcp_pivots;
+  out["warm_solves"] = run.final_state.warm_solves;
   out["faults"] = run.final_state.faults;
   return out;
 }

@@ -28,7 +28,7 @@ using physics::PushSample;
 const char* kColumns =
     "t_s,stage_m,zeta_y_m,zeta_z_m,particle_y_m,particle_z_m,theta_rad,beta_tilde_rad,pushed_m,tip_normal_N,"
     "tip_friction_N,substrate_load_N,substrate_friction_N,rolling_moment_N_m,substrate_slipping,tip_slipping,"
-    "rolling_slipping";
+    "rolling_slipping,zeta_lateral_m,particle_lateral_m";
 
 void write_history_csv(const std::vector<PushSample>& history, const std::string& path) {
   std::ofstream out(path);
@@ -41,7 +41,8 @@ void write_history_csv(const std::vector<PushSample>& history, const std::string
         << n(h.particle_y_m) << ',' << n(h.particle_z_m) << ',' << n(h.theta_rad) << ',' << n(h.beta_tilde_rad)
         << ',' << n(h.pushed_m) << ',' << n(f.tip_normal_N) << ',' << n(f.tip_friction_N) << ','
         << n(f.substrate_load_N) << ',' << n(f.substrate_friction_N) << ',' << n(f.rolling_moment_N_m) << ','
-        << int(h.substrate_slipping) << ',' << int(h.tip_slipping) << ',' << int(h.rolling_slipping) << '\n';
+        << int(h.substrate_slipping) << ',' << int(h.tip_slipping) << ',' << int(h.rolling_slipping) << ','
+        << n(h.zeta_lateral_m) << ',' << n(h.particle_lateral_m) << '\n';
   }
   if (!out) throw FileError(path, "write failed");
 }

@@ -138,6 +138,7 @@ struct PushingParams {
   double shear_strength_Pa = 0;                    // kappa: f* = kappa pi a*^2 (Eq. 7.20)
   double slip_weakening_distance_m = 0;            // d_c: static -> kinetic over this slip (0: the contact radius)
   double rolling_resistance_fraction = 0;          // lambda_r: M_r = lambda_r a (P + A)
+  double direction_deg = 0;                        // phi: push direction from the cantilever axis
 };
 
 // Approach-retract force curves (Sec. 6.4.5; physics/probe/force_curve.hpp).

@@ -213,6 +213,10 @@ const std::vector<ParamSpec>& param_schema() {
       TN_DEF(pushing.rolling_resistance_fraction, "rolling_resistance_fraction", "pushing", "1", 0, 1, 1,
              "lambda_r: the particle-substrate contact resists rolling up to M_r = lambda_r a (P + A), a its "
              "contact radius, P + A its load with adhesion; 1 is the tip-over limit (docs/pushing.md)"),
+      TN_DEF(pushing.direction_deg, "push_direction_deg", "pushing", "deg", -180, 180, 0,
+             "phi: direction of the push on the sample from the cantilever axis, counter-clockwise seen from "
+             "above (0: along the axis away from the cantilever's base, the thesis' push; 90: across the beam; "
+             "docs/pushing.md)"),
       // ------------------------------------------------------------ force curve
       TN_DEF(force_curve.speed_m_per_s, "force_curve_speed_m_per_s", "force_curve", "m/s", 1e-10, 1e-2, 1e-6,
              "base speed of an approach-retract curve (Sec. 7.5.4 moves at about 1-2 um/s)"),

@@ -1,617 +1,549 @@
-// The pushing simulator: quasi-static equilibrium steps with the friction
-// return mapping, and explicit tip dynamics for slip events
-// (physics/pushing/push_simulator.hpp; derivations in docs/pushing.md).
+// The pushing simulator: Moreau-Jean time stepping of the nonsmooth contact
+// dynamics, one Stewart-Trinkle LCP per step (physics/pushing/push_simulator.hpp;
+// derivations in docs/pushing.md Sec. 2).
+//
+// [SECTION] geometry of the two contacts
+// [SECTION] one Moreau-Jean step (free motion, contact LCP, update)
+// [SECTION] bookkeeping (friction memory, shear point)
+// [SECTION] step control (quasi-static steps, slip events)
+// [SECTION] public API
 #include "physics/pushing/push_simulator.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
+#include <numbers>
 
 namespace telenano::physics {
 
 namespace {
 
-using Vec5 = Eigen::Matrix<double, 5, 1>;
-using Mat5 = Eigen::Matrix<double, 5, 5>;
-using Mask = std::array<bool, 5>;
+using Mat9 = Eigen::Matrix<double, 9, 9>;
+using Vec9 = Eigen::Matrix<double, 9, 1>;
 
-constexpr double inf = std::numeric_limits<double>::infinity();
-constexpr int kMaxNewton = 40;
-constexpr double kResidualTolerance = 1e-6;  // of the force scale A_as + A_ta (~1e-12 N, i.e. ~1e-14 m at 100 N/m)
-constexpr double kStallTolerance = 1e-5;     // ~1e-11 N: where a Newton stall at a kink is accepted
-constexpr int kEventSubstepsPerPeriod = 24;
-constexpr double kEventParticleMassFraction = 0.1;  // m_p / m_c* in slip events
-constexpr int kMaxEventSubsteps = 4 * kEventSubstepsPerPeriod;
+constexpr double kGravity_m_per_s2 = 9.81;
+constexpr int kSpatialGenerators = 8;         // facets of each friction pyramid in 3-D
+constexpr double kClosedGap_m = 1e-12;        // a contact this close carries its attraction A
+constexpr int kEventStepsPerPeriod = 32;      // slip events resolve the tip's period
+constexpr double kEventTheta = 0.55;          // theta of the event steps (0.5: no numerical damping)
+constexpr int kMaxEventSteps = 4 * kEventStepsPerPeriod;
+constexpr double kSlipSpeedTolerance = 1e-6;  // of V: a contact slower than this sticks
 
-// ----------------------------------------------------------- friction law
-// One contact's return mapping (Coulomb with linear slip weakening): the
-// trial force opposes the relative displacement dw; when it exceeds the
-// limit mu(s) P the contact slips by the amount that brings it back to the
-// (weakened) limit. A sticking contact is healed (s = 0, mu = mu_s).
-//
-// The law has three smooth branches: stick, slip while weakening, slip at
-// mu_k. The Newton iteration fixes each contact's branch (so it solves a
-// smooth system and converges quadratically) and then checks it against
-// the branch the law itself picks at the solution (an active-set method);
-// `natural` is that branch.
-enum class Branch : std::uint8_t { automatic, stick, weakening, kinetic, free };
+// Local contact rows (velocity level): the tip contact (normal, t1, t2), the
+// substrate contact (normal, e_s, e_l), the rolling rate (about e_s, e_l)
+// and the pivoting rate (about e_z).
+enum Row { kTipN = 0, kTipT1, kTipT2, kSubN, kSubS, kSubL, kRollS, kRollL, kSpin, kRows };
+// Generalized velocity: tip (0-2), particle (3-5), angular velocity (6-8).
 
-struct MapResult {
-  double force = 0;
-  double slip_since = 0;
-  double slip = 0;  // slip in this increment
-  bool stick = true;
-  double utilization = 0;  // |trial| / limit
-  Branch branch = Branch::stick, natural = Branch::stick;
+// ---------------------------------------------------------------------------
+// [SECTION] geometry of the two contacts
+
+struct Geometry {
+  double r_bottom = 0, r_tip = 0;  // body radius toward the substrate and toward the tip
+  double gap_substrate_m = 0, gap_tip_m = 0;  // separation beyond a0
+  Vec3 n{1, 0, 0}, t1{0, 0, 1}, t2{0, -1, 0};  // tip contact: normal (particle -> tip) and tangents
 };
 
-double weakened_mu(double mu_s, double mu_k, double d_c, double s) {
-  if (s >= d_c) return mu_k;
-  return mu_k + (mu_s - mu_k) * (1.0 - s / d_c);
+// Body-frame radius R_a (1 + eps ((d.b1)^2 - (d.b2)^2)) along the push-frame
+// direction d: b1, b2 the body axes that start along e_s and e_z, so that a
+// rotation theta in the (s, z) plane gives R_a (1 + eps cos 2(phi - theta)).
+double body_radius(const PushModel& m, const Eigen::Quaterniond& q, const Vec3& d) noexcept {
+  if (!(m.out_of_roundness > 0)) return m.particle_radius_m;
+  const Vec3 b = q.conjugate() * d;
+  return m.particle_radius_m * (1.0 + m.out_of_roundness * (b.x() * b.x() - b.z() * b.z()));
 }
 
-MapResult return_map(const FrictionHistory& h, double k, double dw, double load, double mu_s, double mu_k,
-                     double d_c, Branch forced) {
-  MapResult r;
-  const double s0 = h.sticking ? 0.0 : h.slip_since_stick;
-  if (!(load > 0) || !(k > 0)) {  // out of contact: no tangential force
-    r.stick = false;
-    r.slip = std::abs(dw);
-    r.slip_since = s0 + r.slip;
-    r.utilization = 1.0;
-    r.branch = r.natural = Branch::free;
-    return r;
-  }
-  const double trial = h.force - k * dw;
-  const double mag = std::abs(trial);
-  const double limit = load * weakened_mu(mu_s, mu_k, d_c, s0);
-  r.utilization = limit > 0 ? mag / limit : (mag > 0 ? inf : 0.0);
-  const double weakening_rate = load * (mu_s - mu_k) / d_c;
-  const bool can_weaken = s0 < d_c && mu_s > mu_k && k - weakening_rate > 0.05 * k;
-  // mag - k slip = load mu(s0) - weakening_rate slip (weakening), or = load mu_k.
-  const double slip_weakening = can_weaken ? (mag - limit) / (k - weakening_rate) : 0.0;
-  const double slip_kinetic = (mag - load * mu_k) / k;
-  // A slipping contact sticks again only when its trial force falls clearly
-  // below the limit (a tie at round-off is not a stop of the slip).
-  if (mag <= (h.sticking ? limit : limit * (1.0 - 1e-6)))
-    r.natural = Branch::stick;
-  else if (can_weaken && s0 + slip_weakening <= d_c)
-    r.natural = Branch::weakening;
-  else
-    r.natural = Branch::kinetic;
-  Branch b = forced == Branch::automatic || forced == Branch::free ? r.natural : forced;
-  if (b == Branch::weakening && !can_weaken) b = Branch::kinetic;
-  r.branch = b;
-  if (b == Branch::stick) {
-    r.force = trial;
-    return r;
-  }
-  const double slip = b == Branch::weakening ? slip_weakening : slip_kinetic;
-  r.force = std::copysign(mag - k * slip, trial);
-  r.slip = std::max(slip, 0.0);
-  r.slip_since = s0 + r.slip;
-  r.stick = false;
-  r.utilization = std::max(r.utilization, 1.0);
-  return r;
-}
-
-struct Branches {
-  Branch substrate = Branch::automatic, tip = Branch::automatic, rolling = Branch::automatic;
-  bool operator==(const Branches&) const = default;
-};
-
-void apply(FrictionHistory& h, const MapResult& r) {
-  if (h.sticking && !r.stick) ++h.stick_to_slip;
-  h.force = r.force;
-  h.slip_since_stick = r.stick ? 0.0 : r.slip_since;
-  h.total_slip += r.slip;
-  h.sticking = r.stick;
-}
-
-// ------------------------------------------------------------- residual
-// Inertia in a slip event: BDF2 (BDF1 on the first substep) for x' = v,
-// v' = a on all five coordinates, so each balance reads
-// F_i - c_i v_i(x) - m_i a_i(x) = 0. The tip carries m_c* and the cantilever
-// damping; the particle carries a scaled mass m_p (docs/pushing.md, "Slip
-// events": its real mass would need ns steps; a tenth of m_c* keeps it from
-// jumping while changing the slip by little). BDF2 keeps the slip
-// oscillation (its damping is O((w dt)^3) per step) and damps the stiff
-// modes the step does not resolve.
-struct EventDynamics {
-  double dt = 0;
-  int order = 1;
-  Vec5 mass = Vec5::Zero(), damping = Vec5::Zero();
-  Vec5 x_n = Vec5::Zero(), v_n = Vec5::Zero(), x_nm1 = Vec5::Zero(), v_nm1 = Vec5::Zero();
-  Vec5 velocity(const Vec5& x) const {
-    if (order == 1) return (x - x_n) / dt;
-    return (3.0 * x - 4.0 * x_n + x_nm1) / (2.0 * dt);
-  }
-  Vec5 acceleration(const Vec5& x) const {
-    const Vec5 v = velocity(x);
-    if (order == 1) return (v - v_n) / dt;
-    return (3.0 * v - 4.0 * v_n + v_nm1) / (2.0 * dt);
-  }
-  // d(c v + m a)/dx on the diagonal.
-  Vec5 diagonal() const {
-    const double dv = (order == 1 ? 1.0 : 1.5) / dt;
-    return damping * dv + mass * (dv * dv);
-  }
-};
-
-struct Eval {
-  Vec5 residual = Vec5::Zero();  // tip force balance (2), particle force (2), moment / R_a; / force scale
-  MapResult substrate, tip, rolling;
-  PushForces forces;
-};
-
-Vec5 pack(const PushState& s, double radius) {
-  Vec5 x;
-  x << s.tip_m.x(), s.tip_m.y(), s.particle_m.x(), s.particle_m.y(), radius * s.theta_rad;
-  return x;
-}
-
-double force_scale(const PushModel& m) { return m.substrate.adhesion_N + m.tip.adhesion_N; }
-
-// Forces and balances of configuration x (tip u, particle P, R_a theta) at
-// stage position `stage`, with the friction histories of s0 (the step start).
-void evaluate(const PushModel& m, const PushState& s0, const Vec5& x, double stage, const EventDynamics* dyn,
-              const Branches& branches, Eval& e) {
-  const double ra = m.particle_radius_m, eps = m.out_of_roundness;
-  const Vec2 u(x(0), x(1)), p(x(2), x(3));
-  const double theta = x(4) / ra, dtheta = theta - s0.theta_rad;
-
-  // Particle-substrate contact at the bottom (Eq. 7.4); body-frame radius
-  // R_a (1 + eps cos 2 phi) at phi = -pi/2 - theta.
-  const double r_b = eps > 0 ? ra * (1.0 - eps * std::cos(2.0 * theta)) : ra;
-  const double h_s = p.y() - r_b;
-  const double n_up = m.substrate.normal_force_N(h_s);
-  const double load_s = m.substrate.hertz_load_N(h_s);
-  const double k_s = m.substrate.tangential_stiffness_N_per_m(h_s);
-  const double dw_s = (p.x() - s0.particle_m.x()) + r_b * dtheta - (stage - s0.stage_m);
-  const double a_s = m.substrate.contact_radius_at_gap_m(h_s);
-  const double dc_s = m.slip_weakening_m > 0 ? m.slip_weakening_m : std::max(a_s, 1e-12);
-  e.substrate = return_map(s0.substrate, k_s, dw_s, load_s, m.substrate.mu_static, m.substrate.mu_kinetic, dc_s,
-                           branches.substrate);
-  const double f_s = e.substrate.force;
-
-  // Rolling resistance: M_r = lambda_r a P_H over a tilting spring (4/3) E* a^3.
-  double moment = 0;
-  if (!m.options.lock_rotation) {
-    const double m_r = m.rolling_fraction * a_s * load_s;
-    const double k_r = m.substrate.stiffness_scale * 4.0 / 3.0 * m.substrate.reduced_modulus_Pa * a_s * a_s * a_s;
-    e.rolling = return_map(s0.rolling, k_r, dtheta, m_r, 1.0, 1.0, 1.0, branches.rolling);
-    moment = e.rolling.force;
-  }
-
-  // Tip-particle contact on the line of centres (Eq. 7.5, Derjaguin R~).
-  const Vec2 d = s0.tip_rest_m + u - p;
+Geometry geometry(const PushModel& m, const PushState& s) noexcept {
+  Geometry g;
+  g.r_bottom = body_radius(m, s.orientation, Vec3(0, 0, -1));
+  g.gap_substrate_m = s.particle_m.z() - g.r_bottom - m.substrate.forces.a0_m;
+  const Vec3 d = s.tip_rest_m + s.tip_m - s.particle_m;
   const double dist = d.norm();
-  const Vec2 n = d / dist, t(-n.y(), n.x());
-  const double r_t = eps > 0 ? ra * (1.0 + eps * std::cos(2.0 * (std::atan2(n.y(), n.x()) - theta))) : ra;
-  const double h_t = dist - r_t - m.tip_radius_m;
-  const double n_t = m.tip.normal_force_N(h_t);
-  const double load_t = m.tip.hertz_load_N(h_t);
-  const double k_t = m.tip.tangential_stiffness_N_per_m(h_t);
-  const double dw_t = ((u - s0.tip_m) - (p - s0.particle_m)).dot(t) - r_t * dtheta;
-  const double dc_t = m.slip_weakening_m > 0 ? m.slip_weakening_m : std::max(m.tip.contact_radius_at_gap_m(h_t), 1e-12);
-  e.tip = return_map(s0.tip, k_t, dw_t, load_t, m.tip.mu_static, m.tip.mu_kinetic, dc_t, branches.tip);
-  const double f_t = e.tip.force;  // on the tip along +t
-
-  // Balances: the tip (quasi-static) and the massless particle.
-  const Vec2 on_tip = n_t * n + f_t * t;
-  Vec2 tip_balance = on_tip - m.stiffness_N_per_m * u;
-  Vec2 particle_balance = -on_tip + Vec2(f_s, n_up);
-  double moment_balance = -r_t * f_t + r_b * f_s + moment;
-  if (dyn) {
-    const Vec5 inertial = dyn->damping.cwiseProduct(dyn->velocity(x)) + dyn->mass.cwiseProduct(dyn->acceleration(x));
-    tip_balance -= Vec2(inertial(0), inertial(1));
-    particle_balance -= Vec2(inertial(2), inertial(3));
-    moment_balance -= inertial(4) * ra;  // the Theta row is a moment / R_a
-  }
-  const double scale = 1.0 / force_scale(m);
-  e.residual << tip_balance.x() * scale, tip_balance.y() * scale, particle_balance.x() * scale,
-      particle_balance.y() * scale, moment_balance / ra * scale;
-
-  PushForces& f = e.forces;
-  f.tip_normal_N = n_t;
-  f.tip_friction_N = f_t;
-  f.substrate_load_N = load_s;
-  f.substrate_normal_N = n_up;
-  f.substrate_friction_N = f_s;
-  f.rolling_moment_N_m = moment;
-  f.tip_load_N = load_t;
-  f.contact_normal = n;
-  f.substrate_contact_radius_m = a_s;
-  f.substrate_utilization = e.substrate.utilization;
-  f.rolling_utilization = e.rolling.utilization;
-  f.tip_utilization = e.tip.utilization;
-  f.force_on_tip_N = on_tip;
+  g.n = dist > 0 ? Vec3(d / dist) : Vec3(1, 0, 0);
+  g.r_tip = body_radius(m, s.orientation, g.n);
+  g.gap_tip_m = dist - g.r_tip - m.tip_radius_m - m.tip.forces.a0_m;
+  // t2 = n x e_z / |.| (= -e_l in the plane), t1 = t2 x n (= -sin b e_s + cos b e_z).
+  Vec3 side = g.n.cross(Vec3(0, 0, 1));
+  if (side.norm() < 1e-9) side = Vec3(0, -1, 0);
+  g.t2 = side.normalized();
+  g.t1 = g.t2.cross(g.n);
+  return g;
 }
 
-// Solve J dx = -r by Gaussian elimination with partial pivoting (5 x 5;
-// faster than the general LU). False when J is singular.
-bool solve_linear(Mat5 a, Vec5 b, Vec5& x) {
-  for (int c = 0; c < 5; ++c) {
-    int piv = c;
-    for (int r = c + 1; r < 5; ++r)
-      if (std::abs(a(r, c)) > std::abs(a(piv, c))) piv = r;
-    if (!(std::abs(a(piv, c)) > 0)) return false;
-    if (piv != c) {
-      a.row(piv).swap(a.row(c));
-      std::swap(b(piv), b(c));
-    }
-    const double inv = 1.0 / a(c, c);
-    for (int r = c + 1; r < 5; ++r) {
-      const double f = a(r, c) * inv;
-      if (f == 0.0) continue;
-      for (int k = c + 1; k < 5; ++k) a(r, k) -= f * a(c, k);
-      b(r) -= f * b(c);
-    }
-  }
-  for (int r = 4; r >= 0; --r) {
-    double v = b(r);
-    for (int k = r + 1; k < 5; ++k) v -= a(r, k) * x(k);
-    x(r) = v / a(r, r);
-  }
-  return x.allFinite();
+// The normal force outside the LCP: the attraction A while closed, the
+// non-contact law beyond (continuous: F(a0) = -A).
+double external_normal_N(const PushContact& c, double gap_m) noexcept {
+  return gap_m <= kClosedGap_m ? -c.adhesion_N : c.normal_force_N(c.forces.a0_m + gap_m);
 }
 
-// ----------------------------------------------------------------- Newton
-// Damped Newton on the active coordinates. The Jacobian of the quasi-static
-// balances is taken by finite differences and kept (in the state's cache)
-// while it still converges fast: in a steady phase consecutive steps share
-// it, and a change of a contact's state or a slow iteration refreshes it.
-// The inertia of a slip event adds (b dv/du + m da/du) to the tip rows.
-// Returns false when no equilibrium was found.
-// `e` may come in already evaluated at x on these branches (have_eval).
-bool newton(const PushModel& m, PushState& s, Vec5& x, double stage, const Mask& active, const EventDynamics* dyn,
-            const Branches& branches, Eval& e, bool have_eval = false) {
-  PushJacobianCache& cache = s.jacobian;
-  const std::uint8_t codes[3] = {std::uint8_t(branches.substrate), std::uint8_t(branches.tip),
-                                 std::uint8_t(branches.rolling)};
-  if (cache.branches[0] != codes[0] || cache.branches[1] != codes[1] || cache.branches[2] != codes[2])
-    cache.valid = false;
-  Eval trial;
-  if (!have_eval) evaluate(m, s, x, stage, dyn, branches, e);
-  auto masked_norm = [&](const Eval& ev) {
-    double r = 0;
-    for (int i = 0; i < 5; ++i)
-      if (active[i]) r = std::max(r, std::abs(ev.residual(i)));
-    return r;
+// ---------------------------------------------------------------------------
+// [SECTION] one Moreau-Jean step
+
+struct Cone {
+  int normal = 0;      // LCP variable of the normal reaction it is bounded by
+  int rows[2] = {0, 0};
+  int dims = 1;        // tangential dimension (1 or 2)
+  int generators = 2;  // pyramid facets
+  int first = 0;       // first generator variable; the slack follows them
+  double mu = 0;       // |f| <= mu P (a length for rolling and pivoting)
+};
+
+struct StepResult {
+  bool solved = false;
+  double slip_tip_m = 0, slip_substrate_m = 0, slip_rolling_rad = 0;  // this step
+  bool tip_slipping = false, substrate_slipping = false, rolling_slipping = false;
+  double tip_gap_change_m = 0;
+  double mu_tip = 0, mu_substrate = 0, mu_rolling_m = 0;
+};
+
+double weakened_mu(const PushContact& c, const FrictionHistory& h, double d_c) noexcept {
+  if (h.sticking || !(c.mu_static > c.mu_kinetic)) return h.sticking ? c.mu_static : c.mu_kinetic;
+  if (h.slip_since_stick >= d_c) return c.mu_kinetic;
+  return c.mu_kinetic + (c.mu_static - c.mu_kinetic) * (1.0 - h.slip_since_stick / d_c);
+}
+
+// Every basis of a planar problem (normals 0 and 1, 1-D cones with
+// generators first, first + 1 and the slack after them), nearest to the
+// previous basis first, until one verifies. Complete: with the slack's
+// regularisation every solution of the LCP has, per cone, one of the five
+// patterns {}, {+}, {-}, {+, slack}, {-, slack} (two generators basic
+// together have the same forces as their difference alone).
+void enumerate_planar_modes(const MlcpProblem& P, const std::array<Cone, 4>& cones, int ncones,
+                            MlcpSolution& s) noexcept {
+  const std::array<bool, kLcpMaxSize> previous = s.lcp.z_basic;  // untouched by a failed solve
+  int combos = 4;
+  for (int k = 0; k < ncones; ++k) combos *= 5;
+  auto basis_of = [&](int code, std::array<bool, kLcpMaxSize>& b) {
+    b.fill(false);
+    b[0] = (code & 1) != 0;
+    b[1] = (code & 2) != 0;
+    code >>= 2;
+    for (int k = 0; k < ncones; ++k, code /= 5) {
+      const int f = cones[std::size_t(k)].first, pattern = code % 5;
+      if (pattern == 1 || pattern == 3) b[std::size_t(f)] = true;
+      if (pattern == 2 || pattern == 4) b[std::size_t(f + 1)] = true;
+      if (pattern >= 3) b[std::size_t(f + 2)] = true;
+    }
   };
-  double norm = masked_norm(e);
-  constexpr double h = 2e-15;  // m: far below every contact length, far above round-off of ~1e-6 m positions
-  const double scale = 1.0 / force_scale(m);
-  const Vec5 inertia = dyn ? Vec5(dyn->diagonal() * scale) : Vec5(Vec5::Zero());
-  bool fresh = false;
-  for (int it = 0; it < kMaxNewton; ++it) {
-    if (!(norm == norm)) return false;
-    if (norm < kResidualTolerance) return true;
-    ++s.newton_iterations;
-    if (!cache.valid) {
-      // Finite differences of the quasi-static balances (dyn = nullptr).
-      Eval base;
-      evaluate(m, s, x, stage, nullptr, branches, base);
-      for (int j = 0; j < 5; ++j) {
-        Vec5 xp = x;
-        xp(j) += h;
-        evaluate(m, s, xp, stage, nullptr, branches, trial);
-        cache.jacobian.col(j) = (trial.residual - base.residual) / h;
+  std::array<bool, kLcpMaxSize> b;
+  int tried = 0;
+  for (int distance = 0; distance <= P.n; ++distance)
+    for (int code = 0; code < combos; ++code) {
+      basis_of(code, b);
+      int dist = 0;
+      for (int i = 0; i < P.n; ++i) dist += b[std::size_t(i)] != previous[std::size_t(i)] ? 1 : 0;
+      if (dist != distance) continue;
+      ++tried;
+      if (solve_mlcp_basis(P, b, s)) {
+        s.lcp.pivots = tried;
+        return;
       }
-      cache.valid = true;
-      for (int i = 0; i < 3; ++i) cache.branches[i] = codes[i];
-      fresh = true;
-      ++s.jacobians;
     }
-    Mat5 jac = cache.jacobian;
-    for (int i = 0; i < 5; ++i) jac(i, i) -= inertia(i);
-    Vec5 r = e.residual;
-    for (int i = 0; i < 5; ++i)
-      if (!active[i]) {
-        r(i) = 0;
-        jac.row(i).setZero();
-        jac.col(i).setZero();
-        jac(i, i) = 1.0;
-      }
-    Vec5 dx;
-    if (!solve_linear(jac, -r, dx)) {
-      if (fresh) return false;
-      cache.valid = false;
-      continue;
-    }
-    double lambda = 1.0;
-    bool accepted = false;
-    for (int ls = 0; ls < (fresh ? 12 : 1); ++ls) {
-      const Vec5 xt = x + lambda * dx;
-      evaluate(m, s, xt, stage, dyn, branches, trial);
-      const double nt = masked_norm(trial);
-      if (nt < (fresh ? (1.0 - 1e-4 * lambda) : 0.1) * norm) {
-        x = xt;
-        e = trial;
-        norm = nt;
-        accepted = true;
-        break;
-      }
-      lambda *= 0.5;
-    }
-    if (!accepted) {
-      if (!fresh) {  // the kept Jacobian no longer serves: refresh it
-        cache.valid = false;
-        continue;
-      }
-      return norm < kStallTolerance;  // round-off or a kink left in the law
-    }
-  }
-  return norm < kStallTolerance;
+  s.lcp.status = LcpStatus::ray;  // no basis verified (not expected: docs/pushing.md Sec. 2)
+  s.lcp.pivots = tried;
 }
 
-// Active set: fix the friction branches the laws pick at the start, solve
-// the smooth system, and repeat with the branches the laws pick at the
-// solution until they agree.
-bool solve(const PushModel& m, PushState& s, Vec5& x, double stage, const Mask& active, const EventDynamics* dyn,
-           Eval& e) {
-  // Start from the branches of the step start (a contact keeps sticking or
-  // slipping unless the solution says otherwise): the path-following choice
-  // among the several equilibria frictional contacts can have.
-  Eval start;
-  evaluate(m, s, x, stage, dyn, Branches{}, start);
-  auto initial = [](const FrictionHistory& h, const MapResult& r) {
-    if (h.sticking) return Branch::stick;
-    return r.natural == Branch::stick ? Branch::weakening : r.natural;
+// One step of length h with the stage at velocity V, theta-method on the
+// smooth forces (the cantilever spring and damping, implicit; the
+// attractions and gravity, explicit), contact impulses from the LCP.
+void moreau_jean_step(const PushModel& m, PushState& s, double h, double theta, double V, StepResult& out) noexcept {
+  out = StepResult{};
+  const bool planar = s.frame.planar && !m.options.spatial;
+  const bool rotates = !m.options.lock_rotation;
+  const Geometry g = geometry(m, s);
+
+  // Free motion. Tip: (m + h theta b + h^2 theta^2 K) v' = m v - h K u
+  // - h^2 theta (1 - theta) K v - h (1 - theta) b v + h F (the iteration
+  // matrix A and the right-hand side -a of the MLCP).
+  const Eigen::Matrix3d& K = s.frame.stiffness_N_per_m;
+  const double mc = m.mass_kg, b = m.damping_N_s_per_m;
+  const Eigen::Matrix3d w_tip = (mc + h * theta * b) * Eigen::Matrix3d::Identity() + h * h * theta * theta * K;
+  const double fn_tip = external_normal_N(m.tip, g.gap_tip_m);
+  const double fn_sub = external_normal_N(m.substrate, g.gap_substrate_m);
+  const Vec3& u = s.tip_m;
+  const Vec3& vu = s.tip_velocity_m_per_s;
+  const Vec3 rhs_tip = mc * vu - h * (K * u) - h * h * theta * (1.0 - theta) * (K * vu) - h * (1.0 - theta) * b * vu +
+                       h * fn_tip * g.n;
+  // The rotation is carried as R_a omega (a surface speed) and moments as
+  // moment / R_a, so that every velocity is in m/s and every impulse in N s
+  // (the system stays well scaled).
+  const double ra = m.particle_radius_m;
+  const double ma = m.particle_mass_kg, i0 = m.particle_inertia_kg_m2 / (ra * ra);
+  const Vec3 f_particle = -fn_tip * g.n + Vec3(0, 0, fn_sub - ma * kGravity_m_per_s2);
+  Vec9 rhs = Vec9::Zero();
+  rhs.segment<3>(0) = rhs_tip;
+  rhs.segment<3>(3) = ma * s.particle_velocity_m_per_s + h * f_particle;
+  Mat9 A = Mat9::Zero();
+  A.block<3, 3>(0, 0) = w_tip;
+  A.block<3, 3>(3, 3) = ma * Eigen::Matrix3d::Identity();
+  if (rotates) {
+    A.block<3, 3>(6, 6) = i0 * Eigen::Matrix3d::Identity();
+    rhs.segment<3>(6) = i0 * ra * s.angular_velocity_rad_per_s;
+  }
+  // Pinned coordinates (the lateral ones of a planar push, the rotation of
+  // a locked particle) keep v = 0.
+  std::array<bool, 9> pinned{};
+  if (planar)
+    for (int i : {1, 4, 6, 8}) pinned[std::size_t(i)] = true;
+  if (!rotates)
+    for (int i : {6, 7, 8}) pinned[std::size_t(i)] = true;
+  for (int i = 0; i < 9; ++i)
+    if (pinned[std::size_t(i)]) {
+      A.row(i).setZero();
+      A.col(i).setZero();
+      A(i, i) = 1.0;
+      rhs(i) = 0;
+    }
+
+  // Contact Jacobian H (local rows x DOF) and the constant terms.
+  Mat9 H = Mat9::Zero();
+  Vec9 bias = Vec9::Zero();
+  const Vec3 rp = g.r_tip * g.n;  // contact point from the particle centre
+  auto tip_row = [&](int r, const Vec3& dir) {
+    H.block<1, 3>(r, 0) = dir.transpose();
+    H.block<1, 3>(r, 3) = -dir.transpose();
+    if (r != kTipN) H.block<1, 3>(r, 6) = -rp.cross(dir).transpose() / ra;
   };
-  Branches branches{initial(s.substrate, start.substrate), initial(s.tip, start.tip),
-                    initial(s.rolling, start.rolling)};
-  if (start.substrate.natural == Branch::free) branches.substrate = Branch::free;
-  if (start.tip.natural == Branch::free) branches.tip = Branch::free;
-  const Vec5 x0 = x;
-  Branches previous = branches;
-  // The start evaluation already is the one on its own natural branches.
-  const bool start_serves = branches == Branches{start.substrate.natural, start.tip.natural, start.rolling.natural};
-  if (start_serves) e = start;
-  for (int pass = 0; pass < 8; ++pass) {
-    const bool ok = newton(m, s, x, stage, active, dyn, branches, e, pass == 0 && start_serves);
-    Branches natural{e.substrate.natural, e.tip.natural, e.rolling.natural};
-    if (m.options.lock_rotation) natural.rolling = branches.rolling;
-    if (ok && natural == branches) return true;
-    if (pass > 0 && natural == previous) {
-      // Stick and weakening each say "the other": the contact is past the
-      // point where it can weaken in equilibrium and snaps to mu_k.
-      auto snap = [](Branch& next, Branch now) {
-        if ((next == Branch::stick && now == Branch::weakening) || (next == Branch::weakening && now == Branch::stick))
-          next = Branch::kinetic;
-      };
-      snap(natural.substrate, branches.substrate);
-      snap(natural.tip, branches.tip);
-    }
-    previous = branches;
-    if (!ok) {
-      x = x0;
-      if (natural == branches) {
-        // A contact that weakens faster than the massless particle's
-        // support stiffens has no equilibrium on its weakening branch: the
-        // particle snaps to the weakened (kinetic) side.
-        bool changed = false;
-        for (Branch* b : {&natural.substrate, &natural.tip})
-          if (*b == Branch::weakening) *b = Branch::kinetic, changed = true;
-        if (!changed) break;
+  tip_row(kTipN, g.n);
+  tip_row(kTipT1, g.t1);
+  tip_row(kTipT2, g.t2);
+  H(kSubN, 5) = 1.0;
+  H(kSubS, 3) = 1.0, H(kSubS, 7) = -g.r_bottom / ra, bias(kSubS) = -V;
+  H(kSubL, 4) = 1.0, H(kSubL, 6) = g.r_bottom / ra;
+  H(kRollS, 6) = 1.0;
+  H(kRollL, 7) = 1.0;
+  H(kSpin, 8) = 1.0;
+  for (int i = 0; i < 9; ++i)
+    if (pinned[std::size_t(i)]) H.col(i).setZero();
+
+  // Friction coefficients of this step (explicit in the contacts' memory).
+  const double p_sub_prev = std::max(s.forces.substrate_load_N, 0.0);
+  const double a_sub = m.substrate.contact_radius_m(std::max(p_sub_prev, m.substrate.adhesion_N));
+  const double dc_sub = m.weakening_distance_m(m.substrate, std::max(p_sub_prev, m.substrate.adhesion_N));
+  const double dc_tip = m.weakening_distance_m(m.tip, std::max(s.forces.tip_load_N, m.tip.adhesion_N));
+  out.mu_tip = weakened_mu(m.tip, s.tip, dc_tip);
+  out.mu_substrate = weakened_mu(m.substrate, s.substrate, dc_sub);
+  out.mu_rolling_m = m.rolling_fraction * a_sub;
+
+  // The LCP: normals 0 (tip) and 1 (substrate), then each cone's generators
+  // and its slack (Stewart-Trinkle).
+  std::array<Cone, 4> cones{};
+  int ncones = 0, nz = 2;
+  auto add_cone = [&](int normal, int r0, int r1, double mu) {
+    Cone& c = cones[std::size_t(ncones++)];
+    c.normal = normal;
+    c.rows[0] = r0, c.rows[1] = r1;
+    c.dims = planar || r1 < 0 ? 1 : 2;
+    c.generators = c.dims == 1 ? 2 : kSpatialGenerators;
+    c.first = nz;
+    c.mu = mu;
+    nz += c.generators + 1;
+  };
+  add_cone(0, kTipT1, planar ? -1 : kTipT2, out.mu_tip);
+  add_cone(1, kSubS, planar ? -1 : kSubL, out.mu_substrate);
+  if (rotates) {
+    // Rolling about e_l (the plane's rotation) first, so that its first
+    // generator is the planar one.
+    add_cone(1, kRollL, planar ? -1 : kRollS, out.mu_rolling_m / ra);
+    if (!planar) add_cone(1, kSpin, -1, 3.0 * std::numbers::pi / 16.0 * out.mu_substrate * a_sub / ra);
+  }
+  // G: LCP variables -> local impulses.
+  Eigen::Matrix<double, kRows, kLcpMaxSize> G = Eigen::Matrix<double, kRows, kLcpMaxSize>::Zero();
+  G(kTipN, 0) = 1.0;
+  G(kSubN, 1) = 1.0;
+  for (int k = 0; k < ncones; ++k) {
+    const Cone& c = cones[std::size_t(k)];
+    for (int j = 0; j < c.generators; ++j) {
+      if (c.dims == 1) {
+        G(c.rows[0], c.first + j) = j == 0 ? 1.0 : -1.0;
+      } else {
+        const double psi = 2.0 * std::numbers::pi * double(j) / double(c.generators);
+        G(c.rows[0], c.first + j) = std::cos(psi);
+        G(c.rows[1], c.first + j) = std::sin(psi);
       }
     }
-    branches = natural;
   }
-  // The active set cycled or failed (e.g. the tip left the particle, whose
-  // substrate contact must then stop): try sticking contacts, then let the
-  // laws choose their branch at every iterate.
-  auto keep_free = [](Branch b, Branch natural) { return natural == Branch::free ? Branch::free : b; };
-  const Branches tries[3] = {
-      {keep_free(Branch::stick, start.substrate.natural), Branch::automatic, Branch::automatic},
-      {Branch::automatic, keep_free(Branch::stick, start.tip.natural), Branch::automatic},
-      {keep_free(Branch::stick, start.substrate.natural), keep_free(Branch::stick, start.tip.natural), Branch::stick}};
-  for (const Branches& b : tries) {
-    x = x0;
-    Branches fixed = b;
-    if (fixed.substrate == Branch::automatic) fixed.substrate = start.substrate.natural;
-    if (fixed.tip == Branch::automatic) fixed.tip = start.tip.natural;
-    if (fixed.rolling == Branch::automatic) fixed.rolling = start.rolling.natural;
-    if (newton(m, s, x, stage, active, dyn, fixed, e)) {
-      Branches natural{e.substrate.natural, e.tip.natural, e.rolling.natural};
-      if (m.options.lock_rotation) natural.rolling = fixed.rolling;
-      if (natural == fixed) return true;
+  // The MLCP: A v - H^T G z = rhs; w = G^T (H v + bias) + gaps / h + the
+  // slack couplings (generator rows +lambda, slack rows mu p_n - sum beta).
+  const auto Gn = G.leftCols(nz);
+  // Only the free coordinates enter the MLCP (5 for a planar push, 9 in 3-D).
+  std::array<int, 9> dof{};
+  int nf = 0;
+  for (int i = 0; i < 9; ++i)
+    if (!pinned[std::size_t(i)]) dof[std::size_t(nf++)] = i;
+  MlcpProblem P;
+  P.nf = nf;
+  P.n = nz;
+  const Eigen::Matrix<double, 9, Eigen::Dynamic, 0, 9, kLcpMaxSize> HtG = H.transpose() * Gn;
+  for (int a = 0; a < nf; ++a) {
+    const int i = dof[std::size_t(a)];
+    for (int c = 0; c < nf; ++c) P.A(a, c) = A(i, dof[std::size_t(c)]);
+    P.a[std::size_t(a)] = -rhs(i);
+    // The momentum part scales with the mass, the impulse of the external forces does not.
+    for (int j = 0; j < nz; ++j) {
+      P.B(a, j) = -HtG(i, j);
+      P.C(j, a) = HtG(i, j);
     }
   }
-  x = x0;
-  return newton(m, s, x, stage, active, dyn, Branches{}, e);
+  // Natural units: impulses of the attractions over the step, velocities of
+  // the stage (or 1 nm/s).
+  const double impulse_unit = h * (m.substrate.adhesion_N + m.tip.adhesion_N);
+  const double velocity_unit = std::max(std::abs(V), 1e-9);
+  for (int i = 0; i < nz; ++i) P.z_unit[std::size_t(i)] = impulse_unit, P.w_unit[std::size_t(i)] = velocity_unit;
+  for (int k = 0; k < ncones; ++k) {
+    const int slack = cones[std::size_t(k)].first + cones[std::size_t(k)].generators;
+    P.z_unit[std::size_t(slack)] = velocity_unit, P.w_unit[std::size_t(slack)] = impulse_unit;
+  }
+  for (int i = 0; i < nz; ++i) {
+    double bi = 0;
+    for (int r = 0; r < kRows; ++r) bi += Gn(r, i) * bias(r);
+    P.b[std::size_t(i)] = bi;
+    for (int j = 0; j < nz; ++j) P.D(i, j) = 0.0;
+  }
+  P.b[0] += g.gap_tip_m / h;
+  P.b[1] += g.gap_substrate_m / h;
+  for (int k = 0; k < ncones; ++k) {
+    const Cone& c = cones[std::size_t(k)];
+    const int slack = c.first + c.generators;
+    for (int j = 0; j < c.generators; ++j) {
+      P.D(c.first + j, slack) = 1.0;
+      P.D(slack, c.first + j) = -1.0;
+    }
+    P.D(slack, c.normal) = c.mu;
+    // A contact that opens (p_n = 0) leaves its sliding speed undetermined,
+    // a ray of Lemke's method; 1e-10 of the impulse per unit speed fixes it
+    // (the friction limit grows by 1e-10 of the attraction at the stage's
+    // speed: nothing measurable).
+    P.D(slack, slack) = 1e-10 * impulse_unit / velocity_unit;
+  }
+  if (planar) {
+    // The planar problem's bases are few (each contact open or closed, each
+    // cone stuck either way, sliding either way or free: 2 x 2 x 5^3): after
+    // the previous one and Lemke's, all of them by their distance from the
+    // previous one, so that none is missed.
+    solve_mlcp(P, s.mlcp, &s.mlcp, MlcpStages::lemke);
+    if (s.mlcp.lcp.status != LcpStatus::solved) enumerate_planar_modes(P, cones, ncones, s.mlcp);
+  } else {
+    solve_mlcp(P, s.mlcp, &s.mlcp);
+  }
+  s.lcp_pivots += s.mlcp.lcp.pivots;
+  if (s.mlcp.lcp.warm) ++s.warm_solves;
+  if (!s.mlcp.refined) ++s.unrefined_solves;
+  if (s.mlcp.lcp.status != LcpStatus::solved) return;
+  out.solved = true;
+  using DynVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kLcpMaxSize, 1>;
+  DynVec z(nz);
+  for (int i = 0; i < nz; ++i) z(i) = s.mlcp.lcp.z[std::size_t(i)];
+  Vec9 v_new = Vec9::Zero();
+  for (int a = 0; a < nf; ++a) v_new(dof[std::size_t(a)]) = s.mlcp.v[std::size_t(a)];
+
+  // New velocities and positions.
+  const Vec9 r = Gn * z;  // local impulses
+  Vec9 v_old = Vec9::Zero();
+  v_old.segment<3>(0) = s.tip_velocity_m_per_s;
+  v_old.segment<3>(3) = s.particle_velocity_m_per_s;
+  v_old.segment<3>(6) = ra * s.angular_velocity_rad_per_s;
+  const Vec9 v_mid = theta * v_new + (1.0 - theta) * v_old;
+  s.tip_m += h * v_mid.segment<3>(0);
+  s.particle_m += h * v_mid.segment<3>(3);
+  const Vec3 turn = h * v_mid.segment<3>(6) / ra;
+  if (turn.norm() > 0) {
+    s.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(turn.norm(), turn.normalized())) * s.orientation;
+    s.orientation.normalize();
+  }
+  s.theta_rad -= turn.y();  // about -e_l
+  s.tip_velocity_m_per_s = v_new.segment<3>(0);
+  s.particle_velocity_m_per_s = v_new.segment<3>(3);
+  s.angular_velocity_rad_per_s = v_new.segment<3>(6) / ra;
+  s.stage_m += V * h;
+  s.time_s += h;
+
+  // The contacts' state at the end of the step: a cone's slack is its
+  // sliding speed (0 while it sticks).
+  const Vec9 u_end = H * v_new + bias;
+  auto slack_of = [&](int k) { return z(cones[std::size_t(k)].first + cones[std::size_t(k)].generators); };
+  const double v_tol = kSlipSpeedTolerance * std::max(std::abs(V), 1e-12);
+  auto update = [&](FrictionHistory& hist, bool slipping, double speed, bool& slipping_out, double& slip_out) {
+    slipping_out = slipping;
+    slip_out = slipping ? speed * h : 0.0;
+    if (hist.sticking && slipping) ++hist.stick_to_slip;
+    hist.total_slip += slip_out;
+    hist.slip_since_stick = slipping ? (hist.sticking ? 0.0 : hist.slip_since_stick) + slip_out : 0.0;
+    hist.sticking = !slipping;
+  };
+  const double tip_speed = std::hypot(u_end(kTipT1), planar ? 0.0 : u_end(kTipT2));
+  const double sub_speed = std::hypot(u_end(kSubS), planar ? 0.0 : u_end(kSubL));
+  update(s.tip, slack_of(0) > v_tol, tip_speed, out.tip_slipping, out.slip_tip_m);
+  update(s.substrate, slack_of(1) > v_tol, sub_speed, out.substrate_slipping, out.slip_substrate_m);
+  if (rotates) {
+    const double roll_speed = std::hypot(u_end(kRollL), planar ? 0.0 : u_end(kRollS));
+    update(s.rolling, slack_of(2) > v_tol, roll_speed / ra, out.rolling_slipping, out.slip_rolling_rad);
+  }
+
+  // Forces of the step (the reactions are impulses / h).
+  PushForces& f = s.forces;
+  const double p_tip = z(0) / h, p_sub = z(1) / h;
+  f.tip_load_N = p_tip;
+  f.tip_normal_N = p_tip + fn_tip;
+  f.tip_friction_N = r(kTipT1) / h;
+  f.tip_lateral_friction_N = planar ? 0.0 : r(kTipT2) / h;
+  f.substrate_load_N = p_sub;
+  f.substrate_normal_N = p_sub + fn_sub;
+  f.substrate_friction_N = r(kSubS) / h;
+  f.substrate_lateral_friction_N = planar ? 0.0 : r(kSubL) / h;
+  f.rolling_moment_N_m = rotates ? -r(kRollL) * ra / h : 0.0;
+  f.contact_normal = g.n;
+  f.contact_angle_rad = std::atan2(g.n.z(), std::hypot(g.n.x(), g.n.y()));
+  f.substrate_contact_radius_m = m.substrate.contact_radius_m(p_sub);
+  f.force_on_tip_N = f.tip_normal_N * g.n + f.tip_friction_N * g.t1 + f.tip_lateral_friction_N * g.t2;
+  auto utilization = [](double force, double limit, bool slipping) {
+    if (slipping) return 1.0;
+    return limit > 0 ? std::abs(force) / limit : (force != 0 ? 1.0 : 0.0);
+  };
+  f.tip_utilization =
+      utilization(std::hypot(f.tip_friction_N, f.tip_lateral_friction_N), out.mu_tip * p_tip, out.tip_slipping);
+  f.substrate_utilization = utilization(std::hypot(f.substrate_friction_N, f.substrate_lateral_friction_N),
+                                        out.mu_substrate * p_sub, out.substrate_slipping);
+  f.rolling_utilization =
+      rotates ? utilization(std::hypot(r(kRollL), r(kRollS)) / h, out.mu_rolling_m / ra * p_sub, out.rolling_slipping)
+              : 0.0;
+  out.tip_gap_change_m = geometry(m, s).gap_tip_m - g.gap_tip_m;
 }
 
-// ------------------------------------------------------------- commit
-void commit(const PushModel& m, PushState& s, const Vec5& x, double stage, double dt, const Eval& e) {
-  const PushForces before = s.forces;
-  const bool substrate_stuck = s.substrate.sticking, rolling_stuck = s.rolling.sticking;
-  const double zeta_before = m.normal_axis.dot(s.tip_m);
-  const double stage_before = s.stage_m, time_before = s.time_s;
+// ---------------------------------------------------------------------------
+// [SECTION] bookkeeping (shear point)
 
-  s.tip_m = Vec2(x(0), x(1));
-  s.particle_m = Vec2(x(2), x(3));
-  s.theta_rad = x(4) / m.particle_radius_m;
-  s.stage_m = stage;
-  s.time_s += dt;
-  apply(s.substrate, e.substrate);
-  apply(s.tip, e.tip);
-  if (!m.options.lock_rotation) apply(s.rolling, e.rolling);
-  s.forces = e.forces;
-  s.forces.contact_angle_rad = std::atan2(e.forces.contact_normal.y(), e.forces.contact_normal.x());
-
-  // The shear point (Eq. 7.9): interpolated where the utilization of the
-  // contact that gave way crossed 1.
+// The shear point (Eq. 7.9): where the utilization of the contact that gave
+// way would have crossed 1, extrapolated from its last two sticking steps.
+void record_shear(const PushModel& m, const PushState& before, PushState& s) {
+  const double ds_prev = before.stage_m - before.previous_stage_m, ds = s.stage_m - before.stage_m;
+  const double zeta_before = s.frame.normal_axis.dot(before.tip_m);
+  const double zeta_after = s.frame.normal_axis.dot(s.tip_m);
+  auto fraction = [&](double u0, double u_prev) {
+    const double rate = ds_prev != 0 ? (u0 - u_prev) / ds_prev : 0.0;
+    const double frac = (rate > 0 && ds != 0) ? (1.0 - u0) / rate / ds : 1.0;
+    return std::clamp(frac, 0.0, 1.0);
+  };
+  (void)m;
   if (s.shear == ShearKind::none) {
-    double u0 = 0, u_prev = 0;
-    if (substrate_stuck && !s.substrate.sticking) {
+    double frac = -1;
+    if (before.substrate.sticking && !s.substrate.sticking) {
       s.shear = ShearKind::substrate;
-      u0 = before.substrate_utilization, u_prev = s.previous_forces.substrate_utilization;
-    } else if (rolling_stuck && !s.rolling.sticking) {
+      frac = fraction(before.forces.substrate_utilization, before.previous_forces.substrate_utilization);
+    } else if (before.rolling.sticking && !s.rolling.sticking) {
       s.shear = ShearKind::rolling;
-      u0 = before.rolling_utilization, u_prev = s.previous_forces.rolling_utilization;
+      frac = fraction(before.forces.rolling_utilization, before.previous_forces.rolling_utilization);
     }
-    if (s.shear != ShearKind::none) {
-      // Extrapolate the sticking contact's utilization from its last two
-      // steps to 1 (the trial utilization after a slip says nothing).
-      const double ds_prev = stage_before - s.previous_stage_m, ds = stage - stage_before;
-      const double rate = ds_prev != 0 ? (u0 - u_prev) / ds_prev : 0.0;
-      double frac = (rate > 0 && ds != 0) ? (1.0 - u0) / rate / ds : 1.0;
-      frac = std::clamp(frac, 0.0, 1.0);
-      s.shear_stage_m = stage_before + frac * (stage - stage_before);
-      s.shear_time_s = time_before + frac * dt;
-      s.shear_zeta_z_m = zeta_before + frac * (m.normal_axis.dot(s.tip_m) - zeta_before);
-      s.shear_forces = before;
+    if (frac >= 0) {
+      s.shear_stage_m = before.stage_m + frac * ds;
+      s.shear_time_s = before.time_s + frac * (s.time_s - before.time_s);
+      s.shear_zeta_z_m = zeta_before + frac * (zeta_after - zeta_before);
+      s.shear_forces = before.forces;
     }
   }
-  if (!s.substrate_sheared && substrate_stuck && !s.substrate.sticking) {
-    const double ds_prev = stage_before - s.previous_stage_m, ds = stage - stage_before;
-    const double rate = ds_prev != 0 ? (before.substrate_utilization - s.previous_forces.substrate_utilization) / ds_prev : 0.0;
-    const double frac = std::clamp((rate > 0 && ds != 0) ? (1.0 - before.substrate_utilization) / rate / ds : 1.0, 0.0, 1.0);
+  if (!s.substrate_sheared && before.substrate.sticking && !s.substrate.sticking) {
+    const double frac = fraction(before.forces.substrate_utilization, before.previous_forces.substrate_utilization);
     s.substrate_sheared = true;
-    s.substrate_shear_stage_m = stage_before + frac * ds;
-    s.substrate_shear_zeta_z_m = zeta_before + frac * (m.normal_axis.dot(s.tip_m) - zeta_before);
-    s.substrate_shear_forces = before;
+    s.substrate_shear_stage_m = before.stage_m + frac * ds;
+    s.substrate_shear_zeta_z_m = zeta_before + frac * (zeta_after - zeta_before);
+    s.substrate_shear_forces = before.forces;
   }
-  s.previous_forces = before;
-  s.previous_stage_m = stage_before;
+  s.previous_forces = before.forces;
+  s.previous_stage_m = before.stage_m;
 }
 
-// ------------------------------------------------------ quasi-static step
-enum class StepResult { ok, failed };
+// ---------------------------------------------------------------------------
+// [SECTION] step control
 
-StepResult quasi_static_step(const PushModel& m, PushState& s, double ds, double dt, double& crossing) {
-  const Vec5 x0 = pack(s, m.particle_radius_m);
-  Vec5 x = x0 + s.slope * ds;
-  if (m.options.lock_rotation) x(4) = x0(4);
-  const Mask active = {true, true, true, true, !m.options.lock_rotation};
-  Eval e;
-  crossing = 1.0;
-  const bool ok = solve(m, s, x, s.stage_m + ds, active, nullptr, e);
-  // Where a sticking contact's utilization crossed 1 within this step.
-  auto cross = [&](bool sticking, double u_before, double u_after) {
-    if (sticking && u_after > 1.0 && u_after > u_before && std::isfinite(u_after))
-      crossing = std::min(crossing, (1.0 - u_before) / (u_after - u_before));
-  };
-  cross(s.substrate.sticking, s.forces.substrate_utilization, e.substrate.utilization);
-  cross(s.tip.sticking, s.forces.tip_utilization, e.tip.utilization);
-  if (!m.options.lock_rotation) cross(s.rolling.sticking, s.forces.rolling_utilization, e.rolling.utilization);
-  if (!ok) return StepResult::failed;
-  // A snap: a contact slipped far more than the stage moved (no nearby
-  // quasi-static equilibrium; the slip is dynamic).
-  const double snap_s = 5.0 * std::abs(ds) + 0.05 * m.weakening_distance_m(m.substrate, e.forces.substrate_load_N);
-  const double snap_t = 5.0 * std::abs(ds) + 0.05 * m.weakening_distance_m(m.tip, e.forces.tip_load_N);
-  if (e.substrate.slip > snap_s || e.tip.slip > snap_t ||
-      (!m.options.lock_rotation && e.rolling.slip * m.particle_radius_m > snap_s))
-    return StepResult::failed;
-  if (ds != 0.0) s.slope = (x - x0) / ds;
-  commit(m, s, x, s.stage_m + ds, dt, e);
-  ++s.quasi_static_steps;
-  return StepResult::ok;
-}
+double floor_step_m(const PushModel& m) { return m.length_scale_m / 100.0; }
 
-// Step size after an accepted step: grow while Newton is easy, stay below
+// Stage increment after an accepted quasi-static step: grow, stay below
 // d_c/4 while a contact weakens, and approach a sticking contact's limit in
 // halving steps (so onsets are located, not jumped over).
-double next_step(const PushModel& m, const PushState& s, double ds, const PushForces& before, int iterations) {
-  const double grow = iterations <= 6 ? 1.5 : (iterations > 14 ? 0.5 : 1.0);
-  const double next = std::abs(ds) * grow;
+double next_step(const PushModel& m, const PushState& before, const PushState& s, double ds) {
+  // A step cut short by the end of a call does not shrink the plan.
+  const double next = std::max(std::abs(ds), before.stage_step_m) * 1.5;
   const double d_sub = m.weakening_distance_m(m.substrate, s.forces.substrate_load_N);
   const double d_tip = m.weakening_distance_m(m.tip, s.forces.tip_load_N);
   double cap = std::min(10.0 * m.length_scale_m, 20e-9);
-  if (m.out_of_roundness > 0) cap = std::min(cap, 3.14159265358979 * m.particle_radius_m / 200.0);
+  if (m.out_of_roundness > 0) cap = std::min(cap, std::numbers::pi * m.particle_radius_m / 200.0);
   auto weakening = [](const FrictionHistory& h, double d_c) { return !h.sticking && h.slip_since_stick < d_c; };
   if (weakening(s.substrate, d_sub)) cap = std::min(cap, 0.25 * d_sub);
   if (weakening(s.tip, d_tip)) cap = std::min(cap, 0.25 * d_tip);
-  const double floor = m.length_scale_m / 100.0;
+  const double floor = floor_step_m(m);
   auto approach = [&](bool sticking, double u_before, double u_now) {
     if (!sticking || std::abs(ds) == 0.0) return;
     const double rate = (u_now - u_before) / std::abs(ds);
     if (rate > 0 && u_now < 1.0) cap = std::min(cap, std::max(0.7 * (1.0 - u_now) / rate, floor));
   };
-  approach(s.substrate.sticking, before.substrate_utilization, s.forces.substrate_utilization);
-  approach(s.tip.sticking, before.tip_utilization, s.forces.tip_utilization);
+  approach(s.substrate.sticking, before.forces.substrate_utilization, s.forces.substrate_utilization);
+  approach(s.tip.sticking, before.forces.tip_utilization, s.forces.tip_utilization);
   if (!m.options.lock_rotation)
-    approach(s.rolling.sticking, before.rolling_utilization, s.forces.rolling_utilization);
+    approach(s.rolling.sticking, before.forces.rolling_utilization, s.forces.rolling_utilization);
   return std::clamp(next, floor / 10.0, std::max(cap, floor / 10.0));
 }
 
-// ---------------------------------------------------------- slip event
-// The tip's inertia integrated (BDF2, 1/40 of the period of the tip in the
-// direction it was moving) with the massless particle in equilibrium at
-// every substep, from the stage position where the quasi-static equilibrium
-// was lost, until a contact that slipped sticks again (stick-slip) or for
-// 4 periods.
-void slip_event(const PushModel& m, PushState& s, double jump_m, double velocity) {
-  ++s.events;
-  const Vec2 rate(s.slope(0), s.slope(1));
-  double k_dir = 0;
-  if (rate.norm() > 0) {
-    const Vec2 dir = rate.normalized();
-    k_dir = dir.dot(m.stiffness_N_per_m * dir);
-  }
-  const double two_pi = 6.283185307179586;
-  double period = k_dir > 0 ? two_pi * std::sqrt(m.mass_kg / k_dir) : m.soft_period_s;
-  period = std::clamp(period, m.stiff_period_s, m.soft_period_s);
-  EventDynamics dyn;
-  dyn.dt = period / kEventSubstepsPerPeriod;
-  const double m_p = kEventParticleMassFraction * m.mass_kg;
-  dyn.mass << m.mass_kg, m.mass_kg, m_p, m_p, 0.4 * m_p;  // I0 = 2 m R^2/5 on R theta
-  dyn.damping << m.damping_N_s_per_m, m.damping_N_s_per_m, 0, 0, 0;
-  dyn.order = 1;
-  dyn.x_n = pack(s, m.particle_radius_m);
-  dyn.v_n = s.slope * velocity;
-  const Mask active = {true, true, true, true, !m.options.lock_rotation};
-  Eval e;
-  double extra_stage = jump_m;
-  for (int k = 0; k < kMaxEventSubsteps; ++k) {
-    const double ds = extra_stage + velocity * dyn.dt;
-    const double dtime = dyn.dt + (velocity != 0 ? std::abs(extra_stage / velocity) : 0.0);
-    extra_stage = 0;
-    Vec5 x = pack(s, m.particle_radius_m) + dyn.v_n * dyn.dt;
-    if (m.options.lock_rotation) x(4) = dyn.x_n(4);
-    if (!solve(m, s, x, s.stage_m + ds, active, &dyn, e)) {
-      // No equilibrium even with inertia: count a fault and move the stage
-      // on, so that time always advances.
-      ++s.faults;
-      s.stage_m += ds;
-      s.time_s += dtime;
-      break;
-    }
-    const bool sub0 = s.substrate.sticking, tip0 = s.tip.sticking, roll0 = s.rolling.sticking;
-    commit(m, s, x, s.stage_m + ds, dtime, e);
-    ++s.event_substeps;
-    const Vec5 v = dyn.velocity(x);
-    dyn.x_nm1 = dyn.x_n;
-    dyn.v_nm1 = dyn.v_n;
-    dyn.x_n = x;
-    dyn.v_n = v;
-    dyn.order = 2;
-    const bool restuck = (!sub0 && s.substrate.sticking) || (!tip0 && s.tip.sticking) ||
-                         (!m.options.lock_rotation && !roll0 && s.rolling.sticking);
-    if (restuck && k >= 2) break;
-  }
-  s.tip_velocity_m_per_s = Vec2::Zero();
-  s.slope.setZero();
+// A snap: a contact slipped far more than the stage moved (no nearby
+// quasi-static path; the motion is dynamic). A contact that opens or
+// closes needs no event: the step's LCP lands it (inelastic impact).
+bool snapped(const PushModel& m, const PushState& s, const StepResult& r, double ds) {
+  const double snap_s = 5.0 * std::abs(ds) + 0.05 * m.weakening_distance_m(m.substrate, s.forces.substrate_load_N);
+  const double snap_t = 5.0 * std::abs(ds) + 0.05 * m.weakening_distance_m(m.tip, s.forces.tip_load_N);
+  const bool snap = r.slip_substrate_m > snap_s || r.slip_tip_m > snap_t || r.slip_rolling_rad * m.particle_radius_m > snap_s;
+  return snap;
+}
+
+// The event's step: 1/kEventStepsPerPeriod of the period of the tip's
+// softest mode, the one a slip releases (the stiff mode along the beam, 20x
+// faster, is followed by the contact and damped by theta > 1/2).
+double event_step_s(const PushState& s) { return s.frame.soft_period_s / kEventStepsPerPeriod; }
+
+std::uint8_t slipping_bits(const PushState& s) {
+  return std::uint8_t((s.substrate.sticking ? 0 : 1) | (s.tip.sticking ? 0 : 2) | (s.rolling.sticking ? 0 : 4));
+}
+
+// No solution from the LCP solver (not expected: docs/pushing.md Sec. 2):
+// hold the configuration, move the stage on and count it.
+void hold(PushState& s, double ds, double velocity) {
+  ++s.faults;
+  s.stage_m += ds;
+  s.time_s += std::abs(ds / velocity);
+  s.tip_velocity_m_per_s.setZero();
+  s.particle_velocity_m_per_s.setZero();
+  s.angular_velocity_rad_per_s.setZero();
 }
 
 }  // namespace
 
-PushState initial_push_state(const PushModel& m) {
+// ---------------------------------------------------------------------------
+// [SECTION] public API
+
+PushState initial_push_state(const PushModel& m) { return initial_push_state(m, m.frame.direction_rad); }
+
+PushState initial_push_state(const PushModel& m, double direction_rad) {
   PushState s;
+  s.frame = std::abs(direction_rad - m.frame.direction_rad) < 1e-15 ? m.frame : push_frame(m, direction_rad);
   const double ra = m.particle_radius_m, eps = m.out_of_roundness;
-  s.particle_m = Vec2(0.0, ra * (1.0 - eps) + m.substrate_gap0_m);
+  s.particle_m = Vec3(0.0, 0.0, ra * (1.0 - eps) + m.substrate.forces.a0_m);
   s.particle_start_m = s.particle_m;
-  const double r_t = ra * (1.0 + eps * std::cos(2.0 * m.contact_angle_rad));
-  s.tip_rest_m = s.particle_m + (r_t + m.tip_radius_m + m.tip_gap0_m) * m.contact_normal;
+  const double b = m.contact_angle_rad;
+  const Vec3 n(std::cos(b), 0.0, std::sin(b));
+  const double r_t = ra * (1.0 + eps * std::cos(2.0 * b));
+  s.tip_rest_m = s.particle_m + (r_t + m.tip_radius_m + m.tip.forces.a0_m) * n;
   s.stage_step_m = m.length_scale_m / 50.0;
   // Without rolling resistance the particle turns freely from the start.
   if (!m.options.lock_rotation && !(m.rolling_fraction > 0)) s.rolling.sticking = false;
-  Eval e;
-  evaluate(m, s, pack(s, ra), 0.0, nullptr, Branches{}, e);
-  s.forces = e.forces;
-  s.forces.contact_angle_rad = m.contact_angle_rad;
+  // At rest: the tip's net normal force is zero (P_H = A_ta), the substrate
+  // carries the particle's attraction and weight.
+  PushForces& f = s.forces;
+  f.tip_load_N = m.tip.adhesion_N;
+  f.substrate_load_N = m.substrate.adhesion_N + m.particle_mass_kg * kGravity_m_per_s2;
+  f.substrate_normal_N = m.particle_mass_kg * kGravity_m_per_s2;
+  f.contact_normal = n;
+  f.contact_angle_rad = b;
+  f.substrate_contact_radius_m = m.substrate.contact_radius_m(f.substrate_load_N);
+  s.previous_forces = f;
   return s;
 }
 
@@ -621,70 +553,112 @@ PushStepReport step_push(const PushModel& m, PushState& s, double dt_s, double v
   if (velocity == 0.0 || !std::isfinite(velocity)) {
     s.time_s += dt_s;
     s.clock_target_s = s.time_s;
-    s.tip_velocity_m_per_s = Vec2::Zero();
+    s.tip_velocity_m_per_s.setZero();
+    s.particle_velocity_m_per_s.setZero();
+    s.angular_velocity_rad_per_s.setZero();
     return report;
   }
   const long faults_before = s.faults;
-  // The clock runs to a target kept in the state, so that a slip event that
-  // ends past one call's end is paid back by the next (the stage follows
-  // the requested time to within one event, and exactly on the sum).
+  // The clock runs to a target kept in the state, so that an event step
+  // that ends past one call's end is paid back by the next.
   s.clock_target_s = std::max(s.clock_target_s, s.time_s - dt_s) + dt_s;
-  double remaining = s.clock_target_s - s.time_s;
+  const double floor = floor_step_m(m);
+  StepResult r;
   int guard = 0;
-  while (remaining > 0 && guard < 10000000) {
+  while (s.clock_target_s - s.time_s > 0 && guard < 10000000) {
     ++guard;
+    const double remaining = s.clock_target_s - s.time_s;
+    if (s.in_event) {
+      // A slip event: steps that resolve the tip's period, not cut at the call's end.
+      const double h = s.event_step_s;
+      PushState next = s;
+      moreau_jean_step(m, next, h, kEventTheta, velocity, r);
+      if (!r.solved) {
+        hold(s, velocity * h, velocity);
+        s.in_event = false;
+        continue;
+      }
+      record_shear(m, s, next);
+      s = next;
+      ++s.event_substeps;
+      ++s.event_steps;
+      // The event ends when every contact that began to slip in it sticks
+      // again (stick-slip), or after kMaxEventSteps (a slip that goes on).
+      const std::uint8_t now = slipping_bits(s);
+      s.event_new_slip |= std::uint8_t(now & ~s.event_slipping);
+      const bool restuck = s.event_new_slip != 0 && (s.event_new_slip & now) == 0;
+      const bool nothing = s.event_new_slip == 0 && s.event_steps >= kEventStepsPerPeriod;
+      if ((restuck && s.event_steps >= 3) || nothing || s.event_steps >= kMaxEventSteps) {
+        // The ringing left (it decays in Q/pi periods) is not resolved: the
+        // next quasi-static step takes the state to its equilibrium, and
+        // a slip that this takes is the ringing's, not a new event.
+        s.settling = true;
+        s.in_event = false;
+        s.stage_step_m = floor;
+      }
+      continue;
+    }
+    // A quasi-static step: implicit Euler over a stage increment.
     const double ds_mag = std::min(s.stage_step_m, std::abs(velocity) * remaining);
     const double ds = std::copysign(ds_mag, velocity);
-    const double dt = ds_mag / std::abs(velocity);
-    const PushForces before = s.forces;
-    const long iters_before = s.newton_iterations;
-    double crossing = 1.0;
-    if (quasi_static_step(m, s, ds, dt, crossing) == StepResult::ok) {
-      remaining -= dt;
-      ++report.quasi_static_steps;
-      s.tip_velocity_m_per_s = Vec2(s.slope(0), s.slope(1)) * velocity;
-      s.stage_step_m = next_step(m, s, ds, before, int(s.newton_iterations - iters_before));
+    const double h = ds_mag / std::abs(velocity);
+    PushState next = s;
+    moreau_jean_step(m, next, h, 1.0, velocity, r);
+    const bool ok = r.solved && (s.settling || !snapped(m, next, r, ds));
+    if (!ok) {
+      ++s.rejected_steps;
+      if (ds_mag > floor) {
+        // Shorten to just past the onset predicted from the utilizations.
+        double shorter = 0.25;
+        auto predict = [&](bool sticking, double u_now, double u_prev) {
+          const double ds_prev = s.stage_m - s.previous_stage_m;
+          const double rate = ds_prev != 0 ? (u_now - u_prev) / std::abs(ds_prev) : 0.0;
+          if (sticking && rate > 0 && u_now < 1.0) shorter = std::min(shorter, 1.001 * (1.0 - u_now) / rate / ds_mag);
+        };
+        predict(s.substrate.sticking, s.forces.substrate_utilization, s.previous_forces.substrate_utilization);
+        predict(s.tip.sticking, s.forces.tip_utilization, s.previous_forces.tip_utilization);
+        predict(s.rolling.sticking, s.forces.rolling_utilization, s.previous_forces.rolling_utilization);
+        s.stage_step_m = std::max(floor, ds_mag * std::clamp(shorter, 0.01, 0.25));
+        continue;
+      }
+      if (!r.solved) {
+        hold(s, ds, velocity);
+        continue;
+      }
+      // Already short: resolve the slip dynamically from here.
+      s.in_event = true;
+      s.event_steps = 0;
+      s.event_slipping = slipping_bits(s);
+      s.event_new_slip = 0;
+      s.event_step_s = event_step_s(s);
+      ++s.events;
+      ++report.events;
       continue;
     }
-    // No equilibrium at this step: shorten it to just past the onset, and
-    // when it is already short, resolve the slip dynamically.
-    const double floor = m.length_scale_m / 100.0;
-    if (ds_mag > floor) {
-      const double shorter = crossing < 0.9 ? crossing * 1.001 : 0.25;
-      s.stage_step_m = std::max(floor, ds_mag * std::min(shorter, 0.25));
-      continue;
-    }
-    const double time_before = s.time_s;
-    const long faults_in = s.faults;
-    slip_event(m, s, ds, velocity);
-    ++report.events;
-    remaining -= s.time_s - time_before;
-    s.stage_step_m = floor;
-    if (s.faults > faults_in) {
-      // No equilibrium here even dynamically (a frictional inconsistency of
-      // the massless particle): hold the configuration and move the stage on
-      // by doubling lengths until a step solves again (counted in faults).
-      s.skip_m = s.skip_m > 0 ? std::min(2.0 * s.skip_m, 100.0 * floor) : floor;
-      const double skip = std::min(s.skip_m, std::abs(velocity) * std::max(remaining, 0.0));
-      s.stage_m += std::copysign(skip, velocity);
-      s.time_s += skip / std::abs(velocity);
-      remaining -= skip / std::abs(velocity);
-    } else {
-      s.skip_m = 0;
-    }
+    record_shear(m, s, next);
+    next.stage_step_m = next_step(m, s, next, ds);
+    next.settling = false;
+    s = next;
+    ++s.quasi_static_steps;
+    ++report.quasi_static_steps;
   }
   report.fault = s.faults > faults_before;
   return report;
 }
 
 PushSample observe(const PushModel& m, const PushState& s) noexcept {
+  (void)m;
   PushSample o;
   o.time_s = s.time_s;
   o.stage_m = s.stage_m;
-  o.zeta_y_m = m.beam_axis.dot(s.tip_m);
-  o.zeta_z_m = m.normal_axis.dot(s.tip_m);
-  o.particle_y_m = s.particle_m.x() - s.particle_start_m.x();
-  o.particle_z_m = s.particle_m.y() - s.particle_start_m.y();
+  const Deflections d = deflections_of_displacement(s.frame, s.tip_m);
+  o.zeta_y_m = d.zeta_y_m;
+  o.zeta_z_m = d.zeta_z_m;
+  o.zeta_lateral_m = d.zeta_lateral_m;
+  const Vec3 moved = s.particle_m - s.particle_start_m;
+  o.particle_y_m = moved.x();
+  o.particle_lateral_m = moved.y();
+  o.particle_z_m = moved.z();
   o.theta_rad = s.theta_rad;
   o.beta_tilde_rad = s.forces.contact_angle_rad;
   o.pushed_m = s.stage_m - o.particle_y_m;

@@ -10,11 +10,16 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// zeta (beam, normal) of a force on the tip.
+// zeta (beam, normal, lateral) of a force in the push plane on the tip:
+// u = C F with the full 3 x 3 compliance (the lateral force is zero).
+Deflections deflections(const PushModel& m, const Vec2& f) {
+  return deflections_of_displacement(m.frame, m.frame.compliance_m_per_N * Vec3(f.x(), 0.0, f.y()));
+}
+
 void deflections(const PushModel& m, const Vec2& f, double& zeta_y, double& zeta_z) {
-  const Vec2 u = m.compliance_m_per_N * f;
-  zeta_y = m.beam_axis.dot(u);
-  zeta_z = m.normal_axis.dot(u);
+  const Deflections d = deflections(m, f);
+  zeta_y = d.zeta_y_m;
+  zeta_z = d.zeta_z_m;
 }
 
 // Stage travel per unit tip normal force of the free static phase with
@@ -46,20 +51,24 @@ double model_k_y(const PushModel& m) { return m.k_c_N_per_m / m.c2; }
 double model_k_z(const PushModel& m) { return m.k_c_N_per_m; }
 
 ShearPoint locked_shear_point(const PushModel& m) {
-  // u = (y, 0): F = y K e_Y; f_as = F_Y = mu (A + F_Z).
+  // u = y e_s: F = y K e_s (K the full 3 x 3 stiffness); the substrate
+  // shears when the horizontal force reaches mu (A + F_z).
   ShearPoint r;
   const double mu = m.substrate.mu_static, a = m.substrate.adhesion_N;
-  const Vec2 k = m.stiffness_N_per_m.col(0);  // K e_Y
-  const double den = k.x() - mu * k.y();
+  const Vec3 k = m.frame.stiffness_N_per_m.col(0);  // K e_s
+  const double den = std::hypot(k.x(), k.y()) - mu * k.z();
   if (!(den > 0)) return r;
   r.exists = true;
   r.stage_m = mu * a / den;
-  const Vec2 f = r.stage_m * k;
-  r.tip_normal_N = f.dot(m.contact_normal);
-  r.tip_friction_N = f.dot(m.contact_tangent);
-  r.shear_force_N = f.x();
-  r.substrate_load_N = a + f.y();
-  deflections(m, f, r.zeta_y_m, r.zeta_z_m);
+  const Vec3 f = r.stage_m * k;
+  r.tip_normal_N = f.x() * m.contact_normal.x() + f.z() * m.contact_normal.y();
+  r.tip_friction_N = f.x() * m.contact_tangent.x() + f.z() * m.contact_tangent.y();
+  r.shear_force_N = std::hypot(f.x(), f.y());
+  r.substrate_load_N = a + f.z();
+  const Deflections d = deflections_of_displacement(m.frame, r.stage_m * Vec3(1, 0, 0));
+  r.zeta_y_m = d.zeta_y_m;
+  r.zeta_z_m = d.zeta_z_m;
+  r.zeta_lateral_m = d.zeta_lateral_m;
   return r;
 }
 
@@ -76,6 +85,7 @@ ShearPoint free_shear_point(const PushModel& m) {
   r.stage_m = r.tip_normal_N * free_stage_per_newton(m, tau);
   const Vec2 f = r.tip_normal_N * (m.contact_normal + tau * m.contact_tangent);
   deflections(m, f, r.zeta_y_m, r.zeta_z_m);
+  r.zeta_lateral_m = deflections(m, f).zeta_lateral_m;
   return r;
 }
 

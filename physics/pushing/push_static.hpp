@@ -7,7 +7,8 @@
 // Two static models:
 //  - locked (Eq. 7.8 as the thesis writes it): the particle does not turn,
 //    tip, particle and stage move together, y* = mu A / (K_YY - mu K_ZY)
-//    with K the sample-frame cantilever stiffness; for the diagonal
+//    with K the sample-frame cantilever stiffness (of the push direction:
+//    K_YY is the horizontal force per stage travel); for the diagonal
 //    cantilever (k_y = k_c/c2, k_z = k_c) this is Eq. 7.9 exactly.
 //  - free (the particle turns as its moments require, Eq. 7.11 with
 //    theta'' = 0): the tip must supply f_ta = tau F_ta with
@@ -41,6 +42,7 @@ struct ShearPoint {
   double stage_m = 0;          // y*: stage travel at the shear point (rigid contacts)
   double zeta_z_m = 0;         // zeta_z* = e_n . C F (Eq. 7.21 corrected)
   double zeta_y_m = 0;
+  double zeta_lateral_m = 0;   // e_X . C F: the torsional signal (0 for a push along the beam)
 };
 // Locked particle (Eq. 7.8/7.9 generalised to the model's K).
 ShearPoint locked_shear_point(const PushModel& m);

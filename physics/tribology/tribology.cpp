@@ -171,7 +171,8 @@ TribologyEstimate estimate_from_peak(const PushModel& m, double zeta_star, TipFr
   e.tip_friction_ratio = ratio == TipFrictionRatio::torque_balance ? torque_balance_ratio(b) : m.tip.mu_static;
   const double r = e.tip_friction_ratio;
   // Eq. 7.21 from the model's compliance: zeta_z per newton of F_ta.
-  const double per_newton = m.normal_axis.dot(m.compliance_m_per_N * (m.contact_normal + r * m.contact_tangent));
+  const Vec2 f = m.contact_normal + r * m.contact_tangent;
+  const double per_newton = m.frame.normal_axis.dot(m.frame.compliance_m_per_N * Vec3(f.x(), 0.0, f.y()));
   if (!(std::abs(per_newton) > 0)) throw InputError("tribology: the deflection does not see the tip force");
   e.c_zeta_N_per_m = 1.0 / std::abs(per_newton);
   e.tip_normal_N = e.c_zeta_N_per_m * e.zeta_z_star_m;
