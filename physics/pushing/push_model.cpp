@@ -20,6 +20,13 @@ constexpr double pi = std::numbers::pi;
 
 double deg(double d) { return d * pi / 180.0; }
 
+// 1/G* = (2 - nu1)/G1 + (2 - nu2)/G2 with G = E / (2 (1 + nu)) (Mindlin;
+// ERRATA on k_as* = 8 G* a).
+double mindlin_shear_modulus_Pa(double E1, double nu1, double E2, double nu2) {
+  const double g1 = E1 / (2 * (1 + nu1)), g2 = E2 / (2 * (1 + nu2));
+  return 1.0 / ((2 - nu1) / g1 + (2 - nu2) / g2);
+}
+
 }  // namespace
 
 double PushContact::normal_force_N(double separation_m) const noexcept {
@@ -28,9 +35,48 @@ double PushContact::normal_force_N(double separation_m) const noexcept {
   return surface_forces(forces, h, meniscus).total_N;
 }
 
+double PushContact::hertz_load_N(double d) const noexcept {
+  if (!(d > 0)) return 0.0;
+  return stiffness_scale * 4.0 / 3.0 * reduced_modulus_Pa * std::sqrt(radius_m) * d * std::sqrt(d);
+}
+
+double PushContact::hertz_stiffness_N_per_m(double d) const noexcept {
+  if (!(d > 0)) return 0.0;
+  return stiffness_scale * 2.0 * reduced_modulus_Pa * std::sqrt(radius_m * d);
+}
+
+double PushContact::overlap_m(double load) const noexcept {
+  if (!(load > 0)) return 0.0;
+  const double k = stiffness_scale * 4.0 / 3.0 * reduced_modulus_Pa * std::sqrt(radius_m);
+  return std::pow(load / k, 2.0 / 3.0);
+}
+
 double PushContact::contact_radius_m(double hertz_load) const noexcept {
   if (!(hertz_load > 0)) return 0.0;
   return std::cbrt(3.0 * radius_m * hertz_load / (4.0 * reduced_modulus_Pa));
+}
+
+double PushContact::contact_radius_at_overlap_m(double d) const noexcept {
+  if (!(d > 0)) return 0.0;
+  // P_H = s (4/3) E* sqrt(R) d^(3/2) and a^3 = 3 R P_H/(4 E*) give a = s^(1/3) sqrt(R d).
+  return std::cbrt(stiffness_scale) * std::sqrt(radius_m * d);
+}
+
+double PushContact::tangential_stiffness_N_per_m(double d) const noexcept {
+  if (!(d > 0)) return 0.0;
+  return stiffness_scale * 8.0 * shear_modulus_Pa * std::sqrt(radius_m * d);
+}
+
+double PushContact::tilting_stiffness_N_m_per_rad(double d) const noexcept {
+  if (!(d > 0)) return 0.0;
+  const double a = std::sqrt(radius_m * d);
+  return stiffness_scale * 4.0 / 3.0 * reduced_modulus_Pa * a * a * a;
+}
+
+double PushContact::twisting_stiffness_N_m_per_rad(double d) const noexcept {
+  if (!(d > 0)) return 0.0;
+  const double a = std::sqrt(radius_m * d);
+  return stiffness_scale * 16.0 / 3.0 * shear_modulus_Pa * a * a * a;
 }
 
 double PushModel::weakening_distance_m(const PushContact& c, double hertz_load_N) const noexcept {
@@ -72,6 +118,8 @@ PushModel make_push_model(const Params& p, const PushOptions& options) {
   PushModel m;
   m.params = p;
   m.options = options;
+  if (!(options.contact_stiffness_scale > 0))
+    throw InputError("pushing model: contact_stiffness_scale must be > 0");
 
   m.particle_radius_m = p.particle.radius_m;
   m.tip_radius_m = p.tip.radius_m;
@@ -127,7 +175,9 @@ PushModel make_push_model(const Params& p, const PushOptions& options) {
     c.forces = f;
     c.radius_m = radius;
     c.reduced_modulus_Pa = reduced_modulus_Pa(E1, nu1, E2, nu2);
+    c.shear_modulus_Pa = mindlin_shear_modulus_Pa(E1, nu1, E2, nu2);
     c.adhesion_N = -surface_forces(f, f.a0_m, true).total_N;
+    c.stiffness_scale = options.contact_stiffness_scale;
   };
   fill(m.substrate, particle_substrate_forces(p), p.particle.radius_m, p.particle.youngs_modulus_Pa,
        p.particle.poisson_ratio, p.sample.youngs_modulus_Pa, p.sample.poisson_ratio);

@@ -53,23 +53,42 @@ struct PushOptions {
   // Eq. 7.8's static model: the particle does not rotate (the rolling
   // contact takes any moment). Off, it turns as the moments require.
   bool lock_rotation = false;
+  // Multiplies the contact stiffnesses (Hertz, Mindlin, tilting); a large
+  // value is the rigid-contact limit of the closed forms. The contact radius
+  // used for rolling resistance and tribology stays that of the real moduli.
+  double contact_stiffness_scale = 1.0;
   // Solve the spatial (3-D) contact problem even where the push is planar
   // (phi = 0 or 180 deg, where it reduces exactly to the (s, z) plane).
   bool spatial = false;
 };
 
-// One contact: its force law and elastic constants.
+// One contact: its force law and elastic constants. Overlaps delta are
+// measured from the contact distance a0 (delta = a0 - h > 0 in contact).
 struct PushContact {
   SurfaceForceParams forces;   // non-contact law (radius = R_a, or R~ for the tip)
   double radius_m = 0;         // R of the Hertz law (R_a or R~ = R_t R_a/(R_t + R_a), Eq. 7.3)
   double reduced_modulus_Pa = 0;  // E*
+  double shear_modulus_Pa = 0;    // G* (Mindlin)
   double adhesion_N = 0;          // A = -F(a0), the attraction at contact (> 0)
+  double stiffness_scale = 1.0;
   double mu_static = 0, mu_kinetic = 0;
 
   // Normal force at a separation h >= a0 (repulsive > 0), meniscus formed.
   double normal_force_N(double separation_m) const noexcept;
-  // Hertz contact radius a = (3 R P_H / (4 E*))^(1/3) of a load P_H.
+  // Hertz load P_H = s (4/3) E* sqrt(R) delta^(3/2) and its slope dP_H/d delta.
+  double hertz_load_N(double overlap_m) const noexcept;
+  double hertz_stiffness_N_per_m(double overlap_m) const noexcept;
+  // The overlap of a Hertz load (its inverse).
+  double overlap_m(double hertz_load_N) const noexcept;
+  // Hertz contact radius a = (3 R P_H / (4 E*))^(1/3) of the real moduli.
   double contact_radius_m(double hertz_load_N) const noexcept;
+  // The contact radius of the scaled law at an overlap, sqrt(R delta) s^(1/3).
+  double contact_radius_at_overlap_m(double overlap_m) const noexcept;
+  // Mindlin 8 G* a (scaled), tilting (4/3) E* a^3 and twisting (16/3) G* a^3
+  // stiffnesses at an overlap (0 out of contact).
+  double tangential_stiffness_N_per_m(double overlap_m) const noexcept;
+  double tilting_stiffness_N_m_per_rad(double overlap_m) const noexcept;
+  double twisting_stiffness_N_m_per_rad(double overlap_m) const noexcept;
 };
 
 // The push frame of a direction phi: the cantilever seen in (s, l, z).

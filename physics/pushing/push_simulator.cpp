@@ -86,7 +86,9 @@ struct Cone {
   int dims = 1;        // tangential dimension (1 or 2)
   int generators = 2;  // pyramid facets
   int first = 0;       // first generator variable; the slack follows them
-  double mu = 0;       // |f| <= mu P (a length for rolling and pivoting)
+  double mu = 0;       // |f| <= mu P (a length / R_a for rolling and pivoting)
+  double stiffness = 0;            // the elastic spring in series with the slider (0: rigid)
+  double f_prev[2] = {0.0, 0.0};   // its force at the step start, local axes
 };
 
 struct StepResult {
@@ -230,7 +232,7 @@ void moreau_jean_step(const PushModel& m, PushState& s, double h, double theta, 
   // and its slack (Stewart-Trinkle).
   std::array<Cone, 4> cones{};
   int ncones = 0, nz = 2;
-  auto add_cone = [&](int normal, int r0, int r1, double mu) {
+  auto add_cone = [&](int normal, int r0, int r1, double mu, double stiffness, double f0, double f1) {
     Cone& c = cones[std::size_t(ncones++)];
     c.normal = normal;
     c.rows[0] = r0, c.rows[1] = r1;
@@ -238,15 +240,28 @@ void moreau_jean_step(const PushModel& m, PushState& s, double h, double theta, 
     c.generators = c.dims == 1 ? 2 : kSpatialGenerators;
     c.first = nz;
     c.mu = mu;
+    c.stiffness = stiffness;
+    c.f_prev[0] = f0, c.f_prev[1] = c.dims == 2 ? f1 : 0.0;
     nz += c.generators + 1;
   };
-  add_cone(0, kTipT1, planar ? -1 : kTipT2, out.mu_tip);
-  add_cone(1, kSubS, planar ? -1 : kSubL, out.mu_substrate);
+  // The contact springs at the step start (Mindlin, tilting, twisting; in
+  // the R_a-scaled units for the rotations) and their forces then.
+  const double d_tip = -g.gap_tip_m, d_sub = -g.gap_substrate_m;
+  const Vec3& ft = s.tip.force;
+  add_cone(0, kTipT1, planar ? -1 : kTipT2, out.mu_tip, m.tip.tangential_stiffness_N_per_m(d_tip), ft.dot(g.t1),
+           ft.dot(g.t2));
+  const Vec3& fs = s.substrate.force;
+  add_cone(1, kSubS, planar ? -1 : kSubL, out.mu_substrate, m.substrate.tangential_stiffness_N_per_m(d_sub), fs.x(),
+           fs.y());
   if (rotates) {
     // Rolling about e_l (the plane's rotation) first, so that its first
     // generator is the planar one.
-    add_cone(1, kRollL, planar ? -1 : kRollS, out.mu_rolling_m / ra);
-    if (!planar) add_cone(1, kSpin, -1, 3.0 * std::numbers::pi / 16.0 * out.mu_substrate * a_sub / ra);
+    const Vec3& mr = s.rolling.force;
+    add_cone(1, kRollL, planar ? -1 : kRollS, out.mu_rolling_m / ra,
+             m.substrate.tilting_stiffness_N_m_per_rad(d_sub) / (ra * ra), mr.y() / ra, mr.x() / ra);
+    if (!planar)
+      add_cone(1, kSpin, -1, 3.0 * std::numbers::pi / 16.0 * out.mu_substrate * a_sub / ra,
+               m.substrate.twisting_stiffness_N_m_per_rad(d_sub) / (ra * ra), mr.z() / ra, 0.0);
   }
   // G: LCP variables -> local impulses.
   Eigen::Matrix<double, kRows, kLcpMaxSize> G = Eigen::Matrix<double, kRows, kLcpMaxSize>::Zero();
@@ -301,8 +316,21 @@ void moreau_jean_step(const PushModel& m, PushState& s, double h, double theta, 
     P.b[std::size_t(i)] = bi;
     for (int j = 0; j < nz; ++j) P.D(i, j) = 0.0;
   }
-  P.b[0] += g.gap_tip_m / h;
-  P.b[1] += g.gap_substrate_m / h;
+  // Normal rows: an open contact lands rigidly (g + h u_n >= 0); a closed
+  // one is the Hertz spring linearised at its overlap, P' = P(delta) + k_n
+  // (delta' - delta) >= 0 (its stiffness kept at least that of the contact
+  // at rest, P = A, so that a touch-down does not start infinitely soft).
+  auto normal_row = [&](int i, const PushContact& c, double overlap, double gap) {
+    if (!(overlap > 0)) {
+      P.b[std::size_t(i)] += gap / h;
+      return;
+    }
+    const double k_n = std::max(c.hertz_stiffness_N_per_m(overlap), c.hertz_stiffness_N_per_m(c.overlap_m(c.adhesion_N)));
+    P.D(i, i) += 1.0 / (k_n * h * h);
+    P.b[std::size_t(i)] += -c.hertz_load_N(overlap) / (k_n * h);
+  };
+  normal_row(0, m.tip, d_tip, g.gap_tip_m);
+  normal_row(1, m.substrate, d_sub, g.gap_substrate_m);
   for (int k = 0; k < ncones; ++k) {
     const Cone& c = cones[std::size_t(k)];
     const int slack = c.first + c.generators;
@@ -311,6 +339,18 @@ void moreau_jean_step(const PushModel& m, PushState& s, double h, double theta, 
       P.D(slack, c.first + j) = -1.0;
     }
     P.D(slack, c.normal) = c.mu;
+    // The spring in series: the slider sees the relative velocity less the
+    // spring's rate, v_s = u + (f' - f) / (k h), with f' = sum beta d / h.
+    if (c.stiffness > 0) {
+      for (int i = 0; i < c.generators; ++i) {
+        double di[2] = {Gn(c.rows[0], c.first + i), c.dims == 2 ? Gn(c.rows[1], c.first + i) : 0.0};
+        for (int j = 0; j < c.generators; ++j) {
+          const double dij = di[0] * Gn(c.rows[0], c.first + j) + (c.dims == 2 ? di[1] * Gn(c.rows[1], c.first + j) : 0.0);
+          P.D(c.first + i, c.first + j) += dij / (c.stiffness * h * h);
+        }
+        P.b[std::size_t(c.first + i)] -= (di[0] * c.f_prev[0] + di[1] * c.f_prev[1]) / (c.stiffness * h);
+      }
+    }
     // A contact that opens (p_n = 0) leaves its sliding speed undetermined,
     // a ray of Lemke's method; 1e-10 of the impulse per unit speed fixes it
     // (the friction limit grows by 1e-10 of the attraction at the stage's
@@ -372,14 +412,23 @@ void moreau_jean_step(const PushModel& m, PushState& s, double h, double theta, 
     hist.slip_since_stick = slipping ? (hist.sticking ? 0.0 : hist.slip_since_stick) + slip_out : 0.0;
     hist.sticking = !slipping;
   };
-  const double tip_speed = std::hypot(u_end(kTipT1), planar ? 0.0 : u_end(kTipT2));
-  const double sub_speed = std::hypot(u_end(kSubS), planar ? 0.0 : u_end(kSubL));
-  update(s.tip, slack_of(0) > v_tol, tip_speed, out.tip_slipping, out.slip_tip_m);
-  update(s.substrate, slack_of(1) > v_tol, sub_speed, out.substrate_slipping, out.slip_substrate_m);
-  if (rotates) {
-    const double roll_speed = std::hypot(u_end(kRollL), planar ? 0.0 : u_end(kRollS));
-    update(s.rolling, slack_of(2) > v_tol, roll_speed / ra, out.rolling_slipping, out.slip_rolling_rad);
-  }
+  // The slider's speed of a cone: the relative velocity less its spring's rate.
+  auto slip_speed = [&](int k) {
+    const Cone& c = cones[std::size_t(k)];
+    double v[2] = {u_end(c.rows[0]), c.dims == 2 ? u_end(c.rows[1]) : 0.0};
+    if (c.stiffness > 0) {
+      v[0] += (r(c.rows[0]) / h - c.f_prev[0]) / (c.stiffness * h);
+      if (c.dims == 2) v[1] += (r(c.rows[1]) / h - c.f_prev[1]) / (c.stiffness * h);
+    }
+    return std::hypot(v[0], v[1]);
+  };
+  update(s.tip, slack_of(0) > v_tol, slip_speed(0), out.tip_slipping, out.slip_tip_m);
+  update(s.substrate, slack_of(1) > v_tol, slip_speed(1), out.substrate_slipping, out.slip_substrate_m);
+  if (rotates) update(s.rolling, slack_of(2) > v_tol, slip_speed(2) / ra, out.rolling_slipping, out.slip_rolling_rad);
+  // The springs' forces at the end of the step (the next step's f).
+  s.tip.force = (r(kTipT1) * g.t1 + (planar ? 0.0 : r(kTipT2)) * g.t2) / h;
+  s.substrate.force = Vec3(r(kSubS), planar ? 0.0 : r(kSubL), 0.0) / h;
+  s.rolling.force = rotates ? Vec3(Vec3(planar ? 0.0 : r(kRollS), r(kRollL), planar ? 0.0 : r(kSpin)) * (ra / h)) : Vec3(Vec3::Zero());
 
   // Forces of the step (the reactions are impulses / h).
   PushForces& f = s.forces;
@@ -525,12 +574,14 @@ PushState initial_push_state(const PushModel& m, double direction_rad) {
   PushState s;
   s.frame = std::abs(direction_rad - m.frame.direction_rad) < 1e-15 ? m.frame : push_frame(m, direction_rad);
   const double ra = m.particle_radius_m, eps = m.out_of_roundness;
-  s.particle_m = Vec3(0.0, 0.0, ra * (1.0 - eps) + m.substrate.forces.a0_m);
+  // At rest the Hertz loads balance the attractions (and the weight).
+  const double load_sub = m.substrate.adhesion_N + m.particle_mass_kg * kGravity_m_per_s2;
+  s.particle_m = Vec3(0.0, 0.0, ra * (1.0 - eps) + m.substrate.forces.a0_m - m.substrate.overlap_m(load_sub));
   s.particle_start_m = s.particle_m;
   const double b = m.contact_angle_rad;
   const Vec3 n(std::cos(b), 0.0, std::sin(b));
   const double r_t = ra * (1.0 + eps * std::cos(2.0 * b));
-  s.tip_rest_m = s.particle_m + (r_t + m.tip_radius_m + m.tip.forces.a0_m) * n;
+  s.tip_rest_m = s.particle_m + (r_t + m.tip_radius_m + m.tip.forces.a0_m - m.tip.overlap_m(m.tip.adhesion_N)) * n;
   s.stage_step_m = m.length_scale_m / 50.0;
   // Without rolling resistance the particle turns freely from the start.
   if (!m.options.lock_rotation && !(m.rolling_fraction > 0)) s.rolling.sticking = false;
@@ -538,7 +589,7 @@ PushState initial_push_state(const PushModel& m, double direction_rad) {
   // carries the particle's attraction and weight.
   PushForces& f = s.forces;
   f.tip_load_N = m.tip.adhesion_N;
-  f.substrate_load_N = m.substrate.adhesion_N + m.particle_mass_kg * kGravity_m_per_s2;
+  f.substrate_load_N = load_sub;
   f.substrate_normal_N = m.particle_mass_kg * kGravity_m_per_s2;
   f.contact_normal = n;
   f.contact_angle_rad = b;

@@ -48,6 +48,10 @@ namespace telenano::physics {
 
 // One friction contact's memory.
 struct FrictionHistory {
+  // The force of its elastic spring (push frame): on the tip (tip contact),
+  // on the particle (substrate), the moment on the particle (rolling: about
+  // e_s, e_l; pivoting: about e_z) [N, N m].
+  Vec3 force{0, 0, 0};
   double slip_since_stick = 0;   // m (rad for rolling) slipped since it last stuck
   double total_slip = 0;         // m (rad) slipped in all
   bool sticking = true;

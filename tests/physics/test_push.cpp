@@ -86,16 +86,18 @@ TEST(PushClosedForms, ConditionCheckerReportsRecomputedBounds) {
 // ------------------------------------------------------ shear point y*
 TEST(PushShearPoint, MatchesEq79InTheThesisLimit) {
   // Eq. 7.8's model: diagonal cantilever (k_y, k_z), the particle does not
-  // turn, rigid contacts (the simulator's: Signorini and Coulomb). The tip
-  // sticks: its force is within 16 deg of n and mu_ta = 0.3 allows 16.7 deg.
+  // turn, rigid contacts (Hertz and Mindlin x 1e4: their compliance scales
+  // as 1e4^(-2/3), ~1e-3 of the diagonal cantilever's). The tip sticks: its force is
+  // within 16 deg of n and mu_ta = 0.3 allows 16.7 deg.
   PushOptions o;
   o.cantilever = PushCantilever::diagonal;
   o.lock_rotation = true;
+  o.contact_stiffness_scale = 1e4;
   const PushModel m = model("", o);
   const PushRun run = push(m, 2e-9, 2e-11);
   ASSERT_EQ(run.final_state.shear, ShearKind::substrate);
   const double y_star = eq_7_9_shear_point_m(0.3, m.substrate.adhesion_N, model_k_y(m), model_k_z(m), 15 * deg);
-  // 1 %: the step before the shear (the crossing is interpolated).
+  // 1 %: the remaining contact compliance (1e4 x Hertz) and the step.
   EXPECT_NEAR(run.final_state.shear_stage_m, y_star, 0.01 * y_star);
   // zeta_z* = e_n . C K (y*, 0) = -y* sin(alpha) (the tip moves with the stage).
   EXPECT_NEAR(run.final_state.shear_zeta_z_m, -y_star * std::sin(15 * deg), 0.02 * y_star * std::sin(15 * deg));
@@ -103,8 +105,11 @@ TEST(PushShearPoint, MatchesEq79InTheThesisLimit) {
 
 TEST(PushShearPoint, MatchesTheLockedFormWithTheFullCompliance) {
   // The same with the coupled compliance of Eq. 3.3: y* = mu A/(K_YY - mu K_ZY).
+  // Contacts x 1e6 (the tip contact's Mindlin spring is ~400 N/m; x 1e4 would
+  // still be 3 % of the 5500 N/m the coupled cantilever has along Y).
   PushOptions o;
   o.lock_rotation = true;
+  o.contact_stiffness_scale = 1e6;
   const PushModel m = model(kTipHolds, o);
   const ShearPoint closed = locked_shear_point(m);
   ASSERT_TRUE(closed.exists);
