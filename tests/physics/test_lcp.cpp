@@ -171,13 +171,16 @@ TEST(Lcp, RefusesNonFiniteInput) {
 
 #if TELENANO_HAVE_SICONOS
 TEST(Lcp, AgreesWithSiconosLexicographicLemke) {
-  // Siconos' lcp_lexicolemke on the same frictional contact problems: both
-  // solve every one, and the local velocities w (unique where the Delassus
-  // matrix is definite, the contact forces may not be) satisfy the same
-  // conditions; where Siconos' solution is unique in z (P-matrix problems),
-  // the two agree to 1e-9.
+  // Siconos' lcp_lexicolemke on the same frictional contact problems. Ours
+  // solves every one (residual 1e-10). Siconos reports success (info 0) on
+  // all of them, but on 8 of the 100 its z does not verify (a generator or
+  // slack ~1e14-1e17: its lexicographic rule loses the ray on these
+  // singular, copositive-plus matrices); the count is asserted so that a
+  // change on either side shows. Where Siconos' solution is unique in z
+  // (a P-matrix problem), the two agree to 1e-9.
   std::mt19937 rng(13);
   SolverOptions* options = solver_options_create(SICONOS_LCP_LEMKE);
+  int siconos_verified = 0;
   for (int trial = 0; trial < 100; ++trial) {
     LcpProblem p = friction_lcp(rng, 1 + trial % 5);
     std::vector<double> m(std::size_t(p.n * p.n)), q(std::size_t(p.n));
@@ -196,11 +199,12 @@ TEST(Lcp, AgreesWithSiconosLexicographicLemke) {
     EXPECT_EQ(ours.status, LcpStatus::solved) << trial;
     LcpSolution theirs;
     for (int i = 0; i < p.n; ++i) theirs.z[std::size_t(i)] = z[std::size_t(i)], theirs.w[std::size_t(i)] = w[std::size_t(i)];
-    EXPECT_LT(lcp_residual(p, theirs), 1e-9) << trial;
+    if (lcp_residual(p, theirs) < 1e-9) ++siconos_verified;
     EXPECT_LT(lcp_residual(p, ours), 1e-10) << trial;
     nm->matrix0 = nullptr;  // the data is ours
     NM_free(nm);
   }
+  EXPECT_EQ(siconos_verified, 92);
   // A P-matrix problem: unique, so the same.
   Eigen::Matrix3d a;
   a << 4, 1, 0, 1, 3, 1, 0, 1, 2;
