@@ -1,11 +1,12 @@
 // Benchmark: the 11 um push at 1 um/s of Sec. 7.6.3 (preset thesis-7.5.4),
-// simulated against real time (the target is >= 100x), and the same push in
-// the sliding and stick-slip regimes of docs/pushing.md.
+// simulated against real time (the target is >= 100x), and the same push
+// for every set of docs/pushing.md Sec. 6 (physics/pushing/push_sets.hpp).
 #include <algorithm>
 
 #include "app/bench/bench.hpp"
 #include "app/edge/assets.hpp"
 #include "physics/pushing/push_run.hpp"
+#include "physics/pushing/push_sets.hpp"
 
 namespace telenano::app {
 
@@ -13,8 +14,8 @@ namespace {
 
 json::Value time_push(const std::string& overrides, int reps) {
   const physics::Params p =
-      physics::load_params(edge::preset_path("thesis-7.5.4"), overrides.empty() ? physics::ParamOverrides{}
-                                                                           : physics::parse_overrides(overrides));
+      physics::load_params(edge::preset_path(std::string(physics::kPushPreset)),
+                           overrides.empty() ? physics::ParamOverrides{} : physics::parse_overrides(overrides));
   const physics::PushModel m = physics::make_push_model(p);
   physics::PushRunOptions o;
   o.distance_m = 11e-6;
@@ -47,15 +48,14 @@ json::Value time_push(const std::string& overrides, int reps) {
 json::Value bench_push(const BenchOptions& options) {
   const int reps = options.quick ? 1 : 5;
   json::Value out;
-  out["thesis_7_5_4"] = time_push("", reps);
-  out["sliding"] = time_push(
-      "friction_static_tip_particle=0.8,friction_kinetic_tip_particle=0.8,friction_static_particle_substrate=0.1,"
-      "friction_kinetic_particle_substrate=0.07",
-      reps);
-  out["stick_slip"] = time_push(
-      "friction_static_tip_particle=0.8,friction_kinetic_tip_particle=0.8,friction_static_particle_substrate=0.15,"
-      "friction_kinetic_particle_substrate=0.05,friction_slip_weakening_distance_m=1e-9",
-      reps);
+  // Every set of docs/pushing.md Sec. 6, keyed by its name with '_' for
+  // '-' and '.' (thesis_7_5_4, sliding, stick_slip, rolling).
+  for (const physics::PushSet& set : physics::push_sets()) {
+    std::string key(set.name);
+    std::replace(key.begin(), key.end(), '-', '_');
+    std::replace(key.begin(), key.end(), '.', '_');
+    out[key] = time_push(std::string(set.overrides), reps);
+  }
   return out;
 }
 
