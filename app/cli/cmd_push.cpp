@@ -94,6 +94,10 @@ struct SweepSpec {
   int count = 0;
 };
 
+// The options that set a parameter of the set by its own name.
+const std::vector<NamedParam> kNamedParams{{"--speed-m-per-s", "push_speed_m_per_s"},
+                                           {"--direction-deg", "push_direction_deg"}};
+
 SweepSpec parse_sweep(const Args& args, const std::string& text) {
   SweepSpec s;
   const auto eq = text.find('=');
@@ -130,7 +134,7 @@ int run_sweep(const Args& args, const physics::Params& base, const SweepSpec& sw
   json::Value rows = json::Array{};
   for (int i = 0; i < sweep.count; ++i) {
     const double v = sweep.from + (sweep.to - sweep.from) * double(i) / double(sweep.count - 1);
-    physics::ParamOverrides o = param_overrides(args, {{"--speed-m-per-s", "push_speed_m_per_s"}});
+    physics::ParamOverrides o = param_overrides(args, kNamedParams);
     o.push_back(physics::raw_param_from_text(sweep.key, json::format_number(v), "command line --sweep"));
     const physics::Params p = physics::load_params(base.origin, o);  // derived defaults follow the swept key
     const physics::PushModel m = physics::make_push_model(p, options_from(args));
@@ -197,6 +201,8 @@ int cmd_push(const Argv& argv) {
   add_param_options(args);
   args.option("--distance-m", "D", "stage travel (default 11e-6, Sec. 7.6.3)")
       .option("--speed-m-per-s", "V", "stage speed (push_speed_m_per_s)")
+      .option("--direction-deg", "PHI",
+              "push direction from the cantilever axis (push_direction_deg; 0 = along it, today's push)")
       .option("--rows", "N", "history rows (default 4000)")
       .option("--cantilever", "MODEL", "coupled (Eq. 3.3, default) or diagonal (k_y = k_c/c2, k_z = k_c as Eq. 7.8)")
       .flag("--lock-rotation", "keep the particle from turning (Eq. 7.8's static model)")
@@ -206,7 +212,7 @@ int cmd_push(const Argv& argv) {
       .alias("-o", "--output");
   if (!args.parse(argv)) return 0;
   if (!args.has("--output")) args.fail("an output file is needed: -o push.csv");
-  const physics::Params params = params_from_args(args, {{"--speed-m-per-s", "push_speed_m_per_s"}});
+  const physics::Params params = params_from_args(args, kNamedParams);
   const double distance = args.number("--distance-m", 11e-6, 1e-10, 1e-3);
   if (!(params.pushing.speed_m_per_s > 0)) args.fail("--speed-m-per-s: the stage must move (push_speed_m_per_s > 0)");
   const std::string path = args.str("--output");

@@ -417,6 +417,7 @@ void Runner::update_task(double t, const haptics::TeleopRecord& r) {
           // arm's position loop brings it back to its centre; teleoperation
           // starts again from there (a new zero on both sides).
           model_->start_leg();
+          remaining_m_ = push_->remaining_m();  // the new leg's, not the last one's (the operator reads it next tick)
           device_->command_position(0);
           for (double s = 0; s < moved_s; s += dt_) device_->advance(s, dt_);
           start_teleoperation();

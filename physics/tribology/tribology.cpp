@@ -288,6 +288,20 @@ TraceClassification classify_trace(const DeflectionTrace& tr) {
   f.period_s = 2 * pi / best_w;
   f.sine_r2 = rss_line > 0 ? 1.0 - best_rss / rss_line : 0.0;
   if (f.sine_r2 < 0.3) {
+    // No single period. An irregular saw-tooth (stick-slip whose slips
+    // release by different amounts) still shows its fast releases: falls of
+    // the noise-smoothed trace, within one smoothing window, of more than
+    // half the range the line left. Three or more of them are stick-slip.
+    double lo = r.front(), hi = r.front();
+    for (double v : r) lo = std::min(lo, v), hi = std::max(hi, v);
+    int releases = 0;
+    for (std::size_t i = 0; i + w < n; ++i)
+      if (ys[i] - ys[i + w] > 0.5 * (hi - lo)) ++releases, i += w;
+    if (releases >= 3) {
+      c.behaviour = "stick-slip";
+      c.reason = "irregular saw-tooth: fast releases of half the trace's range, no single period";
+      return c;
+    }
     c.behaviour = "sliding";
     c.reason = "no coherent oscillation: the wiggle left after the straight line is not periodic";
     return c;

@@ -60,7 +60,7 @@ TEST_F(PushCli, PushWritesHistoriesAndTheContractSummary) {
   EXPECT_EQ(csv[0],
             "t_s,stage_m,zeta_y_m,zeta_z_m,particle_y_m,particle_z_m,theta_rad,beta_tilde_rad,pushed_m,tip_normal_N,"
             "tip_friction_N,substrate_load_N,substrate_friction_N,rolling_moment_N_m,substrate_slipping,tip_slipping,"
-            "rolling_slipping");
+            "rolling_slipping,zeta_lateral_m,particle_lateral_m");
 }
 
 TEST_F(PushCli, SlidingPushAndItsTribologyRoundTrip) {
