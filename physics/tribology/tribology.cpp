@@ -171,7 +171,8 @@ TribologyEstimate estimate_from_peak(const PushModel& m, double zeta_star, TipFr
   e.tip_friction_ratio = ratio == TipFrictionRatio::torque_balance ? torque_balance_ratio(b) : m.tip.mu_static;
   const double r = e.tip_friction_ratio;
   // Eq. 7.21 from the model's compliance: zeta_z per newton of F_ta.
-  const double per_newton = m.normal_axis.dot(m.compliance_m_per_N * (m.contact_normal + r * m.contact_tangent));
+  const Vec2 f = m.contact_normal + r * m.contact_tangent;
+  const double per_newton = m.frame.normal_axis.dot(m.frame.compliance_m_per_N * Vec3(f.x(), 0.0, f.y()));
   if (!(std::abs(per_newton) > 0)) throw InputError("tribology: the deflection does not see the tip force");
   e.c_zeta_N_per_m = 1.0 / std::abs(per_newton);
   e.tip_normal_N = e.c_zeta_N_per_m * e.zeta_z_star_m;
@@ -287,6 +288,20 @@ TraceClassification classify_trace(const DeflectionTrace& tr) {
   f.period_s = 2 * pi / best_w;
   f.sine_r2 = rss_line > 0 ? 1.0 - best_rss / rss_line : 0.0;
   if (f.sine_r2 < 0.3) {
+    // No single period. An irregular saw-tooth (stick-slip whose slips
+    // release by different amounts) still shows its fast releases: falls of
+    // the noise-smoothed trace, within one smoothing window, of more than
+    // half the range the line left. Three or more of them are stick-slip.
+    double lo = r.front(), hi = r.front();
+    for (double v : r) lo = std::min(lo, v), hi = std::max(hi, v);
+    int releases = 0;
+    for (std::size_t i = 0; i + w < n; ++i)
+      if (ys[i] - ys[i + w] > 0.5 * (hi - lo)) ++releases, i += w;
+    if (releases >= 3) {
+      c.behaviour = "stick-slip";
+      c.reason = "irregular saw-tooth: fast releases of half the trace's range, no single period";
+      return c;
+    }
     c.behaviour = "sliding";
     c.reason = "no coherent oscillation: the wiggle left after the straight line is not periodic";
     return c;
