@@ -22,7 +22,7 @@ target_compile_definitions(telenano_edge PRIVATE
 
 telenano_component(tasks DIRS app/tasks USES physics haptics vision edge)
 
-telenano_component(cli DIRS app/cli USES core io physics render haptics vision tasks edge)
+telenano_component(cli DIRS app/cli USES core io physics render haptics vision tasks edge nanonis rigsim calibration)
 target_compile_definitions(telenano_cli PRIVATE TELENANO_VERSION="${PROJECT_VERSION}")
 
 telenano_component(bench DIRS app/bench USES cli)

@@ -56,6 +56,10 @@ const std::vector<CommandGroup>& command_groups() {
         {"assemble", cmd_assemble,
          "task-based pushing on the virtual rig (Sec. 7.5.2): calibrations, T1-T3, planner, predictive display; "
          "errors"}}},
+      {"the rig",
+       {{"rig", cmd_rig, "check a rig file against its DAQ board or Nanonis controller (JSON)"},
+        {"rig-sim", cmd_rig_sim, "a Nanonis-protocol server over the Nano Simulator (a virtual AFM)"},
+        {"calibrate", cmd_calibrate, "calibrate a cantilever (deflection S, spring constant) or the stage on a slave"}}},
       {"tools",
        {{"bench", cmd_bench, "run the speed benchmarks (JSON figures)"},
         {"version", cmd_version, "print the version"}}},

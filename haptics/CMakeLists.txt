@@ -6,7 +6,11 @@
 #   control/  scaling, VI and FRS controllers, safety
 #   loop/     the fixed-rate loop, its statistics, lock-free hand-overs
 #   session/  the teleoperator, sessions, scenarios, recordings
-#   slaves/   the slave interface and its implementations
+#   slaves/   the slave interface and its implementations: the Nano Simulator,
+#             the DAQ rig (Comedi or the simulated board), Nanonis over TCP
+#   nanonis/  (component nanonis) the Nanonis TCP protocol, its functions, a client
+#   rigsim/   (component rigsim) the Nanonis-protocol server over a virtual AFM
+#   calibration/ (component calibration) the cantilever and stage calibrations
 # The Comedi backend (the real master through A/D and D/A) is compiled only
 # when libcomedi-dev is present; otherwise a stub says it is not built.
 find_package(PkgConfig QUIET)
@@ -14,14 +18,17 @@ if(PkgConfig_FOUND)
   pkg_check_modules(COMEDI QUIET IMPORTED_TARGET comedilib)
 endif()
 if(COMEDI_FOUND)
-  set(_comedi_excluded haptics/devices/comedi_stub.cpp)
+  set(_comedi_excluded haptics/devices/comedi_stub.cpp haptics/slaves/comedi_daq_stub.cpp)
 else()
-  set(_comedi_excluded haptics/devices/comedi_device.cpp)
+  set(_comedi_excluded haptics/devices/comedi_device.cpp haptics/slaves/comedi_daq.cpp)
 endif()
+
+# The Nanonis TCP protocol (message format, the functions, a client, sockets).
+telenano_component(nanonis DIRS haptics/nanonis USES core)
 
 telenano_component(haptics
   DIRS haptics/devices haptics/control haptics/loop haptics/session haptics/slaves
-  USES physics
+  USES physics nanonis
   EXCLUDE ${_comedi_excluded})
 find_package(Threads REQUIRED)
 target_link_libraries(telenano_haptics PUBLIC Threads::Threads)
@@ -32,3 +39,9 @@ if(COMEDI_FOUND)
 else()
   message(STATUS "telenano: Comedi backend for the master device: off (libcomedi-dev not found)")
 endif()
+
+# telenano rig-sim: a Nanonis-protocol server over the Nano Simulator (the virtual AFM).
+telenano_component(rigsim DIRS haptics/rigsim USES haptics nanonis physics)
+# The calibrations on a new cantilever: deflection (S, V_off), spring constant
+# (thermal noise), stage (step settling), against any slave.
+telenano_component(calibration DIRS haptics/calibration USES haptics physics)

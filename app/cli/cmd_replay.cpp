@@ -83,7 +83,9 @@ json::Value summary(const std::string& path, const haptics::Recording& rec) {
     out["min_F_s_N"] = min_F_s;
     out["max_F_s_N"] = max_F_s;
     json::Value faults;
-    for (std::size_t k = 0; k < haptics::kFaultKinds; ++k) faults[haptics::fault_name(k)] = fault_ticks[k];
+    // The loop's faults always; the slave's only when a hardware slave had one.
+    for (std::size_t k = 0; k < haptics::kFaultKinds; ++k)
+      if (k < haptics::kLoopFaultKinds || fault_ticks[k] > 0) faults[haptics::fault_name(k)] = fault_ticks[k];
     out["fault_ticks"] = faults;
   }
   std::map<std::string, unsigned long long> kinds;

@@ -7,6 +7,8 @@
 
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/slave_cli.hpp"
+#include "app/cli/stop_signals.hpp"
 #include "app/edge/assets.hpp"
 #include "app/edge/line_plot.hpp"
 #include "haptics/session/scenarios.hpp"
@@ -110,14 +112,17 @@ json::Value number_or_null(double x) { return std::isfinite(x) ? json::Value(x) 
 int cmd_teleop(const Argv& argv) {
   Args args("telenano teleop",
             "--scenario touch-si|touch-mica|tactile-grating|tactile-qdots --controller vi|frs "
-            "[--operator builtin:NAME|FILE.csv] [--duration-s T] [--rate-hz R] [--realtime] -o log.csv",
+            "[--operator builtin:NAME|FILE.csv] [--duration-s T] [--rate-hz R] [--realtime] [--slave S] -o log.csv",
             "Scaled bilateral teleoperation of the Nano Simulator with the virtual linear-motor master and a\n"
             "scripted operator (thesis Sec. 6.7). Writes the log (t_s,x_m_m,F_m_N,x_s_m,F_s_N,alpha_p_x_m_m,\n"
             "alpha_f_F_s_N,tau_m,fault; one row per tick) and prints a JSON summary: contact time, rms errors\n"
             "between master and scaled slave after contact, steady-state ratios F_m/(alpha_f F_s) and\n"
             "x_s/(alpha_p x_m) (1 is the ideal response, Eq. 5.11), faults and loop timing.\n"
             "Built-in operators: press-hold-release, ramp, sine, with key=value overrides of peak_N, start_s,\n"
-            "rise_s, hold_s, fall_s, period_s, offset_N (e.g. builtin:sine,peak_N=1).");
+            "rise_s, hold_s, fall_s, period_s, offset_N (e.g. builtin:sine,peak_N=1).\n"
+            "With --slave other than sim (docs/rig.md) the slave is first approached to the scenario's gap (or\n"
+            "preload), a slave that is not simulated runs on the wall clock, and the JSON gains \"slave\": its\n"
+            "kind, link rate and latency (median, p99), faults and the soft limit the approach set.");
   args.option("--scenario", "NAME", "touch-si | touch-mica | tactile-grating | tactile-qdots")
       .option("--controller", "vi|frs", "teleoperation controller (default: the scenario's, FRS or VI as in the thesis)")
       .option("--operator", "SPEC", "builtin:NAME[,key=value...] or a CSV file with columns t_s,F_N (default: the scenario's)")
@@ -128,6 +133,7 @@ int cmd_teleop(const Argv& argv) {
       .option("--plot", "FILE.png", "also draw the logged curves to a PNG")
       .option("--set", "KEY=VALUE[,...]", "override parameters of the scenario's preset (after its own overrides)")
       .option("--master-resolution-m", "M", "position sensor step of the virtual master (default 40e-6, Sec. 5.1.1; 0: exact)");
+  add_slave_options(args);
   args.alias("-o", "--output");
   if (!args.parse(argv)) return 0;
   if (!args.has("--scenario")) args.fail("--scenario is required");
@@ -151,6 +157,16 @@ int cmd_teleop(const Argv& argv) {
   }
   const physics::Params params = physics::load_params(edge::preset_path(setup.preset), overrides);
 
+  // Another slave than the in-process simulator: opened, then approached.
+  core::HeightMap surface;
+  std::unique_ptr<CliSlave> slave;
+  if (hardware_slave(args)) {
+    slave = open_cli_slave(args, params, haptics::scenario_slave_options(setup, params, surface));
+    options.slave = &slave->device();
+    options.approach = slave->opened.rig.approach;
+    options.limits = slave->opened.rig.limits;
+    options.stop = &stop_on_signals();
+  }
   const haptics::ScenarioRun run = haptics::run_scenario(setup, params, options);
   if (auto path = args.opt_str("--output")) write_log_csv(*path, run.records);
   if (auto path = args.opt_str("--plot")) write_plot(*path, setup, options.controller, run.records);
@@ -166,7 +182,8 @@ int cmd_teleop(const Argv& argv) {
   out["steady_position_ratio"] = number_or_null(s.steady_position_ratio);
   out["max_F_m_N"] = s.max_F_m_N;
   json::Value faults;
-  for (std::size_t k = 0; k < haptics::kFaultKinds; ++k) faults[haptics::fault_name(k)] = s.fault_ticks[k];
+  for (std::size_t k = 0; k < (slave ? haptics::kFaultKinds : haptics::kLoopFaultKinds); ++k)
+    faults[haptics::fault_name(k)] = s.fault_ticks[k];
   out["faults"] = faults;
   json::Value loop;
   loop["rate_hz"] = s.rate_hz;
@@ -183,6 +200,18 @@ int cmd_teleop(const Argv& argv) {
   json::Array warnings;
   for (const auto& w : run.warnings) warnings.emplace_back(w);
   out["notes"] = json::Value(warnings);
+  if (slave) {
+    json::Value sj = slave_json(slave->device().status());
+    if (run.approach) {
+      json::Value a;
+      a["contact_z_m"] = run.approach->contact_z_m;
+      a["baseline_V"] = run.approach->baseline_V;
+      a["travel_m"] = run.approach->travel_m;
+      a["time_s"] = run.approach->time_s;
+      sj["approach"] = a;
+    }
+    out["slave"] = sj;
+  }
   std::cout << out.dump_pretty() << "\n";
   return 0;
 }

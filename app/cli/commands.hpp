@@ -28,5 +28,8 @@ int cmd_replay(const Argv& args);
 int cmd_push(const Argv& args);
 int cmd_tribology(const Argv& args);
 int cmd_assemble(const Argv& args);
+int cmd_rig(const Argv& args);
+int cmd_rig_sim(const Argv& args);
+int cmd_calibrate(const Argv& args);
 
 }  // namespace telenano::app

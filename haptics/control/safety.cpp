@@ -7,7 +7,8 @@ namespace telenano::haptics {
 
 const char* fault_name(std::size_t bit_index) {
   static const char* const names[kFaultKinds] = {"watchdog",          "non_finite",            "motor_saturation",
-                                                 "slave_force_limit", "deflection_saturation", "passivity_active"};
+                                                 "slave_force_limit", "deflection_saturation", "passivity_active",
+                                                 "slave"};
   return bit_index < kFaultKinds ? names[bit_index] : "?";
 }
 

@@ -27,11 +27,15 @@ enum FaultBit : std::uint32_t {
   kFaultSlaveForceLimit = 1u << 3,        // this tick
   kFaultDeflectionSaturated = 1u << 4,    // latched: approach stopped
   kFaultPassivityActive = 1u << 5,        // this tick
+  kFaultSlave = 1u << 6,                  // latched: the slave latched a fault of its own (docs/rig.md)
 };
-constexpr std::size_t kFaultKinds = 6;
-constexpr std::uint32_t kFaultsZeroingForce = kFaultWatchdog | kFaultNonFinite;
+constexpr std::size_t kFaultKinds = 7;
+// The loop's own faults (the in-process simulator never has a slave fault;
+// the summaries list these always and "slave" only for a hardware slave).
+constexpr std::size_t kLoopFaultKinds = 6;
+constexpr std::uint32_t kFaultsZeroingForce = kFaultWatchdog | kFaultNonFinite | kFaultSlave;
 // "watchdog", "non_finite", "motor_saturation", "slave_force_limit",
-// "deflection_saturation", "passivity_active".
+// "deflection_saturation", "passivity_active", "slave".
 const char* fault_name(std::size_t bit_index);
 
 struct SafetyConfig {

@@ -33,6 +33,20 @@ void check_travel(ScenarioSetup& s, double slave_excursion_m) {
 }
 }  // namespace
 
+NanoSimulatorOptions scenario_slave_options(const ScenarioSetup& setup, const physics::Params& params,
+                                            core::HeightMap& surface) {
+  NanoSimulatorOptions sim;
+  sim.initial_gap_m = setup.initial_gap_m;
+  sim.contact_model = params.interaction.contact_model;
+  sim.preload_N = setup.preload_N;
+  if (setup.tactile) {
+    surface = reachable_surface(setup.sample, params.tip.radius_m, params.tip.half_angle_deg);
+    sim.surface = &surface;
+    sim.x0_m = setup.scan_x0_m, sim.y0_m = setup.scan_y_m;
+  }
+  return sim;
+}
+
 const char* scenario_names() { return "touch-si|touch-mica|tactile-grating|tactile-qdots"; }
 
 ScenarioSetup scenario_setup(const std::string& name) {
@@ -213,18 +227,23 @@ ScenarioRun run_scenario(const ScenarioSetup& setup, const physics::Params& para
   ScenarioRun run;
   run.warnings = setup.notes;
 
-  // The sample under the tip (tactile): the surface its apex can reach.
+  // The slave: the scenario's Nano Simulator unless another one is given.
   core::HeightMap reachable;
-  NanoSimulatorOptions sim;
-  sim.initial_gap_m = setup.initial_gap_m;
-  sim.contact_model = params.interaction.contact_model;
-  sim.preload_N = setup.preload_N;
-  if (setup.tactile) {
-    reachable = reachable_surface(setup.sample, params.tip.radius_m, params.tip.half_angle_deg);
-    sim.surface = &reachable;
-    sim.x0_m = setup.scan_x0_m, sim.y0_m = setup.scan_y_m;
+  const NanoSimulatorOptions sim = scenario_slave_options(setup, params, reachable);
+  std::unique_ptr<NanoSimulatorSlave> own;
+  SlaveDevice* slave_ptr = opt.slave;
+  if (!slave_ptr) {
+    own = std::make_unique<NanoSimulatorSlave>(params, sim);
+    slave_ptr = own.get();
   }
-  NanoSimulatorSlave slave(params, sim);
+  SlaveDevice& slave = *slave_ptr;
+  run.realtime = opt.realtime || !slave.specs().simulated;
+  if (run.realtime && !opt.realtime) run.warnings.push_back("the slave is hardware: the loop ran on the wall clock");
+  if (opt.approach) {
+    ProcedureClock clock(slave, 1.0 / opt.rate_hz);
+    clock.set_stop_flag(opt.stop);
+    run.approach = approach_surface(slave, clock, *opt.approach, opt.limits, setup.initial_gap_m, setup.preload_N);
+  }
   VirtualMasterDevice master(setup.master, opt.hand);
   std::unique_ptr<Controller> controller;
   if (opt.controller == ControllerKind::VirtualImpedance)
@@ -257,11 +276,12 @@ ScenarioRun run_scenario(const ScenarioSetup& setup, const physics::Params& para
   auto drain = [&] {
     for (TeleopRecord r; records->pop(r);) run.records.push_back(r);
   };
-  if (opt.realtime) {
+  slave.begin_loop();
+  if (run.realtime) {
     // The loop thread runs; this thread drains the log and stops it on time.
     loop.start();
     run.scheduling = loop.scheduling();
-    while (loop.ticks_done() < ticks) {
+    while (loop.ticks_done() < ticks && !(opt.stop && opt.stop->load())) {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
       drain();
     }

@@ -12,7 +12,9 @@
 // contact, steady-state ratios against the ideal response of Eq. 5.11).
 #pragma once
 
+#include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,9 @@
 #include "haptics/devices/operators.hpp"
 #include "haptics/loop/loop_stats.hpp"
 #include "haptics/session/teleop_snapshot.hpp"
+#include "haptics/slaves/nano_simulator_slave.hpp"
+#include "haptics/slaves/procedures.hpp"
+#include "haptics/slaves/slave_device.hpp"
 #include "physics/imaging/virtual_sample.hpp"
 #include "physics/params/params.hpp"
 
@@ -60,6 +65,13 @@ struct ScenarioRunOptions {
   bool realtime = false;
   int cpu = -1;              // real time: pin the loop thread to this CPU (-1: no)
   Operator* hand = nullptr;  // the operator (not owned)
+  // Another slave than the in-process Nano Simulator (not owned; docs/rig.md).
+  // A slave that is not simulated runs the loop on the wall clock.
+  SlaveDevice* slave = nullptr;
+  // Set: the slave is first approached to the scenario's gap (or preload).
+  std::optional<ApproachConfig> approach;
+  SlaveSafetyLimits limits;                   // the approach's soft limit past the contact
+  const std::atomic<bool>* stop = nullptr;  // real time: stop early when it turns true
 };
 
 struct ScenarioSummary {
@@ -84,7 +96,16 @@ struct ScenarioRun {
   std::string scheduling;           // "simulated clock" or the thread's scheduling
   std::uint64_t dropped_records = 0;
   std::vector<std::string> warnings;
+  std::optional<ApproachResult> approach;  // when the slave was approached first
+  bool realtime = false;                    // the loop ran on the wall clock
 };
+
+// The Nano Simulator's options for a scenario (its gap, preload, contact
+// model; for a tactile one the reachable surface, computed into `surface`,
+// which must outlive the options): the in-process slave's, and a
+// model-mediated slave's model.
+NanoSimulatorOptions scenario_slave_options(const ScenarioSetup& setup, const physics::Params& params,
+                                            core::HeightMap& surface);
 
 // Runs the scenario with the parameter set already loaded (the preset of
 // the setup, with its overrides). Throws telenano::InputError for bad options.

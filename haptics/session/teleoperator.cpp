@@ -75,6 +75,7 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
   // Sensors, relative to where teleoperation started.
   const MasterSample m = master_.read();
   const SlaveSample s = slave_.read();
+  if (s.fault) safety_.latch(kFaultSlave);
   if (!started_ && std::isfinite(m.position_m) && std::isfinite(s.z_m)) {
     x_m0_ = m.position_m, z0_ = s.z_m, started_ = true;
     controller_.reset(0.0);
@@ -114,7 +115,8 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
     master_.zero_output();
     // Hold where the fault found the stage: once, not from the moving stage
     // every tick (that would keep its momentum and its controller's drive).
-    if (!holding_) slave_.hold();
+    // A hardware slave retreats instead (the simulator's retreat is a hold).
+    if (!holding_) slave_.retreat();
     holding_ = true;
     controller_.reset(std::isfinite(x_m) ? x_m : 0.0);
   } else {

@@ -19,6 +19,7 @@ physics::ProbeSimulatorOptions probe_options(const physics::Params& params, cons
   p.stepping = physics::CantileverStepping::quasi_static;
   p.initial_gap_m = o.initial_gap_m + z_start_m(params);
   p.seed = o.seed;
+  p.temperature_K = o.thermal_noise ? params.environment.temperature_K : 0.0;
   return p;
 }
 }  // namespace
@@ -81,12 +82,25 @@ void NanoSimulatorSlave::set_xy(double x_m, double y_m) noexcept {
   if (std::isfinite(x_m) && std::isfinite(y_m)) x_ref_m_ = x_m, y_ref_m_ = y_m;
 }
 
+void NanoSimulatorSlave::command_stage(double x_m, double y_m, double z_m) noexcept {
+  if (std::isfinite(x_m) && std::isfinite(y_m)) x_ref_m_ = x_m - offset_x_m_, y_ref_m_ = y_m - offset_y_m_;
+  if (std::isfinite(z_m)) z_reference_m_ = z_m;
+}
+
 void NanoSimulatorSlave::advance(double, double dt_s) noexcept {
   // The surface under the tip where the lateral stage is now.
   const Eigen::Vector3d at = probe_.stage_position_m();
   const double h = surface_height_m(at[0] - offset_x_m_, at[1] - offset_y_m_);
   probe_.step(dt_s, z_reference_m_, x_ref_m_ + offset_x_m_, y_ref_m_ + offset_y_m_, h);
   read_out();
+}
+
+double NanoSimulatorSlave::deflection_burst(double rate_hz, std::size_t n, std::vector<double>& volts) {
+  if (!(rate_hz > 0) || n == 0) throw InputError("nano simulator: a burst needs a positive rate and length");
+  volts.assign(n, 0.0);
+  probe_.deflection_burst_V(1.0 / rate_hz, n, volts.data());
+  advance(0.0, double(n) / rate_hz);
+  return 1.0 / rate_hz;
 }
 
 void NanoSimulatorSlave::read_out() noexcept {
@@ -96,6 +110,9 @@ void NanoSimulatorSlave::read_out() noexcept {
   sample_.deflection_V = r.deflection_V;
   sample_.deflection_saturated = r.deflection_saturated;
   sample_.force_N = r.force_from_reading_N;
+  const Eigen::Vector3d sensed = probe_.stage_measured_m();
+  sample_.x_m = sensed[0] - offset_x_m_;
+  sample_.y_m = sensed[1] - offset_y_m_;
   const Eigen::Vector3d at = probe_.stage_position_m();
   truth_.gap_m = t.gap_m;
   truth_.deflection_m = t.deflection_m;

@@ -40,6 +40,10 @@ struct NanoSimulatorOptions {
   // > 0: before teleoperation starts, approach quasi-statically until the
   // tip presses with this force (Sec. 6.7.2: "put in contact" first) [N].
   double preload_N = 0;
+  // The deflection sensor sees the first mode's thermal motion at the set's
+  // temperature_K (physics/probe/thermal_mode.hpp; for the rig simulations
+  // and the thermal calibration). Off by default.
+  bool thermal_noise = false;
 };
 
 class NanoSimulatorSlave final : public SlaveDevice {
@@ -52,8 +56,16 @@ class NanoSimulatorSlave final : public SlaveDevice {
   void command_z(double z_m) noexcept override { z_reference_m_ = z_m; }
   void hold() noexcept override { z_reference_m_ = probe_.truth().stage_position_m; }
   void set_xy(double x_m, double y_m) noexcept override;
+  // The stage's own references in stage coordinates (each axis 0..range,
+  // z toward the sample), as a D/A board drives the stage controller.
+  void command_stage(double x_m, double y_m, double z_m) noexcept;
+  // A fast burst of the sensed deflection [m] (ProbeSimulator::deflection_burst_m).
+  void deflection_burst_m(double dt_s, std::size_t n, double* out_m) noexcept { probe_.deflection_burst_m(dt_s, n, out_m); }
   void advance(double t_s, double dt_s) noexcept override;
   SlaveTruth truth() const noexcept override { return truth_; }
+  // A burst of the deflection through the set's electronics, the stage held;
+  // the simulated time then moves on by n / rate_hz.
+  double deflection_burst(double rate_hz, std::size_t n, std::vector<double>& volts_out) override;
 
   const physics::ProbeSimulator& probe() const { return probe_; }
   double stage_position_m() const noexcept { return probe_.truth().stage_position_m; }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "physics/core/error.hpp"
+#include "physics/params/key_rules.hpp"
 
 namespace telenano::physics {
 
@@ -17,65 +18,23 @@ namespace {
 
 std::string num(double x) { return json::format_number(x); }
 
-std::string shown(const json::Value& v) {
-  if (v.is_string()) return "'" + v.as_string() + "'";
-  return v.dump();
+KeyRule rule_of(const ParamSpec& s) {
+  return KeyRule{s.key, s.choices.empty() ? KeyType::number : KeyType::choice, s.unit, s.min, s.max, &s.choices};
 }
 
-std::string choices_text(const ParamSpec& s) {
-  std::string out;
-  for (const char* c : s.choices) out += (out.empty() ? "" : "|") + std::string(c);
-  return out;
-}
-
-std::string allowed_text(const ParamSpec& s) {
-  if (!s.choices.empty()) return "one of " + choices_text(s);
-  return "[" + num(s.min) + ", " + num(s.max) + "] " + s.unit;
-}
-
-// Levenshtein distance, for "did you mean" on unknown keys.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
+std::string shown(const json::Value& v) { return shown_value(v); }
+std::string choices_text(const ParamSpec& s) { return physics::choices_text(rule_of(s)); }
+std::string allowed_text(const ParamSpec& s) { return physics::allowed_text(rule_of(s)); }
 
 [[noreturn]] void unknown_key(const RawParam& raw) {
-  std::string best;
-  std::size_t best_d = 1000;
-  for (const auto& s : param_schema()) {
-    const std::size_t d = edit_distance(raw.key, s.key);
-    if (d < best_d) best_d = d, best = s.key;
-  }
-  std::string hint = best_d <= 4 ? "; did you mean '" + best + "'?" : "";
+  std::vector<std::string_view> keys;
+  for (const auto& s : param_schema()) keys.push_back(s.key);
   throw InputError(raw.origin + ": unknown key '" + raw.key + "' = " + shown(raw.value) +
-                   " (not a parameter; docs/physics.md lists the keys" + hint + ")");
+                   " (not a parameter; docs/physics.md lists the keys" + did_you_mean(raw.key, keys) + ")");
 }
 
 // Convert a raw value to the stored double (a choice becomes its index).
-double checked_value(const ParamSpec& s, const RawParam& raw) {
-  const std::string head = raw.origin + ": key '" + s.key + "' = " + shown(raw.value);
-  if (!s.choices.empty()) {
-    if (raw.value.is_string())
-      for (std::size_t i = 0; i < s.choices.size(); ++i)
-        if (raw.value.as_string() == s.choices[i]) return double(i);
-    throw InputError(head + " is not allowed (allowed: " + allowed_text(s) + ")");
-  }
-  if (!raw.value.is_number()) throw InputError(head + " is not a number (allowed range " + allowed_text(s) + ")");
-  const double v = raw.value.as_number();
-  if (!std::isfinite(v) || v < s.min || v > s.max)
-    throw InputError(head + " is out of range (allowed range " + allowed_text(s) + ")");
-  return v;
-}
+double checked_value(const ParamSpec& s, const RawParam& raw) { return physics::checked_value(rule_of(s), raw.value, raw.origin); }
 
 // Checks that involve two keys.
 void cross_checks(const Params& p, const std::string& origin) {

@@ -72,6 +72,7 @@ struct EnvironmentParams {
   double liquid_film_thickness_m = 0;         // e (D = h - 2e in Eq. 6.5)
   double meniscus_break_distance_m = 0;       // delta: meniscus breaks at h > delta on retraction
   double liquid_viscosity_Pa_s = 0;           // tau_l, liquid-layer damping (Eq. 3.6)
+  double temperature_K = 0;                   // T of the cantilever's thermal noise
 };
 
 struct ElectrostaticParams {

@@ -91,6 +91,9 @@ const std::vector<ParamSpec>& param_schema() {
              "delta: on retraction the meniscus breaks at h > delta (Sec. 6.3.2)"),
       TN_DEF(environment.liquid_viscosity_Pa_s, "liquid_viscosity_Pa_s", "environment", "Pa s", 0, 1e3, 1e-3,
              "liquid viscosity tau_l of the liquid-layer damping B0^l (Eq. 3.6); water"),
+      TN_DEF(environment.temperature_K, "temperature_K", "environment", "K", 1, 1000, 295,
+             "temperature T: the cantilever's thermal noise where a slave simulates it (k_B T / k_c, "
+             "docs/rig.md); 295 K is an assumption (room temperature)"),
       // ------------------------------------------------------------ interaction
       TN_REQ(interaction.hamaker_J, "hamaker_J", "interaction", "J", 1e-22, 1e-17,
              "combined Hamaker constant H (Sec. 6.3.1; combining rule in surface_forces.hpp)"),

@@ -14,11 +14,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 
 #include "physics/core/seeded_random.hpp"
 #include "physics/forces/tip_sample_law.hpp"
 #include "physics/probe/cantilever_dynamics.hpp"
 #include "physics/probe/deflection_electronics.hpp"
+#include "physics/probe/thermal_mode.hpp"
 #include "physics/stage/piezo_stage.hpp"
 
 namespace telenano::physics {
@@ -30,6 +32,9 @@ struct ProbeSimulatorOptions {
   CantileverStepping stepping = CantileverStepping::quasi_static;
   double initial_gap_m = 0.6e-6;  // base gap at x_s = 0 on a flat at height 0 (Sec. 6.7.1: H = 0.6 µm)
   std::uint64_t seed = 1;         // stage and deflection noise
+  // > 0: the deflection sensor also sees the first mode's thermal motion at
+  // this temperature (physics/probe/thermal_mode.hpp); 0: none.
+  double temperature_K = 0;
 };
 
 struct ProbeReading {
@@ -49,6 +54,7 @@ struct ProbeTruth {
   bool meniscus = false;
   int jumps = 0;                // quasi-static branch changes so far
   int substep_limit_hits = 0;   // dynamic steps that fell back to equilibrium
+  double thermal_deflection_m = 0;  // the thermal mode's part of the sensed deflection (0 without)
 };
 
 class ProbeSimulator {
@@ -64,15 +70,26 @@ class ProbeSimulator {
             double surface_height_m = 0.0) noexcept;
   void step(double dt_s, double z_reference_m) noexcept { step(dt_s, z_reference_m, xy_[0], xy_[1], surface_); }
 
+  // A burst of n sensed deflections [m] dt apart with the stage held where
+  // it is (the equilibrium fixed, the thermal mode sampled at the burst's
+  // rate; no electronics): a fast acquisition such as the thermal
+  // calibration's. The simulated time does not advance (step() after it).
+  void deflection_burst_m(double dt_s, std::size_t n, double* out_m) noexcept;
+  // The same through the set's electronics (Eq. 3.2, noise, saturation) [V].
+  void deflection_burst_V(double dt_s, std::size_t n, double* out_V) noexcept;
+
   ProbeReading reading() const noexcept { return reading_; }
   const ProbeTruth& truth() const noexcept { return truth_; }
   Eigen::Vector3d stage_position_m() const noexcept { return stage_.position_m(); }
+  // The LVDT readings of all three axes (the z one is reading().stage_measured_m).
+  Eigen::Vector3d stage_measured_m() const noexcept { return stage_.measured_m(); }
   const TipSampleLaw& law() const noexcept { return law_; }
   const CantileverDynamics& cantilever() const noexcept { return cantilever_; }
   const DeflectionElectronicsParams& electronics() const noexcept { return electronics_; }
 
  private:
   void update_outputs() noexcept;
+  void step_thermal(double dt_s) noexcept;
   TipSampleLaw law_;
   CantileverDynamics cantilever_;
   DeflectionElectronicsParams electronics_;
@@ -80,6 +97,7 @@ class ProbeSimulator {
   ProbeSimulatorOptions options_;
   CantileverState state_;
   core::SeededRandom noise_;
+  ThermalMode thermal_;
   double noise_pp_V_ = 0;
   double base_gap_m_ = 0;
   double surface_ = 0;

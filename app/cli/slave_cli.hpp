@@ -1,0 +1,43 @@
+// --slave on the commands that drive a slave (teleop, push, assemble,
+// calibrate, rig check; docs/rig.md): the slave named by its text
+// (haptics/slaves/slave_factory.hpp), the simulated board's hidden truth
+// (--rig-set) and --dry-run, and the "slave" object of their JSON output.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "app/cli/cli_args.hpp"
+#include "haptics/slaves/dry_run.hpp"
+#include "haptics/slaves/slave_factory.hpp"
+#include "physics/core/json.hpp"
+
+namespace telenano::app {
+
+// Declares --slave, --rig-set and --dry-run.
+void add_slave_options(Args& args);
+// The --slave text parsed (default "sim").
+haptics::SlaveSpec slave_spec(const Args& args);
+// True when --slave names anything but the in-process simulator.
+bool hardware_slave(const Args& args);
+// The rig file a spec uses: its own, or the shipped one (assets/rigs).
+std::string rig_path_of(const haptics::SlaveSpec& spec);
+
+struct CliSlave {
+  std::unique_ptr<haptics::DryRunLog> dry_run;  // outlives the slave (its close() logs)
+  haptics::SlaveSpec spec;
+  haptics::OpenedSlave opened;
+  haptics::SlaveDevice& device() { return *opened.device; }
+};
+
+// Opens the slave of --slave. `params` is the nominal set (the sim slave's,
+// a local model's); the simulated board's truth is it with --rig-set on top.
+std::unique_ptr<CliSlave> open_cli_slave(const Args& args, const physics::Params& params,
+                                         const haptics::NanoSimulatorOptions& sim, double slew_override_m_per_s = 0);
+
+// {"kind", "io_rate_hz", "latency_ms_p50", "latency_ms_p99", "requests",
+//  "faults": [names], "fault_message", "retreated", "soft_limit_z_m",
+//  "model_force_rms_error_N"} (null where not known).
+json::Value slave_json(const haptics::SlaveStatus& status);
+
+}  // namespace telenano::app
