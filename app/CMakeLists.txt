@@ -13,7 +13,7 @@ telenano_component(vision DIRS app/vision USES core)
 target_include_directories(telenano_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(telenano_vision PRIVATE opencv_core opencv_imgproc opencv_videoio)
 
-telenano_component(edge DIRS app/edge USES core io)
+telenano_component(edge DIRS app/edge USES core io nanonis)
 target_include_directories(telenano_edge SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(telenano_edge PRIVATE opencv_core opencv_imgproc opencv_imgcodecs assimp::assimp)
 target_compile_definitions(telenano_edge PRIVATE

@@ -71,7 +71,13 @@ int cmd_assemble(const Argv& argv) {
       .alias("-o", "--output");
   add_param_options(args);
   add_sample_options(args);
+  args.option("--slave", "SLAVE", "sim only here: on a rig the pipeline needs the optical microscope's frames from a "
+                                  "camera (the desktop app's pushing mode; telenano push --slave pushes on a rig)");
   if (!args.parse(argv)) return 0;
+  if (args.str("--slave", "sim") != "sim")
+    args.fail("--slave " + args.str("--slave") +
+              ": the task-based pipeline on a rig needs the OM frames from a camera, which the command line does not "
+              "have (telenano push --slave pushes on a rig; docs/rig.md)");
   if (!args.has("--output")) args.fail("an output file is needed: -o result.json");
   if (!args.has("--targets")) args.fail("a targets file is needed: --targets FILE");
   const bool from_sample = args.has("--sample");

@@ -5,6 +5,7 @@
 // calibration file (rig keys, the date and the cantilever's name) that the
 // slave applies (?cal=FILE, or RIG.cal.json beside the rig file by itself).
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
@@ -33,6 +34,13 @@ std::string utc_now() {
   return buf;
 }
 
+// Four significant digits, for the plots' titles.
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.4g", x);
+  return buf;
+}
+
 json::Value numbers(const std::vector<double>& v, std::size_t stride = 1) {
   json::Array a;
   for (std::size_t i = 0; i < v.size(); i += stride) a.emplace_back(v[i]);
@@ -55,19 +63,21 @@ haptics::RigConfig rig_for(const CliSlave& slave, const physics::Params& params)
   return rig;
 }
 
-// Writes the calibration (merged over what `path` already holds).
-void save(const std::string& path, haptics::RigConfig rig, const std::vector<std::string>& keys) {
-  std::vector<std::string> all = keys;
+// Writes the calibration: this one's keys, and the earlier calibrations'
+// other keys from what `path` already holds (checked as a calibration).
+void save(const std::string& path, const haptics::RigConfig& rig, const std::vector<std::string>& keys) {
+  json::Value doc = haptics::calibration_document(rig, keys, utc_now());
   if (std::filesystem::exists(path)) {
     const json::Value old = json::parse_file(path);
-    haptics::apply_calibration(rig, old, path);  // keeps the earlier calibrated values
+    haptics::RigConfig check = rig;
+    haptics::apply_calibration(check, old, path);
     if (const json::Value* v = old.find("values"))
       for (const auto& [k, value] : v->as_object())
-        if (std::find(all.begin(), all.end(), k) == all.end()) all.push_back(k);
+        if (std::find(keys.begin(), keys.end(), k) == keys.end()) doc["values"][k] = value;
   }
   std::ofstream out(path);
   if (!out) throw FileError(path, "cannot open the calibration file for writing");
-  out << haptics::calibration_document(rig, all, utc_now()).dump_pretty() << "\n";
+  out << doc.dump_pretty() << "\n";
   if (!out) throw FileError(path, "write failed");
 }
 
@@ -130,7 +140,7 @@ int cmd_calibrate(const Argv& argv) {
     json::Value d;
     d["free_V"] = c.free_V;
     d["slope_V_per_m"] = c.slope_V_per_m;
-    d["rms_residual_V"] = c.rms_residual_V;
+    d["rms_residual_m"] = c.rms_residual_m;
     d["points_used"] = c.points_used;
     d["contact_z_m"] = c.approach.contact_z_m;
     d["z_m"] = numbers(c.z_m);
@@ -141,8 +151,8 @@ int cmd_calibrate(const Argv& argv) {
     keys.insert(keys.end(), {"deflection_sensitivity_m_per_V", "bridge_offset_V"});
     std::vector<double> z_um;
     for (double z : c.z_m) z_um.push_back((z - c.approach.contact_z_m) * 1e6);
-    panels.push_back({"approach-retract on a hard surface (Fig. 3.5): S = " + json::format_number(c.S_m_per_V) + " m/V",
-                      "z - contact [um]", "deflection [V]", {{z_um, c.deflection_V, "V(z)", 0x1f77b4}}});
+    panels.push_back({"approach-retract on a hard surface (Fig. 3.5): S = " + short_number(c.S_m_per_V * 1e9) + " nm/V",
+                      "z - contact [um]", "[V]", {{z_um, c.deflection_V, "deflection V(z)", 0x1f77b4}}});
   } else if (kind == "spring-constant") {
     calibration::SpringOptions o;
     o.temperature_K = args.number("--temperature-K", params.environment.temperature_K, 1, 1000);
@@ -180,7 +190,8 @@ int cmd_calibrate(const Argv& argv) {
     std::vector<double> fk, lp, lm;
     for (std::size_t i = 0; i < f.size(); ++i)
       fk.push_back(f[i] * 1e-3), lp.push_back(std::log10(p[i])), lm.push_back(std::log10(m[i]));
-    panels.push_back({"thermal noise: k_c = " + json::format_number(c.k_c_N_per_m) + " N/m", "f [kHz]", "log10 PSD [V^2/Hz]",
+    panels.push_back({"thermal noise of the free cantilever: k_c = " + short_number(c.k_c_N_per_m) + " N/m (log10 PSD, V^2/Hz)",
+                      "f [kHz]", "",
                       {{fk, lp, "measured", 0x1f77b4, false, true}, {fk, lm, "fit", 0xd62728}}});
   } else {
     calibration::StageOptions o;

@@ -11,6 +11,9 @@
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/params_cli.hpp"
+#include "app/cli/slave_cli.hpp"
+#include "app/cli/stop_signals.hpp"
+#include "haptics/slaves/procedures.hpp"
 #include "app/edge/line_plot.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/json.hpp"
@@ -176,6 +179,47 @@ int run_sweep(const Args& args, const physics::Params& base, const SweepSpec& sw
   return 0;
 }
 
+// A push on a rig (--slave): the stage moves the sample under the tip in
+// contact and the deflection is recorded (haptics/slaves/procedures.hpp);
+// the trace is what `telenano tribology` reads (t_s, zeta_z_m).
+int push_on_slave(const Args& args, const physics::Params& params, double distance, const std::string& path) {
+  if (args.has("--sweep")) args.fail("--sweep simulates; it does not run on a rig (--slave)");
+  haptics::NanoSimulatorOptions sim;
+  sim.contact_model = params.interaction.contact_model;
+  auto slave = open_cli_slave(args, params, sim);
+  haptics::SlaveDevice& device = slave->device();
+  haptics::ProcedureClock clock(device);
+  clock.set_stop_flag(&stop_on_signals());
+  const double load = args.number("--load-N", 50e-9, 1e-12, 1e-5);
+  const haptics::RigPush push = haptics::push_on_rig(device, clock, slave->opened.rig.approach, slave->opened.rig.limits,
+                                                     load, distance, params.pushing.speed_m_per_s);
+  std::ofstream out(path);
+  if (!out) throw FileError(path, "cannot open for writing");
+  out << "t_s,x_m,y_m,z_m,deflection_V,zeta_z_m,F_N\n";
+  for (const auto& r : push.rows)
+    out << json::format_number(r.t_s) << ',' << json::format_number(r.x_m) << ',' << json::format_number(r.y_m) << ','
+        << json::format_number(r.z_m) << ',' << json::format_number(r.deflection_V) << ','
+        << json::format_number(r.zeta_z_m) << ',' << json::format_number(r.force_N) << '\n';
+  if (!out) throw FileError(path, "write failed");
+  out.close();
+  if (!push.fault.empty())
+    throw InputError("push on " + slave->spec.text + ": stopped after " + std::to_string(push.rows.size()) +
+                     " rows: " + push.fault + " (the rows so far are in " + path + ")");
+  json::Value j;
+  j["slave"] = slave_json(device.status());
+  j["load_N"] = load;
+  j["distance_m"] = distance;
+  j["speed_m_per_s"] = params.pushing.speed_m_per_s;
+  j["contact_z_m"] = push.approach.contact_z_m;
+  double zmax = 0;
+  for (const auto& r : push.rows) zmax = std::max(zmax, std::abs(r.zeta_z_m));
+  j["zeta_z_max_m"] = zmax;
+  j["rows"] = push.rows.size();
+  j["output"] = path;
+  std::cout << j.dump_pretty() << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int cmd_push(const Argv& argv) {
@@ -192,7 +236,10 @@ int cmd_push(const Argv& argv) {
                 "tribology of Sec. 7.6 read back from the zeta_z trace), final_particle_xy_m (on the sample,\n"
                 "from its start, pushed along +y) and conditions (Eq. 7.1, 7.2, 7.6, 7.7, 7.10, each with holds,\n"
                 "lhs, rhs and why). --sweep KEY=FROM:TO:N runs one push per value instead and writes the\n"
-                "settled values (Figs. 7.16-7.19).");
+                "settled values (Figs. 7.16-7.19).\n"
+                "With --slave (a rig, docs/rig.md) it pushes on the rig instead: the tip approached to --load-N,\n"
+                "the stage moved by D along +y at V, the deflection recorded: t_s,x_m,y_m,z_m,deflection_V,\n"
+                "zeta_z_m,F_N (the trace telenano tribology reads).");
   add_param_options(args);
   args.option("--distance-m", "D", "stage travel (default 11e-6, Sec. 7.6.3)")
       .option("--speed-m-per-s", "V", "stage speed (push_speed_m_per_s)")
@@ -202,13 +249,16 @@ int cmd_push(const Argv& argv) {
       .option("--sweep", "KEY=FROM:TO:N", "sweep a parameter (e.g. cantilever_tilt_deg=5:30:11)")
       .option("--plot", "FILE.png", "plot the histories (or the sweep) to a PNG")
       .option("--output", "FILE", "CSV file to write")
+      .option("--load-N", "F", "with --slave: the normal load the tip is pressed with first (default 50e-9)")
       .alias("-o", "--output");
+  add_slave_options(args);
   if (!args.parse(argv)) return 0;
   if (!args.has("--output")) args.fail("an output file is needed: -o push.csv");
   const physics::Params params = params_from_args(args, {{"--speed-m-per-s", "push_speed_m_per_s"}});
   const double distance = args.number("--distance-m", 11e-6, 1e-10, 1e-3);
   if (!(params.pushing.speed_m_per_s > 0)) args.fail("--speed-m-per-s: the stage must move (push_speed_m_per_s > 0)");
   const std::string path = args.str("--output");
+  if (hardware_slave(args)) return push_on_slave(args, params, distance, path);
   if (auto sweep = args.opt_str("--sweep")) return run_sweep(args, params, parse_sweep(args, *sweep), distance, path);
 
   const physics::PushModel model = physics::make_push_model(params, options_from(args));

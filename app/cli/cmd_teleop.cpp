@@ -163,7 +163,8 @@ int cmd_teleop(const Argv& argv) {
   if (hardware_slave(args)) {
     slave = open_cli_slave(args, params, haptics::scenario_slave_options(setup, params, surface));
     options.slave = &slave->device();
-    options.approach = slave->opened.rig.approach;
+    // A dry run writes nothing, so nothing moves: no approach.
+    if (!args.has("--dry-run")) options.approach = slave->opened.rig.approach;
     options.limits = slave->opened.rig.limits;
     options.stop = &stop_on_signals();
   }
@@ -199,6 +200,8 @@ int cmd_teleop(const Argv& argv) {
   out["steady_window"] = steady;
   json::Array warnings;
   for (const auto& w : run.warnings) warnings.emplace_back(w);
+  if (args.has("--dry-run"))
+    warnings.emplace_back("dry run: every value the slave would have written went to stderr; nothing moved, no approach");
   out["notes"] = json::Value(warnings);
   if (slave) {
     json::Value sj = slave_json(slave->device().status());

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "app/edge/controller_scan.hpp"
 #include "app/edge/gwyddion_import.hpp"
 #include "physics/core/error.hpp"
 #include "physics/io/file_bytes.hpp"
@@ -10,6 +11,7 @@
 namespace telenano::edge {
 
 core::AfmFile load_height_file(const std::string& path, const LoadOptions& options) {
+  if (is_controller_path(path)) return grab_controller_scan(path);  // a controller's current scan
   if (io::detect_native_format(path)) return io::read_native(path);  // also reports a missing file
   if (is_image_path(path)) {
     const std::string ext = io::lower_extension(path);

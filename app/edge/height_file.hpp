@@ -17,7 +17,8 @@ struct LoadOptions {
   double gwyddion_timeout_s = 60;  // per Gwyddion run
 };
 
-// Order: native formats (by content, then extension), images (.png .tif
+// Order: a controller's scan (nanonis://HOST:PORT[/CHANNEL], controller_scan.hpp),
+// native formats (by content, then extension), images (.png .tif
 // .tiff), Gwyddion. A .tif without sidecar or options goes to Gwyddion first
 // (vendor TIFFs such as Park's), then fails with what the image needs.
 // Throws telenano::FileError (file, byte offset where known, reason).

@@ -33,6 +33,11 @@ DeflectionCalibration calibrate_deflection(haptics::SlaveDevice& slave, haptics:
   // target_V (or the soft limit), then out to the start.
   const double start = measured(slave, "deflection").z_m;
   const double step = o.speed_m_per_s * clock.tick_s();
+  // Press no further than 90 % of the amplifier's range from where the free line sits.
+  const double target = std::min(o.target_V, 0.9 * rig.bridge.amplifier_limit_V - c.free_V);
+  if (!(target > 1.0))
+    throw InputError("deflection: the free cantilever reads " + fmt(c.free_V) + " V, too near the amplifier's " +
+                     fmt(rig.bridge.amplifier_limit_V) + " V to press: null the bridge first (V_off)");
   double z = start;
   bool in = true;
   for (int guard = 0; guard < 50000000; ++guard) {
@@ -42,36 +47,22 @@ DeflectionCalibration calibrate_deflection(haptics::SlaveDevice& slave, haptics:
     const haptics::SlaveSample s = measured(slave, "deflection");
     c.z_m.push_back(s.z_m);
     c.deflection_V.push_back(s.deflection_V);
-    if (in && (s.deflection_V - c.free_V >= o.target_V || z >= c.approach.soft_limit_z_m)) in = false;
+    if (in && (s.deflection_V - c.free_V >= target || z >= c.approach.soft_limit_z_m)) in = false;
     if (!in && z <= start) break;
   }
+  // z on V: the LVDT's noise stays in the dependent variable (no dilution).
   physics::ScaleCalibrationOptions fit;
   fit.saturation_V = rig.bridge.amplifier_limit_V;
+  fit.regress_z_on_V = true;
   const physics::ScaleCalibration sc = physics::calibrate_scale(c.z_m, c.deflection_V, fit);
   c.S_m_per_V = sc.scale_m_per_V;
+  c.S_uncertainty_m_per_V = sc.scale_sigma_m_per_V;
   c.slope_V_per_m = sc.slope_V_per_m;
-  c.rms_residual_V = sc.rms_residual_V;
+  c.rms_residual_m = sc.rms_residual_V;
   c.points_used = sc.points_used;
-  // The slope's standard error from the residuals and the spread of z in the fit window.
-  double mz = 0, szz = 0;
-  std::size_t m = 0;
-  const double lo = fit.fit_low, hi = fit.fit_high;
-  double max_ex = 0;
-  for (double v : c.deflection_V)
-    if (std::abs(v) < fit.saturation_V) max_ex = std::max(max_ex, v - sc.zero_V);
-  for (std::size_t i = 0; i < c.z_m.size(); ++i) {
-    const double e = c.deflection_V[i] - sc.zero_V;
-    if (e >= fit.contact_threshold_V && e >= lo * max_ex && e <= hi * max_ex) mz += c.z_m[i], ++m;
-  }
-  mz /= std::max<std::size_t>(1, m);
-  for (std::size_t i = 0; i < c.z_m.size(); ++i) {
-    const double e = c.deflection_V[i] - sc.zero_V;
-    if (e >= fit.contact_threshold_V && e >= lo * max_ex && e <= hi * max_ex) szz += (c.z_m[i] - mz) * (c.z_m[i] - mz);
-  }
-  const double slope_sigma = szz > 0 ? sc.rms_residual_V / std::sqrt(szz) : 0.0;
-  c.S_uncertainty_m_per_V = c.S_m_per_V * slope_sigma / std::abs(sc.slope_V_per_m);
   // Eq. 3.2 with the free line at zero.
-  c.V_off_V = rig.bridge.offset_V - sc.zero_V / rig.bridge.gain_2;
+  // (the free line: the approach's baseline, the median of free readings).
+  c.V_off_V = rig.bridge.offset_V - c.free_V / rig.bridge.gain_2;
   return c;
 }
 

@@ -3,8 +3,9 @@
 // simulated slaves as fast as they go, hardware in real time):
 //  - deflection: the sensitivity S and the offset V_off of Eq. 3.2 from an
 //    approach-retract on a hard surface (thesis Fig. 3.5): in hard contact
-//    the deflection follows the stage one to one, so the contact slope dV/dz
-//    is 1/S (physics::calibrate_scale fits it); V_off is what brings the free
+//    the deflection follows the stage one to one, so the contact slope dz/dV
+//    is S (physics::calibrate_scale fits z on V, the LVDT's noise in the
+//    dependent variable where it biases nothing); V_off is what brings the free
 //    cantilever's reading to zero, V_off - V_free / G2;
 //  - spring-constant: k_c by the thermal-noise method (Hutter & Bechhoefer
 //    1993): the free cantilever's deflection recorded fast, the first
@@ -40,7 +41,7 @@ struct DeflectionCalibration {
   double S_m_per_V = 0, S_uncertainty_m_per_V = 0;
   double V_off_V = 0;              // the new V_off of Eq. 3.2
   double free_V = 0;               // the free cantilever's reading with the old V_off
-  double slope_V_per_m = 0, rms_residual_V = 0;
+  double slope_V_per_m = 0, rms_residual_m = 0;  // the fit of z on V and its rms residual
   std::size_t points_used = 0;
   std::vector<double> z_m, deflection_V;   // the approach-retract, in order
   haptics::ApproachResult approach;

@@ -75,7 +75,9 @@ ResonanceFit fit_resonance(const Spectrum& s, double f_guess, double f_min, doub
   if (far.empty()) far.assign(smooth.begin() + 3, smooth.end() - 3);
   std::nth_element(far.begin(), far.begin() + std::ptrdiff_t(far.size() / 2), far.end());
   const double floor0 = std::max(far[far.size() / 2], 1e-300);
-  if (best < 1.5 * floor0)
+  // Welch's bins scatter by about 1/sqrt(segments): a peak must stand six of that above the floor.
+  const double stand_out = 1.0 + std::max(0.1, 6.0 / std::sqrt(double(std::max<std::size_t>(1, s.segments))));
+  if (best < stand_out * floor0)
     throw InputError("fit_resonance: no resonance stands out of the noise floor (peak " + fmt(best) + ", floor " +
                      fmt(floor0) + " per Hz at " + fmt(s.frequency_Hz[peak]) + " Hz)");
   // Width from the half-height points above the floor.
@@ -165,6 +167,9 @@ ResonanceFit fit_resonance(const Spectrum& s, double f_guess, double f_min, doub
   const Eigen::Matrix4d cov = JtJ.inverse() * std::max(1.0, r.chi2_per_dof);
   Eigen::Vector4d grad(r.mode_variance, -3 * r.mode_variance / r.f0_Hz, r.mode_variance, 0.0);  // d area / d(ln a, f0, ln Q, ln b)
   r.mode_variance_sigma = std::sqrt(std::max(0.0, grad.dot(cov * grad)));
+  if (!(r.mode_variance > 4 * r.mode_variance_sigma))
+    throw InputError("fit_resonance: the fitted resonance at " + fmt(r.f0_Hz) + " Hz is not significant (its area " +
+                     fmt(r.mode_variance) + " +- " + fmt(r.mode_variance_sigma) + ")");
   return r;
 }
 

@@ -66,7 +66,8 @@ void VirtualAfm::step(double dt) {
   const haptics::SlaveSample s = sim_->read();
   if (withdrawing_) {
     z_ref_m_ = std::max(0.0, z_ref_m_ - withdraw_rate_m_per_s_ * dt);
-    if (z_ref_m_ <= 0.0) withdrawing_ = false;
+    // Fully withdrawn once the stage, not only its reference, is at the top.
+    if (z_ref_m_ <= 0.0 && s.z_m < 30e-9) withdrawing_ = false;
   } else if (controller_on_) {
     // Integral feedback on the deflection: toward the sample while it is below the setpoint.
     const double S = sim_->specs().S_m_per_V;

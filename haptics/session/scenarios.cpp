@@ -297,6 +297,9 @@ ScenarioRun run_scenario(const ScenarioSetup& setup, const physics::Params& para
   }
   drain();
   if (run.records.size() > ticks) run.records.resize(ticks);
+  if (run.records.size() < ticks)
+    run.warnings.push_back("stopped early by SIGINT/SIGTERM after " + fmt(double(run.records.size()) / opt.rate_hz) +
+                           " s; the slave was left safe");
   run.dropped_records = teleop.dropped_records();
   run.stats = loop.stats();
   run.summary = summarize(run.records, setup.scaling, setup.master.position_resolution_m);

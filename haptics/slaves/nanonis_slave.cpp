@@ -298,6 +298,7 @@ void NanonisSlave::io_iteration(nanonis::Client& link, std::uint64_t iteration) 
   if (std::abs(vals[1]) >= rig_.bridge.amplifier_limit_V * (1 - 1e-3))
     return fail(kSlaveFaultSaturation, "the deflection reached the amplifier limit (" + fmt(vals[1]) + " V)");
   m.seq += 1;
+  m.request_t_s = t0;
   m.t_s = 0.5 * (t0 + t1);
   m.model_t_s = issue_t_ + (m.t_s - arrive_t_);
   m.z_m = rig_.nanonis.z_sign * vals[0];
@@ -374,10 +375,12 @@ SlaveSample NanonisSlave::sample_of(const NanonisMeasurement& m) const noexcept 
 }
 
 SlaveSample NanonisSlave::measure() {
+  // The first measurement whose request went out after this call.
+  const double asked = now_s();
   std::unique_lock<std::mutex> lock(status_mutex_);
-  const std::uint64_t seen = newest_.seq;
   const double wait_s = std::max(4 * rig_.nanonis.reply_timeout_s, 0.05);
-  measured_.wait_for(lock, std::chrono::duration<double>(wait_s), [&] { return newest_.seq > seen + 1 || guard_.faulted(); });
+  measured_.wait_for(lock, std::chrono::duration<double>(wait_s),
+                     [&] { return newest_.request_t_s >= asked || guard_.faulted(); });
   return sample_of(newest_);
 }
 
@@ -440,8 +443,24 @@ SlaveStatus NanonisSlave::status() const {
 void NanonisSlave::close() noexcept {
   if (stop_.exchange(true)) return;
   if (io_.joinable()) io_.join();
-  // Leave the tip withdrawn.
-  withdraw_now();
+  // After a fault the tip is withdrawn (if the link thread has not yet).
+  if (guard_.faulted() || withdraw_requested_.load()) return withdraw_now();
+  // Otherwise z backs off by the retreat distance at the retreat speed
+  // (ZCtrl.ZPosSet, 1 ms apart) and stays there, the Z controller off: the
+  // next session's approach finds the surface close by.
+  std::lock_guard<std::mutex> lock(proc_mutex_);
+  try {
+    double z = guard_.z_reference_m();
+    const double target = std::max(guard_.z_min_m(), z - rig_.limits.retreat_distance_m);
+    const double step = rig_.limits.retreat_speed_m_per_s * 1e-3;
+    while (z > target) {
+      z = std::max(target, z - step);
+      send_set(*proc_, fn::ZPosSet::name, rig_.nanonis.z_sign * z, "m");
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  } catch (const std::exception&) {
+    withdraw_now();  // the procedures' connection failed: try a fresh one
+  }
 }
 
 }  // namespace telenano::haptics

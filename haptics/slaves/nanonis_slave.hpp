@@ -26,7 +26,8 @@
 // the deflection saturated, the controller's error status, or the loop's
 // retreat()) latches, stops the references and withdraws the tip
 // (ZCtrl.Withdraw, on a fresh connection when the old one may be out of
-// step). close() stops the link and withdraws. Slave z = nanonis_z_sign * Z.
+// step). close() stops the link and backs z off by the retreat distance
+// (withdrawn instead after a fault). Slave z = nanonis_z_sign * Z.
 #pragma once
 
 #include <atomic>
@@ -62,6 +63,7 @@ struct NanonisSlaveOptions {
 struct NanonisMeasurement {
   std::uint64_t seq = 0;
   double t_s = 0;          // steady-clock time of the reply's midpoint since the slave opened [s]
+  double request_t_s = 0;  // when its request went out [s]
   // The model's time with the same history: when the loop issued the z
   // reference the controller had, plus the time since it arrived there [s].
   double model_t_s = 0;

@@ -4,8 +4,9 @@
 // ProcedureClock: a procedure waits in ticks; each tick the slave advances
 // (a simulated slave integrates its model; a real one does its time-based
 // duties) and, for a real slave, the clock sleeps to the tick's wall-clock
-// deadline. So one procedure runs on the simulated board as fast as the
-// machine goes, and on the rig in real time.
+// deadline (and never makes a tick shorter than its length). So one
+// procedure runs on the simulated board as fast as the machine goes, and on
+// the rig in real time.
 //
 // approach_surface: z moves toward the sample at the approach speed until
 // the deflection has left its free baseline by the contact threshold (the
@@ -18,6 +19,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <string>
+#include <vector>
 
 #include "haptics/slaves/rig_file.hpp"
 #include "haptics/slaves/slave_device.hpp"
@@ -40,7 +43,7 @@ class ProcedureClock {
   SlaveDevice& slave_;
   double tick_s_, t_s_ = 0;
   bool real_time_;
-  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point deadline_;
   const std::atomic<bool>* stop_ = nullptr;
 };
 
@@ -57,6 +60,22 @@ struct ApproachResult {
 // instead: press until F_s reaches it (slowly, at a tenth of the speed).
 ApproachResult approach_surface(SlaveDevice& slave, ProcedureClock& clock, const ApproachConfig& approach,
                                 const SlaveSafetyLimits& limits, double gap_m, double preload_N = 0);
+
+// A push on the rig (thesis Sec. 7.3.3, 7.6: the stage moves the sample
+// under the tip at a constant speed while the deflection records zeta_z):
+// in contact at `load_N` (an approach to that preload first), the lateral
+// reference moves by `distance_m` along +y at `speed_m_per_s`; every tick
+// one row. A fault ends it early: `fault` holds why, the rows so far stay.
+struct RigPushRow {
+  double t_s = 0, x_m = 0, y_m = 0, z_m = 0, deflection_V = 0, zeta_z_m = 0, force_N = 0;
+};
+struct RigPush {
+  std::vector<RigPushRow> rows;
+  ApproachResult approach;
+  std::string fault;  // "" when it ran to the end
+};
+RigPush push_on_rig(SlaveDevice& slave, ProcedureClock& clock, const ApproachConfig& approach,
+                    const SlaveSafetyLimits& limits, double load_N, double distance_m, double speed_m_per_s);
 
 // Moves the z reference to `z_m` at `speed_m_per_s` and lets it settle for
 // `settle_s`; InputError when the slave faults.

@@ -146,8 +146,8 @@ const std::vector<RigKey>& rig_schema() {
               "at this speed"),
       // ------------------------------------------------------------ approach
       RIG_NUM(approach.speed_m_per_s, "approach_speed_m_per_s", "approach", "m/s", 1e-9, 1e-3, 1e-6, kBoth,
-              "the approach's z speed toward the sample"),
-      RIG_NUM(approach.max_travel_m, "approach_max_travel_m", "approach", "m", 1e-9, 1e-3, 5e-6, kBoth,
+              "the approach's z speed toward the sample for the contact's position (ten times this first)"),
+      RIG_NUM(approach.max_travel_m, "approach_max_travel_m", "approach", "m", 1e-9, 1e-3, 20e-6, kBoth,
               "the approach gives up after this much travel"),
       RIG_NUM(approach.contact_threshold_V, "contact_threshold_V", "approach", "V", 1e-4, 10, 0.25, kBoth,
               "a deflection change from the free baseline larger than this is contact"),

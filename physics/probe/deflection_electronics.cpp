@@ -64,32 +64,35 @@ ScaleCalibration calibrate_scale(std::span<const double> z, std::span<const doub
     throw InputError("calibrate_scale: no contact part found (largest excursion " + std::to_string(max_excursion) +
                      " V below the threshold " + std::to_string(o.contact_threshold_V) + " V)");
 
-  // Least-squares line V = a + b z over the window [fit_low, fit_high].
-  double sz = 0, sv = 0, szz = 0, szv = 0;
+  // Least-squares line V = a + b z (or z = a + s V) over the window [fit_low, fit_high].
+  const bool inverse = o.regress_z_on_V;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
   std::size_t m = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!in_window(v[i])) continue;
-    sz += z[i];
-    sv += v[i];
-    szz += z[i] * z[i];
-    szv += z[i] * v[i];
+    const double x = inverse ? v[i] : z[i], y = inverse ? z[i] : v[i];
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
     ++m;
   }
   if (m < 3) throw InputError("calibrate_scale: only " + std::to_string(m) + " contact points in the fit window");
-  const double mz = sz / m, mv = sv / m;
-  const double var_z = szz / m - mz * mz;
-  if (!(var_z > 0)) throw InputError("calibrate_scale: the contact points do not span any stage travel");
-  const double slope = (szv / m - mz * mv) / var_z;
-  const double intercept = mv - slope * mz;
+  const double mx = sx / m, my = sy / m;
+  const double var_x = sxx / m - mx * mx;
+  if (!(var_x > 0)) throw InputError("calibrate_scale: the contact points do not span any stage travel");
+  const double b = (sxy / m - mx * my) / var_x;
+  const double intercept = my - b * mx;
   double ss = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!in_window(v[i])) continue;
-    const double r = v[i] - (intercept + slope * z[i]);
+    const double x = inverse ? v[i] : z[i], y = inverse ? z[i] : v[i];
+    const double r = y - (intercept + b * x);
     ss += r * r;
   }
-  c.slope_V_per_m = slope;
-  c.scale_m_per_V = 1.0 / std::abs(slope);
-  c.rms_residual_V = std::sqrt(ss / m);
+  const double rms = std::sqrt(ss / m);
+  const double b_sigma = m > 2 ? std::sqrt(ss / double(m - 2) / (var_x * m)) : 0.0;
+  c.slope_V_per_m = inverse ? 1.0 / b : b;
+  c.scale_m_per_V = inverse ? std::abs(b) : 1.0 / std::abs(b);
+  c.scale_sigma_m_per_V = inverse ? b_sigma : b_sigma / (b * b);
+  c.rms_residual_V = rms;
   c.points_used = m;
   return c;
 }

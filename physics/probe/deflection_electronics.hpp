@@ -62,7 +62,8 @@ struct ScaleCalibration {
   double scale_m_per_V = 0.0;  // S = 1 / |dV/dz|
   double slope_V_per_m = 0.0;  // fitted dV/dz (its sign gives the direction)
   double zero_V = 0.0;         // baseline output (free cantilever)
-  double rms_residual_V = 0.0; // of the straight-line fit
+  double rms_residual_V = 0.0; // of the straight-line fit (z on V: in metres, see below)
+  double scale_sigma_m_per_V = 0.0;  // standard error of S from the fit's residuals
   std::size_t points_used = 0;
   std::size_t points_saturated = 0;
 };
@@ -72,6 +73,12 @@ struct ScaleCalibrationOptions {
   double fit_low = 0.2;
   double fit_high = 0.9;
   double saturation_V = 10.0;
+  // Fit z on V instead of V on z. A stage sensor's noise (an LVDT's 20 nm
+  // against ~100 nm of contact travel) in the regressor biases an ordinary
+  // V-on-z slope low by var(noise)/var(z) (regression dilution, ~1 %);
+  // the deflection's own noise is far smaller against its volts of span,
+  // so with z the dependent variable the slope is unbiased.
+  bool regress_z_on_V = false;
 };
 // Throws telenano::InputError when the curve has too few contact points.
 ScaleCalibration calibrate_scale(std::span<const double> stage_z_m, std::span<const double> output_V,
