@@ -42,7 +42,9 @@
 #   - `telenano bench ...` (not `bench --help`): prints timing figures only,
 #     nothing reproducible to compare, and `bench realtime` alone runs 60 s on
 #     the wall clock (`make bench` covers them);
-#   - anything with `--realtime`: the loop thread on the wall clock.
+#   - anything with `--realtime`: the loop thread on the wall clock;
+#   - `telenano rig-sim ...` (a server until a signal) and anything naming a
+#     `nanonis://` controller (docs/rig.md).
 #
 # Layout: each command runs in OUT_DIR/work-N with `telenano` on PATH
 # (OUT_DIR/bin/telenano -> TELENANO_BINARY), stdin /dev/null, a timeout of
@@ -324,6 +326,8 @@ SKIP = [
     (r'^telenano$|^telenano gui( |$)', 'opens the desktop window (needs a display)'),
     (r'^telenano bench( |$)(?!--help$)', 'benchmark: timing figures only; bench realtime alone runs 60 s on the wall clock'),
     (r' --realtime( |$)', 'loop thread on the wall clock'),
+    (r'^telenano rig-sim( |$)(?!--help$)', 'a server: it runs until SIGINT or SIGTERM'),
+    (r'nanonis://', 'needs a Nanonis controller or a running telenano rig-sim'),
 ]
 def skip_reason(cmd):
     for pattern, reason in SKIP:
