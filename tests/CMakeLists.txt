@@ -2,6 +2,7 @@
 # program test_<module>, discovered by ctest. Test sources find the project and
 # the shared reference folder through compile definitions.
 find_package(GTest REQUIRED)
+find_package(SQLite3 REQUIRED)  # test_training opens databases as another application would
 include(GoogleTest)
 
 function(telenano_test_dir module)
@@ -32,6 +33,7 @@ telenano_test_dir(vision telenano_vision)
 telenano_test_dir(edge telenano_edge telenano_render)
 telenano_test_dir(tasks telenano_tasks)
 telenano_test_dir(cli telenano_cli)
+telenano_test_dir(training telenano_training SQLite::SQLite3)
 telenano_test_dir(gui telenano_gui)
 
 # The dependency rule (tests/architecture): the tree as it is now, and a
@@ -43,5 +45,8 @@ add_test(NAME architecture.forbidden_include_fails
   COMMAND ${CMAKE_COMMAND} -DRULES=${CMAKE_SOURCE_DIR}/tests/architecture/fixture/components.txt
           -DROOT=${CMAKE_SOURCE_DIR}/tests/architecture/fixture
           -P ${CMAKE_SOURCE_DIR}/tests/architecture/check_includes.cmake)
+# Start-up: the front loads none of the heavy libraries (docs/architecture.md).
+add_test(NAME architecture.front_libraries
+  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:telenano> -P ${CMAKE_SOURCE_DIR}/tests/architecture/check_front_libraries.cmake)
 set_tests_properties(architecture.forbidden_include_fails PROPERTIES
   PASS_REGULAR_EXPRESSION "physics/model.hpp: includes \"render/draw.hpp\" of component render")
