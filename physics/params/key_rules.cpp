@@ -1,15 +1,10 @@
 #include "physics/params/key_rules.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "physics/core/error.hpp"
 
 namespace telenano::physics {
-
-namespace {
-std::string num(double x) { return json::format_number(x); }
-}  // namespace
 
 std::string shown_value(const json::Value& v) {
   if (v.is_string()) return "'" + v.as_string() + "'";
@@ -27,10 +22,10 @@ std::string allowed_text(const KeyRule& rule) {
   switch (rule.type) {
     case KeyType::choice: return "one of " + choices_text(rule);
     case KeyType::text: return "a string";
-    case KeyType::integer: return "[" + num(rule.min) + ", " + num(rule.max) + "] (a whole number)";
+    case KeyType::integer: return bounds_text(rule.min, rule.max) + " (a whole number)";
     case KeyType::number: break;
   }
-  return "[" + num(rule.min) + ", " + num(rule.max) + "] " + rule.unit;
+  return range_text(rule.min, rule.max, rule.unit);
 }
 
 double checked_value(const KeyRule& rule, const json::Value& value, const std::string& origin) {
@@ -54,31 +49,6 @@ std::string checked_text(const KeyRule& rule, const json::Value& value, const st
     throw InputError(origin + ": key '" + std::string(rule.key) + "' = " + shown_value(value) +
                      " is not a string (allowed: a string)");
   return value.as_string();
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string did_you_mean(std::string_view key, const std::vector<std::string_view>& candidates) {
-  std::string_view best;
-  std::size_t best_d = 1000;
-  for (std::string_view c : candidates) {
-    const std::size_t d = edit_distance(key, c);
-    if (d < best_d) best_d = d, best = c;
-  }
-  return best_d <= 4 ? "; did you mean '" + std::string(best) + "'?" : "";
 }
 
 }  // namespace telenano::physics

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "physics/core/json.hpp"
+#include "physics/params/field_schema.hpp"
 
 namespace telenano::physics {
 
@@ -40,9 +41,6 @@ double checked_value(const KeyRule& rule, const json::Value& value, const std::s
 // The text of a text key (InputError when the value is not a string).
 std::string checked_text(const KeyRule& rule, const json::Value& value, const std::string& origin);
 
-// Levenshtein distance between two keys.
-std::size_t edit_distance(std::string_view a, std::string_view b);
-// "; did you mean 'x'?" for the nearest candidate within 4 edits, "" otherwise.
-std::string did_you_mean(std::string_view key, const std::vector<std::string_view>& candidates);
+// The range texts and "did you mean" are physics/params/field_schema.hpp's.
 
 }  // namespace telenano::physics

@@ -28,7 +28,7 @@ std::string allowed_text(const ParamSpec& s) { return physics::allowed_text(rule
 
 [[noreturn]] void unknown_key(const RawParam& raw) {
   std::vector<std::string_view> keys;
-  for (const auto& s : param_schema()) keys.push_back(s.key);
+  for (const auto& s : param_schema()) keys.emplace_back(s.key);
   throw InputError(raw.origin + ": unknown key '" + raw.key + "' = " + shown(raw.value) +
                    " (not a parameter; docs/physics.md lists the keys" + did_you_mean(raw.key, keys) + ")");
 }
@@ -207,7 +207,7 @@ std::string param_schema_markdown() {
       def = s.choices[static_cast<std::size_t>(s.default_value)];
     else
       def = num(s.default_value);
-    std::string allowed = s.choices.empty() ? "[" + num(s.min) + ", " + num(s.max) + "]" : choices_text(s);
+    std::string allowed = s.choices.empty() ? bounds_text(s.min, s.max) : choices_text(s);
     out << "| `" << s.key << "` | " << s.group << " | " << (s.unit[0] ? s.unit : "-") << " | " << allowed << " | "
         << def << " | " << s.doc << " |\n";
   }
