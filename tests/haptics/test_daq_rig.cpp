@@ -213,6 +213,44 @@ TEST(DaqRig, CloseLeavesZRetracted) {
   EXPECT_NEAR(sim->world().stage_position_m(), z0 - 2e-6, 0.2e-6);  // the stage on its way
 }
 
+// A board whose D/A writes are also copied to a place that outlives it, so
+// that what the slave's destructor wrote can be read after the slave is gone.
+class WatchedDaq final : public Daq {
+ public:
+  WatchedDaq(std::unique_ptr<SimulatedDaq> inner, std::vector<double>& written) : inner_(std::move(inner)), written_(written) {}
+  const DaqBoardInfo& info() const override { return inner_->info(); }
+  bool write_V(const DaqChannel& c, double v) noexcept override {
+    const bool ok = inner_->write_V(c, v);
+    if (c.channel >= 0 && static_cast<std::size_t>(c.channel) < written_.size()) written_[c.channel] = inner_->written_V(c.channel);
+    return ok;
+  }
+  bool read_V(const DaqChannel* c, std::size_t n, double* v) noexcept override { return inner_->read_V(c, n, v); }
+  void read_burst(const DaqChannel& c, double r, std::size_t n, double* v) override { inner_->read_burst(c, r, n, v); }
+  void advance(double dt) noexcept override { inner_->advance(dt); }
+
+ private:
+  std::unique_ptr<SimulatedDaq> inner_;
+  std::vector<double>& written_;
+};
+
+// Exit by an exception: the stack unwinds through the slave's destructor,
+// which leaves z retracted by the retreat distance (2 um) from where it was.
+TEST(DaqRig, AnExceptionUnwindsToARetractedZ) {
+  std::vector<double> written(4, NAN);
+  double z0 = NAN;
+  try {
+    auto b = board();
+    const SimulatedDaq* sim = b.get();  // alive as long as the slave
+    DaqRigSlave slave(rig(), std::make_unique<WatchedDaq>(std::move(b), written));
+    for (int i = 0; i < 20; ++i) slave.advance(i * 1e-3, 1e-3);
+    z0 = sim->written_V(2) * SimulatedDaq::kStage_m_per_V;
+    throw std::runtime_error("a failure mid-run");
+  } catch (const std::runtime_error&) {
+  }
+  // One D/A code of the 20 V / 65536 range is 3.05 nm of stage at 10 um/V.
+  EXPECT_NEAR(written[2] * SimulatedDaq::kStage_m_per_V, z0 - 2e-6, 3.1e-9);
+}
+
 TEST(DaqRig, DryRunLogsTheWritesAndMovesNothing) {
   std::ostringstream log;
   std::unique_ptr<SimulatedDaq> b = board();
