@@ -45,3 +45,10 @@ telenano_component(rigsim DIRS haptics/rigsim USES haptics nanonis physics)
 # The calibrations on a new cantilever: deflection (S, V_off), spring constant
 # (thermal noise), stage (step settling), against any slave.
 telenano_component(calibration DIRS haptics/calibration USES haptics physics)
+# haptics/link (component link): the network link and the delay-robust
+# schemes (docs/network.md): wire format, ChaCha20-Poly1305 and HKDF from
+# OpenSSL's libcrypto (Debian libssl-dev), the emulator, the schemes' two
+# halves, the two ends, sockets, the server and the master's net slave.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+telenano_component(link DIRS haptics/link USES haptics physics)
+target_link_libraries(telenano_link PRIVATE OpenSSL::Crypto)

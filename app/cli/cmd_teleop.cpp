@@ -9,9 +9,11 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/slave_cli.hpp"
 #include "app/cli/stop_signals.hpp"
+#include "app/cli/link_cli.hpp"
 #include "app/edge/assets.hpp"
 #include "app/edge/line_plot.hpp"
 #include "haptics/session/scenarios.hpp"
+#include "haptics/session/teleoperator.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/json.hpp"
 
@@ -133,7 +135,10 @@ int cmd_teleop(const Argv& argv) {
       .option("--plot", "FILE.png", "also draw the logged curves to a PNG")
       .option("--set", "KEY=VALUE[,...]", "override parameters of the scenario's preset (after its own overrides)")
       .option("--master-resolution-m", "M", "position sensor step of the virtual master (default 40e-6, Sec. 5.1.1; 0: exact)");
-  add_slave_options(args);
+  // --slave: sim, a rig (docs/rig.md) or net://HOST:PORT, a telenano
+  // slave-serve across the link (docs/network.md).
+  add_slave_options(args, " | net://HOST:PORT (a telenano slave-serve across the link, docs/network.md)");
+  add_link_options(args);
   args.alias("-o", "--output");
   if (!args.parse(argv)) return 0;
   if (!args.has("--scenario")) args.fail("--scenario is required");
@@ -157,18 +162,35 @@ int cmd_teleop(const Argv& argv) {
   }
   const physics::Params params = physics::load_params(edge::preset_path(setup.preset), overrides);
 
-  // Another slave than the in-process simulator: opened, then approached.
+  // Another slave than the in-process simulator: across the network link
+  // (docs/network.md), or a rig (docs/rig.md), opened, then approached.
+  std::unique_ptr<NetSession> net;
   core::HeightMap surface;
   std::unique_ptr<CliSlave> slave;
-  if (hardware_slave(args)) {
-    slave = open_cli_slave(args, params, haptics::scenario_slave_options(setup, params, surface));
-    options.slave = &slave->device();
-    // A dry run writes nothing, so nothing moves: no approach.
-    if (!args.has("--dry-run")) options.approach = slave->opened.rig.approach;
-    options.limits = slave->opened.rig.limits;
-    options.stop = &stop_on_signals();
+  const std::string slave_text = args.str("--slave", "sim");
+  if (auto server = net_slave_address(slave_text)) {
+    if (args.has("--dry-run") || args.has("--rig-set")) args.fail("--dry-run and --rig-set apply to a rig, not to net://");
+    std::string set = setup.preset_overrides;
+    if (auto more = args.opt_str("--set")) set += (set.empty() ? "" : ",") + *more;
+    net = open_net_session(args, *server, setup, params, set);
+    options.slave = net->slave.get();
+    options.attach = [&](haptics::Teleoperator& t) { net->slave->watch_master(&t.last_record()); };
+  } else {
+    refuse_link_options_without_net(args);
+    if (hardware_slave(args)) {
+      slave = open_cli_slave(args, params, haptics::scenario_slave_options(setup, params, surface));
+      options.slave = &slave->device();
+      // A dry run writes nothing, so nothing moves: no approach.
+      if (!args.has("--dry-run")) options.approach = slave->opened.rig.approach;
+      options.limits = slave->opened.rig.limits;
+      options.stop = &stop_on_signals();
+    } else if (args.has("--dry-run") || args.has("--rig-set")) {
+      open_cli_slave(args, params, {});  // refuses them on the sim slave, in one line
+    }
   }
+
   const haptics::ScenarioRun run = haptics::run_scenario(setup, params, options);
+  if (net) net->slave->close();
   if (auto path = args.opt_str("--output")) write_log_csv(*path, run.records);
   if (auto path = args.opt_str("--plot")) write_plot(*path, setup, options.controller, run.records);
 
@@ -215,6 +237,7 @@ int cmd_teleop(const Argv& argv) {
     }
     out["slave"] = sj;
   }
+  if (net) out["link"] = link_json(*net->slave, net->server, net->scheme, net->emulator);
   std::cout << out.dump_pretty() << "\n";
   return 0;
 }

@@ -29,5 +29,6 @@ int cmd_tribology(const Argv& args);
 int cmd_rig(const Argv& args);
 int cmd_rig_sim(const Argv& args);
 int cmd_calibrate(const Argv& args);
+int cmd_slave_serve(const Argv& args);
 
 }  // namespace telenano::app

@@ -8,8 +8,8 @@
 
 namespace telenano::app {
 
-void add_slave_options(Args& args) {
-  args.option("--slave", "SLAVE", std::string(haptics::slave_spec_help()) + " (default sim; docs/rig.md)")
+void add_slave_options(Args& args, const std::string& more_kinds) {
+  args.option("--slave", "SLAVE", std::string(haptics::slave_spec_help()) + more_kinds + " (default sim; docs/rig.md)")
       .option("--rig-set", "K=V[,...]", "comedi:sim only: the simulated rig's true parameters differ from the set by these")
       .flag("--dry-run", "log every value the slave would write (CSV on stderr) instead of writing it");
 }

@@ -14,8 +14,9 @@
 
 namespace telenano::app {
 
-// Declares --slave, --rig-set and --dry-run.
-void add_slave_options(Args& args);
+// Declares --slave, --rig-set and --dry-run; `more_kinds` adds a command's
+// own slave kinds to the --slave help (teleop: " | net://HOST:PORT ...").
+void add_slave_options(Args& args, const std::string& more_kinds = "");
 // The --slave text parsed (default "sim").
 haptics::SlaveSpec slave_spec(const Args& args);
 // True when --slave names anything but the in-process simulator.

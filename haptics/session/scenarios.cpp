@@ -238,7 +238,7 @@ ScenarioRun run_scenario(const ScenarioSetup& setup, const physics::Params& para
   }
   SlaveDevice& slave = *slave_ptr;
   run.realtime = opt.realtime || !slave.specs().simulated;
-  if (run.realtime && !opt.realtime) run.warnings.push_back("the slave is hardware: the loop ran on the wall clock");
+  if (run.realtime && !opt.realtime) run.warnings.push_back("the slave runs in real time: the loop ran on the wall clock");
   if (opt.approach) {
     ProcedureClock clock(slave, 1.0 / opt.rate_hz);
     clock.set_stop_flag(opt.stop);
@@ -253,6 +253,7 @@ ScenarioRun run_scenario(const ScenarioSetup& setup, const physics::Params& para
   TeleopConfig config;
   config.safety = setup.safety;
   Teleoperator teleop(master, slave, *controller, config);
+  if (opt.attach) opt.attach(teleop);
   if (setup.tactile) {
     ScanPath path;
     path.enabled = true;

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +32,8 @@
 #include "physics/params/params.hpp"
 
 namespace telenano::haptics {
+
+class Teleoperator;
 
 struct ScenarioSetup {
   std::string name;
@@ -72,6 +75,11 @@ struct ScenarioRunOptions {
   std::optional<ApproachConfig> approach;
   SlaveSafetyLimits limits;                   // the approach's soft limit past the contact
   const std::atomic<bool>* stop = nullptr;  // real time: stop early when it turns true
+  // Another slave than the in-process Nano Simulator (not owned; docs/network.md).
+  // A slave that is not simulated runs the loop on the wall clock.
+  SlaveDevice* slave = nullptr;
+  // Called with the teleoperator before the loop runs (a link slave watches its record).
+  std::function<void(Teleoperator&)> attach;
 };
 
 struct ScenarioSummary {

@@ -124,8 +124,10 @@ class SlaveDevice {
   virtual SlaveStatus status() const { return {}; }
   // Just before the loop starts (a model-mediated slave aligns its model).
   virtual void begin_loop() {}
-  // Leave the outputs safe (idempotent; destructors call it).
-  virtual void close() noexcept {}
+  // Leave the outputs safe (idempotent; destructors call it, so a slave
+  // whose close runs in its destructor declares it noexcept; the link's
+  // NetSlave says goodbye over a socket and may throw).
+  virtual void close() {}
 };
 
 }  // namespace telenano::haptics
