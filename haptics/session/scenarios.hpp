@@ -68,16 +68,14 @@ struct ScenarioRunOptions {
   bool realtime = false;
   int cpu = -1;              // real time: pin the loop thread to this CPU (-1: no)
   Operator* hand = nullptr;  // the operator (not owned)
-  // Another slave than the in-process Nano Simulator (not owned; docs/rig.md).
-  // A slave that is not simulated runs the loop on the wall clock.
+  // Another slave than the in-process Nano Simulator (not owned): a rig
+  // (docs/rig.md) or across the link (docs/network.md). A slave that is not
+  // simulated runs the loop on the wall clock.
   SlaveDevice* slave = nullptr;
   // Set: the slave is first approached to the scenario's gap (or preload).
   std::optional<ApproachConfig> approach;
   SlaveSafetyLimits limits;                   // the approach's soft limit past the contact
   const std::atomic<bool>* stop = nullptr;  // real time: stop early when it turns true
-  // Another slave than the in-process Nano Simulator (not owned; docs/network.md).
-  // A slave that is not simulated runs the loop on the wall clock.
-  SlaveDevice* slave = nullptr;
   // Called with the teleoperator before the loop runs (a link slave watches its record).
   std::function<void(Teleoperator&)> attach;
 };

@@ -139,6 +139,17 @@ TEST_F(RigCli, CheckRefusesAWrongChannelOrATypoInOneLine) {
   expect_refused("rig check --slave comedi:", "comedi: needs a rig file or sim");
 }
 
+// teleop's --slave takes the rigs and the network link's net:// alike: each
+// text goes to its own route, and what does not fit is one line.
+TEST_F(RigCli, TeleopSlaveTextsGoToTheirRoutes) {
+  // net:// is the link's (nothing listens on port 1: its connect error).
+  expect_refused("teleop --scenario touch-si --slave net://127.0.0.1:1 -o log.csv", "cannot connect to 127.0.0.1:1");
+  expect_refused("teleop --scenario touch-si --slave net://127.0.0.1:1 --dry-run -o log.csv",
+                 "--dry-run and --rig-set apply to a rig, not to net://");
+  expect_refused("teleop --scenario touch-si --slave bogus -o log.csv", "expected sim | comedi:RIG.json");
+  expect_refused("teleop --scenario touch-si --dry-run -o log.csv", "--dry-run applies to a hardware slave");
+}
+
 TEST_F(RigCli, RigSimPrintsItsLineAndStopsOnSigterm) {
   RigSim sim;
   EXPECT_GT(sim.port(), 0);
