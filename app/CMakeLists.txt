@@ -22,7 +22,7 @@ telenano_component(vision DIRS app/vision USES core)
 target_include_directories(telenano_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(telenano_vision PRIVATE opencv_core opencv_imgproc opencv_videoio)
 
-telenano_component(edge DIRS app/edge USES core io)
+telenano_component(edge DIRS app/edge USES core io nanonis)
 target_include_directories(telenano_edge SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(telenano_edge PRIVATE opencv_core opencv_imgproc PNG::PNG TIFF::TIFF assimp::assimp)
 target_compile_definitions(telenano_edge PRIVATE
@@ -31,7 +31,7 @@ target_compile_definitions(telenano_edge PRIVATE
 
 telenano_component(tasks DIRS app/tasks USES physics haptics vision edge)
 
-telenano_component(cli DIRS app/cli USES core io physics haptics edge link)
+telenano_component(cli DIRS app/cli USES core io physics haptics edge link nanonis rigsim calibration)
 target_compile_definitions(telenano_cli PRIVATE TELENANO_VERSION="${PROJECT_VERSION}")
 
 telenano_component(pictures DIRS app/pictures USES cli render vision tasks edge)

@@ -96,6 +96,10 @@ const std::vector<CommandGroup>& command_groups() {
         {"assemble", IN_RENDER(cmd_assemble),
          "task-based pushing on the virtual rig (Sec. 7.5.2): calibrations, T1-T3, planner, predictive display; "
          "errors"}}},
+      {"the rig",
+       {{"rig", cmd_rig, "check a rig file against its DAQ board or Nanonis controller (JSON)"},
+        {"rig-sim", cmd_rig_sim, "a Nanonis-protocol server over the Nano Simulator (a virtual AFM)"},
+        {"calibrate", cmd_calibrate, "calibrate a cantilever (deflection S, spring constant) or the stage on a slave"}}},
       {"training",
        {{"train", IN_RENDER(cmd_train),
          "the training course: list exercises, run an attempt (scored, recorded in SQLite), progress, report"}}},

@@ -26,6 +26,9 @@ int cmd_contact(const Argv& args);
 int cmd_replay(const Argv& args);
 int cmd_push(const Argv& args);
 int cmd_tribology(const Argv& args);
+int cmd_rig(const Argv& args);
+int cmd_rig_sim(const Argv& args);
+int cmd_calibrate(const Argv& args);
 int cmd_slave_serve(const Argv& args);
 
 }  // namespace telenano::app

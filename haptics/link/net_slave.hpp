@@ -64,7 +64,7 @@ class NetSlave final : public haptics::SlaveDevice {
   // The teleoperator's last row, passed to the slave for its record and observers (not owned).
   void watch_master(const haptics::TeleopRecord* record) noexcept { master_record_ = record; }
   // Ends the session (bye), stops the link thread and waits for the slave's summary; idempotent.
-  void close();
+  void close() override;
   // Over TCP, while no loop runs: ask the slave to clear its latched faults.
   bool reset_faults();
   // Over TCP: the slave's sample height map as an image message (empty when none).

@@ -229,15 +229,21 @@ ScenarioRun run_scenario(const ScenarioSetup& setup, const physics::Params& para
 
   // The slave: the scenario's Nano Simulator unless another one is given.
   core::HeightMap reachable;
+  const NanoSimulatorOptions sim = scenario_slave_options(setup, params, reachable);
   std::unique_ptr<NanoSimulatorSlave> own;
   SlaveDevice* slave_ptr = opt.slave;
   if (!slave_ptr) {
-    own = std::make_unique<NanoSimulatorSlave>(params, scenario_slave_options(setup, params, reachable));
+    own = std::make_unique<NanoSimulatorSlave>(params, sim);
     slave_ptr = own.get();
   }
   SlaveDevice& slave = *slave_ptr;
-  const bool realtime = opt.realtime || !slave.specs().simulated;
-  if (realtime && !opt.realtime) run.warnings.push_back("the slave runs in real time: the loop ran on the wall clock");
+  run.realtime = opt.realtime || !slave.specs().simulated;
+  if (run.realtime && !opt.realtime) run.warnings.push_back("the slave runs in real time: the loop ran on the wall clock");
+  if (opt.approach) {
+    ProcedureClock clock(slave, 1.0 / opt.rate_hz);
+    clock.set_stop_flag(opt.stop);
+    run.approach = approach_surface(slave, clock, *opt.approach, opt.limits, setup.initial_gap_m, setup.preload_N);
+  }
   VirtualMasterDevice master(setup.master, opt.hand);
   std::unique_ptr<Controller> controller;
   if (opt.controller == ControllerKind::VirtualImpedance)
@@ -271,11 +277,12 @@ ScenarioRun run_scenario(const ScenarioSetup& setup, const physics::Params& para
   auto drain = [&] {
     for (TeleopRecord r; records->pop(r);) run.records.push_back(r);
   };
-  if (realtime) {
+  slave.begin_loop();
+  if (run.realtime) {
     // The loop thread runs; this thread drains the log and stops it on time.
     loop.start();
     run.scheduling = loop.scheduling();
-    while (loop.ticks_done() < ticks) {
+    while (loop.ticks_done() < ticks && !(opt.stop && opt.stop->load())) {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
       drain();
     }
@@ -291,6 +298,9 @@ ScenarioRun run_scenario(const ScenarioSetup& setup, const physics::Params& para
   }
   drain();
   if (run.records.size() > ticks) run.records.resize(ticks);
+  if (run.records.size() < ticks)
+    run.warnings.push_back("stopped early by SIGINT/SIGTERM after " + fmt(double(run.records.size()) / opt.rate_hz) +
+                           " s; the slave was left safe");
   run.dropped_records = teleop.dropped_records();
   run.stats = loop.stats();
   run.summary = summarize(run.records, setup.scaling, setup.master.position_resolution_m);

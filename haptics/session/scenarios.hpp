@@ -12,8 +12,10 @@
 // contact, steady-state ratios against the ideal response of Eq. 5.11).
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,7 @@
 #include "haptics/loop/loop_stats.hpp"
 #include "haptics/session/teleop_snapshot.hpp"
 #include "haptics/slaves/nano_simulator_slave.hpp"
+#include "haptics/slaves/procedures.hpp"
 #include "haptics/slaves/slave_device.hpp"
 #include "physics/imaging/virtual_sample.hpp"
 #include "physics/params/params.hpp"
@@ -65,9 +68,14 @@ struct ScenarioRunOptions {
   bool realtime = false;
   int cpu = -1;              // real time: pin the loop thread to this CPU (-1: no)
   Operator* hand = nullptr;  // the operator (not owned)
-  // Another slave than the in-process Nano Simulator (not owned; docs/network.md).
-  // A slave that is not simulated runs the loop on the wall clock.
+  // Another slave than the in-process Nano Simulator (not owned): a rig
+  // (docs/rig.md) or across the link (docs/network.md). A slave that is not
+  // simulated runs the loop on the wall clock.
   SlaveDevice* slave = nullptr;
+  // Set: the slave is first approached to the scenario's gap (or preload).
+  std::optional<ApproachConfig> approach;
+  SlaveSafetyLimits limits;                   // the approach's soft limit past the contact
+  const std::atomic<bool>* stop = nullptr;  // real time: stop early when it turns true
   // Called with the teleoperator before the loop runs (a link slave watches its record).
   std::function<void(Teleoperator&)> attach;
 };
@@ -94,6 +102,8 @@ struct ScenarioRun {
   std::string scheduling;           // "simulated clock" or the thread's scheduling
   std::uint64_t dropped_records = 0;
   std::vector<std::string> warnings;
+  std::optional<ApproachResult> approach;  // when the slave was approached first
+  bool realtime = false;                    // the loop ran on the wall clock
 };
 
 // The Nano Simulator's options for a scenario (its gap, preload, contact
