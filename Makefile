@@ -14,6 +14,7 @@ PACKAGES := build-essential cmake pkg-config git \
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev \
   libosmesa6-dev libegl-dev libgl-dev libglfw3-dev libimgui-dev libstb-dev python3-glad \
   libopencv-dev libassimp-dev libcomedi-dev fonts-dejavu-core \
+  libpng-dev libtiff-dev \
   xvfb xauth gwyddion
 # Extra packages for `make docs-images` only (the plots of docs/physics.md).
 DOCS_PACKAGES := python3-matplotlib

@@ -15,7 +15,10 @@ target_link_libraries(telenano_vision PRIVATE opencv_core opencv_imgproc opencv_
 
 telenano_component(edge DIRS app/edge USES core io)
 target_include_directories(telenano_edge SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(telenano_edge PRIVATE opencv_core opencv_imgproc opencv_imgcodecs assimp::assimp)
+# Images on libpng and libtiff themselves (no OpenCV codec stack: issue 12).
+find_package(PNG REQUIRED)
+find_package(TIFF REQUIRED)
+target_link_libraries(telenano_edge PRIVATE opencv_core opencv_imgproc PNG::PNG TIFF::TIFF assimp::assimp)
 target_compile_definitions(telenano_edge PRIVATE
   TELENANO_ASSETS_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/assets"
   TELENANO_SHADERS_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/shaders")

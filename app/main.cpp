@@ -1,9 +1,14 @@
 // telenano: the command line's one front. The table below names every
 // subcommand, in the groups `telenano --help` shows (the README's command
 // table); main() dispatches to one and turns errors into one line on stderr
-// and an exit code (DESIGN.md, "The command line").
+// and an exit code (DESIGN.md, "The command line"): every byte of a message
+// made printable, and a result that could not reach stdout a failure.
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <vector>
 
@@ -11,6 +16,7 @@
 #include "app/cli/commands.hpp"
 #include "app/gui/cmd_gui.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/utf8.hpp"
 
 namespace {
 
@@ -82,32 +88,63 @@ void print_usage(std::ostream& out) {
   }
 }
 
+// The one error line: "telenano CMD: what", every byte of it printable.
+void print_error(const std::string& name, const std::string& what) {
+  std::cerr << "telenano " << telenano::core::printable(name) << ": " << telenano::core::printable(what) << "\n";
+}
+
+// A result that did not reach stdout (a full disk, /dev/full, a closed pipe
+// reader) is a failure: flush and close stdout and say so.
+int with_stdout_checked(const std::string& name, int code) {
+  errno = 0;
+  std::cout.flush();
+  int err = errno;  // the first failure's reason (a later call may find nothing left to write)
+  const bool stream_ok = bool(std::cout);
+  const bool flushed = std::fflush(stdout) == 0 && !std::ferror(stdout);
+  if (!err) err = errno;
+  const bool closed = std::fclose(stdout) == 0;
+  if (!err) err = errno;
+  if ((stream_ok && flushed && closed) || code != 0) return code;
+  print_error(name, std::string("cannot write the result to standard output: ") +
+                        (err ? std::strerror(err) : "write error"));
+  return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace telenano;
+  // Under a file-size limit (ulimit -f) a write fails with EFBIG and is
+  // reported like any other write error, instead of SIGXFSZ killing us.
+  std::signal(SIGXFSZ, SIG_IGN);
   // With no arguments the main job runs: the desktop app.
   std::string name = argc > 1 ? argv[1] : "gui";
   if (name == "--help" || name == "-h" || name == "help") {
     print_usage(std::cout);
-    return 0;
+    return with_stdout_checked("--help", 0);
   }
   const Command* command = find_command(name);
   if (!command) {
-    std::cerr << "telenano: unknown command '" << name << "' (telenano --help lists them)\n";
+    std::cerr << "telenano: unknown command '" << core::printable(name) << "' (telenano --help lists them)\n";
     return 2;
   }
   app::Argv rest(argv + (argc > 1 ? 2 : 1), argv + argc);
+  int code = 0;
   try {
-    return command->run(rest);
+    code = command->run(rest);
   } catch (const InputError& e) {
-    std::cerr << "telenano " << name << ": " << e.what() << "\n";
-    return 2;
+    print_error(name, e.what());
+    code = 2;
   } catch (const FileError& e) {
-    std::cerr << "telenano " << name << ": " << e.what() << "\n";
-    return 2;
+    print_error(name, e.what());
+    code = 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A folder that cannot be made or read: the user's path, not our bug.
+    print_error(name, e.path1().string() + ": " + e.code().message());
+    code = 2;
   } catch (const std::exception& e) {
-    std::cerr << "telenano " << name << ": internal error: " << e.what() << "\n";
-    return 1;
+    print_error(name, std::string("internal error: ") + e.what());
+    code = 1;
   }
+  return with_stdout_checked(name, code);
 }

@@ -28,7 +28,7 @@ int cmd_bench(const Argv& argv) {
             "\nbenchmarks:" +
                 list);
   args.flag("--quick", "fewer repetitions (for a smoke run; figures are less precise)");
-  for (std::size_t i = 0; i < 16; ++i) args.positional("NAME", "benchmark to run", false);
+  args.repeated_positional("NAME", "benchmarks to run (default: all of them)");
   if (!args.parse(argv)) return 0;
   BenchOptions options;
   options.quick = args.has("--quick");

@@ -5,6 +5,8 @@
 #include <stdlib.h>
 
 #include <cmath>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 
 #include "app/bench/bench.hpp"
@@ -49,8 +51,12 @@ void time_format(json::Value& out, const std::string& name, int reps, const std:
 }  // namespace
 
 json::Value bench_io(const BenchOptions& options) {
-  std::string tmpl = (std::filesystem::temp_directory_path() / "telenano-bench-XXXXXX").string();
-  if (!mkdtemp(tmpl.data())) throw FileError(tmpl, "cannot create a temporary folder");
+  std::error_code ec;
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path(ec);
+  if (ec) throw FileError("$TMPDIR", "no usable temporary folder: " + ec.message());
+  std::string tmpl = (tmp / "telenano-bench-XXXXXX").string();
+  if (!mkdtemp(tmpl.data()))
+    throw FileError(tmpl, std::string("cannot create a temporary folder: ") + std::strerror(errno));
   const std::filesystem::path dir = tmpl;
   const int big = options.quick ? 1024 : 4096;
   const int reps = options.quick ? 1 : 5;

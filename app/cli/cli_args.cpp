@@ -54,6 +54,11 @@ Args& Args::positional(const std::string& name, const std::string& help, bool re
   if (required) ++required_positionals_;
   return *this;
 }
+Args& Args::repeated_positional(const std::string& name, const std::string& help) {
+  positional_specs_.emplace_back(name + "...", help);
+  repeated_last_ = true;
+  return *this;
+}
 Args& Args::alias(const std::string& short_name, const std::string& long_name) {
   aliases_[short_name] = long_name;
   return *this;
@@ -100,7 +105,8 @@ bool Args::parse(const std::vector<std::string>& argv) {
   }
   if (positionals_.size() < required_positionals_)
     fail("missing " + positional_specs_[positionals_.size()].first);
-  if (positionals_.size() > positional_specs_.size()) fail("unexpected argument '" + positionals_.back() + "'");
+  if (!repeated_last_ && positionals_.size() > positional_specs_.size())
+    fail("unexpected argument '" + positionals_.back() + "'");
   return true;
 }
 
@@ -164,13 +170,18 @@ std::vector<double> Args::numbers(const std::string& name, std::size_t min_count
   std::vector<double> out;
   auto it = values_.find(name);
   if (it == values_.end()) return out;
-  std::stringstream ss(it->second);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
+  // Every item between commas counts: "32," and "1,,2" have an empty one.
+  const std::string& text = it->second;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (item.empty()) fail(name + ": empty item in '" + text + "' (comma-separated numbers, none left out)");
     auto v = parse_double(item);
     if (!v) fail(name + ": '" + item + "' in '" + it->second + "' is not a finite number");
     if (*v < min || *v > max) fail(name + ": " + item + " is outside [" + fmt(min) + ", " + fmt(max) + "]");
     out.push_back(*v);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
   }
   if (out.size() < min_count || out.size() > max_count)
     fail(name + ": expected " + (min_count == max_count ? std::to_string(min_count)

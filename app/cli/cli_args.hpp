@@ -20,6 +20,8 @@ class Args {
   Args& option(const std::string& name, const std::string& value_name, const std::string& help);
   Args& flag(const std::string& name, const std::string& help);
   Args& positional(const std::string& name, const std::string& help, bool required = true);
+  // Any number (0 or more) of this last positional: "NAME..." once in --help.
+  Args& repeated_positional(const std::string& name, const std::string& help);
   // Alias, e.g. "-o" for "--output".
   Args& alias(const std::string& short_name, const std::string& long_name);
 
@@ -60,6 +62,7 @@ class Args {
   std::map<std::string, std::string> aliases_;
   std::vector<std::pair<std::string, std::string>> positional_specs_;
   std::size_t required_positionals_ = 0;
+  bool repeated_last_ = false;
   std::map<std::string, std::string> values_;
   std::vector<std::string> positionals_;
   const Spec* spec(const std::string& name) const;

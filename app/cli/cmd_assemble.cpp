@@ -3,7 +3,6 @@
 // the planner, T3 for every push, the predictive display) run headless on
 // the virtual rig (app/tasks/assembly_session.hpp); each particle's final
 // position error in the result.
-#include <fstream>
 #include <iostream>
 
 #include "app/cli/cli_args.hpp"
@@ -13,6 +12,7 @@
 #include "app/edge/assets.hpp"
 #include "app/tasks/assembly_session.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
 
 namespace telenano::app {
 
@@ -21,7 +21,7 @@ namespace {
 // A sample described by `telenano sample`'s JSON summary (its particles,
 // size and tilt).
 physics::VirtualSample sample_from_summary(const std::string& path) {
-  const json::Value doc = json::parse_file(path);
+  const json::Value doc = json::parse_file(path, 1u << 20, "sample summary");
   auto number = [&](const json::Value& v, const char* key) {
     const json::Value* f = v.find(key);
     if (!f || !f->is_number()) throw FileError(path, std::string("'") + key + "' must be a number");
@@ -117,12 +117,7 @@ int cmd_assemble(const Argv& argv) {
   tasks::AssemblyResult result = session.run();
   const std::string path = args.str("--output");
   result.report["output"] = path;
-  {
-    std::ofstream out(path);
-    if (!out) throw FileError(path, "cannot open for writing");
-    out << result.report.dump_pretty() << "\n";
-    if (!out) throw FileError(path, "write failed");
-  }
+  core::write_file_atomically(path, result.report.dump_pretty() + "\n");
   json::Value summary;
   summary["feasible"] = result.feasible;
   if (const json::Value* why = result.report.find("plan")->find("why")) summary["why"] = *why;

@@ -6,7 +6,9 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/file_info.hpp"
 #include "app/edge/height_file.hpp"
+#include "physics/core/error.hpp"
 #include "physics/core/height_map_ops.hpp"
+#include "physics/core/utf8.hpp"
 #include "physics/io/native.hpp"
 
 namespace telenano::app {
@@ -17,11 +19,12 @@ edge::LoadOptions load_options_from(const Args& args);
 int cmd_convert(const Argv& argv) {
   Args args("telenano convert", "IN OUT [options]",
             "Convert a height-map file. Formats come from the extensions: .gwy .gsf .txt .csv .png .tif .tiff\n"
-            "for OUT; IN may also be any vendor format Gwyddion reads. .gwy keeps every channel unless\n"
-            "--channel picks one; the other formats hold one channel (default 0). Images get a sidecar\n"
-            "OUT.json with their physical size and z range. Prints what was written as JSON.");
+            "for OUT; IN may also be any vendor format Gwyddion reads. .gwy keeps every channel, with the\n"
+            "file's channel numbers, unless --channel picks one; the other formats hold one channel\n"
+            "(default 0). Images get a sidecar OUT.json with their physical size and z range. OUT is\n"
+            "replaced whole or not at all. Prints what was written as JSON.");
   args.positional("IN", "input file").positional("OUT", "output file (.gwy .gsf .txt .csv .png .tif .tiff)");
-  args.option("--channel", "N", "channel index to convert (see telenano info; default: all for .gwy, else 0)")
+  args.option("--channel", "N|id:K", std::string(kChannelHelp) + " (default: all for .gwy, else 0)")
       .option("--level", "none|plane|rows", "levelling before writing: least-squares plane, row medians (default none)");
   declare_image_options(args);
   if (!args.parse(argv)) return 0;
@@ -36,19 +39,21 @@ int cmd_convert(const Argv& argv) {
   print_file_warnings(std::cerr, "convert", file);
   const long long count = static_cast<long long>(file.channels.size());
   std::vector<std::size_t> picked;
+  std::string note;  // printed once OUT is written (a failure is the one line)
   if (args.has("--channel")) {
-    const long long n = args.integer("--channel", 0, 0, 1 << 30);
-    if (n >= count)
-      args.fail("--channel " + std::to_string(n) + ": " + in + " has " + std::to_string(count) + " channel" +
-                (count == 1 ? " (index 0)" : "s (0-" + std::to_string(count - 1) + ")"));
-    picked.push_back(std::size_t(n));
+    try {
+      picked.push_back(pick_channel(file, args.str("--channel")));
+    } catch (const InputError& e) {
+      args.fail(e.what());
+    }
   } else if (to_gwy) {
     for (std::size_t k = 0; k < file.channels.size(); ++k) picked.push_back(k);
   } else {
     picked.push_back(0);
     if (count > 1)
-      std::cerr << "telenano convert: note: " << in << " has " << count << " channels; writing channel 0 '"
-                << file.channels[0].title << "' (pick another with --channel N)\n";
+      note = "telenano convert: note: " + core::printable(in) + " has " + std::to_string(count) +
+             " channels; writing channel 0 '" + core::printable(file.channels[0].title) +
+             "' (pick another with --channel N)\n";
   }
 
   core::AfmFile result;
@@ -60,8 +65,9 @@ int cmd_convert(const Argv& argv) {
     result.channels.push_back(std::move(map));
   }
   const std::size_t lost = edge::save_height_file(result, out);
+  std::cerr << note;
   if (lost > 0)
-    std::cerr << "telenano convert: warning: " << out << ": " << lost
+    std::cerr << "telenano convert: warning: " << core::printable(out) << ": " << lost
               << " NaN/Inf samples written as grey 0 (an image cannot hold them)\n";
 
   json::Value report;
@@ -70,6 +76,8 @@ int cmd_convert(const Argv& argv) {
   report["input_format"] = file.format;
   json::Value& channels = report["channels"] = json::Array{};
   for (std::size_t k : picked) channels.push_back(double(k));
+  json::Value& ids = report["ids"] = json::Array{};
+  for (std::size_t k : picked) ids.push_back(channel_id_of(file.channels[k], k));
   report["level"] = level;
   std::cout << report.dump_pretty() << "\n";
   return 0;

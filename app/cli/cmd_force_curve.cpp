@@ -2,13 +2,13 @@
 // a chosen contact model (Sec. 6.4.5, Figs. 6.8–6.12), written as CSV, with
 // its jump-in, pull-off, unloading slope and hysteresis on stdout as JSON.
 #include <cmath>
-#include <fstream>
 #include <iostream>
 
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/params_cli.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
 #include "physics/core/json.hpp"
 #include "physics/forces/tip_sample_law.hpp"
 #include "physics/params/dynamics_params.hpp"
@@ -26,14 +26,14 @@ physics::ContactModelKind model_from(const std::string& name) {
 }
 
 void write_curve_csv(const physics::ForceCurve& curve, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw FileError(path, "cannot open for writing");
+  core::OutputFile file(path);
+  std::ostream& out = file.stream();
   out << "t_s,z_m,h_m,zeta_m,F_N,phase\n";
   for (const auto& p : curve.points)
     out << json::format_number(p.t_s) << ',' << json::format_number(p.z_m) << ',' << json::format_number(p.h_m)
         << ',' << json::format_number(p.zeta_m) << ',' << json::format_number(p.F_N) << ','
         << (p.retract ? "retract" : "approach") << '\n';
-  if (!out) throw FileError(path, "write failed");
+  file.commit();
 }
 
 json::Value number_or_null(double x) { return std::isfinite(x) ? json::Value(x) : json::Value(nullptr); }

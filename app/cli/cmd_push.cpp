@@ -4,7 +4,6 @@
 // the conditions of Eq. 7.1-7.10), or a parameter sweep (Figs. 7.16-7.19).
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <numbers>
 
@@ -13,6 +12,7 @@
 #include "app/cli/params_cli.hpp"
 #include "app/edge/line_plot.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
 #include "physics/core/json.hpp"
 #include "physics/pushing/push_conditions.hpp"
 #include "physics/pushing/push_run.hpp"
@@ -31,8 +31,8 @@ const char* kColumns =
     "rolling_slipping";
 
 void write_history_csv(const std::vector<PushSample>& history, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw FileError(path, "cannot open for writing");
+  core::OutputFile file(path);
+  std::ostream& out = file.stream();
   out << kColumns << '\n';
   auto n = [](double x) { return json::format_number(x); };
   for (const auto& h : history) {
@@ -43,7 +43,7 @@ void write_history_csv(const std::vector<PushSample>& history, const std::string
         << n(f.substrate_load_N) << ',' << n(f.substrate_friction_N) << ',' << n(f.rolling_moment_N_m) << ','
         << int(h.substrate_slipping) << ',' << int(h.tip_slipping) << ',' << int(h.rolling_slipping) << '\n';
   }
-  if (!out) throw FileError(path, "write failed");
+  file.commit();
 }
 
 json::Value number_or_null(double x) { return std::isfinite(x) ? json::Value(x) : json::Value(nullptr); }
@@ -121,8 +121,8 @@ physics::PushOptions options_from(const Args& args) {
 
 int run_sweep(const Args& args, const physics::Params& base, const SweepSpec& sweep, double distance,
               const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw FileError(path, "cannot open for writing");
+  core::OutputFile file(path);
+  std::ostream& out = file.stream();
   const physics::ParamSpec* spec = physics::find_param(sweep.key);
   out << sweep.key << ",particle_y_m,zeta_z_m,zeta_y_m,zeta_z_peak_m,shear_point_m,pushed_m,behaviour,faults\n";
   edge::PlotSeries y{{}, {}, "y (settled)", 0x2ca02c, false, true}, z{{}, {}, "zeta_z (settled)", 0xd62728, false, true};
@@ -158,7 +158,7 @@ int run_sweep(const Args& args, const physics::Params& base, const SweepSpec& sw
     row["faults"] = run.final_state.faults;
     rows.push_back(row);
   }
-  if (!out) throw FileError(path, "write failed");
+  file.commit();
   if (auto plot = args.opt_str("--plot")) {
     const std::string x_label = sweep.key + " [" + spec->unit + "]";
     edge::write_plot_png(*plot,

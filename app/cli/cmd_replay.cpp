@@ -3,7 +3,6 @@
 // exact recorded values) and a JSON summary of the session on stdout.
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <map>
 
@@ -12,14 +11,16 @@
 #include "haptics/control/safety.hpp"
 #include "haptics/session/recording.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
+#include "physics/core/utf8.hpp"
 
 namespace telenano::app {
 
 namespace {
 
 void write_samples_csv(const std::string& path, const haptics::Recording& rec) {
-  std::ofstream out(path);
-  if (!out) throw FileError(path, "cannot open the CSV for writing");
+  core::OutputFile file(path);
+  std::ostream& out = file.stream();
   const auto& columns = haptics::sample_columns();
   for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
   out << '\n';
@@ -27,18 +28,17 @@ void write_samples_csv(const std::string& path, const haptics::Recording& rec) {
     for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << json::format_number(haptics::sample_value(r, c));
     out << '\n';
   }
-  if (!out) throw FileError(path, "write failed");
+  file.commit();
 }
 
 void write_events_jsonl(const std::string& path, const haptics::Recording& rec) {
-  std::ofstream out(path);
-  if (!out) throw FileError(path, "cannot open the events file for writing");
+  core::OutputFile file(path);
   for (const auto& e : rec.events) {
     json::Value line = e.data;
     line["t_s"] = e.t_s;
-    out << line.dump() << '\n';
+    file.stream() << line.dump() << '\n';
   }
-  if (!out) throw FileError(path, "write failed");
+  file.commit();
 }
 
 json::Value summary(const std::string& path, const haptics::Recording& rec) {
@@ -48,8 +48,12 @@ json::Value summary(const std::string& path, const haptics::Recording& rec) {
     if (const json::Value* v = rec.header.find(key)) out[key] = *v;
   out["samples"] = static_cast<unsigned long long>(rec.samples.size());
   out["events"] = static_cast<unsigned long long>(rec.events.size());
-  out["complete"] = rec.tail.empty();
+  out["complete"] = rec.complete();
   out["tail"] = rec.tail;
+  out["lost_bytes"] = static_cast<unsigned long long>(rec.lost_bytes);
+  json::Array lost;
+  for (const auto& l : rec.lost) lost.emplace_back(l);
+  out["lost"] = std::move(lost);
   out["file_bytes"] = static_cast<unsigned long long>(rec.file_bytes);
   out["valid_bytes"] = static_cast<unsigned long long>(rec.valid_bytes);
   if (!rec.samples.empty()) {
@@ -104,7 +108,10 @@ int cmd_replay(const Argv& argv) {
             "writes every recorded loop tick as CSV, the exact recorded values, columns:\n"
             "t_s,x_m_m,F_m_N,x_s_m,F_s_N,alpha_p_x_m_m,alpha_f_F_s_N,tau_m_N,fault,x_mr_m,gap_m,deflection_V,\n"
             "surface_height_m,tip_x_m,tip_y_m,stage_z_m,compute_s,contact. A recording cut short (the app was\n"
-            "killed) replays up to its last complete record; \"tail\" says what was left out.");
+            "killed) replays up to its last complete record; \"tail\" says what was left out. A damaged record\n"
+            "inside is skipped (the next good one found by its framing and checksum): \"lost\" lists the\n"
+            "stretches, \"lost_bytes\" their size. \"complete\" is true only for a file closed by the app\n"
+            "with nothing lost.");
   args.positional("FILE", "recording (.tnrec) written by the app")
       .option("--output", "OUT.csv", "write the loop signals as CSV")
       .alias("-o", "--output")
@@ -121,7 +128,10 @@ int cmd_replay(const Argv& argv) {
     write_events_jsonl(*events, rec);
     out["events_output"] = *events;
   }
-  if (!rec.tail.empty()) std::cerr << "telenano replay: " << path << ": " << rec.tail << " (left out)\n";
+  if (!rec.tail.empty() || !rec.lost.empty())
+    std::cerr << "telenano replay: warning: " << core::printable(path) << ": "
+              << (rec.lost.empty() ? "" : std::to_string(rec.lost_bytes) + " damaged bytes skipped (\"lost\")")
+              << (rec.lost.empty() || rec.tail.empty() ? "" : "; ") << core::printable(rec.tail) << "\n";
   std::cout << out.dump() << "\n";
   return 0;
 }

@@ -6,6 +6,7 @@
 
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/file_info.hpp"
 #include "app/cli/picture.hpp"
 #include "app/cli/picture_scene.hpp"
 #include "app/cli/sample_options.hpp"
@@ -29,7 +30,7 @@ int cmd_snapshot(const Argv& argv) {
             "Render the 3-D view (Eq. 4.1-4.3), the 2-D view, the OM panel or all three as the app lays\n"
             "them out, offscreen, into a PNG. Works without a display (OSMesa). See docs/visulator.md.");
   args.positional("FILE", "height-map file (.gwy .gsf .txt .png .tif, vendor formats via Gwyddion)", false)
-      .option("--channel", "N", "channel of FILE (default 0)")
+      .option("--channel", "N|id:K", std::string(kChannelHelp) + " of FILE (default 0)")
       .option("--sample", "KIND", "a virtual sample instead of a file: " + sample_kind_help())
       .option("--output", "OUT.png", "the PNG to write (required)")
       .alias("-o", "--output")
@@ -75,12 +76,14 @@ int cmd_snapshot(const Argv& argv) {
   const int height = int(args.integer("--height", 800, 16, 8192));
   const std::string view = args.choice("--view", "3d", {"3d", "2d", "om", "composite"});
   const int msaa = int(args.integer("--msaa", 4, 0, 8));
+  if (msaa != 0 && msaa != 2 && msaa != 4 && msaa != 8)
+    args.fail("--msaa: " + std::to_string(msaa) + " is not one of 0, 2, 4, 8 (samples per pixel)");
 
   SnapshotInputs in;
   if (from_sample) {
     in = sample_inputs(args.str("--sample"), args);
   } else {
-    in = file_inputs(args.positional_at(0), int(args.integer("--channel", 0, 0, 1 << 20)),
+    in = file_inputs(args.positional_at(0), args.str("--channel", "0"),
                      args.choice("--level", "none", {"none", "plane", "rows"}));
   }
   const auto settings = snapshot_settings(args);

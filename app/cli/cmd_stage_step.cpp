@@ -3,7 +3,6 @@
 // sensor noise on stdout as JSON.
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <vector>
 
@@ -11,6 +10,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/params_cli.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
 #include "physics/core/json.hpp"
 #include "physics/params/dynamics_params.hpp"
 #include "physics/stage/piezo_stage.hpp"
@@ -40,6 +40,8 @@ int cmd_stage_step(const Argv& argv) {
   const std::string axis_name = args.choice("--axis", "x", {"x", "y", "z"});
   const int axis = axis_name == "x" ? 0 : axis_name == "y" ? 1 : 2;
   const double step = args.number("--step-m", 0.5e-6, -50e-6, 50e-6);
+  if (step == 0)
+    args.fail("--step-m: 0 is no step (the settling time is measured against the step's size); give a non-zero step");
   const double duration = args.number("--duration-s", 0.1, 1e-3, 100);
   const double rate = args.number("--rate-hz", 10000, 10, 1e6);
   const auto seed = static_cast<std::uint64_t>(args.integer("--seed", 1, 0, 1LL << 62));
@@ -60,13 +62,13 @@ int cmd_stage_step(const Argv& argv) {
   }
 
   const std::string path = args.str("--output");
-  std::ofstream out(path);
-  if (!out) throw FileError(path, "cannot open for writing");
+  core::OutputFile file(path);
+  std::ostream& out = file.stream();
   out << "t_s,reference_m,position_m,measured_m\n";
   for (std::size_t i = 0; i < n; ++i)
     out << json::format_number(t[i]) << ',' << json::format_number(target[axis]) << ','
         << json::format_number(x[i]) << ',' << json::format_number(m[i]) << '\n';
-  if (!out) throw FileError(path, "write failed");
+  file.commit();
 
   const double final_value = x.back();
   double settle = 0, peak = 0;

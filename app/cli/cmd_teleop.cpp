@@ -1,7 +1,6 @@
 // `telenano teleop`: the thesis' teleoperation experiments headless
 // (haptics/session/scenarios.hpp): a log CSV, a JSON summary, optionally a plot.
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -11,6 +10,7 @@
 #include "app/edge/line_plot.hpp"
 #include "haptics/session/scenarios.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
 #include "physics/core/json.hpp"
 
 namespace telenano::app {
@@ -41,15 +41,15 @@ std::unique_ptr<haptics::ScriptedOperator> make_operator(const std::string& spec
 }
 
 void write_log_csv(const std::string& path, const std::vector<TeleopRecord>& rows) {
-  std::ofstream out(path);
-  if (!out) throw FileError(path, "cannot open the log for writing");
+  core::OutputFile file(path);
+  std::ostream& out = file.stream();
   out << "t_s,x_m_m,F_m_N,x_s_m,F_s_N,alpha_p_x_m_m,alpha_f_F_s_N,tau_m,fault\n";
   for (const TeleopRecord& r : rows)
     out << json::format_number(r.t_s) << ',' << json::format_number(r.master_x_m) << ',' << json::format_number(r.master_F_N) << ','
         << json::format_number(r.slave_x_m) << ',' << json::format_number(r.slave_F_N) << ','
         << json::format_number(r.alpha_p_master_x_m) << ',' << json::format_number(r.alpha_f_slave_F_N) << ','
         << json::format_number(r.master_tau_N) << ',' << r.fault << '\n';
-  if (!out) throw FileError(path, "write failed");
+  file.commit();
 }
 
 // The figures of Figs. 6.17-6.19, from the log.

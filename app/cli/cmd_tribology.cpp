@@ -3,7 +3,6 @@
 // (Eq. 7.19-7.21 corrected, and the model's loading curve), and the sliding
 // behaviour its shape shows (Fig. 7.25).
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -12,6 +11,7 @@
 #include "app/cli/params_cli.hpp"
 #include "app/edge/assets.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_read.hpp"
 #include "physics/core/json.hpp"
 #include "physics/tribology/tribology.hpp"
 
@@ -22,8 +22,8 @@ namespace {
 // A CSV with a header naming t_s and zeta_z_m (any order, other columns
 // ignored); every row must give both as numbers.
 physics::DeflectionTrace read_trace(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open");
+  // A push history at 2000 samples per run and far longer traces fit in 256 MiB.
+  std::istringstream in(core::read_input_text(path, 256u << 20, "trace"));
   std::string line;
   std::size_t offset = 0;
   if (!std::getline(in, line)) throw FileError(path, 0, "empty file (expected a header with t_s and zeta_z_m)");
@@ -45,7 +45,8 @@ physics::DeflectionTrace read_trace(const std::string& path) {
     if (header[i] == "zeta_z_m") z_col = long(i);
   }
   if (t_col < 0 || z_col < 0)
-    throw FileError(path, 0, "the header lacks " + std::string(t_col < 0 ? "t_s" : "zeta_z_m") + " (got '" + line + "')");
+    throw FileError(path, 0, "the header lacks " + std::string(t_col < 0 ? "t_s" : "zeta_z_m") + " (got '" +
+                                 line.substr(0, 80) + (line.size() > 80 ? "..." : "") + "')");
   physics::DeflectionTrace t;
   offset += line.size() + 1;
   std::size_t row = 1;

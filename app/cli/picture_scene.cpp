@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "app/cli/file_info.hpp"
 #include "app/cli/sample_options.hpp"
 #include "app/edge/height_file.hpp"
 #include "physics/core/error.hpp"
@@ -40,13 +41,11 @@ std::vector<std::vector<double>> parse_groups(const Args& args, const std::strin
 
 }  // namespace
 
-SnapshotInputs file_inputs(const std::string& path, int channel, const std::string& level) {
+SnapshotInputs file_inputs(const std::string& path, const std::string& channel_spec, const std::string& level) {
   core::AfmFile file = edge::load_height_file(path);
-  if (channel < 0 || std::size_t(channel) >= file.channels.size())
-    throw InputError("--channel " + std::to_string(channel) + ": " + path + " has " +
-                     std::to_string(file.channels.size()) + " channel(s)");
+  const std::size_t channel = pick_channel(file, channel_spec);
   SnapshotInputs in;
-  in.map = std::move(file.channels[std::size_t(channel)]);
+  in.map = std::move(file.channels[channel]);
   if (level == "plane") core::level_plane(in.map);
   if (level == "rows") core::level_rows_median(in.map);
   // The microscope sees relief: a channel that is not a height (current,

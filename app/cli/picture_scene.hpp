@@ -21,8 +21,9 @@ struct SnapshotInputs {
   std::string source;              // "FILE:channel N" or "sample KIND"
 };
 
-// FILE's channel, levelled as asked ("none" | "plane" | "rows").
-SnapshotInputs file_inputs(const std::string& path, int channel, const std::string& level);
+// FILE's channel ("N" or "id:K", app/cli/file_info.hpp pick_channel),
+// levelled as asked ("none" | "plane" | "rows").
+SnapshotInputs file_inputs(const std::string& path, const std::string& channel, const std::string& level);
 // A virtual sample and its simulated scan (app/cli/sample_options.hpp).
 SnapshotInputs sample_inputs(const std::string& kind, const Args& args);
 SnapshotInputs sample_inputs(const struct SimulatedSample& simulated, const std::string& kind);

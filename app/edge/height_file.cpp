@@ -1,6 +1,7 @@
 #include "app/edge/height_file.hpp"
 
 #include <filesystem>
+#include <system_error>
 
 #include "app/edge/gwyddion_import.hpp"
 #include "physics/core/error.hpp"
@@ -13,11 +14,15 @@ core::AfmFile load_height_file(const std::string& path, const LoadOptions& optio
   if (io::detect_native_format(path)) return io::read_native(path);  // also reports a missing file
   if (is_image_path(path)) {
     const std::string ext = io::lower_extension(path);
-    const bool described = options.image.any() || std::filesystem::exists(sidecar_path(path));
+    std::error_code ec;
+    const bool described =
+        options.image.any() || std::filesystem::exists(std::filesystem::symlink_status(sidecar_path(path), ec));
     if (ext == ".png" || described || !options.use_gwyddion || gwyddion_program().empty())
       return read_image(path, options.image);
-    // A TIFF without a sidecar may be a vendor file Gwyddion knows.
-    if (gwyddion_identify(path, options.gwyddion_timeout_s)) return import_with_gwyddion(path, options.gwyddion_timeout_s);
+    // A TIFF without a sidecar may be a vendor file Gwyddion knows (Park,
+    // JPK); a plain TIFF is a picture without a physical size.
+    const auto module = gwyddion_identify(path, options.gwyddion_timeout_s);
+    if (module && !is_generic_image_module(*module)) return import_with_gwyddion(path, options.gwyddion_timeout_s);
     return read_image(path, options.image);
   }
   if (!options.use_gwyddion) throw FileError(path, "not a format telenano reads itself (.gwy .gsf .txt .png .tif)");

@@ -1,19 +1,14 @@
 #include "app/edge/image_io.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <opencv2/core.hpp>
-#include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
+#include "app/edge/png_codec.hpp"
+#include "app/edge/tiff_codec.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_read.hpp"
+#include "physics/core/file_write.hpp"
 #include "physics/core/height_map_ops.hpp"
 #include "physics/io/file_bytes.hpp"
 
@@ -21,40 +16,10 @@ namespace telenano::edge {
 
 namespace {
 
-// OpenCV reports decoder trouble on stderr; we report it ourselves, once.
-void silence_opencv() {
-  static const bool done = [] {
-    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-    return true;
-  }();
-  (void)done;
-}
-
-// libpng prints its errors straight to stderr before OpenCV sees them; the
-// CLI promises one line per failure, so stderr is parked on /dev/null while
-// a decoder runs (and restored even when it throws).
-class QuietStderr {
- public:
-  QuietStderr() {
-    std::fflush(stderr);
-    saved_ = dup(STDERR_FILENO);
-    const int null_fd = open("/dev/null", O_WRONLY);
-    if (saved_ >= 0 && null_fd >= 0) dup2(null_fd, STDERR_FILENO);
-    if (null_fd >= 0) close(null_fd);
-  }
-  ~QuietStderr() {
-    std::fflush(stderr);
-    if (saved_ >= 0) {
-      dup2(saved_, STDERR_FILENO);
-      close(saved_);
-    }
-  }
-  QuietStderr(const QuietStderr&) = delete;
-  QuietStderr& operator=(const QuietStderr&) = delete;
-
- private:
-  int saved_ = -1;
-};
+// A sidecar is a dozen keys; a megabyte is not one.
+constexpr std::uint64_t kMaxSidecarBytes = 64u << 10;
+// An image telenano reads: 2^28 16-bit pixels take 512 MiB, compressed less.
+constexpr std::uint64_t kMaxImageBytes = std::uint64_t(1) << 30;
 
 struct Sidecar {
   std::optional<double> xreal_m, yreal_m, xoff_m, yoff_m, z_min, z_max, xres, yres;
@@ -63,10 +28,13 @@ struct Sidecar {
 
 Sidecar read_sidecar(const std::string& path) {
   Sidecar s;
-  if (!std::filesystem::exists(path)) return s;
+  std::error_code ec;
+  // Absent: no sidecar. Present but special (a FIFO, a folder): refused by
+  // parse_file for what it is, without waiting on it.
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return s;
   json::Value doc;
   try {
-    doc = json::parse_file(path);
+    doc = json::parse_file(path, kMaxSidecarBytes, "sidecar");
   } catch (const InputError& e) {
     throw FileError(path, e.what());
   }
@@ -112,29 +80,22 @@ bool is_image_path(const std::string& path) {
 std::string sidecar_path(const std::string& image_path) { return image_path + ".json"; }
 
 core::AfmFile read_image(const std::string& path, const ImageOptions& options) {
-  silence_opencv();
-  const std::vector<std::uint8_t> bytes = io::read_file_bytes(path, std::uint64_t(1) << 30);
+  const std::vector<std::uint8_t> bytes = io::read_file_bytes(path, kMaxImageBytes);
   if (bytes.empty()) throw FileError(path, 0, "empty file");
-  cv::Mat image;
-  try {
-    QuietStderr quiet;
-    image = cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8U, const_cast<std::uint8_t*>(bytes.data())),
-                         cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception& e) {
-    throw FileError(path, std::string("cannot decode the image: ") + e.what());
-  }
-  if (image.empty() || image.channels() != 1) throw FileError(path, "cannot decode it as a PNG or TIFF image");
-  double full_scale = 0;  // 0: the values are z themselves
-  if (image.depth() == CV_8U) full_scale = 255;
-  else if (image.depth() == CV_16U) full_scale = 65535;
-  else if (image.depth() != CV_32F)
-    throw FileError(path, "image depth is not 8-bit, 16-bit or 32-bit float grey");
+  GreyRaster image;
+  if (is_png(bytes))
+    image = decode_png_grey(bytes, path);
+  else if (is_tiff(bytes))
+    image = decode_tiff_grey(bytes, path);
+  else
+    throw FileError(path, 0, "cannot decode it as a PNG or TIFF image (neither signature)");
+  const double full_scale = image.full_scale();  // 0: the values are z themselves
 
   const std::string side_path = sidecar_path(path);
   const Sidecar side = read_sidecar(side_path);
   core::HeightMap map;
-  map.xres = image.cols;
-  map.yres = image.rows;
+  map.xres = image.width;
+  map.yres = image.height;
   if ((side.xres && *side.xres != map.xres) || (side.yres && *side.yres != map.yres))
     throw FileError(side_path, "sidecar says " + json::format_number(side.xres.value_or(map.xres)) + "x" +
                                    json::format_number(side.yres.value_or(map.yres)) + " pixels, the image has " +
@@ -160,14 +121,9 @@ core::AfmFile read_image(const std::string& path, const ImageOptions& options) {
     if (!z_min || !z_max)
       throw FileError(path, "the image does not say its z range: give --z-range MIN,MAX or a sidecar " + side_path);
     const double step = (*z_max - *z_min) / full_scale;
-    for (int r = 0; r < map.yres; ++r)
-      for (int c = 0; c < map.xres; ++c) {
-        const double g = image.depth() == CV_8U ? image.at<std::uint8_t>(r, c) : image.at<std::uint16_t>(r, c);
-        map.at(c, r) = *z_min + g * step;
-      }
+    for (std::size_t k = 0; k < map.data.size(); ++k) map.data[k] = *z_min + double(image.levels[k]) * step;
   } else {
-    for (int r = 0; r < map.yres; ++r)
-      for (int c = 0; c < map.xres; ++c) map.at(c, r) = image.at<float>(r, c);
+    for (std::size_t k = 0; k < map.data.size(); ++k) map.data[k] = image.values[k];
   }
   core::AfmFile file;
   file.path = path;
@@ -194,7 +150,6 @@ json::Value image_sidecar(const core::HeightMap& map, double z_min, double z_max
 }
 
 std::size_t write_image(const core::HeightMap& map, const std::string& path) {
-  silence_opencv();
   map.validate();
   if (!is_image_path(path)) throw InputError(path + ": not an image extension (.png, .tif, .tiff)");
   const core::HeightStats st = core::stats(map);
@@ -202,25 +157,20 @@ std::size_t write_image(const core::HeightMap& map, const std::string& path) {
   const double z_min = any_finite ? st.min : 0.0;
   const double z_max = any_finite ? st.max : 0.0;
   const double span = z_max - z_min;
-  cv::Mat image(map.yres, map.xres, CV_16UC1);
-  for (int r = 0; r < map.yres; ++r)
-    for (int c = 0; c < map.xres; ++c) {
-      const double z = map.at(c, r);
-      double g = 0;
-      if (std::isfinite(z) && span > 0) g = std::round((z - z_min) / span * 65535.0);
-      image.at<std::uint16_t>(r, c) = std::uint16_t(std::clamp(g, 0.0, 65535.0));
-    }
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, image);
-  } catch (const cv::Exception& e) {
-    throw FileError(path, std::string("cannot write the image: ") + e.what());
+  std::vector<std::uint16_t> levels(map.data.size());
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    const double z = map.data[k];
+    double g = 0;
+    if (std::isfinite(z) && span > 0) g = std::round((z - z_min) / span * 65535.0);
+    levels[k] = std::uint16_t(std::clamp(g, 0.0, 65535.0));
   }
-  if (!ok) throw FileError(path, "cannot write the image");
-  const std::string side = image_sidecar(map, z_min, z_max).dump_pretty() + "\n";
-  std::ofstream out(sidecar_path(path), std::ios::binary | std::ios::trunc);
-  out << side;
-  if (!out) throw FileError(sidecar_path(path), "cannot write the sidecar");
+  const std::vector<std::uint8_t> encoded = io::lower_extension(path) == ".png"
+                                                ? encode_png(levels.data(), map.xres, map.yres, 1, 16, -1, path)
+                                                : encode_tiff_grey16(levels.data(), map.xres, map.yres, path);
+  // Each file whole or not at all (the image first: a sidecar never
+  // describes an image that is not there).
+  core::write_file_atomically(path, encoded);
+  core::write_file_atomically(sidecar_path(path), image_sidecar(map, z_min, z_max).dump_pretty() + "\n");
   return st.non_finite;
 }
 

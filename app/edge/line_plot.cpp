@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "app/edge/png_codec.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
 
 namespace telenano::edge {
 
@@ -129,13 +130,10 @@ void write_plot_png(const std::string& path, const std::vector<PlotPanel>& panel
   cv::Mat img(panel_height * std::max<int>(1, int(panels.size())), width, CV_8UC3, cv::Scalar(255, 255, 255));
   for (std::size_t i = 0; i < panels.size(); ++i)
     draw_panel(img, panels[i], cv::Rect(0, int(i) * panel_height, width, panel_height));
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, img, {cv::IMWRITE_PNG_COMPRESSION, 9});
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) throw FileError(path, "cannot write the PNG plot");
+  // OpenCV draws BGR; the file is RGB at zlib level 9 (as imwrite wrote it).
+  cv::Mat rgb;
+  cv::cvtColor(img, rgb, cv::COLOR_BGR2RGB);
+  core::write_file_atomically(path, encode_png(rgb.data, rgb.cols, rgb.rows, 3, 8, 9, path));
 }
 
 }  // namespace telenano::edge

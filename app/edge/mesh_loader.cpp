@@ -8,10 +8,12 @@
 
 #include "app/edge/assets.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_read.hpp"
 
 namespace telenano::edge {
 
 core::MeshData load_mesh(const std::string& path) {
+  core::read_file_head(path, 0);  // a folder, FIFO or device is refused before assimp opens it
   Assimp::Importer importer;
   // Normals are smoothed across edges up to 35°, so a pyramid keeps its
   // edges while its rounded apex stays smooth.

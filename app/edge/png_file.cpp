@@ -1,38 +1,34 @@
 #include "app/edge/png_file.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
-#include <cstring>
-
+#include "app/edge/png_codec.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
+#include "physics/io/file_bytes.hpp"
 
 namespace telenano::edge {
 
+namespace {
+// A picture telenano reads back (goldens, snapshots): 8192² RGBA compressed.
+constexpr std::uint64_t kMaxPictureBytes = 256u << 20;
+}  // namespace
+
 void write_png(const core::Image& image, const std::string& path) {
   if (image.channels != 3 && image.channels != 4) throw FileError(path, "only RGB or RGBA images are written");
-  const cv::Mat src(image.height, image.width, image.channels == 4 ? CV_8UC4 : CV_8UC3,
-                    const_cast<std::uint8_t*>(image.pixels.data()));
-  cv::Mat bgr;
-  cv::cvtColor(src, bgr, image.channels == 4 ? cv::COLOR_RGBA2BGR : cv::COLOR_RGB2BGR);
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, bgr, {cv::IMWRITE_PNG_COMPRESSION, 6});
-  } catch (const cv::Exception& e) {
-    throw FileError(path, std::string("cannot write PNG: ") + e.what());
+  // As before (OpenCV's RGBA -> BGR, then RGB in the file): an RGB PNG, the
+  // alpha channel dropped, zlib level 6.
+  const std::uint8_t* rgb = image.pixels.data();
+  std::vector<std::uint8_t> packed;
+  if (image.channels == 4) {
+    packed.resize(std::size_t(image.width) * std::size_t(image.height) * 3);
+    for (std::size_t k = 0, n = packed.size() / 3; k < n; ++k)
+      for (int c = 0; c < 3; ++c) packed[3 * k + std::size_t(c)] = image.pixels[4 * k + std::size_t(c)];
+    rgb = packed.data();
   }
-  if (!ok) throw FileError(path, "cannot write PNG (folder missing or not writable?)");
+  core::write_file_atomically(path, encode_png(rgb, image.width, image.height, 3, 8, 6, path));
 }
 
 core::Image read_png(const std::string& path) {
-  const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
-  if (bgr.empty()) throw FileError(path, "cannot read as an image");
-  cv::Mat rgba;
-  cv::cvtColor(bgr, rgba, cv::COLOR_BGR2RGBA);
-  core::Image out(rgba.cols, rgba.rows, 4);
-  for (int y = 0; y < rgba.rows; ++y)
-    std::memcpy(out.at(0, y), rgba.ptr(y), std::size_t(rgba.cols) * 4);
-  return out;
+  return decode_png_rgba(io::read_file_bytes(path, kMaxPictureBytes), path);
 }
 
 }  // namespace telenano::edge

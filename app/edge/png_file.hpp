@@ -1,4 +1,4 @@
-// 8-bit PNG pictures of rendered views (OpenCV at the app edge): the
+// 8-bit PNG pictures of rendered views (libpng, app/edge/png_codec): the
 // snapshot output, golden images in tests.
 #pragma once
 

@@ -91,7 +91,11 @@ GuiApp::GuiApp(GuiWindow& window, const GuiOptions& options)
     mode_ = Mode::viewer;
   }
   set_mode(options_.file.empty() ? mode : mode_);
-  if (!options_.record.empty()) start_recording(options_.record);
+  if (!options_.record.empty()) {
+    // --record: the session from its first loop row, or exit 2 saying why.
+    if (!live_) throw InputError("--record " + options_.record + ": no session to record (" + session_error_ + ")");
+    live_->start_recording(options_.record, recording_meta(), true);
+  }
   if (!options_.replay.empty()) {
     const std::string why = open_replay(options_.replay);
     if (!why.empty()) throw InputError(why);

@@ -15,6 +15,7 @@
 #include "app/gui/app.hpp"
 #include "app/gui/script.hpp"
 #include "app/gui/window.hpp"
+#include "haptics/session/recording.hpp"
 #include "physics/core/error.hpp"
 
 namespace telenano::app {
@@ -49,6 +50,7 @@ int cmd_gui(const Argv& argv) {
   options.mode = args.choice("--mode", options.file.empty() ? "tele-touch" : "viewer", {"tele-touch", "tactile", "viewer", "push"});
   options.scenario = args.str("--scenario", "");
   options.record = args.str("--record", "");
+  if (!options.record.empty()) haptics::check_recording_target(options.record);  // before any window opens
   options.replay = args.str("--replay", "");
   options.replay_speed = args.number("--replay-speed", 1, 0.1, 100);
   options.out_dir = args.str("--out-dir", "out");

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "app/edge/png_file.hpp"
@@ -665,13 +664,9 @@ std::vector<Vector2d> targets_from_json(const json::Value& doc, const std::strin
 }
 
 std::vector<Vector2d> read_targets(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw FileError(path, "cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
   json::Value doc;
   try {
-    doc = json::parse(ss.str());
+    doc = json::parse_file(path, 1u << 20, "targets file");  // a few points; a megabyte is not a target list
   } catch (const InputError& e) {
     throw FileError(path, e.what());
   }

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <opencv2/core.hpp>
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <random>
@@ -133,15 +135,28 @@ class FunctionSource final : public FrameSource {
   std::function<core::Image()> f_;
 };
 
+// OpenCV's logger and FFmpeg print their own lines on stderr (a warning per
+// bad frame); the command line promises one line per failure, which is ours.
+void quiet_video_backends() {
+  static const bool done = [] {
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);  // AV_LOG_QUIET, read when the backend loads
+    return true;
+  }();
+  (void)done;
+}
+
 }  // namespace
 
 std::unique_ptr<FrameSource> open_camera_source(int index) {
+  quiet_video_backends();
   auto cap = std::make_unique<cv::VideoCapture>(index);
   if (!cap->isOpened()) throw InputError("camera " + std::to_string(index) + ": cannot open the device");
   return std::make_unique<CaptureSource>(std::move(cap), "camera " + std::to_string(index), false);
 }
 
 std::unique_ptr<FrameSource> open_video_source(const std::string& path, bool loop) {
+  quiet_video_backends();
   auto cap = std::make_unique<cv::VideoCapture>(path);
   if (!cap->isOpened()) throw FileError(path, "cannot open as a video");
   auto src = std::make_unique<CaptureSource>(std::move(cap), "video " + path, loop);
@@ -160,6 +175,7 @@ std::unique_ptr<FrameSource> synthetic_source(std::string description, std::func
 void write_video(const std::string& path, const std::vector<core::Image>& frames, double fps) {
   if (frames.empty()) throw InputError("video " + path + ": no frames");
   const int w = frames[0].width, h = frames[0].height;
+  quiet_video_backends();
   cv::VideoWriter out(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, cv::Size(w, h), true);
   if (!out.isOpened()) throw FileError(path, "cannot open for writing as an MJPG video");
   for (const core::Image& f : frames) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "physics/core/error.hpp"
+#include "physics/core/file_read.hpp"
 #include "physics/core/json.hpp"
 
 namespace telenano::haptics {
@@ -137,11 +138,8 @@ double ScriptedOperator::end_s() const noexcept {
 }
 
 ScriptedOperator read_operator_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open the operator script");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  // t_s,F_N rows at 1 kHz for over half an hour fit in 64 MiB.
+  const std::string text = core::read_input_text(path, 64u << 20, "operator script");
   std::vector<double> t_s, F_N;
   std::size_t offset = 0;
   bool header_seen = false;
@@ -162,7 +160,7 @@ ScriptedOperator read_operator_csv(const std::string& path) {
     }
     double t = 0, f = 0;
     if (comma == std::string::npos || !parse_number(a, t) || !parse_number(b, f))
-      throw FileError(path, line_offset, "expected two finite numbers 't_s,F_N', got '" + line + "'");
+      throw FileError(path, line_offset, "expected two finite numbers 't_s,F_N', got '" + line.substr(0, 80) + "'");
     if (!t_s.empty() && !(t > t_s.back()))
       throw FileError(path, line_offset, "t_s must increase strictly (" + a + " after " + json::format_number(t_s.back()) + ")");
     if (std::abs(f) > 1e3) throw FileError(path, line_offset, "F_N = " + b + " is beyond +-1000 N");

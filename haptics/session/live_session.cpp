@@ -98,9 +98,14 @@ void LiveSession::copy_since(std::uint64_t& next, std::vector<haptics::TeleopRec
   for (; next < history_count_; ++next) out.push_back(history_[next % kHistoryRows]);
 }
 
-void LiveSession::start_recording(const std::string& path, const json::Value& meta) {
+void LiveSession::start_recording(const std::string& path, const json::Value& meta, bool from_first_row) {
   auto writer = std::make_unique<RecordingWriter>(path, meta);  // throws before anything changes
   std::lock_guard<std::mutex> lock(mutex_);
+  // Under the lock the link adds rows to the history and the writer at once:
+  // the rows copied here and those it adds next neither overlap nor miss one.
+  if (from_first_row)
+    for (std::uint64_t i = history_count_ > kHistoryRows ? history_count_ - kHistoryRows : 0; i < history_count_; ++i)
+      writer->add_sample(history_[i % kHistoryRows]);
   writer_ = std::move(writer);
   recording_error_.clear();
   pending_events_.clear();

@@ -68,8 +68,11 @@ class LiveSession {
   void copy_since(std::uint64_t& next, std::vector<haptics::TeleopRecord>& out) const;
   std::uint64_t rows_received() const { return rows_received_.load(std::memory_order_acquire); }
 
-  // Recording: telenano::FileError when the file cannot be created.
-  void start_recording(const std::string& path, const json::Value& meta);
+  // Recording: telenano::FileError when the file cannot be created. With
+  // `from_first_row` the rows the loop logged before this call (all of them
+  // while the session is younger than the history, 60 s) go in first, so a
+  // recording asked for at start-up holds the session from its first tick.
+  void start_recording(const std::string& path, const json::Value& meta, bool from_first_row = false);
   void stop_recording();
   bool recording() const;
   std::string recording_path() const;

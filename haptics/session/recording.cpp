@@ -1,28 +1,37 @@
 #include "haptics/session/recording.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <ctime>
-#include <fstream>
-#include <iterator>
+#include <filesystem>
 
 #include "physics/core/error.hpp"
+#include "physics/core/file_read.hpp"
 
 namespace telenano::haptics {
 
 namespace {
 
 constexpr char kMagic[8] = {'T', 'N', 'R', 'E', 'C', '0', '1', '\n'};
-constexpr std::uint8_t kTypeSample = 1, kTypeEvent = 2;
-constexpr std::uint32_t kMaxHeaderBytes = 16u << 20;  // a header is a few kB; more is not a recording
+constexpr std::uint8_t kTypeSample = 1, kTypeEvent = 2, kTypeEnd = 3;
+constexpr std::uint32_t kMaxHeaderBytes = 1u << 20;  // a header is a few kB; more is not a recording
 constexpr std::uint32_t kMaxRecordBytes = 1u << 20;
+constexpr std::uint32_t kMaxEventBytes = 1u << 16;   // an event is a small JSON object
+constexpr std::uint32_t kEndBytes = 1 + 8 + 8;
+// A header's JSON: the meta and the parameter set, a few hundred keys.
+const json::Limits kHeaderLimits{32, 1u << 14, 1u << 16};
 
 // ---- Little-endian byte packing ---------------------------------------------
 void put_u32(std::string& out, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+}
+void put_u64(std::string& out, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
 }
 void put_f64(std::string& out, double x) {
   std::uint64_t bits;
@@ -31,6 +40,11 @@ void put_f64(std::string& out, double x) {
 }
 std::uint32_t get_u32(const unsigned char* p) {
   return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
+}
+std::uint64_t get_u64(const unsigned char* p) {
+  std::uint64_t v = 0;
+  for (int i = 7; i >= 0; --i) v = v << 8 | p[i];
+  return v;
 }
 double get_f64(const unsigned char* p) {
   std::uint64_t bits = 0;
@@ -127,9 +141,39 @@ std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc) {
 
 // ---- Writer --------------------------------------------------------------------
 
+void check_recording_target(const std::string& path) {
+  if (path.empty()) throw FileError("''", "no recording file name given");
+  if (const std::string kind = core::special_file_kind(path); !kind.empty())
+    throw FileError(path, "is " + kind + ", not a file a recording can be written to");
+  std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  struct stat st {};
+  if (::stat(folder.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    throw FileError(path, "cannot create the recording: its folder " + folder.string() + " does not exist");
+  if (::access(folder.c_str(), W_OK) != 0)
+    throw FileError(path, "cannot create the recording in " + folder.string() + ": " + std::strerror(errno));
+}
+
 RecordingWriter::RecordingWriter(const std::string& path, const json::Value& meta) : path_(path) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  check_recording_target(path);
+  // No O_TRUNC yet: a file another app is recording to must stay whole.
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | O_NOCTTY | O_NONBLOCK, 0644);
   if (fd_ < 0) throw FileError(path, std::string("cannot create the recording: ") + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    throw FileError(path, "is not a regular file; a recording needs one");
+  }
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    throw FileError(path, "is being recorded to by another process");
+  }
+  if (::ftruncate(fd_, 0) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    throw FileError(path, std::string("cannot create the recording: ") + std::strerror(err));
+  }
+  ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) & ~O_NONBLOCK);
   json::Value header;
   header["format"] = "telenano-recording";
   header["version"] = 1;
@@ -149,11 +193,27 @@ RecordingWriter::RecordingWriter(const std::string& path, const json::Value& met
 
 RecordingWriter::~RecordingWriter() {
   try {
-    flush();
+    close();
   } catch (const FileError&) {
     // A destructor cannot report it; the file ends at the last good record.
   }
   if (fd_ >= 0) ::close(fd_);
+}
+
+void RecordingWriter::close() {
+  if (closed_) return;
+  closed_ = true;
+  std::string end;
+  put_u64(end, samples_);
+  put_u64(end, events_);
+  append_record(kTypeEnd, end);
+  flush();
+  const int fd = fd_;
+  fd_ = -1;
+  const bool synced = ::fsync(fd) == 0;
+  const int err = errno;
+  if (::close(fd) != 0 || !synced)
+    throw FileError(path_, std::string("recording write failed: ") + std::strerror(synced ? errno : err));
 }
 
 void RecordingWriter::append_record(std::uint8_t type, const std::string& payload) {
@@ -166,6 +226,7 @@ void RecordingWriter::append_record(std::uint8_t type, const std::string& payloa
 }
 
 void RecordingWriter::add_sample(const haptics::TeleopRecord& record) {
+  if (closed_) return;
   std::string payload;
   payload.reserve(8 * kSampleColumnCount);
   for (std::size_t c = 0; c < kSampleColumnCount; ++c) put_f64(payload, sample_value(record, c));
@@ -174,6 +235,7 @@ void RecordingWriter::add_sample(const haptics::TeleopRecord& record) {
 }
 
 void RecordingWriter::add_event(double t_s, const json::Value& event) {
+  if (closed_) return;
   std::string payload;
   put_f64(payload, t_s);
   payload += event.dump();
@@ -182,6 +244,7 @@ void RecordingWriter::add_event(double t_s, const json::Value& event) {
 }
 
 void RecordingWriter::flush() {
+  if (fd_ < 0) return;
   std::size_t done = 0;
   while (done < buffer_.size()) {
     const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
@@ -199,10 +262,43 @@ void RecordingWriter::flush() {
 
 // ---- Reader ----------------------------------------------------------------------
 
+namespace {
+
+// Whether a whole record with a good checksum starts at `at`.
+bool framed_at(const unsigned char* data, std::size_t size, std::size_t at) {
+  if (size - at < 4 + 1 + 4) return false;
+  const std::uint32_t length = get_u32(data + at);
+  if (length < 1 || length > kMaxRecordBytes || size - at - 4 - 4 < length) return false;
+  return crc32(data + at, 4 + length) == get_u32(data + at + 4 + length);
+}
+
+// The same, and of a type this reader knows with the size it has: what a
+// resynchronising scan looks for (the strict sizes leave few candidates
+// whose checksum must be computed).
+bool record_at(const unsigned char* data, std::size_t size, std::size_t at, std::size_t sample_bytes) {
+  if (size - at < 4 + 1 + 4) return false;
+  const std::uint32_t length = get_u32(data + at);
+  const std::uint8_t type = data[at + 4];
+  const bool size_ok = (type == kTypeSample && length == 1 + sample_bytes) ||
+                       (type == kTypeEvent && length >= 9 && length <= kMaxEventBytes) ||
+                       (type == kTypeEnd && length == kEndBytes);
+  return size_ok && framed_at(data, size, at);
+}
+
+// Why the record at `at` is not one (for the report).
+std::string record_problem(const unsigned char* data, std::size_t size, std::size_t at) {
+  if (size - at < 4 + 1 + 4) return "cut short (" + std::to_string(size - at) + " bytes left)";
+  const std::uint32_t length = get_u32(data + at);
+  if (length < 1 || length > kMaxRecordBytes) return "has an implausible length " + std::to_string(length);
+  if (size - at - 4 - 4 < length)
+    return "cut short (" + std::to_string(length) + " bytes announced, " + std::to_string(size - at - 4) + " left)";
+  return "fails its checksum";
+}
+
+}  // namespace
+
 Recording read_recording(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open the recording");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = core::read_input_text(path, kMaxRecordingBytes, "recording");
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   const std::size_t size = bytes.size();
   Recording rec;
@@ -219,7 +315,11 @@ Recording read_recording(const std::string& path) {
   const std::string header_text(bytes.data() + at + 4, header_length);
   if (crc32(header_text.data(), header_text.size()) != get_u32(data + at + 4 + header_length))
     throw FileError(path, at, "header checksum mismatch");
-  rec.header = json::parse(header_text, path + " header");
+  try {
+    rec.header = json::parse(header_text, "header", kHeaderLimits);
+  } catch (const InputError& e) {
+    throw FileError(path, at + 4, e.what());
+  }
   const json::Value* columns = rec.header.find("sample_columns");
   if (!columns || !columns->is_array() || columns->as_array().empty())
     throw FileError(path, at + 4, "header has no sample_columns");
@@ -233,38 +333,46 @@ Recording read_recording(const std::string& path) {
         if (c.as_string() == sample_columns()[k]) index = int(k);
     column_map.push_back(index);
   }
+  const std::size_t sample_bytes = 8 * column_map.size();
   at += 4 + header_length + 4;
   rec.valid_bytes = at;
 
-  // Records, up to the first bad one.
+  // Records: every good one is kept; a bad one is skipped up to the next
+  // good record, and the stretch is reported.
+  constexpr std::size_t kMaxLostReported = 20;
+  auto lose = [&](std::size_t from, std::size_t to, const std::string& why) {
+    rec.lost_bytes += to - from;
+    if (rec.lost.size() < kMaxLostReported)
+      rec.lost.push_back("bytes " + std::to_string(from) + "-" + std::to_string(to) + ": " + why);
+    else if (rec.lost.size() == kMaxLostReported)
+      rec.lost.push_back("(more damage not listed)");
+  };
   while (at < size) {
-    if (size - at < 4 + 1 + 4) {
-      rec.tail = "record at byte " + std::to_string(at) + " cut short (" + std::to_string(size - at) + " bytes left)";
+    if (rec.ended) {  // bytes after the end record: not from the writer that closed it
+      lose(at, size, "follow the end record");
       break;
+    }
+    if (!framed_at(data, size, at)) {
+      const std::string why = "record at byte " + std::to_string(at) + " " + record_problem(data, size, at);
+      std::size_t next = at + 1;
+      while (next < size && !record_at(data, size, next, sample_bytes)) ++next;
+      if (next >= size) {  // nothing good after it: the torn end of a killed session
+        rec.tail = why;
+        break;
+      }
+      lose(at, next, why);
+      at = next;
+      continue;
     }
     const std::uint32_t length = get_u32(data + at);
-    if (length < 1 || length > kMaxRecordBytes) {
-      rec.tail = "record at byte " + std::to_string(at) + " has an implausible length " + std::to_string(length);
-      break;
-    }
-    if (size - at < std::size_t(4) + length + 4) {
-      rec.tail = "record at byte " + std::to_string(at) + " cut short (" + std::to_string(length) + " bytes announced, " +
-                 std::to_string(size - at - 4) + " left)";
-      break;
-    }
-    if (crc32(data + at, 4 + length) != get_u32(data + at + 4 + length)) {
-      rec.tail = "record at byte " + std::to_string(at) + " fails its checksum";
-      break;
-    }
     const std::uint8_t type = data[at + 4];
     const unsigned char* payload = data + at + 5;
     const std::size_t payload_size = length - 1;
-    if (type == kTypeSample) {
-      if (payload_size != 8 * column_map.size()) {
-        rec.tail = "sample at byte " + std::to_string(at) + " has " + std::to_string(payload_size) + " bytes, expected " +
-                   std::to_string(8 * column_map.size());
-        break;
-      }
+    if (type == kTypeSample && payload_size != sample_bytes) {
+      lose(at, at + 4 + length + 4,
+           "sample at byte " + std::to_string(at) + " has " + std::to_string(payload_size) + " bytes, expected " +
+               std::to_string(sample_bytes));
+    } else if (type == kTypeSample) {
       haptics::TeleopRecord r{};
       for (std::size_t c = 0; c < column_map.size(); ++c)
         if (column_map[c] >= 0) set_sample_value(r, std::size_t(column_map[c]), get_f64(payload + 8 * c));
@@ -274,16 +382,24 @@ Recording read_recording(const std::string& path) {
       e.t_s = get_f64(payload);
       try {
         e.data = json::parse(std::string_view(reinterpret_cast<const char*>(payload + 8), payload_size - 8), "event");
-      } catch (const InputError&) {
-        rec.tail = "event at byte " + std::to_string(at) + " is not JSON";
-        break;
+        rec.events.push_back(std::move(e));
+      } catch (const InputError&) {  // CRC right, content wrong: that record only
+        lose(at, at + 4 + length + 4, "event at byte " + std::to_string(at) + " is not JSON");
       }
-      rec.events.push_back(std::move(e));
+    } else if (type == kTypeEnd && payload_size == kEndBytes - 1) {
+      rec.ended = true;
+      if (get_u64(payload) != rec.samples.size() || get_u64(payload + 8) != rec.events.size())
+        rec.tail = "the end record counts " + std::to_string(get_u64(payload)) + " samples and " +
+                   std::to_string(get_u64(payload + 8)) + " events, the file holds " +
+                   std::to_string(rec.samples.size()) + " and " + std::to_string(rec.events.size());
     }
-    // Other types are from a newer writer: skipped whole.
     at += 4 + length + 4;
     rec.valid_bytes = at;
   }
+  if (!rec.ended && rec.tail.empty())
+    rec.tail = "no end record: the recording was not closed (the app was killed?)";
+  else if (!rec.ended)
+    rec.tail += "; no end record: the recording was not closed (the app was killed?)";
   return rec;
 }
 

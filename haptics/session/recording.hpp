@@ -10,11 +10,18 @@
 //              (the length field + body); the body is u8 type + payload:
 //                type 1, sample: the header's "sample_columns" as f64 each
 //                type 2, event:  f64 t_s, then a JSON object (UTF-8)
+//                type 3, end:    u64 samples, u64 events (written on close)
 // The writer only appends whole records and hands them to the kernel at
 // least every 100 ms, so a killed app leaves a file whose last record may be
-// torn. The reader keeps every record up to the first one that is cut short
-// or fails its checksum and reports what it left out; it never fails on a
-// tail, only on a file that is not a recording at all.
+// torn, and without the end record. The reader keeps every good record: one
+// that fails its checksum or is malformed is skipped, the reader
+// resynchronises on the next record whose framing and CRC are right, and
+// says what it lost (`lost`); a torn or missing end is reported in `tail`.
+// It fails only on a file that is not a recording at all. Only a file with
+// its end record and nothing lost is complete.
+//
+// The writer refuses a target that is a folder, a device or a FIFO, and a
+// file another process is recording to (an exclusive lock while it writes).
 #pragma once
 
 #include <array>
@@ -52,6 +59,7 @@ class RecordingWriter {
   // Creates (truncates) `path` and writes the header; `meta` is merged into
   // it (mode, parameter set, controller...). telenano::FileError on failure.
   RecordingWriter(const std::string& path, const json::Value& meta);
+  // Writes the end record and closes (close() errors are lost here).
   ~RecordingWriter();
   RecordingWriter(const RecordingWriter&) = delete;
   RecordingWriter& operator=(const RecordingWriter&) = delete;
@@ -61,6 +69,9 @@ class RecordingWriter {
   // Hand the buffered records to the kernel (one write per call).
   // telenano::FileError when the write fails.
   void flush();
+  // The end record, flush, fsync and close; telenano::FileError when any
+  // fails. Nothing may be added after it.
+  void close();
 
   const std::string& path() const { return path_; }
   std::uint64_t samples() const { return samples_; }
@@ -70,6 +81,7 @@ class RecordingWriter {
  private:
   void append_record(std::uint8_t type, const std::string& body_without_type);
   std::string path_;
+  bool closed_ = false;
   int fd_ = -1;
   std::string buffer_;
   std::uint64_t samples_ = 0, events_ = 0, bytes_written_ = 0;
@@ -81,11 +93,25 @@ struct Recording {
   std::vector<RecordingEvent> events;
   std::uint64_t file_bytes = 0;
   std::uint64_t valid_bytes = 0;   // up to the end of the last good record
-  std::string tail;                // "" when the file ends cleanly, else why the rest was left out
+  std::string tail;                // "" when the file ends with its end record, else what is wrong with its end
+  std::vector<std::string> lost;   // skipped stretches inside: "bytes A-B (N records?): why"
+  std::uint64_t lost_bytes = 0;    // their total length
+  bool ended = false;              // the end record was read
+  bool complete() const { return ended && tail.empty() && lost.empty(); }
 };
 
+// The largest recording read (a day at 1 kHz is about 13 GB; 4 GiB is over
+// seven hours) and header (a few kB of JSON: mode, parameter set).
+inline constexpr std::uint64_t kMaxRecordingBytes = std::uint64_t(1) << 32;
+
 // telenano::FileError (with the byte offset) when the file cannot be read or
-// its magic or header is bad; a torn or corrupt tail is reported in `tail`.
+// its magic or header is bad; damage inside is skipped and listed in `lost`,
+// a torn or missing end reported in `tail`.
 Recording read_recording(const std::string& path);
+
+// Whether `path` can take a recording (its folder exists, it is not a
+// folder, device or FIFO): telenano::FileError saying why not. For
+// refusing a bad --record before a session starts.
+void check_recording_target(const std::string& path);
 
 }  // namespace telenano::haptics

@@ -27,6 +27,9 @@ struct HeightMap {
   std::string title;
   std::map<std::string, std::string> metadata;
   std::vector<double> data;  // xres*yres values in z_unit
+  // The file's own number for this channel (N of /N/data in a .gwy, which
+  // need not count from 0); -1 when the format has none.
+  long channel_id = -1;
 
   HeightMap() = default;
   // A zero-filled map of the given shape and size.

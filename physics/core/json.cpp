@@ -6,10 +6,11 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
+#include <unordered_set>
 
 #include "physics/core/error.hpp"
+#include "physics/core/file_read.hpp"
+#include "physics/core/utf8.hpp"
 
 namespace telenano::json {
 
@@ -92,24 +93,42 @@ std::string format_number(double x) {
 }
 
 namespace {
+// Strings as valid UTF-8 JSON: the usual escapes, \uXXXX for every code
+// point a terminal would act on (core::is_unsafe_code_point), and bytes that
+// are not UTF-8 read as Latin-1 (so a file name in another encoding still
+// shows, and the output stays valid JSON).
 void write_string(std::string& out, const std::string& s) {
   out += '"';
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += static_cast<char>(c);
-        }
+  char buf[8];
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c < 0x7F) {
+      if (c == '"') out += "\\\"";
+      else if (c == '\\') out += "\\\\";
+      else out += static_cast<char>(c);
+      ++i;
+      continue;
     }
+    std::uint32_t cp = 0;
+    std::size_t len = core::utf8_sequence(s, i, &cp);
+    const bool stray = len == 0;  // not UTF-8: the byte's Latin-1 character
+    if (stray) cp = c, len = 1;
+    if (cp == '\n') {
+      out += "\\n";
+    } else if (cp == '\r') {
+      out += "\\r";
+    } else if (cp == '\t') {
+      out += "\\t";
+    } else if (core::is_unsafe_code_point(cp)) {
+      std::snprintf(buf, sizeof buf, "\\u%04x", unsigned(cp));
+      out += buf;
+    } else if (stray) {
+      out += char(0xC0 | (cp >> 6));
+      out += char(0x80 | (cp & 0x3F));
+    } else {
+      out.append(s, i, len);
+    }
+    i += len;
   }
   out += '"';
 }
@@ -167,11 +186,11 @@ std::string Value::dump_pretty() const {
 
 // ---------------------------------------------------------------- parser
 namespace {
-constexpr int kMaxDepth = 200;
 
 class Parser {
  public:
-  Parser(std::string_view text, const std::string& source) : s_(text), source_(source) {}
+  Parser(std::string_view text, const std::string& source, const Limits& limits)
+      : s_(text), source_(source), limits_(limits) {}
 
   Value document() {
     skip_ws();
@@ -211,7 +230,9 @@ class Parser {
   }
 
   Value value(int depth) {
-    if (depth > kMaxDepth) fail("nesting deeper than 200 levels");
+    if (depth > limits_.max_depth) fail("nesting deeper than " + std::to_string(limits_.max_depth) + " levels");
+    if (++values_ > limits_.max_values)
+      fail("more than " + std::to_string(limits_.max_values) + " values (a limit of this input)");
     if (pos_ >= s_.size()) fail("unexpected end of input");
     char c = s_[pos_];
     if (c == '{') return object(depth);
@@ -221,20 +242,33 @@ class Parser {
     if (c == 'f') { expect_word("false"); return Value(false); }
     if (c == 'n') { expect_word("null"); return Value(nullptr); }
     if (c == '-' || (c >= '0' && c <= '9')) return Value(number());
-    fail(std::string("unexpected character '") + c + "'");
+    fail("unexpected character '" + core::printable(std::string_view(&c, 1)) + "'");
   }
 
   Value object(int depth) {
     ++pos_;  // '{'
     Object obj;
+    // Duplicate keys: a scan while the object is small, a hash set beyond
+    // (so that 100 000 keys cost 100 000 look-ups, not 5e9 comparisons).
+    constexpr std::size_t kScanUpTo = 16;
+    std::unordered_set<std::string> seen;
     skip_ws();
     if (eat('}')) return Value(std::move(obj));
     for (;;) {
       skip_ws();
       if (pos_ >= s_.size() || s_[pos_] != '"') fail("expected a string key");
+      if (++keys_ > limits_.max_keys)
+        fail("more than " + std::to_string(limits_.max_keys) + " keys (a limit of this input)");
       std::string key = string();
-      for (const auto& m : obj)
-        if (m.first == key) fail("duplicate key \"" + key + "\"");
+      bool duplicate = false;
+      if (obj.size() < kScanUpTo) {
+        for (const auto& m : obj) duplicate = duplicate || m.first == key;
+      } else {
+        if (seen.empty())
+          for (const auto& m : obj) seen.insert(m.first);
+        duplicate = !seen.insert(key).second;
+      }
+      if (duplicate) fail("duplicate key \"" + core::printable(key) + "\"");
       skip_ws();
       if (!eat(':')) fail("expected ':' after key");
       skip_ws();
@@ -301,6 +335,19 @@ class Parser {
       char c = s_[pos_++];
       if (c == '"') break;
       if (static_cast<unsigned char>(c) < 0x20) fail("control character in string");
+      if (static_cast<unsigned char>(c) >= 0x80) {
+        // RFC 8259 text is UTF-8: a Latin-1 or broken byte is an error here,
+        // not a character that turns into something else later.
+        const std::size_t len = core::utf8_sequence(s_, pos_ - 1, nullptr);
+        if (len == 0) {
+          --pos_;
+          fail("invalid UTF-8 in a string (byte 0x" + hex_byte(static_cast<unsigned char>(c)) +
+               "; save the file as UTF-8)");
+        }
+        out.append(s_.data() + pos_ - 1, len);
+        pos_ += len - 1;
+        continue;
+      }
       if (c != '\\') {
         out += c;
         continue;
@@ -327,7 +374,7 @@ class Parser {
           append_utf8(out, cp);
           break;
         }
-        default: fail(std::string("invalid escape '\\") + e + "'");
+        default: fail("invalid escape '\\" + core::printable(std::string_view(&e, 1)) + "'");
       }
     }
     return out;
@@ -363,20 +410,26 @@ class Parser {
     return d;
   }
 
+  static std::string hex_byte(unsigned char b) {
+    char buf[4];
+    std::snprintf(buf, sizeof buf, "%02x", b);
+    return buf;
+  }
+
   std::string_view s_;
   const std::string& source_;
+  const Limits& limits_;
   std::size_t pos_ = 0;
+  std::size_t keys_ = 0, values_ = 0;
 };
 }  // namespace
 
-Value parse(std::string_view text, const std::string& source) { return Parser(text, source).document(); }
+Value parse(std::string_view text, const std::string& source, const Limits& limits) {
+  return Parser(text, source, limits).document();
+}
 
-Value parse_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path);
+Value parse_file(const std::string& path, std::uint64_t max_bytes, const char* what, const Limits& limits) {
+  return parse(core::read_input_text(path, max_bytes, what), path, limits);
 }
 
 }  // namespace telenano::json

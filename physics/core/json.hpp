@@ -68,11 +68,22 @@ class Value {
   std::variant<std::nullptr_t, bool, double, std::string, Array, Object> v_;
 };
 
-// Parse a whole document. `source` names the input in error messages, which
-// read "<source>:<line>:<col>: <reason>" (thrown as telenano::InputError).
-Value parse(std::string_view text, const std::string& source = "<json>");
-// Read and parse a file (telenano::FileError when it cannot be opened).
-Value parse_file(const std::string& path);
+// What one document may hold: hostile input is refused in time linear in
+// its size, whatever its shape (10 000-deep nesting, 100 000 keys).
+struct Limits {
+  int max_depth = 200;                    // nested arrays/objects
+  std::size_t max_keys = 1u << 16;        // object members, the whole document
+  std::size_t max_values = 1u << 22;      // values of any kind, the whole document
+};
+
+// Parse a whole document (RFC 8259: UTF-8 text; a string that is not valid
+// UTF-8 is refused). `source` names the input in error messages, which read
+// "<source>:<line>:<col>: <reason>" (thrown as telenano::InputError).
+Value parse(std::string_view text, const std::string& source = "<json>", const Limits& limits = {});
+// Read and parse a file of at most `max_bytes` (core::read_input_file:
+// telenano::FileError when it is missing, special, too large or changing).
+Value parse_file(const std::string& path, std::uint64_t max_bytes = 1u << 20, const char* what = "JSON file",
+                 const Limits& limits = {});
 
 // Shortest exact text for a double (used by the CSV writers too).
 std::string format_number(double x);

@@ -1,101 +1,22 @@
 #include "physics/io/file_bytes.hpp"
 
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <memory>
 
-#include "physics/core/error.hpp"
+#include "physics/core/file_read.hpp"
+#include "physics/core/file_write.hpp"
 
 namespace telenano::io {
 
-namespace {
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
-}  // namespace
-
 std::vector<std::uint8_t> read_file_bytes(const std::string& path, std::uint64_t max_bytes) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status))
-    throw FileError(path, "cannot open: " + std::string(ec ? ec.message() : "no such file"));
-  if (std::filesystem::is_directory(status)) throw FileError(path, "is a directory, not a file");
-  FilePtr file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
-  // Regular files: take the size first; other files (pipes) are read in chunks.
-  std::vector<std::uint8_t> bytes;
-  if (std::filesystem::is_regular_file(status)) {
-    const std::uint64_t size = std::filesystem::file_size(path, ec);
-    if (ec) throw FileError(path, "cannot get its size: " + ec.message());
-    if (size > max_bytes)
-      throw FileError(path, "file of " + std::to_string(size) + " bytes is larger than the " +
-                                std::to_string(max_bytes) + "-byte limit");
-    bytes.resize(std::size_t(size));
-    const std::size_t got = bytes.empty() ? 0 : std::fread(bytes.data(), 1, bytes.size(), file.get());
-    if (got != bytes.size()) throw FileError(path, got, "read failed (file shrank while reading?)");
-    return bytes;
-  }
-  std::uint8_t chunk[1 << 16];
-  for (;;) {
-    const std::size_t got = std::fread(chunk, 1, sizeof chunk, file.get());
-    if (got == 0) break;
-    if (bytes.size() + got > max_bytes) throw FileError(path, bytes.size(), "input larger than the size limit");
-    bytes.insert(bytes.end(), chunk, chunk + got);
-  }
-  if (std::ferror(file.get())) throw FileError(path, bytes.size(), "read failed");
-  return bytes;
+  return core::read_input_file(path, max_bytes, "height-map file");
 }
 
 FileBytes::FileBytes(const std::string& path, std::uint64_t max_bytes) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  const bool regular = !ec && std::filesystem::is_regular_file(status);
-  const int fd = regular ? ::open(path.c_str(), O_RDONLY | O_CLOEXEC) : -1;
-  struct stat st {};
-  if (fd < 0 || ::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_size == 0) {
-    if (fd >= 0) ::close(fd);
-    buffer_ = read_file_bytes(path, max_bytes);  // errors, empty and special files
-    data_ = buffer_.data();
-    size_ = buffer_.size();
-    return;
-  }
-  if (std::uint64_t(st.st_size) > max_bytes) {
-    ::close(fd);
-    throw FileError(path, "file of " + std::to_string(st.st_size) + " bytes is larger than the " +
-                              std::to_string(max_bytes) + "-byte limit");
-  }
-  void* map = ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
-  ::close(fd);
-  if (map == MAP_FAILED) {
-    buffer_ = read_file_bytes(path, max_bytes);
-    data_ = buffer_.data();
-    size_ = buffer_.size();
-    return;
-  }
-  ::madvise(map, std::size_t(st.st_size), MADV_SEQUENTIAL);
-  mapping_ = map;
-  data_ = static_cast<const std::uint8_t*>(map);
-  size_ = std::size_t(st.st_size);
-}
-
-FileBytes::~FileBytes() {
-  if (mapping_) ::munmap(mapping_, size_);
+  buffer_ = core::read_input_buffer(path, max_bytes, "height-map file", &size_);
 }
 
 void write_file_bytes(const std::string& path, std::span<const std::uint8_t> bytes) {
-  FilePtr file(std::fopen(path.c_str(), "wb"));
-  if (!file) throw FileError(path, std::string("cannot open for writing: ") + std::strerror(errno));
-  if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size())
-    throw FileError(path, std::string("write failed: ") + std::strerror(errno));
-  if (std::fclose(file.release()) != 0) throw FileError(path, std::string("write failed: ") + std::strerror(errno));
+  core::write_file_atomically(path, bytes);
 }
 
 std::string lower_extension(const std::string& path) {

@@ -1,10 +1,14 @@
 // Whole-file reads and writes for the format readers and writers. Readers
 // take the file as one buffer so that every declared size can be checked
-// against the real length before anything is allocated from it.
+// against the real length before anything is allocated from it. Both sides
+// are core's safe file access (physics/core/file_read.hpp, file_write.hpp):
+// regular files only, read(2) not a map (no SIGBUS when a file shrinks),
+// a file changing under the read refused, writes atomic (temporary + rename).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -16,30 +20,23 @@ namespace telenano::io {
 inline constexpr std::uint64_t kMaxFileBytes = std::uint64_t(1) << 32;
 
 // The file's bytes; telenano::FileError when it cannot be opened or read, is
-// a directory, or is larger than max_bytes.
+// not a regular file, is larger than max_bytes, or changes while it is read.
 std::vector<std::uint8_t> read_file_bytes(const std::string& path, std::uint64_t max_bytes = kMaxFileBytes);
 
-// A file's bytes for reading: memory-mapped when it is a regular file (no
-// copy, so a 134 MB .gwy costs no second buffer), read into memory otherwise.
-// Same errors and size limit as read_file_bytes. (A mapped file that another
-// program truncates while we read it would fault; reading from a stable file,
-// whatever its content, cannot.)
+// A file's bytes for reading, in one buffer that is filled once (not zeroed
+// first). Same errors and size limit as read_file_bytes.
 class FileBytes {
  public:
   explicit FileBytes(const std::string& path, std::uint64_t max_bytes = kMaxFileBytes);
-  ~FileBytes();
-  FileBytes(const FileBytes&) = delete;
-  FileBytes& operator=(const FileBytes&) = delete;
-  std::span<const std::uint8_t> bytes() const { return {data_, size_}; }
+  std::span<const std::uint8_t> bytes() const { return {buffer_.get(), size_}; }
 
  private:
-  const std::uint8_t* data_ = nullptr;
+  std::unique_ptr<std::uint8_t[]> buffer_;
   std::size_t size_ = 0;
-  void* mapping_ = nullptr;  // munmap on destruction when set
-  std::vector<std::uint8_t> buffer_;
 };
 
-// Write `bytes` to `path` (replacing it); telenano::FileError on failure.
+// Write `bytes` to `path` atomically (core::write_file_atomically): the old
+// file stays whole when anything fails; telenano::FileError then.
 void write_file_bytes(const std::string& path, std::span<const std::uint8_t> bytes);
 
 // Lower-case extension with its dot (".gwy", ".tiff"); "" when there is none.

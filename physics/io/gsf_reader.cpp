@@ -100,6 +100,14 @@ core::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::str
                     "file ends inside the data: " + std::to_string(xres) + "x" + std::to_string(yres) +
                         " float32 samples need " + std::to_string(count * 4) + " bytes, " +
                         std::to_string(bytes.size() - data_at) + " are there");
+  // The format fixes the file's length (Gwyddion refuses any other too): bytes
+  // past the data mean the header and the data are not from one write.
+  if (bytes.size() - data_at != count * 4)
+    throw FileError(path, data_at + count * 4,
+                    std::to_string(bytes.size() - data_at - count * 4) + " bytes follow the " + std::to_string(xres) +
+                        "x" + std::to_string(yres) +
+                        " samples the header announces: the header and the data do not belong together "
+                        "(two writers at once, or a damaged file)");
   map.data.resize(count);
   const double z_scale = pow10_int(z.power10);
   const std::uint8_t* p = bytes.data() + data_at;

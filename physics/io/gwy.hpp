@@ -31,7 +31,9 @@ namespace telenano::io {
 core::AfmFile read_gwy(const std::string& path);
 core::AfmFile read_gwy_bytes(std::span<const std::uint8_t> bytes, const std::string& path);
 
-// Write the channels as /0/data, /1/data, ... (GWYP) with titles and metadata.
+// Write the channels as /N/data (GWYP) with titles and metadata, N each
+// channel's channel_id when all have distinct ones (a .gwy converted to .gwy
+// keeps its numbers), else 0, 1, ...
 // Throws telenano::InputError for a map that fails validate(), FileError when
 // the file cannot be written or would exceed the format's 4 GiB.
 void write_gwy(const core::AfmFile& file, const std::string& path);

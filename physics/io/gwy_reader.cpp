@@ -57,6 +57,12 @@ class GwyReader {
     if (top.name != "GwyContainer")
       c_.fail_at(top.start, "top-level object is " + quoted(top.name) + ", expected 'GwyContainer'");
     read_container_items(top, 0, "");
+    // The top container is the whole file: bytes after it are another
+    // write's (two writers at once, or an append), not part of this one.
+    if (top.end != c_.size())
+      c_.fail_at(top.end, std::to_string(c_.size() - top.end) +
+                              " bytes follow the top-level container: the file's parts do not belong together "
+                              "(two writers at once, or a damaged file)");
     return assemble();
   }
 
@@ -337,6 +343,7 @@ class GwyReader {
     check_extent(c_.path(), h.start, map.xreal_m, map.yreal_m, map.xoff_m, map.yoff_m);
     map.xres = int(xres);
     map.yres = int(yres);
+    map.channel_id = id;
     parts.has_field = true;
     parts_[id] = std::move(parts);
   }

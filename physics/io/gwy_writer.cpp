@@ -1,6 +1,8 @@
 // Writer for Gwyddion native files (GWYP; layout in gwy.hpp). Each channel
 // becomes /N/data (GwyDataField), /N/data/title and, when it has metadata,
 // /N/meta (a GwyContainer of strings) - what Gwyddion itself writes.
+#include <set>
+
 #include "physics/core/error.hpp"
 #include "physics/io/byte_writer.hpp"
 #include "physics/io/file_bytes.hpp"
@@ -10,6 +12,15 @@ namespace telenano::io {
 
 namespace {
 
+// The channels keep the numbers their file gave them when every one has a
+// number and no two share one; otherwise they are numbered 0, 1, ...
+bool distinct_ids(std::span<const core::HeightMap> channels) {
+  std::set<long> ids;
+  for (const auto& map : channels)
+    if (map.channel_id < 0 || !ids.insert(map.channel_id).second) return false;
+  return true;
+}
+
 class GwyWriter {
  public:
   std::vector<std::uint8_t> write(std::span<const core::HeightMap> channels) {
@@ -18,9 +29,10 @@ class GwyWriter {
     w_.reserve(total);
     w_.raw("GWYP");
     const std::size_t top = begin_object("GwyContainer");
-    for (std::size_t id = 0; id < channels.size(); ++id) {
-      const core::HeightMap& map = channels[id];
-      const std::string key = "/" + std::to_string(id);
+    const bool keep_ids = distinct_ids(channels);
+    for (std::size_t k = 0; k < channels.size(); ++k) {
+      const core::HeightMap& map = channels[k];
+      const std::string key = "/" + std::to_string(keep_ids ? map.channel_id : long(k));
       component(key + "/data", 'o');
       data_field(map);
       component(key + "/data/title", 's');

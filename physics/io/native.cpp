@@ -1,9 +1,9 @@
 #include "physics/io/native.hpp"
 
-#include <cstdio>
 #include <cstring>
 
 #include "physics/core/error.hpp"
+#include "physics/core/file_read.hpp"
 #include "physics/io/csv_writer.hpp"
 #include "physics/io/file_bytes.hpp"
 #include "physics/io/gsf.hpp"
@@ -36,14 +36,10 @@ std::optional<NativeFormat> format_for_extension(const std::string& path) {
 }
 
 std::optional<NativeFormat> detect_native_format(const std::string& path) {
-  char head[32] = {};
-  std::size_t got = 0;
-  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
-    got = std::fread(head, 1, sizeof head, f);
-    std::fclose(f);
-  } else {
-    read_file_bytes(path, 0);  // throws the reason (missing, directory, ...)
-  }
+  // Throws the reason when it is missing, a directory, a FIFO, a device...
+  const std::vector<std::uint8_t> bytes = core::read_file_head(path, 32);
+  const char* head = reinterpret_cast<const char*>(bytes.data());
+  const std::size_t got = bytes.size();
   if (got >= 4 && (std::memcmp(head, "GWYP", 4) == 0 || std::memcmp(head, "GWYO", 4) == 0)) return NativeFormat::kGwy;
   static constexpr char kGsfMagic[] = "Gwyddion Simple Field";
   if (got >= sizeof kGsfMagic - 1 && std::memcmp(head, kGsfMagic, sizeof kGsfMagic - 1) == 0) return NativeFormat::kGsf;

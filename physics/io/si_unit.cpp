@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "physics/core/utf8.hpp"
+
 namespace telenano::io {
 
 namespace {
@@ -72,26 +74,7 @@ SiUnit parse_si_unit(std::string_view raw) {
 }
 
 std::string to_valid_utf8(std::string_view text) {
-  // Validate (RFC 3629: no overlongs, no surrogates, at most U+10FFFF).
-  bool valid = true;
-  for (std::size_t i = 0; i < text.size() && valid;) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-    if (len == 0 || i + len > text.size()) {
-      valid = false;
-      break;
-    }
-    std::uint32_t cp = len == 1 ? c : len == 2 ? (c & 0x1F) : len == 3 ? (c & 0x0F) : (c & 0x07);
-    for (std::size_t k = 1; k < len; ++k) {
-      const auto cc = static_cast<unsigned char>(text[i + k]);
-      if ((cc & 0xC0) != 0x80) valid = false;
-      cp = (cp << 6) | (cc & 0x3F);
-    }
-    static constexpr std::uint32_t kMinForLength[5] = {0, 0, 0x80, 0x800, 0x10000};
-    if (cp < kMinForLength[len] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) valid = false;
-    i += len;
-  }
-  if (valid) return std::string(text);
+  if (core::is_valid_utf8(text)) return std::string(text);
   std::string out;
   out.reserve(text.size() * 2);
   for (char ch : text) {

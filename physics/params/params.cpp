@@ -199,7 +199,8 @@ Params params_from_json(const json::Value& doc, const std::string& origin, const
 }
 
 Params load_params(const std::string& path, const ParamOverrides& overrides) {
-  return params_from_json(json::parse_file(path), path, overrides);
+  // A parameter set is a few kB; 1 MiB is far more than any can need.
+  return params_from_json(json::parse_file(path, 1u << 20, "parameter file"), path, overrides);
 }
 
 Params params_from_overrides(const ParamOverrides& overrides) {

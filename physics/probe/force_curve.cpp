@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "physics/core/error.hpp"
+#include "physics/core/json.hpp"
 
 namespace telenano::physics {
 
@@ -96,7 +98,21 @@ void run_quasi_static(const CantileverDynamics& dyn, const ForceCurveOptions& o,
 }
 
 // Dynamic: the base moves at the given speed; Eq. 3.6 integrated.
+// The oscillation periods a dynamic curve integrates (see max_periods).
+double dynamic_periods(const CantileverMode& c, const ForceCurveOptions& o) {
+  const double travel_m = 2.0 * (o.start_gap_m + o.max_load_N / c.stiffness_N_per_m);
+  return c.resonance_Hz * travel_m / o.speed_m_per_s;
+}
+
 void run_dynamic(const CantileverDynamics& dyn, const ForceCurveOptions& o, Recorder& rec, CantileverState s) {
+  const CantileverMode& c = dyn.params();
+  if (const double periods = dynamic_periods(c, o); periods > o.max_periods)
+    throw InputError("force curve: the dynamic curve would integrate about " + json::format_number(std::round(periods)) +
+                     " oscillation periods (f0 " + json::format_number(c.resonance_Hz) + " Hz over " +
+                     json::format_number(periods / c.resonance_Hz) + " s of travel at " +
+                     json::format_number(o.speed_m_per_s) + " m/s), more than the " + json::format_number(o.max_periods) +
+                     " a curve may take (about 60 integration substeps each); raise the speed, lower the resonance, "
+                     "or use --mode quasi-static");
   DynamicStepOptions step_options;
   step_options.max_substep_phase_rad = o.max_substep_phase_rad;
   step_options.tolerance_m = o.tolerance_m;
@@ -106,6 +122,7 @@ void run_dynamic(const CantileverDynamics& dyn, const ForceCurveOptions& o, Reco
   rec.push(t, z, s, false);
   bool jumping = false;
   int slow_points = 0;
+  std::uint64_t substeps = 0;
   ForceCurveJump jump;
   for (const bool retract : {false, true}) {
     while (true) {
@@ -114,7 +131,16 @@ void run_dynamic(const CantileverDynamics& dyn, const ForceCurveOptions& o, Reco
       const double z_next = retract ? std::min(z + o.step_m, o.start_gap_m) : std::max(z - o.step_m, o.min_base_gap_m);
       const double dt = std::abs(z_next - z) / o.speed_m_per_s;
       const CantileverState before = s;
-      dyn.step(rec.force, z, z_next, dt, s, step_options, &ledger);
+      const DynamicStepReport report = dyn.step(rec.force, z, z_next, dt, s, step_options, &ledger);
+      substeps += std::uint64_t(report.substeps) + std::uint64_t(report.rejected);
+      if (substeps > o.max_total_substeps)
+        throw InputError("force curve: the dynamic curve needs more than " + std::to_string(o.max_total_substeps) +
+                         " integration substeps (the budget; stopped at base gap " + json::format_number(z) +
+                         " m of the " + (retract ? "retract" : "approach") + "): the cantilever (f0 " +
+                         json::format_number(c.resonance_Hz) + " Hz, Q " + json::format_number(c.quality_factor) +
+                         ") rings for about Q/(pi f0) = " +
+                         json::format_number(c.quality_factor / (std::numbers::pi * c.resonance_Hz)) +
+                         " s after each jump; use --mode quasi-static, a lower Q or resonance, or a higher speed");
       t += dt;
       // Jumps of a dynamic curve: the tip moves much faster than the base
       // (|Δh| > 10 |Δz| between points) from the onset until it has been

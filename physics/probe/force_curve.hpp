@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -46,6 +47,15 @@ struct ForceCurveOptions {
   double max_substep_phase_rad = 0.0;
   double tolerance_m = 1e-15;      // dynamic: local error bound per substep
   std::size_t max_points = 4'000'000;
+  // Dynamic: the work a curve may take. The integration resolves the
+  // cantilever's oscillation over the whole travel, ~60 substeps a period
+  // (thesis-6.3.4: 150 kHz over 53 ms, 7 900 periods, 0.47 M substeps), so
+  // the work is known before it starts: f0 x travel / speed periods, with the
+  // travel estimated as 2 (start gap + max load / k_c). A curve of more than
+  // max_periods (f0 = 10 MHz: 5e5, an hour) is refused at once, saying why;
+  // max_total_substeps stops anything the estimate missed.
+  double max_periods = 1e5;
+  std::uint64_t max_total_substeps = 20'000'000;
 };
 
 struct ForceCurvePoint {

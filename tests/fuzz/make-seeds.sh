@@ -8,7 +8,7 @@ bin=${1:-$here/../../build/bin/telenano}
 out=$here/corpus
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-mkdir -p "$out/gwy" "$out/gsf" "$out/text_matrix" "$out/json"
+mkdir -p "$out/gwy" "$out/gsf" "$out/text_matrix" "$out/json" "$out/png" "$out/tiff"
 
 # Small scans of three kinds; the .gwy ones hold two channels (scan + true surface).
 "$bin" sample grating -o "$tmp/grating.gwy" --pixels 6,4 >/dev/null
@@ -29,4 +29,31 @@ printf '# Channel: Height\n# Width: 80.000 \302\265m\n# Height: 40 \302\265m\n# 
 "$bin" convert "$tmp/flat.gwy" "$tmp/flat.png" --channel 0 >/dev/null
 cp "$tmp/flat.png.json" "$out/json/sidecar.json"
 printf '{"a": [1, -2.5e-9, true, null, "\\u00b5m"], "b": {"c": {}}}' > "$out/json/mixed.json"
+# Height-map images as telenano writes them (16-bit grey PNG and LZW TIFF).
+"$bin" convert "$tmp/grating.gwy" "$out/png/grating16.png" --channel 0 >/dev/null
+"$bin" convert "$tmp/grating.gwy" "$out/tiff/grating16.tif" --channel 0 >/dev/null
+rm -f "$out/png/grating16.png.json" "$out/tiff/grating16.tif.json"
+# Layouts other programs write: an 8-bit RGB PNG (a picture), a
+# palette PNG, an uncompressed 8-bit grey TIFF and a float32 TIFF.
+/usr/bin/python3 - "$out" <<'PY'
+import struct, sys, zlib
+out = sys.argv[1]
+def chunk(kind, data):
+    return struct.pack('>I', len(data)) + kind + data + struct.pack('>I', zlib.crc32(kind + data))
+def png(path, w, h, depth, colour, rows, interlace=0, extra=b''):
+    raw = b''.join(b'\0' + r for r in rows)
+    ihdr = struct.pack('>IIBBBBB', w, h, depth, colour, 0, 0, interlace)
+    open(path, 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', ihdr) + extra +
+                           chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b''))
+png(out + '/png/rgb8.png', 3, 2, 8, 2, [bytes([255, 0, 0, 0, 255, 0, 0, 0, 255]), bytes([9] * 9)])
+png(out + '/png/palette.png', 2, 2, 8, 3, [bytes([0, 1]), bytes([1, 0])],
+    extra=chunk(b'PLTE', bytes([0, 0, 0, 200, 100, 50])))
+def tiff(path, w, h, bits, fmt, data):
+    tags = [(256, 3, 1, w), (257, 3, 1, h), (258, 3, 1, bits), (259, 3, 1, 1), (262, 3, 1, 1),
+            (273, 4, 1, 8), (277, 3, 1, 1), (278, 3, 1, h), (279, 4, 1, len(data)), (339, 3, 1, fmt)]
+    ifd = struct.pack('<H', len(tags)) + b''.join(struct.pack('<HHII', t, k, n, v) for t, k, n, v in tags) + b'\0' * 4
+    open(path, 'wb').write(b'II*\0' + struct.pack('<I', 8 + len(data)) + data + ifd)
+tiff(out + '/tiff/grey8.tif', 3, 2, 8, 1, bytes([0, 128, 255, 1, 2, 3]))
+tiff(out + '/tiff/float32.tif', 2, 2, 32, 3, struct.pack('<4f', -1.5e-9, 0.0, 2.5e-9, float('nan')))
+PY
 ls -l "$out"/*

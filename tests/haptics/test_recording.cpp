@@ -109,45 +109,148 @@ TEST(Recording, RoundTripsEverySignalExactly) {
   EXPECT_EQ(rec.events[0].data.find("kind")->as_string(), "set_cursor");
 }
 
-// A kill leaves a record cut anywhere: every complete record before it is
-// kept, and the reader says what it left out.
+// The end record the writer adds on close: 4 + 1 + 16 + 4 bytes.
+constexpr std::uintmax_t kEndRecordBytes = 25;
+constexpr std::uintmax_t kSampleRecordBytes = 4 + 1 + 18 * 8 + 4;
+
+// A kill leaves a record cut anywhere and no end record: every complete
+// record before it is kept, and the reader says what it left out.
 TEST(Recording, TornTailIsDetectedAndLeftOut) {
   const auto all = simulated_rows();
   const std::vector<TeleopRecord> rows(all.begin(), all.begin() + 300);
   const std::string path = write_recording("torn.tnrec", rows);
   const auto full = file_size(path);
-  // Sample records are 4 + 1 + 18 * 8 + 4 = 153 bytes; cut 1, 77 and 152 bytes off.
+  // The file ends with the end record; cut it off and 1, 77 and 152 bytes of
+  // the last sample record.
   for (std::uintmax_t cut : {1u, 77u, 152u}) {
     const std::string torn = temp_path("torn-cut.tnrec");
     std::filesystem::copy_file(path, torn, std::filesystem::copy_options::overwrite_existing);
-    std::filesystem::resize_file(torn, full - cut);
+    std::filesystem::resize_file(torn, full - kEndRecordBytes - cut);
     const haptics::Recording rec = haptics::read_recording(torn);
     EXPECT_EQ(rec.samples.size(), rows.size() - 1) << "cut " << cut;
     EXPECT_NE(rec.tail.find("cut short"), std::string::npos) << rec.tail;
-    EXPECT_EQ(rec.valid_bytes, full - 153);
+    EXPECT_NE(rec.tail.find("no end record"), std::string::npos) << rec.tail;
+    EXPECT_FALSE(rec.complete());
+    EXPECT_EQ(rec.valid_bytes, full - kEndRecordBytes - kSampleRecordBytes);
     expect_rows_equal(std::vector<TeleopRecord>(rows.begin(), rows.end() - 1), rec.samples);
   }
 }
 
-TEST(Recording, CorruptRecordStopsTheReadThere) {
+// One flipped byte 31 % into a session lost the 69 % after it: now only the
+// record it sits in is lost, the reader finds the next one by its framing
+// and checksum and says what it skipped.
+TEST(Recording, AFlippedByteLosesOnlyItsRecord) {
+  const auto all = simulated_rows();
+  const std::vector<TeleopRecord> rows(all.begin(), all.begin() + 1000);
+  const std::string path = write_recording("flipped.tnrec", rows);
+  const auto size = file_size(path);
+  for (const std::uintmax_t at : {std::uintmax_t(0.31 * double(size)), size - kEndRecordBytes - 100 * kSampleRecordBytes - 2}) {
+    const std::string copy = temp_path("flipped-copy.tnrec");
+    std::filesystem::copy_file(path, copy, std::filesystem::copy_options::overwrite_existing);
+    {
+      std::fstream f(copy, std::ios::in | std::ios::out | std::ios::binary);
+      f.seekg(static_cast<std::streamoff>(at));
+      char c;
+      f.read(&c, 1);
+      c ^= 0x10;
+      f.seekp(static_cast<std::streamoff>(at));
+      f.write(&c, 1);
+    }
+    const haptics::Recording rec = haptics::read_recording(copy);
+    EXPECT_EQ(rec.samples.size(), rows.size() - 1) << "flip at " << at;
+    ASSERT_EQ(rec.lost.size(), 1u);
+    EXPECT_NE(rec.lost[0].find("checksum"), std::string::npos) << rec.lost[0];
+    EXPECT_EQ(rec.lost_bytes, kSampleRecordBytes);
+    EXPECT_FALSE(rec.complete());
+    // The rows after the damage are the recorded ones, bit for bit.
+    EXPECT_TRUE(same_bits(rec.samples.back().t_s, rows.back().t_s));
+  }
+}
+
+// The framing of a record itself damaged (its length field): the scan
+// resynchronises on the next good record.
+TEST(Recording, ADamagedLengthFieldIsSkippedToo) {
   const auto all = simulated_rows();
   const std::vector<TeleopRecord> rows(all.begin(), all.begin() + 100);
-  const std::string path = write_recording("corrupt.tnrec", rows);
+  const std::string path = write_recording("length.tnrec", rows);
   const auto size = file_size(path);
   {
-    // Flip one bit in the payload of the 11th record from the end.
     std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
-    f.seekp(static_cast<std::streamoff>(size - 10 * 153 - 60));
-    char c;
-    f.seekg(f.tellp());
-    f.read(&c, 1);
-    c ^= 0x10;
-    f.seekp(static_cast<std::streamoff>(size - 10 * 153 - 60));
-    f.write(&c, 1);
+    f.seekp(static_cast<std::streamoff>(size - kEndRecordBytes - 50 * kSampleRecordBytes + 1));
+    f.write("\xff", 1);  // the length's second byte: a length of ~65 kB
   }
   const haptics::Recording rec = haptics::read_recording(path);
-  EXPECT_EQ(rec.samples.size(), rows.size() - 11);
-  EXPECT_NE(rec.tail.find("checksum"), std::string::npos) << rec.tail;
+  EXPECT_EQ(rec.samples.size(), rows.size() - 1);
+  EXPECT_EQ(rec.lost.size(), 1u);
+  EXPECT_TRUE(rec.ended);
+}
+
+// A session killed with SIGKILL never wrote its end record: it is not complete.
+TEST(Recording, AFileWithoutItsEndRecordIsNotComplete) {
+  const auto all = simulated_rows();
+  const std::string path = temp_path("killed.tnrec");
+  const std::string copy = temp_path("killed-copy.tnrec");
+  {
+    haptics::RecordingWriter w(path, json::Value(json::Object{}));
+    for (std::size_t i = 0; i < 50; ++i) w.add_sample(all[i]);
+    w.flush();
+    std::filesystem::copy_file(path, copy, std::filesystem::copy_options::overwrite_existing);  // what a kill leaves
+  }
+  const haptics::Recording killed = haptics::read_recording(copy);
+  EXPECT_EQ(killed.samples.size(), 50u);
+  EXPECT_FALSE(killed.ended);
+  EXPECT_FALSE(killed.complete());
+  EXPECT_NE(killed.tail.find("no end record"), std::string::npos) << killed.tail;
+  const auto replay = test_cli::run({"replay", copy});
+  EXPECT_EQ(replay.status, 0) << replay.err;
+  EXPECT_FALSE(json::parse(replay.out).find("complete")->as_bool());
+  const haptics::Recording closed = haptics::read_recording(path);
+  EXPECT_TRUE(closed.complete()) << closed.tail;
+}
+
+// The writer refuses what cannot take a recording, before the session.
+TEST(Recording, TheWriterRefusesFoldersDevicesAndALockedFile) {
+  const json::Value meta(json::Object{});
+  EXPECT_THROW(haptics::RecordingWriter("/proc/x.tnrec", meta), FileError);
+  EXPECT_THROW(haptics::RecordingWriter(std::filesystem::temp_directory_path().string(), meta), FileError);
+  EXPECT_THROW(haptics::RecordingWriter("/dev/null", meta), FileError);
+  EXPECT_THROW(haptics::check_recording_target("/no/such/folder/x.tnrec"), FileError);
+  const std::string path = temp_path("locked.tnrec");
+  haptics::RecordingWriter first(path, meta);
+  try {
+    haptics::RecordingWriter second(path, meta);
+    ADD_FAILURE() << "two writers on one recording";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("another process"), std::string::npos) << e.what();
+  }
+  // gui --record: refused before any window opens (no display needed).
+  for (const std::string& target : {std::string("/proc/x.tnrec"), std::filesystem::temp_directory_path().string()}) {
+    const auto r = test_cli::run({"gui", "--record", target});
+    test_cli::expect_one_line_refusal(r, "gui --record " + target, target);
+  }
+}
+
+// A header of 100 000 keys took 26 s to be refused; 60 000 (within the
+// 1 MiB a header may take) are refused at once by its cap on keys.
+TEST(Recording, AHeaderWithTooManyKeysIsRefused) {
+  std::string header = "{\"sample_columns\": [\"t_s\"]";
+  for (int k = 0; k < 60000; ++k) header += ",\"k" + std::to_string(k) + "\": 0";
+  header += "}";
+  std::string file = "TNREC01\n";
+  const auto put_u32 = [&](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) file.push_back(char(v >> (8 * i)));
+  };
+  put_u32(std::uint32_t(header.size()));
+  file += header;
+  put_u32(haptics::crc32(header.data(), header.size()));
+  const std::string path = temp_path("keys.tnrec");
+  std::ofstream(path, std::ios::binary) << file;
+  try {
+    haptics::read_recording(path);
+    ADD_FAILURE() << "accepted";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("keys"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Recording, NotARecordingIsAFileError) {
@@ -205,6 +308,8 @@ TEST(Recording, LiveRecorderFlushesWithinItsPeriod) {
   const std::string path = temp_path("live.tnrec");
   live.start_recording(path, json::Value(json::Object{}));
   live.post({haptics::LoopCommand::Kind::SetCursor, 1e-3});
+  // (A recording asked for at start-up holds the rows from before the call:
+  // LiveRecorderFromTheFirstRow.)
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const std::uint64_t recorded_by_now = live.recorded_samples();
   EXPECT_GT(recorded_by_now, 50u);
@@ -225,4 +330,30 @@ TEST(Recording, LiveRecorderFlushesWithinItsPeriod) {
   ASSERT_GE(history.size(), first + rec.samples.size());
   expect_rows_equal(std::vector<TeleopRecord>(history.begin() + long(first), history.begin() + long(first + rec.samples.size())),
                     rec.samples);
+}
+
+// `gui --record` starts the recorder after the views are built (0.8 s of
+// rows lost: 3130 of 3961): with from_first_row the rows logged before the
+// call go in first, so the file starts at the session's first tick.
+TEST(Recording, LiveRecorderFromTheFirstRow) {
+  haptics::SessionConfig c;
+  c.slave.initial_gap_m = 2e-6;
+  c.loop.request_fifo = false;
+  haptics::LiveSession live(si(), c);
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));  // the app building its views
+  ASSERT_GT(live.rows_received(), 20u);
+  const std::string path = temp_path("first-row.tnrec");
+  live.start_recording(path, json::Value(json::Object{}), true);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  live.stop_recording();
+  const haptics::Recording rec = haptics::read_recording(path);
+  EXPECT_TRUE(rec.complete()) << rec.tail;
+  std::uint64_t next = 0;
+  std::vector<TeleopRecord> history;
+  live.copy_since(next, history);
+  ASSERT_FALSE(rec.samples.empty());
+  EXPECT_TRUE(same_bits(rec.samples.front().t_s, history.front().t_s)) << "the recording misses the first rows";
+  // No row twice and none missing where the copy meets the live rows.
+  for (std::size_t i = 1; i < rec.samples.size(); ++i)
+    ASSERT_TRUE(same_bits(rec.samples[i].t_s, history[i].t_s)) << "row " << i;
 }

@@ -117,3 +117,32 @@ TEST(ForceCurve, DynamicEnergyBookkeepingCloses) {
   const ForceCurve qs = simulate_force_curve({8.0, 150e3, 30.0}, law, o);
   EXPECT_NEAR(e.damping_loss_J, qs.summary.hysteresis_J, 0.01 * qs.summary.hysteresis_J);
 }
+
+// The work a dynamic curve takes is known before it starts (f0 x travel /
+// speed periods): a 10 MHz cantilever (5e5 periods here, an hour of
+// integration) is refused at once with the reason; the substep budget stops
+// what the estimate misses.
+TEST(ForceCurve, DynamicWorkIsBoundedAndRefusedWithTheReason) {
+  const VdwSphereFlat law;
+  ForceCurveOptions o;
+  o.mode = ForceCurveMode::dynamic;
+  o.start_gap_m = 5e-9;
+  o.max_load_N = 20e-9;
+  o.step_m = 10e-12;
+  o.speed_m_per_s = 1e-6;
+  // 2 (5 nm + 20 nN / 8 N/m) / 1 µm/s = 15 ms: 1e7 Hz gives 1.5e5 periods.
+  try {
+    simulate_force_curve({8.0, 1e7, 1e6}, law, o);
+    FAIL() << "1.5e5 periods accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("about 150000 oscillation periods"), std::string::npos) << e.what();
+  }
+  // 150 kHz: 2250 periods, within the bound; a tiny substep budget stops it.
+  o.max_total_substeps = 1000;
+  try {
+    simulate_force_curve({8.0, 150e3, 30.0}, law, o);
+    FAIL() << "ran past its substep budget";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 1000 integration substeps"), std::string::npos) << e.what();
+  }
+}
