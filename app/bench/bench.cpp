@@ -1,5 +1,7 @@
 #include "app/bench/bench.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <iostream>
 
@@ -42,7 +44,7 @@ int cmd_bench(const Argv& argv) {
     for (const auto& b : benchmarks()) chosen.push_back(&b);
   json::Value out;
   for (const Benchmark* b : chosen) {
-    std::cerr << "bench " << b->name << " ...\n";
+    if (::isatty(STDERR_FILENO)) std::cerr << "bench " << b->name << " ...\n";  // progress, for a person watching
     out[b->name] = b->run(options);
   }
   std::cout << out.dump_pretty() << "\n";

@@ -37,10 +37,11 @@ edge::LoadOptions load_options_from(const Args& args) {
 int cmd_info(const Argv& argv) {
   Args args("telenano info", "FILE [options]",
             "Print what a height-map file holds as one JSON object: its format and, per channel, the\n"
-            "index, title, pixels, physical size and offsets (m), z unit and z min/max/mean/RMS.\n"
+            "index (0, 1, ...), id (the file's own channel number, e.g. /3/data of a .gwy; --channel takes\n"
+            "either: N or id:K), title, pixels, physical size and offsets (m), z unit and z min/max/mean/RMS.\n"
             "Reads .gwy .gsf .txt, 16-bit .png/.tif with a sidecar IMAGE.json (or --size-m and --z-range),\n"
             "and vendor formats through Gwyddion when it is installed. A bad file exits 2 with one line\n"
-            "naming the file, the byte offset and the reason.");
+            "naming the file, the byte offset and the reason; a folder, FIFO or device is refused.");
   args.positional("FILE", "the file to describe");
   declare_image_options(args);
   if (!args.parse(argv)) return 0;

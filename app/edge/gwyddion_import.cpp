@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "app/edge/cleanup_on_signal.hpp"
+#include "physics/core/cleanup_on_signal.hpp"
 #include "app/edge/subprocess.hpp"
 #include "app/edge/wsxm_header.hpp"
 #include "physics/core/error.hpp"
@@ -59,7 +59,7 @@ class TempDir {
     if (!mkdtemp(tmpl.data()))
       throw FileError(tmpl, std::string("cannot create a temporary folder: ") + std::strerror(errno));
     path_ = tmpl;
-    guard_ = std::make_unique<ScopedRemoval>(tmpl);
+    guard_ = std::make_unique<core::ScopedRemoval>(tmpl);
   }
   ~TempDir() {
     std::error_code ec;
@@ -72,13 +72,13 @@ class TempDir {
 
  private:
   fs::path path_;
-  std::unique_ptr<ScopedRemoval> guard_;
+  std::unique_ptr<core::ScopedRemoval> guard_;
 };
 
 // A file of the temporary folder, registered for the signal handler.
 struct TempFile {
   std::string path;
-  ScopedRemoval guard;
+  core::ScopedRemoval guard;
   TempFile(const TempDir& dir, const char* name) : path(dir.file(name)), guard(path) {}
 };
 
@@ -113,11 +113,15 @@ std::string gwyddion_reason(const std::string& log, const std::string& input, co
 }
 
 std::string describe_failure(const ProcessResult& r, const std::string& log, const std::string& input,
-                             const fs::path& temp_dir, double timeout_s, const ProcessLimits& limits) {
+                             const fs::path& temp_dir, double timeout_s, const ProcessLimits& limits,
+                             const std::string& output = "") {
   if (!r.started) return "cannot run Gwyddion: " + r.error;
   if (r.timed_out) return "Gwyddion did not finish within " + json::format_number(timeout_s) + " s";
   const std::string said = gwyddion_reason(log, input, temp_dir);
-  if (r.signal == SIGXFSZ)
+  std::error_code ec;
+  const bool output_full =
+      !output.empty() && limits.file_bytes > 0 && fs::exists(output, ec) && fs::file_size(output, ec) >= limits.file_bytes;
+  if (r.signal == SIGXFSZ || output_full)
     return "Gwyddion's conversion grew past the " + core::byte_size_text(limits.file_bytes) +
            " a file of this size can need (a damaged header claiming more data than there is?)";
   if (r.signal == SIGXCPU || (r.signal == SIGKILL && limits.cpu_s > 0))
@@ -209,7 +213,7 @@ core::AfmFile import_with_gwyddion(const std::string& path, double timeout_s) {
   const ProcessResult r = run_process({program, "--convert-to-gwy=" + out.path, path}, timeout_s, log.path, limits);
   std::error_code ec;
   if (!r.ok() || !fs::exists(out.path, ec))
-    throw FileError(path, describe_failure(r, log.path, path, tmp.path(), timeout_s, limits));
+    throw FileError(path, describe_failure(r, log.path, path, tmp.path(), timeout_s, limits, out.path));
   core::AfmFile file;
   try {
     file = io::read_gwy(out.path);

@@ -17,7 +17,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/edge/cleanup_on_signal.hpp"
+#include "physics/core/cleanup_on_signal.hpp"
 
 extern char** environ;
 
@@ -113,7 +113,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, double timeout_s
     return result;
   }
   ::setpgid(pid, pid);  // also from here, so the group exists before we may kill it
-  const ScopedProcessGroup guard(pid);
+  const core::ScopedProcessGroup guard(pid);
   int exec_errno = 0;
   ssize_t n = 0;
   do {

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "app/edge/assets.hpp"
@@ -18,6 +17,7 @@
 #include "app/gui/window.hpp"
 #include "haptics/control/safety.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
 #include "physics/core/si_format.hpp"
 
 namespace telenano::app::gui {
@@ -487,7 +487,7 @@ void GuiApp::after_render() {
         doc["height"] = full.height;
         fs::path json_path = shot.path;
         json_path.replace_extension(".json");
-        std::ofstream(json_path) << doc.dump_pretty() << "\n";
+        core::write_file_atomically(json_path.string(), doc.dump_pretty() + "\n");
       }
       if (!shot.quiet) toast("wrote " + shot.path);
     } catch (const std::exception& e) {
@@ -501,10 +501,12 @@ void GuiApp::handle_plot_exports(Plot& plot) {
   if (auto path = plot.take_csv_request()) {
     std::error_code ec;
     fs::create_directories(fs::path(*path).parent_path(), ec);
-    std::ofstream out(*path);
-    out << plot.csv();
-    if (out) toast("wrote " + *path);
-    else toast("cannot write " + *path, true);
+    try {
+      core::write_file_atomically(*path, plot.csv());
+      toast("wrote " + *path);
+    } catch (const FileError& e) {
+      toast(e.what(), true);
+    }
   }
   if (auto path = plot.take_png_request()) request_screenshot(*path, plot.rect());
 }

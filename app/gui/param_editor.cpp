@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
 #include "physics/core/si_format.hpp"
 
 namespace telenano::app::gui {
@@ -84,12 +84,13 @@ std::string ParamEditor::set_value(const std::string& key, const std::string& te
 }
 
 std::string ParamEditor::save(const std::string& path) const {
-  std::ofstream out(path);
-  if (!out) return path + ": cannot open for writing";
   json::Value doc = physics::params_to_json(params_);
   if (!doc.find("preset") || doc.find("preset")->as_string().empty()) doc["preset"] = fs::path(path).stem().string();
-  out << doc.dump_pretty() << "\n";
-  if (!out) return path + ": write failed";
+  try {
+    core::write_file_atomically(path, doc.dump_pretty() + "\n");
+  } catch (const FileError& e) {
+    return e.what();
+  }
   return "";
 }
 

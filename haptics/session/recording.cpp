@@ -150,8 +150,13 @@ void check_recording_target(const std::string& path) {
   struct stat st {};
   if (::stat(folder.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
     throw FileError(path, "cannot create the recording: its folder " + folder.string() + " does not exist");
-  if (::access(folder.c_str(), W_OK) != 0)
-    throw FileError(path, "cannot create the recording in " + folder.string() + ": " + std::strerror(errno));
+  // Permissions say little to root and nothing about /proc: try it. A file
+  // made here is removed again; an existing one is opened, not truncated.
+  const bool existed = ::stat(path.c_str(), &st) == 0;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY | (existed ? 0 : O_CREAT | O_EXCL), 0644);
+  if (fd < 0) throw FileError(path, std::string("cannot create the recording: ") + std::strerror(errno));
+  ::close(fd);
+  if (!existed) ::unlink(path.c_str());
 }
 
 RecordingWriter::RecordingWriter(const std::string& path, const json::Value& meta) : path_(path) {

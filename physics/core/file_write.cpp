@@ -12,6 +12,7 @@
 #include <streambuf>
 #include <vector>
 
+#include "physics/core/cleanup_on_signal.hpp"
 #include "physics/core/error.hpp"
 
 namespace telenano::core {
@@ -79,6 +80,7 @@ void OutputFile::fail(const std::string& what, int err) {
   fd_ = -1;
   if (!temp_.empty()) ::unlink(temp_.c_str());
   temp_.clear();
+  temp_guard_.reset();
   committed_ = true;  // nothing left to clean up
   throw FileError(path_, reason);
 }
@@ -92,7 +94,11 @@ OutputFile::OutputFile(const std::string& path) : path_(path), target_(path) {
     // A device, FIFO or socket: write to it as it is (O_NONBLOCK so that a
     // FIFO without a reader fails at once instead of waiting).
     fd_ = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC | O_NONBLOCK);
-    if (fd_ < 0) fail(errno == ENXIO ? "cannot open for writing: a FIFO with no reader" : "cannot open for writing", errno == ENXIO ? 0 : errno);
+    if (fd_ < 0) {
+      const int err = errno;
+      if (err == ENXIO) fail("cannot open for writing: a FIFO with no reader", 0);
+      fail("cannot open for writing", err);
+    }
     ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) & ~O_NONBLOCK);
   } else {
     std::error_code ec;
@@ -114,6 +120,7 @@ OutputFile::OutputFile(const std::string& path) : path_(path), target_(path) {
       temp_.clear();
       fail("cannot create the file in " + target.parent_path().string(), err);
     }
+    temp_guard_ = std::make_unique<ScopedRemoval>(temp_);
     // An existing file keeps its permissions.
     if (exists) ::fchmod(fd_, st.st_mode & 07777);
   }
@@ -151,13 +158,9 @@ void OutputFile::commit() {
   if (!temp_.empty()) {
     if (::rename(temp_.c_str(), target_.c_str()) != 0) fail("cannot replace the file", errno);
     temp_.clear();
-    // The rename itself is durable once the folder is synced (best effort).
-    const std::string dir = fs::path(target_).parent_path().empty() ? "." : fs::path(target_).parent_path().string();
-    const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dfd >= 0) {
-      ::fsync(dfd);
-      ::close(dfd);
-    }
+    temp_guard_.reset();  // the name is NAME's now: a signal must not remove it
+    // (The folder is not fsync'ed: after a power cut NAME may be the old file,
+    // but it is one file or the other, whole; the wait is not worth more.)
   }
   committed_ = true;
 }

@@ -7,6 +7,9 @@
 // removed and NAME is left as it was. Two processes writing one path each
 // rename a complete file of their own: the last one wins, whole.
 //
+// The temporary file is also removed when telenano is stopped by SIGINT,
+// SIGTERM, SIGHUP or SIGQUIT meanwhile (core::ScopedRemoval).
+//
 // An existing NAME that is a device or a FIFO (/dev/null, /dev/stdout, a
 // pipe) is written directly, and every write and the close are checked.
 // A symlink is followed: its target is replaced, the link stays.
@@ -20,6 +23,8 @@
 #include <string_view>
 
 namespace telenano::core {
+
+class ScopedRemoval;
 
 class OutputFile {
  public:
@@ -53,6 +58,7 @@ class OutputFile {
   bool committed_ = false;
   std::unique_ptr<Buffer> buffer_;
   std::unique_ptr<std::ostream> stream_;
+  std::unique_ptr<ScopedRemoval> temp_guard_;
   [[noreturn]] void fail(const std::string& what, int err);
 };
 

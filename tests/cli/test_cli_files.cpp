@@ -41,9 +41,10 @@ TEST(CliFiles, InfoPrintsTheContractedJson) {
   ASSERT_EQ(channels.size(), 2u);
   std::vector<std::string> ckeys;
   for (const auto& [k, _] : channels[1].as_object()) ckeys.push_back(k);
-  EXPECT_EQ(ckeys, (std::vector<std::string>{"index", "title", "xres", "yres", "xreal_m", "yreal_m", "xoff_m",
+  EXPECT_EQ(ckeys, (std::vector<std::string>{"index", "id", "title", "xres", "yres", "xreal_m", "yreal_m", "xoff_m",
                                              "yoff_m", "z_unit", "z_min", "z_max", "z_mean", "z_rms"}));
   EXPECT_EQ(channels[1].find("index")->as_number(), 1);
+  EXPECT_EQ(channels[1].find("id")->as_number(), 1);  // the file's /1/data
   EXPECT_EQ(channels[1].find("xres")->as_number(), 8);
   EXPECT_EQ(channels[1].find("z_unit")->as_string(), "V");
   EXPECT_DOUBLE_EQ(channels[0].find("xoff_m")->as_number(), file.channels[0].xoff_m);

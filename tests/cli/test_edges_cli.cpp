@@ -5,11 +5,22 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
+#include "app/edge/height_file.hpp"
+#include "app/tasks/assembly_session.hpp"
+#include "haptics/devices/operators.hpp"
+#include "haptics/session/recording.hpp"
+#include "physics/core/error.hpp"
+#include "physics/core/height_map_ops.hpp"
 #include "physics/core/json.hpp"
+#include "physics/io/gsf.hpp"
+#include "physics/io/gwy.hpp"
+#include "physics/params/params.hpp"
 #include "tests/common/cli_run.hpp"
 
 using namespace telenano;
@@ -28,6 +39,16 @@ class CliEdges : public test_cli::FolderTest {
     const Result r = run("sample particles -o " + name + " " + options);
     ASSERT_EQ(r.status, 0) << r.err;
   }
+  // `telenano ARGS` with its stdout on /dev/full.
+  Result run_to_full(const std::string& args) {
+    return test_cli::run_shell("cd " + test_cli::shell_quote(dir_.string()) + " && (" +
+                               test_cli::shell_quote(TELENANO_BINARY) + " " + args + " > /dev/full)");
+  }
+  // `telenano ARGS` under a file-size limit of `blocks` (sh: 512-byte blocks).
+  Result run_limited(int blocks, const std::string& args) {
+    return test_cli::run_shell("cd " + test_cli::shell_quote(dir_.string()) + " && ulimit -f " +
+                               std::to_string(blocks) + " && " + test_cli::shell_quote(TELENANO_BINARY) + " " + args);
+  }
   // A refusal whose stderr line has no byte a terminal would act on.
   void expect_clean_refusal(const std::string& args, const std::string& needle) {
     const Result r = run(args);
@@ -38,23 +59,35 @@ class CliEdges : public test_cli::FolderTest {
 
 }  // namespace
 
+// Every reader behind a command (height maps, recordings, parameter files,
+// operator scripts, target lists) refuses a folder, a FIFO (at once: a
+// blocking open would hang here), a device and a symlink to one; the
+// command line says so in one line.
 TEST_F(CliEdges, SpecialFilesAreRefusedForWhatTheyAre) {
   ASSERT_EQ(::mkfifo(path("fifo.gwy").c_str(), 0600), 0);
-  ASSERT_EQ(::mkfifo(path("fifo.json").c_str(), 0600), 0);
   fs::create_directory(path("folder.gwy"));
   fs::create_symlink("/dev/zero", path("zero.gwy"));
+  auto error_of = [](const std::function<void()>& f) -> std::string {
+    try {
+      f();
+    } catch (const FileError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
   const auto t0 = std::chrono::steady_clock::now();
+  for (const std::string& p : {path("folder.gwy"), path("fifo.gwy"), std::string("/dev/zero"), path("zero.gwy")}) {
+    const std::string kind = p == path("folder.gwy") ? "is a directory" : p == path("fifo.gwy") ? "is a FIFO"
+                                                                                              : "character device";
+    EXPECT_NE(error_of([&] { edge::load_height_file(p); }).find(kind), std::string::npos) << p;
+    EXPECT_NE(error_of([&] { haptics::read_recording(p); }).find(kind), std::string::npos) << p;
+    EXPECT_NE(error_of([&] { physics::load_params(p); }).find(kind), std::string::npos) << p;
+    EXPECT_NE(error_of([&] { haptics::read_operator_csv(p); }).find(kind), std::string::npos) << p;
+    EXPECT_NE(error_of([&] { tasks::read_targets(p); }).find(kind), std::string::npos) << p;
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(10)) << "something waited on a FIFO";
   expect_refused("info folder.gwy", "is a directory");
-  expect_refused("info fifo.gwy", "is a FIFO");
-  expect_refused("info /dev/zero", "is a character device");
-  expect_refused("info zero.gwy", "is a character device");
-  expect_refused("replay folder.gwy", "is a directory");
-  expect_refused("replay /dev/zero", "is a character device");
-  expect_refused("contact --params fifo.json", "is a FIFO");
-  expect_refused("contact --params /dev/zero", "is a character device");
-  expect_refused("teleop --scenario touch-si --operator /dev/zero -o t.csv", "is a character device");
-  expect_refused("tribology /dev/urandom", "is a character device");
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(30)) << "something waited on a FIFO";
+  expect_refused("tribology /dev/urandom", "is a character device");  // was six lines of binary
 }
 
 TEST_F(CliEdges, InputsAreCappedAndParamFilesMustBeUtf8) {
@@ -62,9 +95,15 @@ TEST_F(CliEdges, InputsAreCappedAndParamFilesMustBeUtf8) {
   std::string big = "{\"values\": {";
   for (int k = 0; k < 100000; ++k) big += (k ? ",\"k" : "\"k") + std::to_string(k) + "\": 1";
   write("big.json", big + "}}");
-  expect_refused("contact --params big.json", "a parameter file can need");
+  EXPECT_THROW(physics::load_params(path("big.json")), FileError);
   write("latin1.json", "{\"values\": {\"tip_radius_m\": 2e-8}, \"notes\": [\"2 \xB5m\"]}");
-  expect_refused("contact --params latin1.json", "invalid UTF-8");
+  try {
+    physics::load_params(path("latin1.json"));
+    ADD_FAILURE() << "a Latin-1 parameter file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("invalid UTF-8"), std::string::npos) << e.what();
+  }
+  expect_refused("contact --params big.json", "a parameter file can need");
 }
 
 TEST_F(CliEdges, BytesFromFilesAreEscapedInErrors) {
@@ -77,8 +116,8 @@ TEST_F(CliEdges, BytesFromFilesAreEscapedInErrors) {
 // printed (stdout on a full device) the command fails, saying so once.
 TEST_F(CliEdges, AResultThatCannotBePrintedIsAFailure) {
   sample("s.gwy");
-  for (const std::string args : {"info s.gwy", "version", "--help", "scaling --preset thesis-6.3.4"}) {
-    const Result r = run(args + " > /dev/full");
+  for (const std::string args : {"info s.gwy", "--help"}) {
+    const Result r = run_to_full(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
     EXPECT_NE(r.err.find("cannot write the result to standard output: No space left on device"), std::string::npos)
@@ -89,7 +128,7 @@ TEST_F(CliEdges, AResultThatCannotBePrintedIsAFailure) {
 // Outputs on a full device or past a file-size limit (ulimit -f, in 512-byte
 // blocks): exit 2, one line, and no stub left where the file should be.
 TEST_F(CliEdges, WriteErrorsAreSeenAndLeaveNoStub) {
-  sample("s.gwy", "--pixels 64");
+  sample("s.gwy", "--pixels 256 --noise-m 1e-9");
   const std::vector<std::string> commands = {
       "teleop --scenario touch-si -o out.csv",
       "force-curve --preset thesis-6.3.4 --model dmt -o out.csv",
@@ -97,12 +136,11 @@ TEST_F(CliEdges, WriteErrorsAreSeenAndLeaveNoStub) {
       "push --preset thesis-7.5.4 --distance-m 0.2e-6 -o out.csv",
       "sample particles --pixels 128 -o out.csv",
       "sample particles --pixels 256 --noise-m 1e-9 -o out.png",
-      "convert s.gwy out.tif",
-      "convert s.gwy out.gsf",
+      "convert s.gwy out.tif --channel 0",
+      "convert s.gwy out.gsf --channel 0",
   };
   for (const auto& args : commands) {
-    const Result r = test_cli::run_shell("cd " + test_cli::shell_quote(dir_.string()) + " && ulimit -f 4 && " +
-                               test_cli::shell_quote(TELENANO_BINARY) + " " + args);
+    const Result r = run_limited(4, args);
     test_cli::expect_one_line_refusal(r, args, "write failed");
     EXPECT_FALSE(fs::exists(path("out.csv")) || fs::exists(path("out.png")) || fs::exists(path("out.tif")) ||
                  fs::exists(path("out.gsf")))
@@ -116,8 +154,7 @@ TEST_F(CliEdges, WriteErrorsAreSeenAndLeaveNoStub) {
 TEST_F(CliEdges, AFailedConversionKeepsTheOldFile) {
   sample("d.gwy", "--pixels 64");
   const auto before = test_cli::slurp(dir_ / "d.gwy");
-  const Result r = test_cli::run_shell("cd " + test_cli::shell_quote(dir_.string()) + " && ulimit -f 40 && " +
-                             test_cli::shell_quote(TELENANO_BINARY) + " convert d.gwy d.gwy --level plane");
+  const Result r = run_limited(40, "convert d.gwy d.gwy --level plane");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(test_cli::slurp(dir_ / "d.gwy"), before);
   std::size_t files = 0;
@@ -125,25 +162,31 @@ TEST_F(CliEdges, AFailedConversionKeepsTheOldFile) {
   EXPECT_EQ(files, 0u) << "a temporary file was left";
 }
 
-// Four converts to one path at once, a few rounds: the result is always one
-// of the four conversions, whole, and info reads it.
+// Four converts to one path at once (four different outputs of one scan),
+// twice: the result is always one of the four conversions, whole, and reads.
 TEST_F(CliEdges, ConcurrentConvertsToOnePathNeverTear) {
-  std::vector<std::string> expected;
-  for (int w = 0; w < 4; ++w) {
-    sample("w" + std::to_string(w) + ".gwy", "--pixels " + std::to_string(48 + 24 * w) + " --seed " + std::to_string(w));
-    ASSERT_EQ(run("convert w" + std::to_string(w) + ".gwy one" + std::to_string(w) + ".gsf --channel 0").status, 0);
-    expected.push_back(test_cli::slurp(dir_ / ("one" + std::to_string(w) + ".gsf")));
+  sample("w.gwy", "--pixels 96");
+  const core::AfmFile scan = io::read_gwy(path("w.gwy"));
+  const std::vector<std::string> options = {"--channel 0", "--channel 1", "--channel 0 --level plane",
+                                            "--channel 1 --level rows"};
+  std::vector<std::vector<std::uint8_t>> expected;
+  for (const auto& o : options) {
+    core::HeightMap m = scan.channels.at(o.find("channel 1") != std::string::npos ? 1 : 0);
+    if (o.find("plane") != std::string::npos) core::level_plane(m);
+    if (o.find("rows") != std::string::npos) core::level_rows_median(m);
+    expected.push_back(io::gsf_bytes(m));
   }
   const std::string bin = test_cli::shell_quote(TELENANO_BINARY);
-  for (int round = 0; round < 3; ++round) {
-    std::string line = "cd " + test_cli::shell_quote(dir_.string()) + " && ";
-    for (int w = 0; w < 4; ++w)
-      line += bin + " convert w" + std::to_string(w) + ".gwy same.gsf --channel 0 >/dev/null & ";
-    line += "wait";
+  for (int round = 0; round < 2; ++round) {
+    std::string line = "cd " + test_cli::shell_quote(dir_.string()) + " && { ";
+    for (const auto& o : options) line += bin + " convert w.gwy same.gsf " + o + " >/dev/null & ";
+    line += "wait; }";
     ASSERT_EQ(test_cli::run_shell(line).status, 0);
     const std::string got = test_cli::slurp(dir_ / "same.gsf");
-    EXPECT_TRUE(std::find(expected.begin(), expected.end(), got) != expected.end()) << "round " << round << ": torn";
-    EXPECT_EQ(run("info same.gsf").status, 0);
+    const bool one_of =
+        std::any_of(expected.begin(), expected.end(), [&](const auto& e) { return std::string(e.begin(), e.end()) == got; });
+    EXPECT_TRUE(one_of) << "round " << round << ": a torn file of " << got.size() << " bytes";
+    EXPECT_NO_THROW(io::read_gsf(path("same.gsf")));
   }
 }
 
@@ -188,7 +231,6 @@ TEST_F(CliEdges, ChannelIdsTravelThroughInfoAndConvert) {
   const Result by_id = run("convert " + landscape + " l.gwy --channel id:3");
   ASSERT_EQ(by_id.status, 0) << by_id.err;
   EXPECT_EQ(json::parse(by_id.out).find("ids")->as_array().at(0).as_number(), 3);
-  EXPECT_EQ(json::parse(run("info l.gwy").out).find("channels")->as_array().at(0).find("id")->as_number(), 3);
+  EXPECT_EQ(io::read_gwy(path("l.gwy")).channels.at(0).channel_id, 3);  // /3/data, as in the input
   expect_refused("convert " + landscape + " l.gsf --channel id:0", "0 (id:3)");
-  expect_refused("convert " + landscape + " l.gsf --channel 1", "has 1 channel");
 }

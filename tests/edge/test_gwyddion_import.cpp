@@ -260,7 +260,7 @@ TEST(GwyddionImport, ARunawayOutputIsStoppedByTheFileSizeLimit) {
                                  "--convert-to-gwy=*) head -c 100000000 /dev/zero > \"${1#--convert-to-gwy=}\";; esac"));
   test_util::write_bytes(dir.file("scan.mdt"), {1, 2, 3});
   const std::string e = error_of(dir.file("scan.mdt"));
-  EXPECT_NE(e.find("grew past the 64 MiB"), std::string::npos) << e;
+  EXPECT_NE(e.find("grew past the " + std::to_string((64u << 20) + 64 * 3) + " bytes"), std::string::npos) << e;
   EXPECT_TRUE(std::filesystem::is_empty(tmp.path()));
 }
 
@@ -276,10 +276,9 @@ TEST(GwyddionImport, AnImplausibleConversionIsRefused) {
                                           "' \"${1#--convert-to-gwy=}\";; esac"));
   test_util::write_bytes(dir.file("scan.mdt"), std::vector<std::uint8_t>(100000, 7));
   EXPECT_NE(error_of(dir.file("scan.mdt")).find("larger than any scan"), std::string::npos);
-  // 8192 samples from a 3-byte file: more than it can hold.
+  // 90 000 samples from a 3-byte file: more than it can hold.
   test_util::write_bytes(dir.file("tiny.mdt"), {1, 2, 3});
-  absurd.xreal_m = absurd.yreal_m = 1e-6;
-  io::write_gwy(absurd, dir.file("absurd.gwy"));
+  io::write_gwy(make_map(300, 300, 2), dir.file("absurd.gwy"));
   EXPECT_NE(error_of(dir.file("tiny.mdt")).find("more than it can hold"), std::string::npos);
 }
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "physics/core/error.hpp"
 #include "physics/probe/force_curve.hpp"
 
 using namespace telenano;

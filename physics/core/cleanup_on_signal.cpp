@@ -1,4 +1,4 @@
-#include "app/edge/cleanup_on_signal.hpp"
+#include "physics/core/cleanup_on_signal.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -8,9 +8,8 @@
 #include <cstring>
 #include <mutex>
 
-#include "physics/core/error.hpp"
 
-namespace telenano::edge {
+namespace telenano::core {
 
 namespace {
 
@@ -117,4 +116,4 @@ ScopedRemoval::~ScopedRemoval() {
   if (slot_ >= 0) g_paths[slot_].state.store(0, std::memory_order_release);
 }
 
-}  // namespace telenano::edge
+}  // namespace telenano::core

@@ -14,7 +14,7 @@
 
 #include <string>
 
-namespace telenano::edge {
+namespace telenano::core {
 
 // A process group to kill if telenano is stopped while it runs.
 class ScopedProcessGroup {
@@ -41,4 +41,4 @@ class ScopedRemoval {
   int slot_;
 };
 
-}  // namespace telenano::edge
+}  // namespace telenano::core
