@@ -24,7 +24,8 @@ int cmd_convert(const Argv& argv) {
             "(default 0). Images get a sidecar OUT.json with their physical size and z range. OUT is\n"
             "replaced whole or not at all. Prints what was written as JSON.");
   args.positional("IN", "input file").positional("OUT", "output file (.gwy .gsf .txt .csv .png .tif .tiff)");
-  args.option("--channel", "N|id:K", std::string(kChannelHelp) + " (default: all for .gwy, else 0)")
+  args.option("--channel", "N|id:K",
+              "the channel to convert: " + std::string(kChannelHelp) + "; default: all for .gwy, else 0")
       .option("--level", "none|plane|rows", "levelling before writing: least-squares plane, row medians (default none)");
   declare_image_options(args);
   if (!args.parse(argv)) return 0;

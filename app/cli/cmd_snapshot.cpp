@@ -30,7 +30,7 @@ int cmd_snapshot(const Argv& argv) {
             "Render the 3-D view (Eq. 4.1-4.3), the 2-D view, the OM panel or all three as the app lays\n"
             "them out, offscreen, into a PNG. Works without a display (OSMesa). See docs/visulator.md.");
   args.positional("FILE", "height-map file (.gwy .gsf .txt .png .tif, vendor formats via Gwyddion)", false)
-      .option("--channel", "N|id:K", std::string(kChannelHelp) + " of FILE (default 0)")
+      .option("--channel", "N|id:K", "the channel of FILE: " + std::string(kChannelHelp) + "; default 0")
       .option("--sample", "KIND", "a virtual sample instead of a file: " + sample_kind_help())
       .option("--output", "OUT.png", "the PNG to write (required)")
       .alias("-o", "--output")

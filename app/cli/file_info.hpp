@@ -26,7 +26,8 @@ long channel_id_of(const core::HeightMap& map, std::size_t index);
 // naming what the file has otherwise. kChannelHelp says it for --help.
 std::size_t pick_channel(const core::AfmFile& file, const std::string& spec, const std::string& option = "--channel");
 inline constexpr const char* kChannelHelp =
-    "channel: N its index (0, 1, ... as telenano info lists them) or id:K the file's own channel number (\"id\")";
+    "N, its index (0, 1, ... as telenano info lists them), or id:K, the file's\n"
+    "      own channel number (\"id\" in telenano info)";
 
 // "telenano CMD: warning: FILE: ..." for each reader warning, printable.
 void print_file_warnings(std::ostream& err, const std::string& command, const core::AfmFile& file);

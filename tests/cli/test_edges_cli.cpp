@@ -22,6 +22,7 @@
 #include "physics/io/gwy.hpp"
 #include "physics/params/params.hpp"
 #include "tests/common/cli_run.hpp"
+#include "tests/common/file_error_of.hpp"
 
 using namespace telenano;
 using test_cli::Result;
@@ -67,23 +68,15 @@ TEST_F(CliEdges, SpecialFilesAreRefusedForWhatTheyAre) {
   ASSERT_EQ(::mkfifo(path("fifo.gwy").c_str(), 0600), 0);
   fs::create_directory(path("folder.gwy"));
   fs::create_symlink("/dev/zero", path("zero.gwy"));
-  auto error_of = [](const std::function<void()>& f) -> std::string {
-    try {
-      f();
-    } catch (const FileError& e) {
-      return e.what();
-    }
-    return "no error";
-  };
   const auto t0 = std::chrono::steady_clock::now();
   for (const std::string& p : {path("folder.gwy"), path("fifo.gwy"), std::string("/dev/zero"), path("zero.gwy")}) {
     const std::string kind = p == path("folder.gwy") ? "is a directory" : p == path("fifo.gwy") ? "is a FIFO"
                                                                                               : "character device";
-    EXPECT_NE(error_of([&] { edge::load_height_file(p); }).find(kind), std::string::npos) << p;
-    EXPECT_NE(error_of([&] { haptics::read_recording(p); }).find(kind), std::string::npos) << p;
-    EXPECT_NE(error_of([&] { physics::load_params(p); }).find(kind), std::string::npos) << p;
-    EXPECT_NE(error_of([&] { haptics::read_operator_csv(p); }).find(kind), std::string::npos) << p;
-    EXPECT_NE(error_of([&] { tasks::read_targets(p); }).find(kind), std::string::npos) << p;
+    EXPECT_NE(test_util::file_error_of([&] { edge::load_height_file(p); }).find(kind), std::string::npos) << p;
+    EXPECT_NE(test_util::file_error_of([&] { haptics::read_recording(p); }).find(kind), std::string::npos) << p;
+    EXPECT_NE(test_util::file_error_of([&] { physics::load_params(p); }).find(kind), std::string::npos) << p;
+    EXPECT_NE(test_util::file_error_of([&] { haptics::read_operator_csv(p); }).find(kind), std::string::npos) << p;
+    EXPECT_NE(test_util::file_error_of([&] { tasks::read_targets(p); }).find(kind), std::string::npos) << p;
   }
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(10)) << "something waited on a FIFO";
   expect_refused("info folder.gwy", "is a directory");

@@ -21,10 +21,12 @@
 #include <vector>
 
 #include "physics/core/error.hpp"
+#include "tests/common/file_error_of.hpp"
 #include "physics/core/file_read.hpp"
 #include "physics/core/file_write.hpp"
 
 using namespace telenano;
+using test_util::file_error_of;
 namespace fs = std::filesystem;
 
 namespace {
@@ -54,37 +56,28 @@ class FileIo : public ::testing::Test {
   fs::path dir_;
 };
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const FileError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 }  // namespace
 
 TEST_F(FileIo, SpecialFilesAreRefusedForWhatTheyAre) {
-  EXPECT_NE(error_of([&] { core::read_input_file(dir_.string(), 1 << 20); }).find("is a directory"), std::string::npos);
-  EXPECT_NE(error_of([&] { core::read_input_file("/dev/zero", 1 << 20); }).find("is a character device"),
+  EXPECT_NE(file_error_of([&] { core::read_input_file(dir_.string(), 1 << 20); }).find("is a directory"), std::string::npos);
+  EXPECT_NE(file_error_of([&] { core::read_input_file("/dev/zero", 1 << 20); }).find("is a character device"),
             std::string::npos);
   fs::create_symlink("/dev/zero", file("zero.gwy"));
-  EXPECT_NE(error_of([&] { core::read_input_file(file("zero.gwy"), 1 << 20); }).find("character device"),
+  EXPECT_NE(file_error_of([&] { core::read_input_file(file("zero.gwy"), 1 << 20); }).find("character device"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { core::read_input_file(file("missing"), 1 << 20); }).find("no such file"), std::string::npos);
+  EXPECT_NE(file_error_of([&] { core::read_input_file(file("missing"), 1 << 20); }).find("no such file"), std::string::npos);
   // A FIFO without a writer: refused at once (a blocking open would hang here).
   ASSERT_EQ(::mkfifo(file("fifo").c_str(), 0600), 0);
   const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_NE(error_of([&] { core::read_input_file(file("fifo"), 1 << 20); }).find("is a FIFO"), std::string::npos);
-  EXPECT_NE(error_of([&] { core::read_file_head(file("fifo"), 8); }).find("is a FIFO"), std::string::npos);
+  EXPECT_NE(file_error_of([&] { core::read_input_file(file("fifo"), 1 << 20); }).find("is a FIFO"), std::string::npos);
+  EXPECT_NE(file_error_of([&] { core::read_file_head(file("fifo"), 8); }).find("is a FIFO"), std::string::npos);
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(2));
 }
 
 TEST_F(FileIo, InputsAreCappedBeforeTheyAreRead) {
   put(file("a.json"), std::string(1000, ' '));
   EXPECT_EQ(core::read_input_text(file("a.json"), 1000, "parameter file").size(), 1000u);
-  const std::string e = error_of([&] { core::read_input_text(file("a.json"), 999, "parameter file"); });
+  const std::string e = file_error_of([&] { core::read_input_text(file("a.json"), 999, "parameter file"); });
   EXPECT_NE(e.find("1000 bytes, more than the 999 bytes a parameter file can need"), std::string::npos) << e;
 }
 
@@ -176,10 +169,10 @@ TEST_F(FileIo, AFailedWriteLeavesTheOldFileUntouched) {
 
 TEST_F(FileIo, DevicesAreWrittenDirectlyAndTheirErrorsSeen) {
   core::write_file_atomically("/dev/null", std::string_view("discarded"));
-  const std::string e = error_of([] { core::write_file_atomically("/dev/full", std::string(10000, 'x')); });
+  const std::string e = file_error_of([] { core::write_file_atomically("/dev/full", std::string(10000, 'x')); });
   EXPECT_NE(e.find("No space left on device"), std::string::npos) << e;
-  EXPECT_NE(error_of([&] { core::OutputFile out(dir_.string()); }).find("is a directory"), std::string::npos);
-  EXPECT_NE(error_of([&] { core::OutputFile out(file("no/such/folder/x.txt")); }).find("cannot create"),
+  EXPECT_NE(file_error_of([&] { core::OutputFile out(dir_.string()); }).find("is a directory"), std::string::npos);
+  EXPECT_NE(file_error_of([&] { core::OutputFile out(file("no/such/folder/x.txt")); }).find("cannot create"),
             std::string::npos);
 }
 

@@ -57,6 +57,13 @@ std::string fake_program(const test_util::ScratchDir& dir, const std::string& bo
   return path;
 }
 
+// A fake Gwyddion that identifies every file as "fakemod" and runs
+// `convert` (sh, with $out the .gwy to write) for --convert-to-gwy.
+std::string fake_converter(const test_util::ScratchDir& dir, const std::string& convert) {
+  return fake_program(dir, "case \"$1\" in --identify) echo \"$2: Fake (.mdt) [fakemod, 100]\";;\n"
+                           "--convert-to-gwy=*) out=\"${1#--convert-to-gwy=}\"; " + convert + ";; esac");
+}
+
 std::string error_of(const std::string& path, double timeout_s = 60) {
   try {
     edge::import_with_gwyddion(path, timeout_s);
@@ -159,10 +166,7 @@ TEST(GwyddionImport, AHangingGwyddionIsKilledAndItsTempFilesRemoved) {
 TEST(GwyddionImport, AGarbledConversionIsAFileErrorNamingTheInput) {
   test_util::ScratchDir dir;
   // Identifies the file, then "converts" it to bytes that are not a .gwy.
-  ScopedEnv program("TELENANO_GWYDDION",
-                    fake_program(dir,
-                                 "case \"$1\" in --identify) echo \"$2: Fake (.mdt) [fakemod, 100]\";;\n"
-                                 "--convert-to-gwy=*) printf 'GWYPjunk' > \"${1#--convert-to-gwy=}\";; esac"));
+  ScopedEnv program("TELENANO_GWYDDION", fake_converter(dir, "printf 'GWYPjunk' > \"$out\""));
   test_util::write_bytes(dir.file("scan.mdt"), {1, 2, 3});
   const std::string e = error_of(dir.file("scan.mdt"));
   EXPECT_EQ(e.rfind(dir.file("scan.mdt") + ": Gwyddion's conversion of it is unreadable: at byte 4:", 0), 0u) << e;
@@ -254,10 +258,7 @@ TEST(GwyddionImport, ARunawayOutputIsStoppedByTheFileSizeLimit) {
   test_util::ScratchDir dir;
   test_util::ScratchDir tmp;
   ScopedEnv tmpdir("TMPDIR", tmp.path().string());
-  ScopedEnv program("TELENANO_GWYDDION",
-                    fake_program(dir,
-                                 "case \"$1\" in --identify) echo \"$2: Fake (.mdt) [fakemod, 100]\";;\n"
-                                 "--convert-to-gwy=*) head -c 100000000 /dev/zero > \"${1#--convert-to-gwy=}\";; esac"));
+  ScopedEnv program("TELENANO_GWYDDION", fake_converter(dir, "head -c 100000000 /dev/zero > \"$out\""));
   test_util::write_bytes(dir.file("scan.mdt"), {1, 2, 3});
   const std::string e = error_of(dir.file("scan.mdt"));
   EXPECT_NE(e.find("grew past the " + std::to_string((64u << 20) + 64 * 3) + " bytes"), std::string::npos) << e;
@@ -270,10 +271,7 @@ TEST(GwyddionImport, AnImplausibleConversionIsRefused) {
   core::HeightMap absurd = make_map(4, 2048, 1);
   absurd.xreal_m = 1, absurd.yreal_m = 2049;  // the damaged Park TIFF's "image 2049 m tall"
   io::write_gwy(absurd, dir.file("absurd.gwy"));
-  ScopedEnv program("TELENANO_GWYDDION",
-                    fake_program(dir, "case \"$1\" in --identify) echo \"$2: Fake (.mdt) [fakemod, 100]\";;\n"
-                                      "--convert-to-gwy=*) cp '" + dir.file("absurd.gwy") +
-                                          "' \"${1#--convert-to-gwy=}\";; esac"));
+  ScopedEnv program("TELENANO_GWYDDION", fake_converter(dir, "cp '" + dir.file("absurd.gwy") + "' \"$out\""));
   test_util::write_bytes(dir.file("scan.mdt"), std::vector<std::uint8_t>(100000, 7));
   EXPECT_NE(error_of(dir.file("scan.mdt")).find("larger than any scan"), std::string::npos);
   // 90 000 samples from a 3-byte file: more than it can hold.

@@ -11,7 +11,7 @@ endif()
 set(TELENANO_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
 
 file(GLOB _fuzz_io_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/physics/io/*.cpp)
-set(_fuzz_core_sources height_map.cpp json.cpp utf8.cpp file_read.cpp file_write.cpp)
+set(_fuzz_core_sources height_map.cpp json.cpp utf8.cpp file_read.cpp file_write.cpp cleanup_on_signal.cpp)
 list(TRANSFORM _fuzz_core_sources PREPEND ${CMAKE_SOURCE_DIR}/physics/core/)
 add_library(telenano_io_fuzz STATIC ${_fuzz_io_sources} ${_fuzz_core_sources})
 target_include_directories(telenano_io_fuzz PUBLIC ${CMAKE_SOURCE_DIR})

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "physics/core/error.hpp"
+#include "tests/common/file_error_of.hpp"
 #include "physics/io/gsf.hpp"
 #include "physics/io/gwy.hpp"
 #include "tests/io/io_test_util.hpp"
@@ -19,16 +20,7 @@
 using namespace telenano;
 using telenano::test_util::make_map;
 
-namespace {
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const FileError& e) {
-    return e.what();
-  }
-  return "";
-}
-}  // namespace
+using test_util::file_error_of;
 
 // The head of one writer's file and the tail of another's (what two
 // non-atomic writers left behind): the lengths the formats fix disagree.
@@ -38,7 +30,7 @@ TEST(Integrity, GwyAndGsfRefuseBytesBeyondWhatTheirHeadersDeclare) {
     std::vector<std::uint8_t> a = gwy ? io::gwy_bytes(std::span(&small, 1)) : io::gsf_bytes(small);
     const std::vector<std::uint8_t> b = gwy ? io::gwy_bytes(std::span(&large, 1)) : io::gsf_bytes(large);
     a.insert(a.end(), b.begin() + long(a.size()), b.end());  // small's bytes, then the rest of large's
-    const std::string e = error_of([&] {
+    const std::string e = file_error_of([&] {
       if (gwy)
         io::read_gwy_bytes(a, "mixed.gwy");
       else
