@@ -12,7 +12,6 @@
 #include <functional>
 
 #include "app/edge/height_file.hpp"
-#include "app/tasks/assembly_session.hpp"
 #include "haptics/devices/operators.hpp"
 #include "haptics/session/recording.hpp"
 #include "physics/core/error.hpp"
@@ -61,7 +60,7 @@ class CliEdges : public test_cli::FolderTest {
 }  // namespace
 
 // Every reader behind a command (height maps, recordings, parameter files,
-// operator scripts, target lists) refuses a folder, a FIFO (at once: a
+// operator scripts; target lists in tests/tasks) refuses a folder, a FIFO (at once: a
 // blocking open would hang here), a device and a symlink to one; the
 // command line says so in one line.
 TEST_F(CliEdges, SpecialFilesAreRefusedForWhatTheyAre) {
@@ -76,7 +75,6 @@ TEST_F(CliEdges, SpecialFilesAreRefusedForWhatTheyAre) {
     EXPECT_NE(test_util::file_error_of([&] { haptics::read_recording(p); }).find(kind), std::string::npos) << p;
     EXPECT_NE(test_util::file_error_of([&] { physics::load_params(p); }).find(kind), std::string::npos) << p;
     EXPECT_NE(test_util::file_error_of([&] { haptics::read_operator_csv(p); }).find(kind), std::string::npos) << p;
-    EXPECT_NE(test_util::file_error_of([&] { tasks::read_targets(p); }).find(kind), std::string::npos) << p;
   }
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(10)) << "something waited on a FIFO";
   expect_refused("info folder.gwy", "is a directory");
