@@ -79,18 +79,18 @@ int cmd_snapshot(const Argv& argv) {
   if (msaa != 0 && msaa != 2 && msaa != 4 && msaa != 8)
     args.fail("--msaa: " + std::to_string(msaa) + " is not one of 0, 2, 4, 8 (samples per pixel)");
 
-  SnapshotInputs in;
+  PictureInputs in;
   if (from_sample) {
     in = sample_inputs(args.str("--sample"), args);
   } else {
     in = file_inputs(args.positional_at(0), args.str("--channel", "0"),
                      args.choice("--level", "none", {"none", "plane", "rows"}));
   }
-  const auto settings = snapshot_settings(args);
+  const auto settings = picture_settings(args);
   in.scene = snapshot_scene(args, in);
 
   PictureOptions picture;
-  picture.view = view;
+  picture.view = *parse_picture_view(view);
   picture.width = width;
   picture.height = height;
   picture.msaa = msaa;
