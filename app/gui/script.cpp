@@ -3,13 +3,13 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "app/cli/cli_args.hpp"
 #include "app/gui/script_actions.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_read.hpp"
 
 namespace telenano::app::gui {
 
@@ -96,11 +96,8 @@ std::vector<ScriptStep> parse_script(const std::string& text, const std::string&
 }
 
 std::vector<ScriptStep> read_script(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw FileError(path, "cannot open the script");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_script(ss.str(), path);
+  // A regular file only (a FIFO would block the window), and no larger than a script can need.
+  return parse_script(core::read_input_text(path, 1u << 20, "script"), path);
 }
 
 void ScriptPlayer::fail(const ScriptStep& step, const std::string& why) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <memory>
 
 #include "app/edge/assets.hpp"
@@ -17,6 +16,7 @@
 #include "haptics/session/teleoperator.hpp"
 #include "physics/contact/contact.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
 #include "physics/core/json.hpp"
 #include "physics/params/params.hpp"
 
@@ -569,15 +569,15 @@ std::string attempt_trace_csv_header() {
 }
 
 void write_attempt_csv(const std::string& path, const Attempt& a) {
-  std::ofstream out(path);
-  if (!out) throw FileError(path, 0, "cannot open the attempt trace for writing");
+  core::OutputFile file(path);  // whole or not at all (docs/files.md)
+  std::ostream& out = file.stream();
   out << attempt_trace_csv_header() << '\n';
   auto n = [](double x) { return json::format_number(x); };
   for (const AttemptSample& s : a.trace)
     out << n(s.t_s) << ',' << n(s.master_x_m) << ',' << n(s.hand_F_N) << ',' << n(s.felt_F_N) << ',' << n(s.fixture_F_N)
         << ',' << n(s.slave_F_N) << ',' << n(s.gap_m) << ',' << n(s.depth_m) << ',' << n(s.remaining_m) << ','
         << n(s.tip_radius_m) << ',' << s.region << ',' << (s.contact ? 1 : 0) << '\n';
-  if (!out) throw FileError(path, 0, "write failed");
+  file.commit();
 }
 
 }  // namespace telenano::training

@@ -5,7 +5,6 @@
 //   train report --trainee NAME [--db FILE] -o report.html [--csv attempts.csv]
 //   train benchmark [-o benchmarks.json]         the proficiency benchmarks from the expert model
 #include <cmath>
-#include <fstream>
 #include <iostream>
 
 #include "app/cli/cli_args.hpp"
@@ -18,6 +17,7 @@
 #include "app/training/scoring.hpp"
 #include "app/training/training_db.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
 #include "physics/core/json.hpp"
 
 namespace telenano::app {
@@ -174,9 +174,7 @@ int train_benchmark(const Argv& argv) {
   doc["_note"] = "written by `telenano train benchmark` (the expert model, seeds 1-5); pass_score = floor(0.8 x mean)";
   doc["benchmarks"] = std::move(list);
   if (args.has("--output")) {
-    std::ofstream out(args.str("--output"));
-    out << doc.dump_pretty() << "\n";
-    if (!out) throw FileError(args.str("--output"), 0, "write failed");
+    core::write_file_atomically(args.str("--output"), doc.dump_pretty() + "\n");
   } else {
     std::cout << doc.dump_pretty() << "\n";
   }

@@ -10,6 +10,7 @@
 #include "app/edge/line_plot.hpp"
 #include "app/training/progress.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
 #include "physics/core/json.hpp"
 
 namespace telenano::training {
@@ -141,10 +142,7 @@ void write_report_html(const std::string& path, const Course& course, const std:
          "<th>stress / limit</th><th>tip radius [nm]</th></tr>\n"
       << d.str() << "</table>\n";
   h << "<p>Scores, criteria and the models: docs/training.md.</p>\n</body></html>\n";
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw FileError(path, 0, "cannot open the report for writing");
-  out << h.str();
-  if (!out) throw FileError(path, 0, "write failed");
+  core::write_file_atomically(path, h.str());  // whole or not at all (docs/files.md)
 }
 
 std::string attempts_csv_header() {
@@ -153,8 +151,8 @@ std::string attempts_csv_header() {
 }
 
 void write_attempts_csv(const std::string& path, const std::vector<AttemptRow>& rows) {
-  std::ofstream out(path);
-  if (!out) throw FileError(path, 0, "cannot open the CSV for writing");
+  core::OutputFile file(path);  // whole or not at all (docs/files.md)
+  std::ostream& out = file.stream();
   out << attempts_csv_header() << '\n';
   auto n = [](double x) { return json::format_number(x); };
   for (const AttemptRow& r : rows)
@@ -163,7 +161,7 @@ void write_attempts_csv(const std::string& path, const std::vector<AttemptRow>& 
         << ',' << n(r.pass_score) << ',' << n(r.time_s) << ',' << n(r.peak_force_N) << ',' << r.tip_damage_events << ','
         << (r.position_error_m >= 0 ? n(r.position_error_m) : "") << ',' << n(r.path_length_m) << ','
         << n(r.normalized_jerk) << '\n';
-  if (!out) throw FileError(path, 0, "write failed");
+  file.commit();
 }
 
 }  // namespace telenano::training

@@ -78,6 +78,7 @@ TEST_F(CliEdges, SpecialFilesAreRefusedForWhatTheyAre) {
   }
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(10)) << "something waited on a FIFO";
   expect_refused("info folder.gwy", "is a directory");
+  expect_refused("replay folder.gwy", "is a directory");  // was exit 1
   expect_refused("tribology /dev/urandom", "is a character device");  // was six lines of binary
 }
 
@@ -129,6 +130,7 @@ TEST_F(CliEdges, WriteErrorsAreSeenAndLeaveNoStub) {
       "sample particles --pixels 256 --noise-m 1e-9 -o out.png",
       "convert s.gwy out.tif --channel 0",
       "convert s.gwy out.gsf --channel 0",
+      "train run approach -o out.csv",
   };
   for (const auto& args : commands) {
     const Result r = run_limited(4, args);
@@ -197,6 +199,17 @@ TEST_F(CliEdges, TheContractsExitsAndSingleLines) {
   EXPECT_EQ(names, 1u) << help.out;
   const Result bench = test_cli::run_shell("TMPDIR=/proc/x " + test_cli::shell_quote(TELENANO_BINARY) + " bench io --quick");
   test_cli::expect_one_line_refusal(bench, "TMPDIR=/proc/x bench io", "no usable temporary folder");
+}
+
+// Under `ulimit -v 300000` every command failed in the dynamic loader
+// (exit 127, ~500 MB of address space to start); the front command
+// line now starts and works within it.
+TEST_F(CliEdges, TheFrontRunsUnderA300MbAddressSpaceLimit) {
+  sample("s.gwy");
+  const Result r = test_cli::run_shell("cd " + test_cli::shell_quote(dir_.string()) + " && ulimit -v 300000 && " +
+                                       test_cli::shell_quote(TELENANO_BINARY) + " info s.gwy");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out).find("format")->as_string(), "gwy");
 }
 
 // A dynamic force curve of a 10 MHz, Q = 1e6 cantilever rings for hours of

@@ -3,12 +3,17 @@
 // script is read, numbers as strictly as the command line reads them, and a
 // bad line is refused naming the file and its line.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <filesystem>
 #include <string>
 
 #include "app/gui/script.hpp"
 #include "app/gui/script_actions.hpp"
 #include "physics/core/error.hpp"
+#include "tests/common/file_error_of.hpp"
 
 using namespace telenano;
 using namespace telenano::app::gui;
@@ -68,4 +73,21 @@ TEST(GuiScript, UnknownActionsNameTheKnownOnes) {
   for (const char* known : {"mode", "scenario", "finger", "push", "camera", "param"})
     EXPECT_NE(why.find(known), std::string::npos) << why;
   EXPECT_EQ(action_names().find("mode, scenario, finger"), 0u);
+}
+
+// --script FIFO blocked the window for ever; a folder or a device is
+// refused for what it is too (issue 13), at once.
+TEST(GuiScript, ReadsOnlyARegularFile) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("telenano-script-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ASSERT_EQ(::mkfifo((dir / "fifo.txt").c_str(), 0600), 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_NE(test_util::file_error_of([&] { read_script((dir / "fifo.txt").string()); }).find("is a FIFO"),
+            std::string::npos);
+  EXPECT_NE(test_util::file_error_of([&] { read_script(dir.string()); }).find("is a directory"), std::string::npos);
+  EXPECT_NE(test_util::file_error_of([] { read_script("/dev/zero"); }).find("character device"), std::string::npos);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5)) << "the reader waited on a FIFO";
+  fs::remove_all(dir);
 }
