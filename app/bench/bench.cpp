@@ -1,5 +1,7 @@
 #include "app/bench/bench.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <iostream>
 
@@ -28,7 +30,7 @@ int cmd_bench(const Argv& argv) {
             "\nbenchmarks:" +
                 list);
   args.flag("--quick", "fewer repetitions (for a smoke run; figures are less precise)");
-  for (std::size_t i = 0; i < 16; ++i) args.positional("NAME", "benchmark to run", false);
+  args.repeated_positional("NAME", "benchmarks to run (default: all of them)");
   if (!args.parse(argv)) return 0;
   BenchOptions options;
   options.quick = args.has("--quick");
@@ -42,7 +44,7 @@ int cmd_bench(const Argv& argv) {
     for (const auto& b : benchmarks()) chosen.push_back(&b);
   json::Value out;
   for (const Benchmark* b : chosen) {
-    std::cerr << "bench " << b->name << " ...\n";
+    if (::isatty(STDERR_FILENO)) std::cerr << "bench " << b->name << " ...\n";  // progress, for a person watching
     out[b->name] = b->run(options);
   }
   std::cout << out.dump_pretty() << "\n";

@@ -2,19 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "app/edge/png_codec.hpp"
 #include "app/edge/tiff_codec.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_read.hpp"
+#include "physics/core/file_write.hpp"
 #include "physics/core/height_map_ops.hpp"
 #include "physics/io/file_bytes.hpp"
 
 namespace telenano::edge {
 
 namespace {
+
+// A sidecar is a dozen keys; a megabyte is not one.
+constexpr std::uint64_t kMaxSidecarBytes = 64u << 10;
+// An image telenano reads: 2^28 16-bit pixels take 512 MiB, compressed less.
+constexpr std::uint64_t kMaxImageBytes = std::uint64_t(1) << 30;
 
 struct Sidecar {
   std::optional<double> xreal_m, yreal_m, xoff_m, yoff_m, z_min, z_max, xres, yres;
@@ -23,10 +28,13 @@ struct Sidecar {
 
 Sidecar read_sidecar(const std::string& path) {
   Sidecar s;
-  if (!std::filesystem::exists(path)) return s;
+  std::error_code ec;
+  // Absent: no sidecar. Present but special (a FIFO, a folder): refused by
+  // parse_file for what it is, without waiting on it.
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return s;
   json::Value doc;
   try {
-    doc = json::parse_file(path);
+    doc = json::parse_file(path, kMaxSidecarBytes, "sidecar");
   } catch (const InputError& e) {
     throw FileError(path, e.what());
   }
@@ -72,23 +80,16 @@ bool is_image_path(const std::string& path) {
 std::string sidecar_path(const std::string& image_path) { return image_path + ".json"; }
 
 core::AfmFile read_image(const std::string& path, const ImageOptions& options) {
-  const std::vector<std::uint8_t> bytes = io::read_file_bytes(path, std::uint64_t(1) << 30);
+  const std::vector<std::uint8_t> bytes = io::read_file_bytes(path, kMaxImageBytes);
   if (bytes.empty()) throw FileError(path, 0, "empty file");
-  // The format by its signature (a .tif named .png still reads).
-  const bool png = bytes.size() >= 8 && bytes[0] == 0x89 && bytes[1] == 'P' && bytes[2] == 'N' && bytes[3] == 'G';
-  const bool tiff = bytes.size() >= 4 && ((bytes[0] == 'I' && bytes[1] == 'I') || (bytes[0] == 'M' && bytes[1] == 'M'));
-  if (!png && !tiff) throw FileError(path, "cannot decode it as a PNG or TIFF image");
-  GreyTiff image;
-  if (png) {
-    const Raster r = decode_png(bytes, path, PngTarget::grey);
-    image.width = r.width;
-    image.height = r.height;
-    image.bits = r.bits;
-    image.values.assign(r.samples.begin(), r.samples.end());
-  } else {
-    image = decode_tiff(bytes, path);
-  }
-  const double full_scale = image.bits == 8 ? 255 : image.bits == 16 ? 65535 : 0;  // 0: the values are z themselves
+  GreyRaster image;
+  if (is_png(bytes))
+    image = decode_png_grey(bytes, path);
+  else if (is_tiff(bytes))
+    image = decode_tiff_grey(bytes, path);
+  else
+    throw FileError(path, 0, "cannot decode it as a PNG or TIFF image (neither signature)");
+  const double full_scale = image.full_scale();  // 0: the values are z themselves
 
   const std::string side_path = sidecar_path(path);
   const Sidecar side = read_sidecar(side_path);
@@ -113,20 +114,20 @@ core::AfmFile read_image(const std::string& path, const ImageOptions& options) {
   if (!(std::isfinite(map.xreal_m) && map.xreal_m > 0 && std::isfinite(map.yreal_m) && map.yreal_m > 0))
     throw FileError(std::filesystem::exists(side_path) ? side_path : path, "physical size must be positive");
 
-  map.data.resize(image.values.size());
+  map.data.resize(std::size_t(map.xres) * std::size_t(map.yres));
   if (full_scale > 0) {
     const auto z_min = options.z_min ? options.z_min : side.z_min;
     const auto z_max = options.z_max ? options.z_max : side.z_max;
     if (!z_min || !z_max)
       throw FileError(path, "the image does not say its z range: give --z-range MIN,MAX or a sidecar " + side_path);
     const double step = (*z_max - *z_min) / full_scale;
-    for (std::size_t k = 0; k < map.data.size(); ++k) map.data[k] = *z_min + double(image.values[k]) * step;
+    for (std::size_t k = 0; k < map.data.size(); ++k) map.data[k] = *z_min + double(image.levels[k]) * step;
   } else {
-    for (std::size_t k = 0; k < map.data.size(); ++k) map.data[k] = double(image.values[k]);
+    for (std::size_t k = 0; k < map.data.size(); ++k) map.data[k] = image.values[k];
   }
   core::AfmFile file;
   file.path = path;
-  file.format = png ? "png" : "tiff";
+  file.format = io::lower_extension(path) == ".png" ? "png" : "tiff";
   file.channels.push_back(std::move(map));
   return file;
 }
@@ -156,19 +157,20 @@ std::size_t write_image(const core::HeightMap& map, const std::string& path) {
   const double z_min = any_finite ? st.min : 0.0;
   const double z_max = any_finite ? st.max : 0.0;
   const double span = z_max - z_min;
-  std::vector<std::uint16_t> grey(map.data.size());
-  for (std::size_t k = 0; k < grey.size(); ++k) {
+  std::vector<std::uint16_t> levels(map.data.size());
+  for (std::size_t k = 0; k < levels.size(); ++k) {
     const double z = map.data[k];
     double g = 0;
     if (std::isfinite(z) && span > 0) g = std::round((z - z_min) / span * 65535.0);
-    grey[k] = std::uint16_t(std::clamp(g, 0.0, 65535.0));
+    levels[k] = std::uint16_t(std::clamp(g, 0.0, 65535.0));
   }
-  if (io::lower_extension(path) == ".png") encode_png({map.xres, map.yres, 1, 16, std::move(grey)}, path, 6);
-  else encode_tiff_grey16(grey, map.xres, map.yres, path);
-  const std::string side = image_sidecar(map, z_min, z_max).dump_pretty() + "\n";
-  std::ofstream out(sidecar_path(path), std::ios::binary | std::ios::trunc);
-  out << side;
-  if (!out) throw FileError(sidecar_path(path), "cannot write the sidecar");
+  const std::vector<std::uint8_t> encoded = io::lower_extension(path) == ".png"
+                                                ? encode_png(levels.data(), map.xres, map.yres, 1, 16, -1, path)
+                                                : encode_tiff_grey16(levels.data(), map.xres, map.yres, path);
+  // Each file whole or not at all (the image first: a sidecar never
+  // describes an image that is not there).
+  core::write_file_atomically(path, encoded);
+  core::write_file_atomically(sidecar_path(path), image_sidecar(map, z_min, z_max).dump_pretty() + "\n");
   return st.non_finite;
 }
 

@@ -1,5 +1,5 @@
 // 8-bit PNG pictures of rendered views (libpng, app/edge/png_codec): the
-// snapshot command's pictures, golden images in tests.
+// snapshot output, golden images in tests.
 #pragma once
 
 #include <string>

@@ -1,8 +1,12 @@
-// Grey TIFF height maps through libtiff (Debian's libtiff-dev), without
-// OpenCV's codec stack (issue 12, start-up). Reads strip-organised, one or
-// more samples per pixel (colour becomes grey: 0.299 R + 0.587 G + 0.114 B),
-// 8/16-bit unsigned or 32-bit float; writes 16-bit grey, LZW-compressed.
-// libtiff's messages are silenced; failures are telenano::FileError.
+// TIFF in memory on libtiff (no OpenCV codec stack: issue 12):
+//   - decode_tiff_grey: the first image of a TIFF as grey, as telenano read
+//     it through OpenCV before: 16-bit grey kept, 32-bit float grey as
+//     values, 8-bit anything (grey, palette, RGB, ...) through libtiff's RGBA
+//     reader, 16-bit RGB(A) reduced to grey with OpenCV's weights;
+//   - encode_tiff_grey16: the layout OpenCV's TiffEncoder wrote (LZW,
+//     horizontal predictor, 8 KiB strips, SampleFormat uint), byte for byte.
+// Hostile input: at most 2^28 pixels and a cap on any one allocation inside
+// libtiff; its warnings and errors go to the FileError, never to stderr.
 #pragma once
 
 #include <cstdint>
@@ -10,15 +14,17 @@
 #include <string>
 #include <vector>
 
+#include "app/edge/raster.hpp"
+
 namespace telenano::edge {
 
-struct GreyTiff {
-  int width = 0, height = 0;
-  int bits = 0;          // 8, 16 (unsigned) or 32 (float)
-  std::vector<float> values;  // row-major from the top row: the grey level (or z of a float TIFF)
-};
+GreyRaster decode_tiff_grey(std::span<const std::uint8_t> bytes, const std::string& name);
 
-GreyTiff decode_tiff(std::span<const std::uint8_t> bytes, const std::string& path);
-void encode_tiff_grey16(const std::vector<std::uint16_t>& grey, int width, int height, const std::string& path);
+// True when the bytes start with a TIFF byte-order mark and 42 (or BigTIFF's 43).
+bool is_tiff(std::span<const std::uint8_t> bytes);
+
+// width*height native uint16 levels, row 0 on top.
+std::vector<std::uint8_t> encode_tiff_grey16(const std::uint16_t* levels, int width, int height,
+                                             const std::string& name);
 
 }  // namespace telenano::edge

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 
 #include "app/edge/png_file.hpp"
 #include "app/gui/mode_push.hpp"
@@ -21,6 +20,7 @@
 #include "app/gui/window.hpp"
 #include "haptics/control/safety.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
 #include "physics/core/si_format.hpp"
 
 namespace telenano::app::gui {
@@ -82,7 +82,7 @@ GuiApp::GuiApp(GuiWindow& window, const GuiOptions& options)
   if (!options_.file.empty())
     if (const std::string why = viewer_->open_file(options_.file); !why.empty()) toast(why, true);
   switch_mode(first);
-  if (!options_.record.empty()) session_.start_recording(options_.record, active_->shown_as());
+  if (!options_.record.empty()) session_.record_from_start(options_.record, active_->shown_as());
   if (!options_.replay.empty())
     if (const std::string why = open_replay(options_.replay); !why.empty()) throw InputError(why);
 }
@@ -450,7 +450,7 @@ void GuiApp::after_render() {
         doc["height"] = full.height;
         fs::path json_path = shot.path;
         json_path.replace_extension(".json");
-        std::ofstream(json_path) << doc.dump_pretty() << "\n";
+        core::write_file_atomically(json_path.string(), doc.dump_pretty() + "\n");
       }
       if (!shot.quiet) toast("wrote " + shot.path);
     } catch (const std::exception& e) {
@@ -464,10 +464,12 @@ void GuiApp::export_plot(Plot& plot) {
   if (auto path = plot.take_csv_request()) {
     std::error_code ec;
     fs::create_directories(fs::path(*path).parent_path(), ec);
-    std::ofstream out(*path);
-    out << plot.csv();
-    if (out) toast("wrote " + *path);
-    else toast("cannot write " + *path, true);
+    try {
+      core::write_file_atomically(*path, plot.csv());
+      toast("wrote " + *path);
+    } catch (const FileError& e) {
+      toast(e.what(), true);
+    }
   }
   if (auto path = plot.take_png_request()) request_screenshot(*path, plot.rect());
 }

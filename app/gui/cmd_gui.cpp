@@ -16,6 +16,7 @@
 #include "app/gui/mode_replay.hpp"
 #include "app/gui/script.hpp"
 #include "app/gui/window.hpp"
+#include "haptics/session/recording.hpp"
 #include "physics/core/error.hpp"
 
 namespace telenano::app {
@@ -51,6 +52,7 @@ int cmd_gui(const Argv& argv) {
       args.choice("--mode", options.file.empty() ? "tele-touch" : "viewer", {"tele-touch", "tactile", "viewer", "push", "training"}));
   options.scenario = args.str("--scenario", "");
   options.record = args.str("--record", "");
+  if (!options.record.empty()) haptics::check_recording_target(options.record);  // before any window opens
   options.replay = args.str("--replay", "");
   options.replay_speed = args.number("--replay-speed", 1, gui::kMinReplaySpeed, gui::kMaxReplaySpeed);
   options.out_dir = args.str("--out-dir", "out");

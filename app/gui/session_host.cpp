@@ -307,6 +307,11 @@ void SessionHost::start_recording(const std::string& path, ModeKind mode) {
   }
 }
 
+void SessionHost::record_from_start(const std::string& path, ModeKind mode) {
+  if (!live_) throw InputError("--record " + path + ": no session to record (" + error_ + ")");
+  live_->start_recording(path, recording_meta(mode), true);
+}
+
 void SessionHost::stop_recording() {
   if (!recording()) return;
   const std::string path = live_->recording_path();

@@ -122,6 +122,9 @@ class SessionHost {
 
   // [SECTION] Recording -----------------------------------------------------------
   void start_recording(const std::string& path, ModeKind mode);
+  // --record at start-up: the session from its first loop row, or
+  // InputError/FileError saying why it cannot be recorded (exit 2).
+  void record_from_start(const std::string& path, ModeKind mode);
   void stop_recording();
   bool recording() const { return live_ && live_->recording(); }
 

@@ -1,35 +1,38 @@
-// libFuzzer target: the PNG decoder (app/edge/png_codec) in both targets the
-// app asks for, grey (height images) and RGB (pictures). It may reject its
-// input only with FileError; what it accepts must have the size it claims
-// and samples within its bit depth.
+// libFuzzer target: the PNG decoders (app/edge/png_codec) behind 16-bit
+// height-map images and the pictures telenano reads back. Each may refuse
+// only with telenano::FileError; what the grey decoder accepts must encode
+// and decode to the same levels, and the RGBA decoder's picture must have
+// the shape the grey one found.
 #include "app/edge/png_codec.hpp"
 #include "physics/core/error.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
-namespace {
-
-void decode(std::span<const std::uint8_t> bytes, telenano::edge::PngTarget target) {
-  using namespace telenano;
-  edge::Raster r;
-  try {
-    r = edge::decode_png(bytes, "fuzz.png", target);
-  } catch (const FileError&) {
-    return;
-  }
-  const int want_channels = target == edge::PngTarget::grey ? 1 : 3;
-  if (r.channels != want_channels) fuzz::finding("decoded PNG has the wrong channel count");
-  if (r.bits != 8 && r.bits != 16) fuzz::finding("decoded PNG is not 8 or 16 bits");
-  if (target == edge::PngTarget::rgb8 && r.bits != 8) fuzz::finding("an RGB picture decoded with 16 bits");
-  if (r.samples.size() != std::size_t(r.width) * std::size_t(r.height) * std::size_t(r.channels))
-    fuzz::finding("decoded PNG's samples do not match its size");
-  for (const std::uint16_t v : r.samples)
-    if (r.bits == 8 && v > 255) fuzz::finding("an 8-bit sample above 255");
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  decode({data, size}, telenano::edge::PngTarget::grey);
-  decode({data, size}, telenano::edge::PngTarget::rgb8);
+  using namespace telenano;
+  const std::span<const std::uint8_t> bytes(data, size);
+  edge::GreyRaster grey;
+  try {
+    grey = edge::decode_png_grey(bytes, "fuzz.png");
+  } catch (const FileError&) {
+    return 0;
+  }
+  if (grey.levels.size() != grey.area() || (grey.bits != 8 && grey.bits != 16)) fuzz::finding("grey raster malformed");
+  // Round trip through the encoder at the decoded depth.
+  std::vector<std::uint8_t> packed;
+  const void* pixels = grey.levels.data();
+  if (grey.bits == 8) {
+    packed.assign(grey.levels.begin(), grey.levels.end());
+    pixels = packed.data();
+  }
+  const auto encoded = edge::encode_png(pixels, grey.width, grey.height, 1, grey.bits, -1, "fuzz-rewritten.png");
+  const edge::GreyRaster again = edge::decode_png_grey(encoded, "fuzz-rewritten.png");
+  if (again.levels != grey.levels || again.bits != grey.bits) fuzz::finding("grey PNG round trip changed the levels");
+  try {
+    const core::Image rgba = edge::decode_png_rgba(bytes, "fuzz.png");
+    if (rgba.width != grey.width || rgba.height != grey.height || rgba.pixels.size() != grey.area() * 4)
+      fuzz::finding("the RGBA decode disagrees with the grey one about the shape");
+  } catch (const FileError&) {
+    // The two transform chains may meet a damaged row at different places.
+  }
   return 0;
 }

@@ -1,26 +1,25 @@
-// libFuzzer target: the TIFF decoder (app/edge/tiff_codec) of height
-// images. It may reject its input only with FileError; what it accepts must
-// have the size it claims and grey levels within its bit depth.
-#include <cmath>
-
+// libFuzzer target: the TIFF decoder (app/edge/tiff_codec) behind 8/16-bit
+// and float height-map images. It may refuse only with telenano::FileError;
+// a 16-bit image it accepts must encode (telenano's LZW layout) and decode
+// to the same levels.
 #include "app/edge/tiff_codec.hpp"
 #include "physics/core/error.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace telenano;
-  edge::GreyTiff t;
+  edge::GreyRaster grey;
   try {
-    t = edge::decode_tiff({data, size}, "fuzz.tif");
+    grey = edge::decode_tiff_grey({data, size}, "fuzz.tif");
   } catch (const FileError&) {
     return 0;
   }
-  if (t.values.size() != std::size_t(t.width) * std::size_t(t.height))
-    fuzz::finding("decoded TIFF's values do not match its size");
-  if (t.bits != 8 && t.bits != 16 && t.bits != 32) fuzz::finding("decoded TIFF of an unexpected depth");
-  const float full = t.bits == 8 ? 255.f : 65535.f;
-  if (t.bits != 32)
-    for (const float v : t.values)
-      if (!(v >= 0.f && v <= full) || v != std::floor(v)) fuzz::finding("an integer grey level out of its range");
+  const std::size_t n = grey.bits == 32 ? grey.values.size() : grey.levels.size();
+  if (n != grey.area()) fuzz::finding("raster size does not match its shape");
+  if (grey.bits == 16) {
+    const auto encoded = edge::encode_tiff_grey16(grey.levels.data(), grey.width, grey.height, "fuzz-rewritten.tif");
+    const edge::GreyRaster again = edge::decode_tiff_grey(encoded, "fuzz-rewritten.tif");
+    if (again.levels != grey.levels || again.bits != 16) fuzz::finding("16-bit TIFF round trip changed the levels");
+  }
   return 0;
 }
