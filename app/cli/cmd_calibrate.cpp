@@ -9,7 +9,6 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "app/cli/cli_args.hpp"
@@ -22,6 +21,7 @@
 #include "haptics/calibration/calibrations.hpp"
 #include "haptics/slaves/daq_rig_slave.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
 
 namespace telenano::app {
 
@@ -75,10 +75,9 @@ void save(const std::string& path, const haptics::RigConfig& rig, const std::vec
       for (const auto& [k, value] : v->as_object())
         if (std::find(keys.begin(), keys.end(), k) == keys.end()) doc["values"][k] = value;
   }
-  std::ofstream out(path);
-  if (!out) throw FileError(path, "cannot open the calibration file for writing");
-  out << doc.dump_pretty() << "\n";
-  if (!out) throw FileError(path, "write failed");
+  core::OutputFile file(path);  // the old calibration stays whole if this fails (docs/files.md)
+  file.write(doc.dump_pretty() + "\n");
+  file.commit();
 }
 
 }  // namespace

@@ -198,15 +198,14 @@ int push_on_slave(const Args& args, const physics::Params& params, double distan
   const double load = args.number("--load-N", 50e-9, 1e-12, 1e-5);
   const haptics::RigPush push = haptics::push_on_rig(device, clock, slave->opened.rig.approach, slave->opened.rig.limits,
                                                      load, distance, params.pushing.speed_m_per_s);
-  std::ofstream out(path);
-  if (!out) throw FileError(path, "cannot open for writing");
+  core::OutputFile file(path);  // whole or not at all (docs/files.md)
+  std::ostream& out = file.stream();
   out << "t_s,x_m,y_m,z_m,deflection_V,zeta_z_m,F_N\n";
   for (const auto& r : push.rows)
     out << json::format_number(r.t_s) << ',' << json::format_number(r.x_m) << ',' << json::format_number(r.y_m) << ','
         << json::format_number(r.z_m) << ',' << json::format_number(r.deflection_V) << ','
         << json::format_number(r.zeta_z_m) << ',' << json::format_number(r.force_N) << '\n';
-  if (!out) throw FileError(path, "write failed");
-  out.close();
+  file.commit();
   if (!push.fault.empty())
     throw InputError("push on " + slave->spec.text + ": stopped after " + std::to_string(push.rows.size()) +
                      " rows: " + push.fault + " (the rows so far are in " + path + ")");

@@ -1,5 +1,8 @@
 #include "physics/io/file_bytes.hpp"
 
+#include <sys/mman.h>
+
+#include <cstdint>
 #include <filesystem>
 
 #include "physics/core/file_read.hpp"
