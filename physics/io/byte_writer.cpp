@@ -4,13 +4,12 @@
 #include <cfloat>
 #include <algorithm>
 #include <cmath>
-#include <cerrno>
-#include <cstdio>
 #include <cstring>
-#include <memory>
+#include <string_view>
 #include <stdexcept>
 
 #include "physics/core/error.hpp"
+#include "physics/core/file_write.hpp"
 
 namespace telenano::io {
 
@@ -86,15 +85,13 @@ std::vector<std::uint8_t>& ByteWriter::bytes() {
 }
 
 void ByteWriter::write_file(const std::string& path) const {
-  const auto fail = [&] { return FileError(path, std::string("write failed: ") + std::strerror(errno)); };
-  const auto close = [](std::FILE* f) { std::fclose(f); };
-  std::unique_ptr<std::FILE, decltype(close)> file(std::fopen(path.c_str(), "wb"), close);
-  if (!file) throw FileError(path, std::string("cannot open for writing: ") + std::strerror(errno));
+  // Through core::OutputFile: a temporary file renamed over PATH when whole,
+  // so a failed write (disk full, a file-size limit) keeps the old file.
+  core::OutputFile file(path);
   const auto put = [&](const void* data, std::size_t n) {
-    if (n > 0 && std::fwrite(data, 1, n, file.get()) != n) throw fail();
+    if (n > 0) file.write(std::string_view(static_cast<const char*>(data), n));
   };
   std::size_t done = 0;
-  std::vector<std::uint8_t> chunk;
   for (const Ref& r : refs_) {
     put(bytes_.data() + done, r.at - done);
     done = r.at;
@@ -110,7 +107,7 @@ void ByteWriter::write_file(const std::string& path) const {
     }
   }
   put(bytes_.data() + done, bytes_.size() - done);
-  if (std::fclose(file.release()) != 0) throw fail();
+  file.commit();
 }
 
 }  // namespace telenano::io
