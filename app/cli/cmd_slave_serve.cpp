@@ -134,7 +134,7 @@ int cmd_slave_serve(const Argv& argv) {
   json::Value bye;
   bye["stopped"] = true;
   bye["sessions"] = server.sessions_served();
-  bye["datagrams"] = link_counters_json(server.counters());
+  bye["datagrams"] = link::counters_json(server.counters(), true);
   bye["refused_connections"] = server.refused_connections();
   bye["refused_commands"] = server.refused_commands();
   std::cout << bye.dump() << std::endl;

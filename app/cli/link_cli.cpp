@@ -68,22 +68,6 @@ std::unique_ptr<NetSession> open_net_session(const Args& args, const link::HostP
   return s;
 }
 
-json::Value link_counters_json(const link::LinkCounters& c) {
-  json::Value o;
-  o["received"] = c.received;
-  o["accepted"] = c.accepted;
-  o["malformed"] = c.malformed;
-  o["unauthenticated"] = c.unauthenticated;
-  o["wrong_session"] = c.wrong_session;
-  o["stale"] = c.stale;
-  o["overflow"] = c.overflow;
-  o["sent"] = c.sent;
-  o["bytes_sent"] = c.bytes_sent;
-  o["bytes_received"] = c.bytes_received;
-  o["emulator_lost"] = c.emulator_lost;
-  return o;
-}
-
 json::Value link_json(const link::NetSlave& slave, const link::HostPort& server, link::Scheme scheme,
                       const link::EmulatorConfig& emulator) {
   const link::MasterEndpointStats& s = slave.stats();
@@ -103,7 +87,7 @@ json::Value link_json(const link::NetSlave& slave, const link::HostPort& server,
     e["seed"] = static_cast<unsigned long long>(emulator.seed);
     o["emulator"] = e;
   }
-  o["datagrams"] = link_counters_json(slave.counters());
+  o["datagrams"] = link::counters_json(slave.counters(), true);
   o["slave_datagrams"] = s.slave_datagrams;
   o["dead_ticks"] = s.dead_ticks;
   o["slave"] = slave.slave_summary().is_object() ? slave.slave_summary() : json::Value(nullptr);

@@ -53,7 +53,5 @@ std::unique_ptr<NetSession> open_net_session(const Args& args, const link::HostP
 //  "dead_ticks", "slave": the slave's own summary of the session}.
 json::Value link_json(const link::NetSlave& slave, const link::HostPort& server, link::Scheme scheme,
                       const link::EmulatorConfig& emulator);
-// The counters as a JSON object (received, accepted, malformed, ...).
-json::Value link_counters_json(const link::LinkCounters& counters);
 
 }  // namespace telenano::app

@@ -51,4 +51,20 @@ bool is_loopback_host(const std::string& host) {
   return false;
 }
 
+json::Value counters_json(const LinkCounters& c, bool with_emulator) {
+  json::Value o;
+  o["received"] = c.received;
+  o["accepted"] = c.accepted;
+  o["malformed"] = c.malformed;
+  o["unauthenticated"] = c.unauthenticated;
+  o["wrong_session"] = c.wrong_session;
+  o["stale"] = c.stale;
+  o["overflow"] = c.overflow;
+  o["sent"] = c.sent;
+  o["bytes_sent"] = c.bytes_sent;
+  o["bytes_received"] = c.bytes_received;
+  if (with_emulator) o["emulator_lost"] = c.emulator_lost;
+  return o;
+}
+
 }  // namespace telenano::link

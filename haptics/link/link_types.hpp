@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "physics/core/json.hpp"
+
 namespace telenano::link {
 
 // How the bilateral loop is closed across the link (docs/network.md, "Schemes").
@@ -76,5 +78,9 @@ struct LinkCounters {
   std::uint64_t emulator_lost = 0;  // dropped by the emulator's loss
   std::uint64_t rejected() const { return malformed + unauthenticated + wrong_session + stale + overflow; }
 };
+
+// The counters as JSON (the "datagrams" object of the summaries);
+// `with_emulator` adds emulator_lost (the master's end, where the emulator runs).
+json::Value counters_json(const LinkCounters& counters, bool with_emulator);
 
 }  // namespace telenano::link

@@ -29,21 +29,6 @@ struct Outbound {
 };
 enum LoopCommandCode : int { kEnd = 1, kReset = 2 };
 
-json::Value counters_json(const LinkCounters& c) {
-  json::Value o;
-  o["received"] = c.received;
-  o["accepted"] = c.accepted;
-  o["malformed"] = c.malformed;
-  o["unauthenticated"] = c.unauthenticated;
-  o["wrong_session"] = c.wrong_session;
-  o["stale"] = c.stale;
-  o["overflow"] = c.overflow;
-  o["sent"] = c.sent;
-  o["bytes_sent"] = c.bytes_sent;
-  o["bytes_received"] = c.bytes_received;
-  return o;
-}
-
 void add(LinkCounters& a, const LinkCounters& b) {
   a.received += b.received, a.accepted += b.accepted, a.malformed += b.malformed;
   a.unauthenticated += b.unauthenticated, a.wrong_session += b.wrong_session, a.stale += b.stale;
@@ -579,7 +564,7 @@ json::Value SlaveServer::Impl::session_summary(const Session& s) const {
   o["force_limit_N"] = e.safety().force_limit_N;
   o["force_limit_ticks"] = st.force_limit_ticks;
   o["retreat_started_s"] = st.retreat_started_s >= 0 ? json::Value(st.retreat_started_s - s.started_s) : json::Value(nullptr);
-  o["datagrams"] = counters_json(s.receiver->counters());
+  o["datagrams"] = counters_json(s.receiver->counters(), false);
   const haptics::LoopStats& ls = s.loop->stats();
   json::Value loop;
   loop["ticks"] = ls.ticks;

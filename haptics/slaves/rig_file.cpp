@@ -235,17 +235,6 @@ void cross_checks(RigConfig& r, const std::string& origin) {
            "A/D");
 }
 
-std::vector<std::string> string_list(const json::Value* v, const std::string& origin, const char* field) {
-  std::vector<std::string> out;
-  if (!v) return out;
-  if (!v->is_array()) throw InputError(origin + ": '" + field + "' must be an array of strings");
-  for (const auto& item : v->as_array()) {
-    if (!item.is_string()) throw InputError(origin + ": '" + field + "' must be an array of strings");
-    out.push_back(item.as_string());
-  }
-  return out;
-}
-
 void check_top_keys(const json::Value& doc, const std::string& origin, std::initializer_list<const char*> allowed) {
   if (!doc.is_object()) throw InputError(origin + ": expected a JSON object {\"values\": {...}, ...}");
   for (const auto& [k, v] : doc.as_object())
@@ -302,7 +291,7 @@ RigConfig rig_from_json(const json::Value& doc, const std::string& origin) {
   cross_checks(r, origin);
   if (const json::Value* n = doc.find("rig")) r.name = n->is_string() ? n->as_string() : "";
   if (const json::Value* s = doc.find("source")) r.source = s->is_string() ? s->as_string() : "";
-  r.notes = string_list(doc.find("notes"), origin, "notes");
+  r.notes = physics::string_list(doc.find("notes"), origin, "notes");
   return r;
 }
 

@@ -51,4 +51,15 @@ std::string checked_text(const KeyRule& rule, const json::Value& value, const st
   return value.as_string();
 }
 
+std::vector<std::string> string_list(const json::Value* v, const std::string& origin, const char* field) {
+  std::vector<std::string> out;
+  if (!v) return out;
+  if (!v->is_array()) throw InputError(origin + ": '" + field + "' must be an array of strings");
+  for (const auto& item : v->as_array()) {
+    if (!item.is_string()) throw InputError(origin + ": '" + field + "' must be an array of strings");
+    out.push_back(item.as_string());
+  }
+  return out;
+}
+
 }  // namespace telenano::physics

@@ -43,4 +43,9 @@ std::string checked_text(const KeyRule& rule, const json::Value& value, const st
 
 // The range texts and "did you mean" are physics/params/field_schema.hpp's.
 
+// The strings of an optional array field ("notes", "errata"); empty when v
+// is null; telenano::InputError naming ORIGIN and FIELD when it is not an
+// array of strings.
+std::vector<std::string> string_list(const json::Value* v, const std::string& origin, const char* field);
+
 }  // namespace telenano::physics

@@ -49,17 +49,6 @@ void cross_checks(const Params& p, const std::string& origin) {
                      " is out of range (allowed range [0, surface_force_cutoff_m = " + num(i.cutoff_m) + "] m)");
 }
 
-std::vector<std::string> string_list(const json::Value* v, const std::string& origin, const char* field) {
-  std::vector<std::string> out;
-  if (!v) return out;
-  if (!v->is_array()) throw InputError(origin + ": '" + field + "' must be an array of strings");
-  for (const auto& item : v->as_array()) {
-    if (!item.is_string()) throw InputError(origin + ": '" + field + "' must be an array of strings");
-    out.push_back(item.as_string());
-  }
-  return out;
-}
-
 // Resolve raw values (file first, then overrides) into a validated set.
 Params resolve(std::vector<RawParam> raws, const ParamOverrides& overrides, const std::string& origin) {
   std::map<std::string, RawParam> given;

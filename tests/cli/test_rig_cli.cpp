@@ -208,22 +208,33 @@ TEST_F(RigCli, TeleopOverNanonisMatchesTheInProcessRun) {
 }
 
 TEST_F(RigCli, TheServerKilledMidRunIsALatchedSlaveFault) {
-  RigSim sim;
-  const std::string cmd = "teleop --scenario touch-si --duration-s 5 --slave " + sim.url() + " -o log.csv";
-  std::thread killer([&] {
-    std::this_thread::sleep_for(4500ms);  // past the approach (1 um at 1 um/s), inside the loop
-    ::kill(sim.pid(), SIGKILL);
-  });
-  const Result r = run(cmd);
-  killer.join();
-  sim.stop();
-  ASSERT_EQ(r.status, 0) << r.err;
-  const json::Value j = json::parse(r.out);
-  EXPECT_GT(number(*j.find("faults"), "slave"), 0) << r.out;
-  const json::Value& s = *j.find("slave");
-  const auto& faults = s.find("faults")->as_array();
-  ASSERT_FALSE(faults.empty()) << r.out;
-  EXPECT_TRUE(faults[0].as_string() == "link_lost" || faults[0].as_string() == "reply_late") << r.out;
+  // Run again (at most 3 runs) while the loop's watchdog tripped before the
+  // kill, as teleop_over_rig_sim does: such a run retreated on the loop's
+  // fault (checked) and never saw the server die.
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    SCOPED_TRACE("run " + std::to_string(attempt + 1));
+    RigSim sim;
+    const std::string cmd = "teleop --scenario touch-si --duration-s 5 --slave " + sim.url() + " -o log.csv";
+    std::thread killer([&] {
+      std::this_thread::sleep_for(4500ms);  // past the approach (1 um at 1 um/s), inside the loop
+      ::kill(sim.pid(), SIGKILL);
+    });
+    const Result r = run(cmd);
+    killer.join();
+    sim.stop();
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json::Value j = json::parse(r.out);
+    const json::Value& s = *j.find("slave");
+    const auto& faults = s.find("faults")->as_array();
+    ASSERT_FALSE(faults.empty()) << r.out;
+    if (faults[0].as_string() == "loop" && number(*j.find("faults"), "watchdog") > 0 && attempt < 2) {
+      EXPECT_TRUE(s.find("retreated")->as_bool()) << r.out;
+      continue;
+    }
+    EXPECT_GT(number(*j.find("faults"), "slave"), 0) << r.out;
+    EXPECT_TRUE(faults[0].as_string() == "link_lost" || faults[0].as_string() == "reply_late") << r.out;
+    return;
+  }
 }
 
 // SIGINT and SIGTERM during a teleoperation: the loop stops, the command
