@@ -131,6 +131,7 @@ int cmd_teleop(const Argv& argv) {
       .option("--duration-s", "T", "simulated time [s] (default: the scenario's)")
       .option("--rate-hz", "R", "loop rate, 100 to 10000 Hz (default 1000)")
       .flag("--realtime", "run the loop thread on the wall clock (else a simulated clock, as fast as possible)")
+      .option("--watchdog-periods", "N", "real time: latch the watchdog fault when the loop wakes N periods late (default 5)")
       .option("--output", "FILE", "log CSV to write")
       .option("--plot", "FILE.png", "also draw the logged curves to a PNG")
       .option("--set", "KEY=VALUE[,...]", "override parameters of the scenario's preset (after its own overrides)")
@@ -151,6 +152,7 @@ int cmd_teleop(const Argv& argv) {
   options.duration_s = args.number("--duration-s", setup.duration_s, 1e-3, 600);
   options.rate_hz = args.number("--rate-hz", 1000, 100, 10000);
   options.realtime = args.has("--realtime");
+  options.watchdog_periods = int(args.integer("--watchdog-periods", options.watchdog_periods, 1, 1000));
   auto hand = make_operator(args.str("--operator", setup.default_operator), setup.default_operator);
   options.hand = hand.get();
 

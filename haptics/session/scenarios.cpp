@@ -268,6 +268,7 @@ ScenarioRun run_scenario(const ScenarioSetup& setup, const physics::Params& para
   LoopConfig loop_config;
   loop_config.rate_hz = opt.rate_hz;
   loop_config.cpu = opt.cpu;
+  loop_config.watchdog_periods = opt.watchdog_periods;
   FixedRateLoop loop(teleop, loop_config);  // validates the rate
   const auto ticks = static_cast<std::uint64_t>(std::llround(opt.duration_s * opt.rate_hz));
   run.records.reserve(ticks + 16);

@@ -23,6 +23,7 @@
 #include "haptics/control/safety.hpp"
 #include "haptics/devices/linear_motor.hpp"
 #include "haptics/devices/operators.hpp"
+#include "haptics/loop/fixed_rate_loop.hpp"
 #include "haptics/loop/loop_stats.hpp"
 #include "haptics/session/teleop_snapshot.hpp"
 #include "haptics/slaves/nano_simulator_slave.hpp"
@@ -67,6 +68,7 @@ struct ScenarioRunOptions {
   double rate_hz = 1000;
   bool realtime = false;
   int cpu = -1;              // real time: pin the loop thread to this CPU (-1: no)
+  int watchdog_periods = LoopConfig{}.watchdog_periods;  // real time: the loop's watchdog N
   Operator* hand = nullptr;  // the operator (not owned)
   // Another slave than the in-process Nano Simulator (not owned): a rig
   // (docs/rig.md) or across the link (docs/network.md). A slave that is not

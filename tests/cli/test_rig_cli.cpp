@@ -100,7 +100,10 @@ class RigCli : public FolderTest {
     for (int attempt = 0; attempt < 3; ++attempt) {
       sim.reset();
       sim.emplace();
-      r = run("teleop " + args + " --slave " + sim->url() + " -o log.csv");
+      // A 50 ms watchdog (not 5): the test measures the force over the link
+      // while ctest runs other tests beside it on 2 cores; the watchdog and
+      // the retreat it asks for have their own tests (loop, Nanonis faults).
+      r = run("teleop " + args + " --watchdog-periods 50 --slave " + sim->url() + " -o log.csv");
       if (r.status != 0) return r;
       const json::Value j = json::parse(r.out);
       if (number(*j.find("faults"), "watchdog") == 0) return r;
