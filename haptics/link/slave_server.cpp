@@ -145,6 +145,10 @@ struct SlaveServer::Impl {
   void accept_one();
   void open_master(std::unique_ptr<TcpStream> stream, const ClientHello& hello);
   void open_observer(std::unique_ptr<TcpStream> stream, const ClientHello& hello);
+  // The first message on a new control channel, of type `expected`, into
+  // `body`; false (the connection counted as refused, a failed tag also as
+  // unauthenticated) for anything else. Nothing is sent back.
+  bool receive_first(ControlChannel& channel, MessageType expected, json::Value& body);
   void serve_master_message();
   void serve_observer_message(std::size_t index);
   void finish_session();
@@ -309,6 +313,21 @@ void SlaveServer::Impl::accept_one() {
     open_observer(std::move(stream), hello);
 }
 
+bool SlaveServer::Impl::receive_first(ControlChannel& channel, MessageType expected, json::Value& body) {
+  MessageType type{};
+  try {
+    if (channel.receive_json(type, body, 2.0) && type == expected) return true;
+    owner.refused_connections_.fetch_add(1);
+    return false;
+  } catch (const InputError&) {
+    // Another key (the tag fails) or not a message: nothing it could read is sent back.
+    owner.refused_connections_.fetch_add(1);
+    std::lock_guard<std::mutex> c(counters_mutex);
+    ++idle.unauthenticated;
+    return false;
+  }
+}
+
 void SlaveServer::Impl::open_master(std::unique_ptr<TcpStream> stream, const ClientHello& hello) {
   ServerHello answer;
   std::uint8_t out[kServerHelloBytes];
@@ -330,20 +349,8 @@ void SlaveServer::Impl::open_master(std::unique_ptr<TcpStream> stream, const Cli
   const SocketAddress peer = stream->peer();
   s->channel = std::make_unique<ControlChannel>(std::move(stream), s->keys.server_to_client, s->keys.client_to_server,
                                                 kMaxClientMessageBytes);
-  MessageType type{};
   json::Value body;
-  try {
-    if (!s->channel->receive_json(type, body, 2.0) || type != MessageType::setup) {
-      owner.refused_connections_.fetch_add(1);
-      return;
-    }
-  } catch (const InputError&) {
-    // Another key (the tag fails) or not a message: nothing it could read is sent back.
-    owner.refused_connections_.fetch_add(1);
-    std::lock_guard<std::mutex> c(counters_mutex);
-    ++idle.unauthenticated;
-    return;
-  }
+  if (!receive_first(*s->channel, MessageType::setup, body)) return;
   try {
     const SessionRequest request = parse_session_request(body);
     s->device = config.open_slave(request.simulator);
@@ -415,19 +422,8 @@ void SlaveServer::Impl::open_observer(std::unique_ptr<TcpStream> stream, const C
   o->udp = stream->peer();
   o->channel = std::make_unique<ControlChannel>(std::move(stream), keys.server_to_client, keys.client_to_server,
                                                 kMaxClientMessageBytes);
-  MessageType type{};
   json::Value body;
-  try {
-    if (!o->channel->receive_json(type, body, 2.0) || type != MessageType::observe) {
-      owner.refused_connections_.fetch_add(1);
-      return;
-    }
-  } catch (const InputError&) {
-    owner.refused_connections_.fetch_add(1);
-    std::lock_guard<std::mutex> c(counters_mutex);
-    ++idle.unauthenticated;
-    return;
-  }
+  if (!receive_first(*o->channel, MessageType::observe, body)) return;
   const json::Value* port = body.find("udp_port");
   if (!port || !port->is_number() || !(port->as_number() >= 1 && port->as_number() <= 65535)) {
     json::Value err;
