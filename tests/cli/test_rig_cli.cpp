@@ -217,7 +217,8 @@ TEST_F(RigCli, TheServerKilledMidRunIsALatchedSlaveFault) {
   for (int attempt = 0; attempt < 3; ++attempt) {
     SCOPED_TRACE("run " + std::to_string(attempt + 1));
     RigSim sim;
-    const std::string cmd = "teleop --scenario touch-si --duration-s 5 --slave " + sim.url() + " -o log.csv";
+    // A 50 ms watchdog, as teleop_over_rig_sim: other tests run beside this one.
+    const std::string cmd = "teleop --scenario touch-si --duration-s 5 --watchdog-periods 50 --slave " + sim.url() + " -o log.csv";
     std::thread killer([&] {
       std::this_thread::sleep_for(4500ms);  // past the approach (1 um at 1 um/s), inside the loop
       ::kill(sim.pid(), SIGKILL);
