@@ -527,6 +527,31 @@ TEST(GuiWindow, ScriptRefusesABadLineWithItsNumberAndRunsAGoodOne) {
   fs::remove_all(dir);
 }
 
+// `--record` to a path no recording can be written to (a /proc file, a
+// folder, a file in a folder that does not exist; issue 13: it exited 0
+// having recorded nothing) is refused before the window opens: exit 2, one
+// line naming the path, no screenshot taken, nothing in the out-dir.
+TEST(GuiWindow, RecordToAnUnwritablePathIsRefusedBeforeTheWindowOpens) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-record");
+  fs::create_directory(dir / "folder.tnrec");
+  for (const std::string& target : std::vector<std::string>{"/proc/x.tnrec", (dir / "folder.tnrec").string(),
+                                   (dir / "missing" / "x.tnrec").string()}) {
+    SCOPED_TRACE(target);
+    const auto run = play(dir, "shot.txt", "wait 0.2\nscreenshot " + (dir / "shot.png").string() + "\nquit\n",
+                          {"--record", target});
+    EXPECT_EQ(run.status, 2) << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    EXPECT_NE(run.err.find(target + ": "), std::string::npos) << run.err;
+    EXPECT_TRUE(run.out.empty()) << "no window, so no summary: " << run.out;
+    EXPECT_FALSE(fs::exists(dir / "shot.png")) << "the window opened and ran the script";
+    EXPECT_TRUE(!fs::exists(dir / "out") || fs::is_empty(dir / "out")) << "something was written to the out-dir";
+  }
+  EXPECT_FALSE(fs::exists(dir / "missing")) << "the missing folder was created";
+  EXPECT_TRUE(fs::is_empty(dir / "folder.tnrec"));
+  fs::remove_all(dir);
+}
+
 // The Training mode (issue 15): a trainee picks `touch` level 1, runs it with
 // the virtual master (the finger's force held by `do finger`), sees the
 // result card and their record. A steady 0.5 N press passes (the headless
