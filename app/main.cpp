@@ -10,11 +10,15 @@
 // IN_RENDER (offscreen GL, OpenCV: telenano-render) or IN_GUI (GLFW + ImGui:
 // telenano-gui) is handed to that sibling by exec, with the same arguments,
 // so its exit code and its one-line errors are the sibling's own.
+#include <malloc.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -155,16 +159,45 @@ int with_stdout_checked(const std::string& name, int code) {
   return 2;
 }
 
+// The address space a sibling needs just to be mapped by the dynamic loader
+// (VmPeak of `telenano-render --help` 272 MiB, `telenano-gui --help` 332 MiB,
+// Debian 12, measured 2026-12; a little under). Below it the loader fails
+// (exit 127, its own words about a library), so the front says it in one line.
+std::uint64_t load_address_space_bytes(Home home) {
+  return (home == Home::gui ? std::uint64_t(320) : std::uint64_t(260)) << 20;
+}
+
+// "" or why `home` cannot start under this process's address-space limit (ulimit -v).
+std::string address_space_refusal(Home home) {
+  struct rlimit lim {};
+  if (::getrlimit(RLIMIT_AS, &lim) != 0 || lim.rlim_cur == RLIM_INFINITY) return "";
+  const std::uint64_t need = load_address_space_bytes(home);
+  if (std::uint64_t(lim.rlim_cur) >= need) return "";
+  return std::string("the address-space limit (ulimit -v ") + std::to_string(lim.rlim_cur >> 10) + ") is below the " +
+         std::to_string(need >> 20) + " MiB that " + executable_name(home) +
+         " needs to load its libraries (OpenGL, OpenCV); raise it";
+}
+
 // Replaces this process by the sibling executable that holds `command`
 // (same folder as this one), passing the arguments on. Returns only when
 // the exec fails.
 int exec_sibling(const Command& command, int argc, char** argv) {
+  if (const std::string why = address_space_refusal(command.runner.home); !why.empty()) {
+    std::cerr << "telenano " << command.name << ": " << why << "\n";
+    return 2;
+  }
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
   const std::string path = (self.parent_path() / executable_name(command.runner.home)).string();
   std::vector<char*> args{const_cast<char*>(path.c_str()), const_cast<char*>(command.name)};
   for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
   args.push_back(nullptr);
+  // OpenCV's core (in both siblings) loads OpenBLAS, which starts a worker
+  // thread per core at load time, each getting a 128 MB buffer. telenano needs
+  // no threaded BLAS, and under an address-space limit (ulimit -v) a worker
+  // that cannot get its buffer retries for ever and exit() waits for it: the
+  // command hung after its one-line error (issue 13). One thread: no workers.
+  ::setenv("OPENBLAS_NUM_THREADS", "1", 0);
   if (!ec) ::execv(path.c_str(), args.data());
   std::cerr << "telenano " << command.name << ": internal error: cannot start " << path << ": "
             << (ec ? ec.message() : std::strerror(errno)) << "\n";
@@ -178,6 +211,11 @@ int main(int argc, char** argv) {
   // Under a file-size limit (ulimit -f) a write fails with EFBIG and is
   // reported like any other write error, instead of SIGXFSZ killing us.
   std::signal(SIGXFSZ, SIG_IGN);
+  // One malloc arena: glibc reserves 64 MiB of address space for each thread
+  // that allocates (llvmpipe's, the loop's), so a snapshot peaked at 727 MB
+  // of address space, 400 MB with one arena; under ulimit -v that decides
+  // whether it runs. No thread here allocates in a hot loop.
+  ::mallopt(M_ARENA_MAX, 1);
   // With no arguments the main job runs: the desktop app.
   std::string name = argc > 1 ? argv[1] : "gui";
   if (name == "--help" || name == "-h" || name == "help") {

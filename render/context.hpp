@@ -29,6 +29,12 @@ HeadlessBackend parse_headless_backend(const std::string& name);
 // Throws std::runtime_error with every backend's reason when none works.
 std::unique_ptr<Context> create_headless_context(HeadlessBackend backend = HeadlessBackend::automatic);
 
+// Refuses (telenano::InputError, naming the limit) when the address-space
+// limit (ulimit -v) leaves less than a GL context needs: under it Mesa
+// crashes instead of failing. Nothing to check without a limit. Called by
+// create_headless_context; the desktop app calls it before its window.
+void check_gl_address_space();
+
 // The individual backends (nullptr + reason when unavailable).
 std::unique_ptr<Context> create_osmesa_context(std::string& why_not);
 std::unique_ptr<Context> create_egl_context(std::string& why_not);

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "render/context.hpp"
+
 namespace telenano::app::gui {
 
 namespace {
@@ -28,6 +30,7 @@ std::string display_problem() {
 
 GuiWindow::GuiWindow(const std::string& title, int width, int height, bool vsync) {
   if (const std::string why = display_problem(); !why.empty()) throw NoDisplay(why);
+  render::check_gl_address_space();  // under ulimit -v Mesa would crash, not fail
   glfwSetErrorCallback(on_glfw_error);
   if (!glfwInit()) throw NoDisplay("cannot open the display " + std::string(std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "") +
                                    (g_glfw_error.empty() ? "" : " (" + g_glfw_error + ")"));
