@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -212,6 +213,30 @@ TEST_F(CliEdges, TheFrontRunsUnderA300MbAddressSpaceLimit) {
   EXPECT_EQ(json::parse(r.out).find("format")->as_string(), "gwy");
 }
 
+// The siblings under the same limit (issue 13): telenano-render starts, but
+// an offscreen GL context does not fit (Mesa crashed in its shader compiler,
+// SIGSEGV), so a snapshot is refused in one line before it; a file claiming
+// 10^12 samples is refused for what it is; telenano-gui cannot even be loaded
+// (exit 127 from the dynamic loader), so the front refuses in one line. The
+// render sibling also hung at exit in OpenBLAS (a worker thread retrying its
+// buffer for ever): each run is under `timeout 120`, a hang would be exit 124.
+TEST_F(CliEdges, TheSiblingsRefuseInOneLineUnderA300MbAddressSpaceLimit) {
+  write("huge.gsf", std::string("Gwyddion Simple Field 1.0\nXRes = 1000000\nYRes = 1000000\n") +
+                        std::string("\0\0\0\0", 4));
+  auto limited = [&](const std::string& args) {
+    return test_cli::run_shell("cd " + test_cli::shell_quote(dir_.string()) + " && ulimit -v 300000 && " +
+                               "env -u DISPLAY -u WAYLAND_DISPLAY timeout 120 " + test_cli::shell_quote(TELENANO_BINARY) +
+                               " " + args);
+  };
+  test_cli::expect_one_line_refusal(limited("snapshot --sample particles --pixels 32 -o p.png"), "snapshot",
+                                    "not enough address space for the offscreen OpenGL renderer");
+  EXPECT_FALSE(fs::exists(path("p.png")));
+  test_cli::expect_one_line_refusal(limited("snapshot huge.gsf -o p.png"), "snapshot huge.gsf",
+                                    "huge.gsf: at byte 26: resolution 1000000x1000000 exceeds the limit");
+  test_cli::expect_one_line_refusal(limited("gui huge.gsf"), "gui huge.gsf",
+                                    "is below the 320 MiB that telenano-gui needs to load");
+}
+
 // A dynamic force curve of a 10 MHz, Q = 1e6 cantilever rings for hours of
 // integration: refused, saying why, within the work budget.
 TEST_F(CliEdges, UnboundedWorkIsRefusedWithTheReason) {
@@ -237,4 +262,86 @@ TEST_F(CliEdges, ChannelIdsTravelThroughInfoAndConvert) {
   EXPECT_EQ(json::parse(by_id.out).find("ids")->as_array().at(0).as_number(), 3);
   EXPECT_EQ(io::read_gwy(path("l.gwy")).channels.at(0).channel_id, 3);  // /3/data, as in the input
   expect_refused("convert " + landscape + " l.gsf --channel id:0", "0 (id:3)");
+}
+
+namespace {
+
+// CRC-32 of PNG chunks (ISO 3309), to keep an edited header valid.
+std::uint32_t png_crc(const std::string& bytes, std::size_t at, std::size_t n) {
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::size_t i = at; i < at + n; ++i) {
+    c ^= static_cast<unsigned char>(bytes[i]);
+    for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+  }
+  return ~c;
+}
+
+void put_be32(std::string& b, std::size_t at, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) b[at + std::size_t(k)] = char(v >> (24 - 8 * k));
+}
+
+// The PNG with an IHDR claiming 1 000 000 x 1 000 000 pixels (CRC made valid).
+std::string png_claiming_a_huge_size(std::string b) {
+  put_be32(b, 16, 1000000), put_be32(b, 20, 1000000);  // width, height after "\x89PNG....\0\0\0\rIHDR"
+  put_be32(b, 29, png_crc(b, 12, 17));                 // over "IHDR" and its 13 bytes
+  return b;
+}
+
+// The little-endian TIFF (telenano writes "II") with its first IFD's
+// ImageWidth and ImageLength set to 1 000 000 (as LONG).
+std::string tiff_claiming_a_huge_size(std::string b) {
+  auto le = [&](std::size_t at, int n) {
+    std::uint32_t v = 0;
+    for (int k = n - 1; k >= 0; --k) v = v << 8 | static_cast<unsigned char>(b[at + std::size_t(k)]);
+    return v;
+  };
+  EXPECT_EQ(b.substr(0, 2), "II");
+  const std::size_t ifd = le(4, 4), entries = le(ifd, 2);
+  for (std::size_t e = 0; e < entries; ++e) {
+    const std::size_t at = ifd + 2 + 12 * e;
+    const std::uint32_t tag = le(at, 2);
+    if (tag != 256 && tag != 257) continue;
+    b[at + 2] = 4, b[at + 3] = 0;  // type LONG, count 1, value 1e6
+    b[at + 4] = 1, b[at + 5] = b[at + 6] = b[at + 7] = 0;
+    for (int k = 0; k < 4; ++k) b[at + 8 + std::size_t(k)] = char(1000000u >> (8 * k));
+  }
+  return b;
+}
+
+}  // namespace
+
+// A damaged height image (truncated, its signature broken, a header claiming
+// 10^12 pixels) read by `info` or `convert`: exit 2, one line naming the file
+// and the decoder's reason, nothing on stdout, nothing at the output path (no
+// temporary either).
+TEST_F(CliEdges, DamagedPngAndTiffAreOneLineRefusalsThatWriteNothing) {
+  sample("s.gwy");
+  for (const std::string& ext : std::vector<std::string>{"png", "tif"}) {
+    ASSERT_EQ(run("convert s.gwy good." + ext + " --channel 0").status, 0);
+    const std::string good = test_cli::slurp(path("good." + ext));
+    const std::string sidecar = test_cli::slurp(path("good." + ext + ".json"));
+    std::string bad_header = good;
+    bad_header[1] = 'X', bad_header[2] = 'X';
+    const std::vector<std::pair<std::string, std::string>> damaged = {
+        {"truncated", good.substr(0, good.size() / 2)},
+        {"header", bad_header},
+        {"huge", ext == "png" ? png_claiming_a_huge_size(good) : tiff_claiming_a_huge_size(good)},
+    };
+    for (const auto& [kind, bytes] : damaged) {
+      const std::string name = kind + "." + ext;
+      write(name, bytes);
+      write(name + ".json", sidecar);
+      for (const std::string& command : {"info " + name, "convert " + name + " out.gsf"}) {
+        SCOPED_TRACE(command);
+        const Result r = run(command);
+        test_cli::expect_one_line_refusal(r, command, name + ": ");
+        // The line says why beyond the file's name (the decoder's words).
+        EXPECT_GT(r.err.size(), r.err.find(name + ": ") + name.size() + 12) << r.err;
+        EXPECT_TRUE(r.out.empty()) << r.out;
+      }
+    }
+  }
+  for (const auto& entry : fs::directory_iterator(dir_))
+    EXPECT_EQ(entry.path().filename().string().rfind("out", 0), std::string::npos)
+        << entry.path() << ": an output (or its temporary) was left";
 }
