@@ -1,6 +1,7 @@
 #include "physics/core/file_read.hpp"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -88,6 +89,13 @@ void read_whole(const std::string& path, std::uint64_t max_bytes, const char* wh
 
 }  // namespace
 
+void advise_huge_pages(const void* data, std::size_t bytes) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
 std::string special_file_kind(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return "";
@@ -106,6 +114,8 @@ std::string byte_size_text(std::uint64_t bytes) {
 std::vector<std::uint8_t> read_input_file(const std::string& path, std::uint64_t max_bytes, const char* what) {
   std::vector<std::uint8_t> bytes;
   read_whole(path, max_bytes, what, [&](std::size_t n) {
+    bytes.reserve(n);
+    advise_huge_pages(bytes.data(), n);  // before resize() first touches it
     bytes.resize(n);
     return reinterpret_cast<char*>(bytes.data());
   });
@@ -117,6 +127,7 @@ std::unique_ptr<std::uint8_t[]> read_input_buffer(const std::string& path, std::
   std::unique_ptr<std::uint8_t[]> buffer;
   read_whole(path, max_bytes, what, [&](std::size_t n) {
     buffer = std::make_unique_for_overwrite<std::uint8_t[]>(n ? n : 1);
+    advise_huge_pages(buffer.get(), n);  // before read(2) first touches it
     *size = n;
     return reinterpret_cast<char*>(buffer.get());
   });
@@ -143,6 +154,8 @@ std::vector<std::uint8_t> read_file_head(const std::string& path, std::size_t co
 std::string read_input_text(const std::string& path, std::uint64_t max_bytes, const char* what) {
   std::string text;
   read_whole(path, max_bytes, what, [&](std::size_t n) {
+    text.reserve(n);
+    advise_huge_pages(text.data(), n);
     text.resize(n);
     return text.data();
   });

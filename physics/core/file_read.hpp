@@ -40,6 +40,13 @@ std::vector<std::uint8_t> read_file_head(const std::string& path, std::size_t co
 // (symlinks followed); "" when it is a regular file or does not exist.
 std::string special_file_kind(const std::string& path);
 
+// Asks the kernel for transparent huge pages (2 MiB) over the whole 2 MiB
+// pages inside [data, data + bytes), before the memory is first touched.
+// Filling a fresh buffer pays one page fault per 4 KiB page; on a virtual
+// machine a fault costs tens of microseconds (64 MiB: ~1 s here, 20-30 ms
+// with huge pages; docs/files.md). Advice only: ignored where THP is off.
+void advise_huge_pages(const void* data, std::size_t bytes);
+
 // "12 MiB", "4 GiB", "512 bytes": a size cap for messages.
 std::string byte_size_text(std::uint64_t bytes);
 

@@ -1,7 +1,5 @@
 #include "physics/io/file_bytes.hpp"
 
-#include <sys/mman.h>
-
 #include <cstdint>
 #include <filesystem>
 
@@ -21,10 +19,7 @@ FileBytes::FileBytes(const std::string& path, std::uint64_t max_bytes) {
 void reserve_samples(std::vector<double>& data, std::size_t count) {
   data.clear();
   data.reserve(count);
-  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(data.data()) + kHuge - 1) & ~(kHuge - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(data.data() + count)) & ~(kHuge - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // advice only
+  core::advise_huge_pages(data.data(), count * sizeof(double));
 }
 
 void write_file_bytes(const std::string& path, std::span<const std::uint8_t> bytes) {

@@ -321,6 +321,7 @@ class GwyReader {
                                         std::to_string(c_.left_before(h.end)) + " bytes are left");
         parts.data_offset = c_.offset();
         data_count = count;
+        reserve_samples(map.data, count);  // huge pages before the first touch
         map.data.resize(count);
         if constexpr (std::endian::native == std::endian::little) {
           if (count) std::memcpy(map.data.data(), c_.here(), std::size_t(count) * 8);
