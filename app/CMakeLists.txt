@@ -22,9 +22,9 @@ telenano_component(vision DIRS app/vision USES core)
 target_include_directories(telenano_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(telenano_vision PRIVATE opencv_core opencv_imgproc opencv_videoio)
 
+# No OpenCV: the plots are drawn by its own canvas and bitmap font (issue 12).
 telenano_component(edge DIRS app/edge USES core io nanonis)
-target_include_directories(telenano_edge SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(telenano_edge PRIVATE opencv_core opencv_imgproc PNG::PNG TIFF::TIFF assimp::assimp)
+target_link_libraries(telenano_edge PRIVATE PNG::PNG TIFF::TIFF assimp::assimp)
 target_compile_definitions(telenano_edge PRIVATE
   TELENANO_ASSETS_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/assets"
   TELENANO_SHADERS_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/shaders")

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgproc.hpp>
 
+#include "app/edge/bitmap_font.hpp"
+#include "app/edge/canvas.hpp"
 #include "app/edge/png_codec.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/file_write.hpp"
@@ -12,8 +13,6 @@
 namespace telenano::edge {
 
 namespace {
-
-cv::Scalar bgr(unsigned rgb) { return cv::Scalar(rgb & 0xff, (rgb >> 8) & 0xff, (rgb >> 16) & 0xff); }
 
 // Tick step of 1, 2 or 5 times a power of ten, for about `count` ticks.
 double nice_step(double span, int count) {
@@ -51,9 +50,20 @@ struct Range {
   }
 };
 
-void draw_panel(cv::Mat& img, const PlotPanel& panel, cv::Rect area) {
+// Text sizes in pixels a font cell (app/edge/bitmap_font): tick labels,
+// axis labels and the legend; panel titles.
+constexpr double kTextScale = 1.25, kTitleScale = 1.5;
+// Series lines in pixels (as wide as OpenCV drew them before).
+constexpr double kLineWidth = 2.5;
+constexpr unsigned kGrid = 0xe1e1e1, kAxis = 0x3c3c3c, kText = 0x1e1e1e;
+
+struct Box {
+  int x, y, width, height;
+};
+
+void draw_panel(Canvas& img, const PlotPanel& panel, Box area) {
   const int left = 90, right = 20, top = 28, bottom = 42;
-  const cv::Rect plot(area.x + left, area.y + top, area.width - left - right, area.height - top - bottom);
+  const Box plot{area.x + left, area.y + top, area.width - left - right, area.height - top - bottom};
   Range rx, ry;
   for (const auto& s : panel.series)
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) rx.add(s.x[i]), ry.add(s.y[i]);
@@ -62,78 +72,76 @@ void draw_panel(cv::Mat& img, const PlotPanel& panel, cv::Rect area) {
   ry.lo -= ypad, ry.hi += ypad;
   auto px = [&](double x) { return plot.x + (x - rx.lo) / (rx.hi - rx.lo) * plot.width; };
   auto py = [&](double y) { return plot.y + plot.height - (y - ry.lo) / (ry.hi - ry.lo) * plot.height; };
-  const cv::Scalar grid(225, 225, 225), axis(60, 60, 60), text(30, 30, 30);
-  const int font = cv::FONT_HERSHEY_SIMPLEX;
-  // Grid and ticks.
+  // Grid and ticks: 1-pixel grid lines on whole pixels, labels centred under
+  // (x) or right-aligned beside (y) their line.
   const double sx = nice_step(rx.hi - rx.lo, 8), sy = nice_step(ry.hi - ry.lo, 5);
   for (double x = std::ceil(rx.lo / sx) * sx; x <= rx.hi + 1e-9 * sx; x += sx) {
     const int X = static_cast<int>(std::lround(px(x)));
-    cv::line(img, {X, plot.y}, {X, plot.y + plot.height}, grid, 1);
+    img.fill_rect(X, plot.y, X + 1, plot.y + plot.height, kGrid);
     const std::string t = tick_text(x, sx);
-    cv::putText(img, t, {X - 4 * int(t.size()), plot.y + plot.height + 16}, font, 0.4, text, 1, cv::LINE_AA);
+    draw_text(img, X + 0.5 - text_width(t, kTextScale) / 2, plot.y + plot.height + 15, t, kTextScale, kText);
   }
   for (double y = std::ceil(ry.lo / sy) * sy; y <= ry.hi + 1e-9 * sy; y += sy) {
     const int Y = static_cast<int>(std::lround(py(y)));
-    cv::line(img, {plot.x, Y}, {plot.x + plot.width, Y}, grid, 1);
+    img.fill_rect(plot.x, Y, plot.x + plot.width, Y + 1, kGrid);
     const std::string t = tick_text(y, sy);
-    cv::putText(img, t, {plot.x - 8 - 7 * int(t.size()), Y + 4}, font, 0.4, text, 1, cv::LINE_AA);
+    draw_text(img, plot.x - 8 - text_width(t, kTextScale), Y + 0.5 + kFontCapCells * kTextScale / 2, t, kTextScale,
+              kText);
   }
-  cv::rectangle(img, plot, axis, 1);
-  // Series, clipped to the plot.
-  cv::Mat roi = img(plot);
+  img.outline_rect(plot.x, plot.y, plot.x + plot.width + 1, plot.y + plot.height + 1, kAxis);
+  // Series, clipped to the plot; each one stroke (its joints do not darken).
+  img.set_clip(plot.x + 1, plot.y + 1, plot.x + plot.width, plot.y + plot.height);
   for (const auto& s : panel.series) {
     const std::size_t n = std::min(s.x.size(), s.y.size());
-    const cv::Scalar c = bgr(s.rgb);
     double run = 0;  // dash phase along the line, in pixels
+    img.begin_layer();
     for (std::size_t i = 0; i < n; ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      const cv::Point2d b(px(s.x[i]) - plot.x, py(s.y[i]) - plot.y);
+      const double bx = px(s.x[i]), by = py(s.y[i]);
       if (s.points) {
-        cv::circle(roi, b, 2, c, cv::FILLED, cv::LINE_AA);
+        img.disc(bx, by, 2.5, s.rgb);
         continue;
       }
       if (i == 0 || !std::isfinite(s.x[i - 1]) || !std::isfinite(s.y[i - 1])) continue;
-      const cv::Point2d a(px(s.x[i - 1]) - plot.x, py(s.y[i - 1]) - plot.y);
-      const double len = std::hypot(b.x - a.x, b.y - a.y);
+      const double ax = px(s.x[i - 1]), ay = py(s.y[i - 1]);
       const bool on = !s.dashed || std::fmod(run, 12.0) < 7.0;
-      run += len;
-      if (on) cv::line(roi, cv::Point(cvRound(a.x * 4), cvRound(a.y * 4)), cv::Point(cvRound(b.x * 4), cvRound(b.y * 4)), c,
-                       2, cv::LINE_AA, 2);
+      run += std::hypot(bx - ax, by - ay);
+      if (on) img.line(ax, ay, bx, by, kLineWidth, s.rgb);
     }
+    img.end_layer(s.rgb);
   }
-  // Labels and legend.
-  cv::putText(img, panel.title, {plot.x, area.y + 18}, font, 0.5, text, 1, cv::LINE_AA);
-  cv::putText(img, panel.x_label, {plot.x + plot.width / 2 - 4 * int(panel.x_label.size()), plot.y + plot.height + 34},
-              font, 0.45, text, 1, cv::LINE_AA);
-  cv::putText(img, panel.y_label, {area.x + 4, area.y + 18}, font, 0.42, text, 1, cv::LINE_AA);
-  int lx = plot.x + plot.width - 10;
+  img.reset_clip();
+  // Title, axis labels and the legend (right-aligned on the title's line).
+  draw_text(img, plot.x, area.y + 18, panel.title, kTitleScale, kText);
+  draw_text(img, plot.x + plot.width / 2.0 - text_width(panel.x_label, kTextScale) / 2, plot.y + plot.height + 34,
+            panel.x_label, kTextScale, kText);
+  draw_text(img, area.x + 4, area.y + 18, panel.y_label, kTextScale, kText);
+  double lx = plot.x + plot.width - 10;
   for (auto it = panel.series.rbegin(); it != panel.series.rend(); ++it) {
     if (it->label.empty()) continue;
-    const int w = 9 * int(it->label.size()) + 34;
-    lx -= w;
-    const int ly = area.y + 14;
+    lx -= text_width(it->label, kTextScale) + 40;
+    const double ly = area.y + 14.5;
+    img.begin_layer();
     if (it->dashed) {
-      cv::line(img, {lx, ly}, {lx + 9, ly}, bgr(it->rgb), 2, cv::LINE_AA);
-      cv::line(img, {lx + 14, ly}, {lx + 24, ly}, bgr(it->rgb), 2, cv::LINE_AA);
+      img.line(lx, ly, lx + 9, ly, kLineWidth, it->rgb);
+      img.line(lx + 15, ly, lx + 24, ly, kLineWidth, it->rgb);
     } else if (it->points) {
-      cv::circle(img, {lx + 12, ly}, 3, bgr(it->rgb), cv::FILLED, cv::LINE_AA);
+      img.disc(lx + 12, ly, 3.0, it->rgb);
     } else {
-      cv::line(img, {lx, ly}, {lx + 24, ly}, bgr(it->rgb), 2, cv::LINE_AA);
+      img.line(lx, ly, lx + 24, ly, kLineWidth, it->rgb);
     }
-    cv::putText(img, it->label, {lx + 28, ly + 4}, font, 0.42, text, 1, cv::LINE_AA);
+    img.end_layer(it->rgb);
+    draw_text(img, lx + 30, ly + kFontCapCells * kTextScale / 2, it->label, kTextScale, kText);
   }
 }
 
 }  // namespace
 
 void write_plot_png(const std::string& path, const std::vector<PlotPanel>& panels, int width, int panel_height) {
-  cv::Mat img(panel_height * std::max<int>(1, int(panels.size())), width, CV_8UC3, cv::Scalar(255, 255, 255));
-  for (std::size_t i = 0; i < panels.size(); ++i)
-    draw_panel(img, panels[i], cv::Rect(0, int(i) * panel_height, width, panel_height));
-  // OpenCV draws BGR; the file is RGB at zlib level 9 (as imwrite wrote it).
-  cv::Mat rgb;
-  cv::cvtColor(img, rgb, cv::COLOR_BGR2RGB);
-  core::write_file_atomically(path, encode_png(rgb.data, rgb.cols, rgb.rows, 3, 8, 9, path));
+  Canvas img(width, panel_height * std::max<int>(1, int(panels.size())), 0xffffff);
+  for (std::size_t i = 0; i < panels.size(); ++i) draw_panel(img, panels[i], Box{0, int(i) * panel_height, width, panel_height});
+  // RGB at zlib level 9 (as OpenCV's imwrite wrote the plots before).
+  core::write_file_atomically(path, encode_png(img.pixels().data(), img.width(), img.height(), 3, 8, 9, path));
 }
 
 }  // namespace telenano::edge

@@ -1,4 +1,4 @@
-// Small line plots to PNG (OpenCV drawing, libpng file): stacked panels sharing nothing
+// Small line plots to PNG (app/edge/canvas and bitmap_font, libpng file): stacked panels sharing nothing
 // but the width, each with its axes, "nice" ticks, labels and a legend.
 // Used by `telenano teleop --plot` for the scenario figures of docs/haptics.md.
 #pragma once
