@@ -19,6 +19,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "app/bench/bench.hpp"
@@ -155,6 +156,30 @@ int with_stdout_checked(const std::string& name, int code) {
   return 2;
 }
 
+// The environment of a sibling: ours, with glibc's malloc asked to back
+// its heap with transparent huge pages (glibc.malloc.hugetlb=1, advice
+// only). On this kind of virtual machine a 4 KiB page fault costs
+// microseconds and Mesa's llvmpipe, the height-map textures and the sample
+// simulation touch tens of MB fresh: a 320x240 snapshot took 385-500 ms
+// of CPU and 14 700 page faults without, 280-290 ms and 6 000 with
+// (docs/visulator.md, `telenano bench snapshot`). A user's own
+// GLIBC_TUNABLES are kept; one naming hugetlb is left as it is.
+std::vector<std::string> sibling_environment() {
+  std::vector<std::string> env;
+  bool tunables_seen = false;
+  for (char** e = environ; *e; ++e) {
+    std::string entry = *e;
+    if (entry.rfind("GLIBC_TUNABLES=", 0) == 0) {
+      tunables_seen = true;
+      if (entry.find("glibc.malloc.hugetlb") == std::string::npos)
+        entry += (entry.size() > 15 ? ":" : "") + std::string("glibc.malloc.hugetlb=1");
+    }
+    env.push_back(std::move(entry));
+  }
+  if (!tunables_seen) env.push_back("GLIBC_TUNABLES=glibc.malloc.hugetlb=1");
+  return env;
+}
+
 // Replaces this process by the sibling executable that holds `command`
 // (same folder as this one), passing the arguments on. Returns only when
 // the exec fails.
@@ -165,7 +190,11 @@ int exec_sibling(const Command& command, int argc, char** argv) {
   std::vector<char*> args{const_cast<char*>(path.c_str()), const_cast<char*>(command.name)};
   for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
   args.push_back(nullptr);
-  if (!ec) ::execv(path.c_str(), args.data());
+  std::vector<std::string> env = sibling_environment();
+  std::vector<char*> envp;
+  for (std::string& e : env) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  if (!ec) ::execve(path.c_str(), args.data(), envp.data());
   std::cerr << "telenano " << command.name << ": internal error: cannot start " << path << ": "
             << (ec ? ec.message() : std::strerror(errno)) << "\n";
   return 1;

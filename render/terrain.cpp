@@ -207,8 +207,9 @@ static std::vector<float> sobel_gradients(const std::vector<float>& h, int xres,
 // the wall's shading breaks into stripes. Where the slope is steep (from
 // 0.02 to 0.1 of the height range per sample, blended in) the gradient is
 // averaged with binomial weights over 17x17 samples (a Gaussian of two
-// samples); gentle ground keeps its own. Only steep samples pay for the
-// average, so a 4096² map of mostly flat ground loads about as fast.
+// samples); gentle ground keeps its own. Only the rows near steep samples
+// pay for the (separable) average, so a map of mostly flat ground loads
+// about as fast.
 void Terrain::upload_gradients(const std::vector<float>& heights) {
   const std::vector<float> local = sobel_gradients(heights, xres_, yres_);
   std::vector<float> g = local;
@@ -220,27 +221,56 @@ void Terrain::upload_gradients(const std::vector<float>& heights) {
     weight[k] = float(c / 65536.0);
   }
   const auto at = [&](int c, int r) { return (std::size_t(r) * std::size_t(xres_) + std::size_t(c)) * 2; };
-  for (int r = 0; r < yres_; ++r)
+  // The blend weight of each sample (0 on gentle ground), and which rows
+  // hold a steep sample.
+  const std::size_t w_cols = std::size_t(xres_);
+  std::vector<float> blend(heights.size(), 0.f);
+  std::vector<char> row_steep(std::size_t(yres_), 0);
+  for (std::size_t i = 0; i < blend.size(); ++i) {
+    const float slope = std::sqrt(local[2 * i] * local[2 * i] + local[2 * i + 1] * local[2 * i + 1]);
+    blend[i] = std::clamp((slope - 0.02f) / 0.08f, 0.f, 1.f);
+    if (blend[i] > 0.f) row_steep[i / w_cols] = 1;
+  }
+  // The 17x17 binomial average is separable: the row sums first, on the
+  // rows within kRadius of a steep row, then the column sums, row by row, on
+  // the steep rows (the same products in the same order as the 2-D sum).
+  const auto near_steep_row = [&](int r) {
+    for (int rr = std::max(r - kRadius, 0); rr <= std::min(r + kRadius, yres_ - 1); ++rr)
+      if (row_steep[std::size_t(rr)]) return true;
+    return false;
+  };
+  std::vector<float> row_sum(local.size(), 0.f);
+  for (int r = 0; r < yres_; ++r) {
+    if (!near_steep_row(r)) continue;
+    for (int c = 0; c < xres_; ++c) {
+      float rx = 0, ry = 0;
+      for (int dc = -kRadius; dc <= kRadius; ++dc) {
+        const std::size_t q = at(std::clamp(c + dc, 0, xres_ - 1), r);
+        rx += weight[dc + kRadius] * local[q];
+        ry += weight[dc + kRadius] * local[q + 1];
+      }
+      row_sum[at(c, r)] = rx;
+      row_sum[at(c, r) + 1] = ry;
+    }
+  }
+  std::vector<float> sum(2 * w_cols);
+  for (int r = 0; r < yres_; ++r) {
+    if (!row_steep[std::size_t(r)]) continue;
+    std::fill(sum.begin(), sum.end(), 0.f);
+    for (int dr = -kRadius; dr <= kRadius; ++dr) {
+      const float* src = &row_sum[at(0, std::clamp(r + dr, 0, yres_ - 1))];
+      const float wr = weight[dr + kRadius];
+      for (std::size_t i = 0; i < 2 * w_cols; ++i) sum[i] += wr * src[i];
+    }
     for (int c = 0; c < xres_; ++c) {
       const std::size_t k = at(c, r);
-      const float t = std::clamp((std::hypot(local[k], local[k + 1]) - 0.02f) / 0.08f, 0.f, 1.f);
+      const float t = blend[k / 2];
       if (t <= 0.f) continue;
-      float sx = 0, sy = 0;
-      for (int dr = -kRadius; dr <= kRadius; ++dr) {
-        const int rr = std::clamp(r + dr, 0, yres_ - 1);
-        float rx = 0, ry = 0;
-        for (int dc = -kRadius; dc <= kRadius; ++dc) {
-          const std::size_t q = at(std::clamp(c + dc, 0, xres_ - 1), rr);
-          rx += weight[dc + kRadius] * local[q];
-          ry += weight[dc + kRadius] * local[q + 1];
-        }
-        sx += weight[dr + kRadius] * rx;
-        sy += weight[dr + kRadius] * ry;
-      }
       const float w = t * t * (3.f - 2.f * t);
-      g[k] = (1.f - w) * local[k] + w * sx;
-      g[k + 1] = (1.f - w) * local[k + 1] + w * sy;
+      g[k] = (1.f - w) * local[k] + w * sum[2 * std::size_t(c)];
+      g[k + 1] = (1.f - w) * local[k + 1] + w * sum[2 * std::size_t(c) + 1];
     }
+  }
   glBindTexture(GL_TEXTURE_2D, gradient_texture_);
   upload_mipmapped(GL_RG16F, GL_RG, g, xres_, yres_, 2);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
