@@ -233,6 +233,23 @@ int exec_sibling(const Command& command, int argc, char** argv) {
   return 1;
 }
 
+// A sibling started directly (not by the front, which sets it) under an
+// address-space limit without OPENBLAS_NUM_THREADS: OpenBLAS's workers,
+// started at load, may never get their buffers and exit() would wait for
+// them for ever (see exec_sibling). Start again with one BLAS thread; the
+// stuck workers end with the exec. Without a limit nothing happens.
+void restart_with_one_blas_thread_if_limited(char** argv) {
+#if defined(TELENANO_IN_RENDER) || defined(TELENANO_IN_GUI)
+  struct rlimit lim {};
+  if (std::getenv("OPENBLAS_NUM_THREADS") || ::getrlimit(RLIMIT_AS, &lim) != 0 || lim.rlim_cur == RLIM_INFINITY)
+    return;
+  ::setenv("OPENBLAS_NUM_THREADS", "1", 1);
+  ::execv("/proc/self/exe", argv);  // returns only on failure: carry on as we are
+#else
+  (void)argv;
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -240,6 +257,7 @@ int main(int argc, char** argv) {
   // Under a file-size limit (ulimit -f) a write fails with EFBIG and is
   // reported like any other write error, instead of SIGXFSZ killing us.
   std::signal(SIGXFSZ, SIG_IGN);
+  restart_with_one_blas_thread_if_limited(argv);
   // One malloc arena: glibc reserves 64 MiB of address space for each thread
   // that allocates (llvmpipe's, the loop's), so a snapshot peaked at 727 MB
   // of address space, 400 MB with one arena; under ulimit -v that decides

@@ -219,7 +219,8 @@ TEST_F(CliEdges, TheFrontRunsUnderA300MbAddressSpaceLimit) {
 // 10^12 samples is refused for what it is; telenano-gui cannot even be loaded
 // (exit 127 from the dynamic loader), so the front refuses in one line. The
 // render sibling also hung at exit in OpenBLAS (a worker thread retrying its
-// buffer for ever): each run is under `timeout 120`, a hang would be exit 124.
+// buffer for ever; also when started directly): each run is under
+// `timeout 120`, a hang would be exit 124.
 TEST_F(CliEdges, TheSiblingsRefuseInOneLineUnderA300MbAddressSpaceLimit) {
   write("huge.gsf", std::string("Gwyddion Simple Field 1.0\nXRes = 1000000\nYRes = 1000000\n") +
                         std::string("\0\0\0\0", 4));
@@ -235,6 +236,12 @@ TEST_F(CliEdges, TheSiblingsRefuseInOneLineUnderA300MbAddressSpaceLimit) {
                                     "huge.gsf: at byte 26: resolution 1000000x1000000 exceeds the limit");
   test_cli::expect_one_line_refusal(limited("gui huge.gsf"), "gui huge.gsf",
                                     "is below the 320 MiB that telenano-gui needs to load");
+  // telenano-render started directly (no OPENBLAS_NUM_THREADS from the front) ends too.
+  const std::string render = (fs::path(TELENANO_BINARY).parent_path() / "telenano-render").string();
+  const Result direct = test_cli::run_shell("cd " + test_cli::shell_quote(dir_.string()) +
+                                            " && ulimit -v 300000 && env -u OPENBLAS_NUM_THREADS timeout 120 " +
+                                            test_cli::shell_quote(render) + " snapshot huge.gsf -o p.png");
+  test_cli::expect_one_line_refusal(direct, "telenano-render snapshot huge.gsf", "exceeds the limit");
 }
 
 // A dynamic force curve of a 10 MHz, Q = 1e6 cantilever rings for hours of
