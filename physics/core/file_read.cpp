@@ -24,11 +24,6 @@ const char* kind_of_mode(mode_t mode) {
   return "";
 }
 
-bool same_state(const struct stat& a, const struct stat& b) {
-  return a.st_size == b.st_size && a.st_mtim.tv_sec == b.st_mtim.tv_sec && a.st_mtim.tv_nsec == b.st_mtim.tv_nsec &&
-         a.st_ino == b.st_ino && a.st_dev == b.st_dev;
-}
-
 struct Fd {
   int fd = -1;
   ~Fd() {
@@ -53,41 +48,73 @@ void open_regular(const std::string& path, Fd& f, struct stat* st) {
   ::fcntl(f.fd, F_SETFL, ::fcntl(f.fd, F_GETFL) & ~O_NONBLOCK);
 }
 
+InputReader::State state_of(const struct stat& st) {
+  return {std::uint64_t(st.st_size), std::uint64_t(st.st_ino), std::uint64_t(st.st_dev), std::int64_t(st.st_mtim.tv_sec),
+          std::int64_t(st.st_mtim.tv_nsec)};
+}
+
 // The whole file into the buffer that allocate(size) returns (one copy).
 template <class Allocate>
 void read_whole(const std::string& path, std::uint64_t max_bytes, const char* what, Allocate allocate) {
-  Fd f;
-  struct stat before {};
-  open_regular(path, f, &before);
-  const std::uint64_t size = std::uint64_t(before.st_size);
-  if (size > max_bytes)
-    throw FileError(path, "is " + std::to_string(size) + " bytes, more than the " + byte_size_text(max_bytes) +
-                              " a " + what + " can need");
+  InputReader in(path, max_bytes, what);
+  char* const data = allocate(static_cast<std::size_t>(in.size()));
+  in.read(data, static_cast<std::size_t>(in.size()));
+  in.finish();
+}
 
-  char* const data = allocate(static_cast<std::size_t>(size));
+}  // namespace
+
+InputReader::InputReader(const std::string& path, std::uint64_t max_bytes, const char* what) : path_(path) {
+  Fd f;
+  struct stat st {};
+  open_regular(path, f, &st);
+  size_ = std::uint64_t(st.st_size);
+  if (size_ > max_bytes)
+    throw FileError(path, "is " + std::to_string(size_) + " bytes, more than the " + byte_size_text(max_bytes) + " a " +
+                              what + " can need");
+  at_open_ = state_of(st);
+  fd_ = f.fd;
+  f.fd = -1;
+}
+
+InputReader::~InputReader() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void InputReader::changed(std::uint64_t size_now) const {
+  throw FileError(path_, "changed while it was read (another program is writing it: " + std::to_string(size_) +
+                             " bytes at the start, " + std::to_string(size_now) + " now); try again when it is complete");
+}
+
+std::size_t InputReader::read(void* data, std::size_t count) {
+  if (count > size_ - offset_) count = static_cast<std::size_t>(size_ - offset_);
   std::size_t got = 0;
-  while (got < size) {
-    const ssize_t n = ::read(f.fd, data + got, size - got);
+  while (got < count) {
+    const ssize_t n = ::read(fd_, static_cast<char*>(data) + got, count - got);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw FileError(path, got, std::string("read failed: ") + std::strerror(errno));
-    if (n == 0) break;
+    if (n < 0) throw FileError(path_, offset_ + got, std::string("read failed: ") + std::strerror(errno));
+    if (n == 0) {  // shorter than at open: truncated meanwhile
+      struct stat st {};
+      changed(::fstat(fd_, &st) == 0 ? std::uint64_t(st.st_size) : 0);
+    }
     got += static_cast<std::size_t>(n);
   }
+  offset_ += got;
+  return got;
+}
+
+void InputReader::finish() {
   // A file that grew past its size at open: one more byte tells.
   std::uint8_t extra = 0;
   ssize_t more = 0;
   do {
-    more = got == size ? ::read(f.fd, &extra, 1) : 0;
+    more = ::read(fd_, &extra, 1);
   } while (more < 0 && errno == EINTR);
   struct stat after {};
-  const bool stat_ok = ::fstat(f.fd, &after) == 0;
-  if (got != size || more > 0 || !stat_ok || !same_state(before, after))
-    throw FileError(path, "changed while it was read (another program is writing it: " + std::to_string(size) +
-                              " bytes at the start, " + std::to_string(stat_ok ? after.st_size : 0) +
-                              " now); try again when it is complete");
+  const bool stat_ok = ::fstat(fd_, &after) == 0;
+  if (offset_ != size_ || more > 0 || !stat_ok || !(state_of(after) == at_open_))
+    changed(stat_ok ? std::uint64_t(after.st_size) : 0);
 }
-
-}  // namespace
 
 void advise_huge_pages(const void* data, std::size_t bytes) {
   constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;

@@ -32,6 +32,42 @@ std::string read_input_text(const std::string& path, std::uint64_t max_bytes, co
 std::unique_ptr<std::uint8_t[]> read_input_buffer(const std::string& path, std::uint64_t max_bytes, const char* what,
                                                   std::size_t* size);
 
+// The same file read front to back in pieces, for a reader that decodes as
+// the bytes arrive (a .gsf's samples straight into the map, no buffer of the
+// file's size): the same refusals at open (regular file, size cap) and the
+// same "changed while it was read" check, made by read() when the file ends
+// early and by finish() once every byte is in.
+class InputReader {
+ public:
+  InputReader(const std::string& path, std::uint64_t max_bytes, const char* what = "file");
+  ~InputReader();
+  InputReader(const InputReader&) = delete;
+  InputReader& operator=(const InputReader&) = delete;
+
+  std::uint64_t size() const { return size_; }      // the file's length at open
+  std::uint64_t offset() const { return offset_; }  // bytes read so far
+  // The next min(count, size() - offset()) bytes into data; their number.
+  // FileError when reading fails or the file ends before size().
+  std::size_t read(void* data, std::size_t count);
+  // After the last read(): FileError when the file grew or its size,
+  // modification time or identity changed since open.
+  void finish();
+
+  // What tells a changed file: size, identity, modification time.
+  struct State {
+    std::uint64_t size = 0, inode = 0, device = 0;
+    std::int64_t mtime_s = 0, mtime_ns = 0;
+    bool operator==(const State&) const = default;
+  };
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  State at_open_;
+  std::uint64_t size_ = 0, offset_ = 0;
+  [[noreturn]] void changed(std::uint64_t size_now) const;
+};
+
 // The first `count` bytes (fewer when the file is shorter), for telling a
 // format by its magic; the same refusals as read_input_file but no size cap.
 std::vector<std::uint8_t> read_file_head(const std::string& path, std::size_t count);

@@ -8,13 +8,20 @@
 
 namespace telenano::io {
 
+namespace {
+constexpr const char* kWhat = "height-map file";  // in the messages
+}  // namespace
+
 std::vector<std::uint8_t> read_file_bytes(const std::string& path, std::uint64_t max_bytes) {
-  return core::read_input_file(path, max_bytes, "height-map file");
+  return core::read_input_file(path, max_bytes, kWhat);
 }
 
 FileBytes::FileBytes(const std::string& path, std::uint64_t max_bytes) {
-  buffer_ = core::read_input_buffer(path, max_bytes, "height-map file", &size_);
+  buffer_ = core::read_input_buffer(path, max_bytes, kWhat, &size_);
 }
+
+FileReader::FileReader(const std::string& path, std::uint64_t max_bytes)
+    : core::InputReader(path, max_bytes, kWhat) {}
 
 void reserve_samples(std::vector<double>& data, std::size_t count) {
   data.clear();

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "physics/core/file_read.hpp"
+
 namespace telenano::io {
 
 // Largest file a reader accepts (4 GiB: a .gwy cannot be larger, and 2^28
@@ -33,6 +35,13 @@ class FileBytes {
  private:
   std::unique_ptr<std::uint8_t[]> buffer_;
   std::size_t size_ = 0;
+};
+
+// The same file opened to be read in pieces (core::InputReader): same
+// errors and size limit; call finish() after the last read.
+class FileReader : public core::InputReader {
+ public:
+  explicit FileReader(const std::string& path, std::uint64_t max_bytes = kMaxFileBytes);
 };
 
 // Room for `count` samples in `data` (emptied), backed by transparent huge

@@ -18,15 +18,33 @@ struct HeaderLine {
   std::string_view name, value;
   std::size_t offset;  // of the line start
 };
-}  // namespace
 
-core::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::string& path) {
-  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+// The header's NUL, searched from `from`; npos when `head` has none.
+std::size_t find_nul(std::span<const std::uint8_t> head, std::size_t from) {
+  if (from >= head.size()) return std::string_view::npos;
+  const void* at = std::memchr(head.data() + from, 0, head.size() - from);
+  return at ? std::size_t(static_cast<const std::uint8_t*>(at) - head.data()) : std::string_view::npos;
+}
+
+// What the header says: the map without its samples, where they start, how
+// many, and the factor to the z unit's base.
+struct GsfLayout {
+  core::HeightMap map;
+  std::size_t data_at = 0, count = 0;
+  double z_scale = 1;
+};
+
+// Parses the header in `head`, the first bytes of a file of `file_size`
+// bytes: the whole file, or at least up to 4 bytes past the header's NUL.
+// Every refusal of the format is here, the file's length against the
+// announced samples included.
+GsfLayout parse_header(std::span<const std::uint8_t> head, std::uint64_t file_size, const std::string& path) {
+  const std::string_view text(reinterpret_cast<const char*>(head.data()), head.size());
   if (text.substr(0, kMagic.size()) != kMagic)
     throw FileError(path, 0, "not a Gwyddion Simple Field file (first line is not 'Gwyddion Simple Field 1.0')");
-  const std::size_t nul = text.find('\0', kMagic.size());
+  const std::size_t nul = find_nul(head, kMagic.size());
   if (nul == std::string_view::npos)
-    throw FileError(path, bytes.size(), "file ends inside the header (no NUL terminator)");
+    throw FileError(path, std::size_t(file_size), "file ends inside the header (no NUL terminator)");
 
   // Header lines "name = value".
   std::vector<HeaderLine> lines;
@@ -67,7 +85,8 @@ core::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::str
   const auto [yres, yres_at] = integer("YRes");
   check_shape(path, xres_at < yres_at ? xres_at : yres_at, xres, yres);
 
-  core::HeightMap map;
+  GsfLayout layout;
+  core::HeightMap& map = layout.map;
   map.xres = int(xres);
   map.yres = int(yres);
   const SiUnit xy = parse_si_unit(find("XYUnits") ? find("XYUnits")->value : "");
@@ -92,38 +111,90 @@ core::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::str
   // 1-4 NUL bytes align the data to a multiple of 4.
   const std::size_t data_at = (nul / 4 + 1) * 4;
   for (std::size_t k = nul; k < data_at; ++k)
-    if (k >= bytes.size() || bytes[k] != 0)
-      throw FileError(path, k, k >= bytes.size() ? "file ends inside the header padding" : "header padding byte is not NUL");
+    if (k >= file_size || head[k] != 0)
+      throw FileError(path, k, k >= file_size ? "file ends inside the header padding" : "header padding byte is not NUL");
   const std::size_t count = std::size_t(xres) * std::size_t(yres);
-  if ((bytes.size() - data_at) / 4 < count)
-    throw FileError(path, bytes.size(),
+  const std::uint64_t data_bytes = file_size - data_at;
+  if (data_bytes / 4 < count)
+    throw FileError(path, std::size_t(file_size),
                     "file ends inside the data: " + std::to_string(xres) + "x" + std::to_string(yres) +
                         " float32 samples need " + std::to_string(count * 4) + " bytes, " +
-                        std::to_string(bytes.size() - data_at) + " are there");
+                        std::to_string(data_bytes) + " are there");
   // The format fixes the file's length (Gwyddion refuses any other too): bytes
   // past the data mean the header and the data are not from one write.
-  if (bytes.size() - data_at != count * 4)
+  if (data_bytes != count * 4)
     throw FileError(path, data_at + count * 4,
-                    std::to_string(bytes.size() - data_at - count * 4) + " bytes follow the " + std::to_string(xres) +
-                        "x" + std::to_string(yres) +
+                    std::to_string(data_bytes - count * 4) + " bytes follow the " + std::to_string(xres) + "x" +
+                        std::to_string(yres) +
                         " samples the header announces: the header and the data do not belong together "
                         "(two writers at once, or a damaged file)");
-  reserve_samples(map.data, count);
-  const double z_scale = pow10_int(z.power10);
-  const std::uint8_t* p = bytes.data() + data_at;
-  for (std::size_t k = 0; k < count; ++k) map.data.push_back(double(load_f32le(p + 4 * k)) * z_scale);
+  layout.data_at = data_at;
+  layout.count = count;
+  layout.z_scale = pow10_int(z.power10);
+  return layout;
+}
 
+// Appends the float32 samples in `bytes` (a multiple of 4) to the map, in its unit.
+void append_samples(GsfLayout& layout, std::span<const std::uint8_t> bytes) {
+  std::vector<double>& data = layout.map.data;
+  const double z_scale = layout.z_scale;
+  for (std::size_t k = 0; k + 4 <= bytes.size(); k += 4) data.push_back(double(load_f32le(bytes.data() + k)) * z_scale);
+}
+
+core::AfmFile finish_file(GsfLayout& layout, const std::string& path) {
   core::AfmFile file;
   file.path = path;
   file.format = "gsf";
-  file.channels.push_back(std::move(map));
-  report_non_finite(file, 0, data_at, 4);
+  file.channels.push_back(std::move(layout.map));
+  report_non_finite(file, 0, layout.data_at, 4);
   return file;
 }
 
+}  // namespace
+
+core::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::string& path) {
+  GsfLayout layout = parse_header(bytes, bytes.size(), path);
+  reserve_samples(layout.map.data, layout.count);
+  append_samples(layout, bytes.subspan(layout.data_at));
+  return finish_file(layout, path);
+}
+
+// In pieces: the header first (read until its NUL and padding are in), then
+// the samples decoded from a small buffer straight into the map, so that no
+// buffer of the file's size is filled and copied (docs/files.md, convert).
 core::AfmFile read_gsf(const std::string& path) {
-  const FileBytes file(path);
-  return read_gsf_bytes(file.bytes(), path);
+  FileReader in(path);
+  constexpr std::size_t kChunk = std::size_t(256) << 10;  // stays in the cache while decoded
+  std::vector<std::uint8_t> head;
+  std::size_t nul = std::string_view::npos;
+  while (in.offset() < in.size()) {
+    const std::size_t at = head.size();
+    head.resize(at + kChunk);
+    head.resize(at + in.read(head.data() + at, kChunk));
+    if (at == 0 && head.size() >= kMagic.size() &&
+        std::string_view(reinterpret_cast<const char*>(head.data()), kMagic.size()) != kMagic)
+      break;  // not a .gsf: parse_header refuses it without the rest
+    if (nul == std::string_view::npos) nul = find_nul(head, at);
+    if (nul != std::string_view::npos && head.size() >= nul + 4) break;
+  }
+  GsfLayout layout = parse_header(head, in.size(), path);
+  reserve_samples(layout.map.data, layout.count);
+  // The samples that came with the header; a partial one (1-3 bytes) moves
+  // to the front of the buffer and is completed by the next read.
+  const std::span<const std::uint8_t> first = std::span(head).subspan(layout.data_at);
+  const std::size_t whole = first.size() / 4 * 4;
+  append_samples(layout, first.first(whole));
+  std::vector<std::uint8_t> chunk(kChunk);
+  std::size_t carry = first.size() - whole;
+  std::memcpy(chunk.data(), first.data() + whole, carry);
+  while (in.offset() < in.size()) {
+    const std::size_t got = carry + in.read(chunk.data() + carry, kChunk - carry);
+    append_samples(layout, std::span(chunk).first(got / 4 * 4));
+    carry = got % 4;
+    std::memcpy(chunk.data(), chunk.data() + got - carry, carry);
+  }
+  in.finish();
+  return finish_file(layout, path);
 }
 
 }  // namespace telenano::io

@@ -120,6 +120,46 @@ TEST_F(FileIo, AReadBesideATruncatingWriterIsWholeOrRefused) {
   EXPECT_GT(whole + refused, 10);
 }
 
+// The reader in pieces: the pieces are the file; a file cut after open is
+// refused by the read that finds it short, one that grew by finish(), both
+// as "changed while it was read"; the size cap holds at open.
+TEST_F(FileIo, InputReaderReadsInPiecesAndRefusesAFileChangedMeanwhile) {
+  const std::string path = file("pieces.bin");
+  std::string text(100003, 'x');
+  for (std::size_t k = 0; k < text.size(); ++k) text[k] = char('a' + k % 26);
+  put(path, text);
+  {
+    core::InputReader in(path, 1 << 20, "file");
+    ASSERT_EQ(in.size(), text.size());
+    std::string got, piece(4096, '\0');
+    while (in.offset() < in.size()) got.append(piece.data(), in.read(piece.data(), piece.size()));
+    EXPECT_EQ(in.read(piece.data(), piece.size()), 0u);  // nothing past the size at open
+    EXPECT_NO_THROW(in.finish());
+    EXPECT_EQ(got, text);
+  }
+  {
+    core::InputReader in(path, 1 << 20, "file");
+    std::string piece(1000, '\0');
+    in.read(piece.data(), piece.size());
+    ::truncate(path.c_str(), 50000);
+    std::string rest(text.size(), '\0');
+    const std::string e = file_error_of([&] { in.read(rest.data(), rest.size()); });
+    EXPECT_NE(e.find("changed while it was read"), std::string::npos) << e;
+    EXPECT_NE(e.find("100003 bytes at the start, 50000 now"), std::string::npos) << e;
+  }
+  put(path, text);
+  {
+    core::InputReader in(path, 1 << 20, "file");
+    std::string all(text.size(), '\0');
+    in.read(all.data(), all.size());
+    std::ofstream(path, std::ios::binary | std::ios::app) << "more";
+    const std::string e = file_error_of([&] { in.finish(); });
+    EXPECT_NE(e.find("changed while it was read"), std::string::npos) << e;
+  }
+  const std::string e = file_error_of([&] { core::InputReader in(path, 99999, "height-map file"); });
+  EXPECT_NE(e.find("more than the 99999 bytes a height-map file can need"), std::string::npos) << e;
+}
+
 TEST_F(FileIo, AtomicWriteReplacesWholeAndLeavesNothingBehind) {
   const std::string path = file("out.txt");
   put(path, "old");

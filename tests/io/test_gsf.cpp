@@ -138,6 +138,61 @@ TEST(Gsf, TruncationsAndFlippedBytesNeverCrash) {
   }
 }
 
+// read_gsf takes a file in pieces (a 256 KiB header read, then the samples
+// through a 256 KiB buffer): it must give what read_gsf_bytes gives for the
+// same bytes, samples, metadata and refusals alike, wherever the pieces cut
+// the header and the data: a header longer than a piece (its NUL in the
+// second), a map of several pieces, every cut around those boundaries, and
+// flipped bytes.
+TEST(Gsf, TheFileReaderInPiecesMatchesTheBufferReader) {
+  test_util::ScratchDir dir;
+  const std::string path = dir.file("p.gsf");
+  const auto same = [&](const std::vector<std::uint8_t>& bytes, const std::string& what) {
+    test_util::write_bytes(path, bytes);
+    std::string from_file = "no error", from_bytes = "no error";
+    core::AfmFile a, b;
+    try {
+      a = io::read_gsf(path);
+    } catch (const FileError& e) {
+      from_file = e.what();
+    }
+    try {
+      b = io::read_gsf_bytes(bytes, path);
+    } catch (const FileError& e) {
+      from_bytes = e.what();
+    }
+    EXPECT_EQ(from_file, from_bytes) << what;
+    if (from_file != "no error" || from_bytes != "no error") return;
+    ASSERT_EQ(a.channels.size(), 1u) << what;
+    const auto& da = a.channels[0].data;
+    const auto& db = b.channels[0].data;
+    ASSERT_EQ(da.size(), db.size()) << what;  // bit for bit (the NaN too): one decoding
+    EXPECT_EQ(std::memcmp(da.data(), db.data(), da.size() * sizeof(double)), 0) << what;
+    EXPECT_EQ(a.channels[0].metadata, b.channels[0].metadata) << what;
+    EXPECT_EQ(a.warnings, b.warnings) << what;
+  };
+  constexpr std::size_t kPiece = std::size_t(256) << 10;
+  core::HeightMap big = make_map(300, 500);  // 600 000 bytes of samples: three pieces
+  big.at(7, 400) = std::numeric_limits<double>::quiet_NaN();  // reported at the same byte
+  const auto big_bytes = io::gsf_bytes(big);
+  core::HeightMap long_header = make_map(20, 10);
+  long_header.metadata["Note"] = std::string(kPiece + 100, 'n');
+  const auto long_bytes = io::gsf_bytes(long_header);
+  same(big_bytes, "300x500");
+  same(long_bytes, "a header longer than a piece");
+  for (const auto* bytes : {&big_bytes, &long_bytes})
+    for (std::size_t boundary : {kPiece, 2 * kPiece, bytes->size()})
+      for (std::size_t len = boundary - 6; len <= boundary + 6 && len < bytes->size(); ++len)
+        same({bytes->begin(), bytes->begin() + std::ptrdiff_t(len)}, "cut at " + std::to_string(len));
+  std::mt19937 rng(5);
+  const auto small = io::gsf_bytes(make_map(5, 3));
+  for (int trial = 0; trial < 200; ++trial) {
+    auto mutant = small;
+    mutant[rng() % mutant.size()] ^= std::uint8_t(1 + rng() % 255);
+    same(mutant, "trial " + std::to_string(trial));
+  }
+}
+
 // Found by fuzz_gsf: control bytes inside a unit string did not survive a
 // write; units now come back as clean single-line text.
 TEST(Gsf, UnitsWithControlBytesComeBackClean) {
