@@ -5,7 +5,9 @@
 // the one and writing the other is the floor of any conversion). telenano
 // writes durably (temporary file, fsync, rename) while cp does not, so the
 // fsync of a file of the output's size is timed apart. Peak memory is the
-// maximum resident set of one more run of each. --quick uses 512x512.
+// maximum resident set of one more run of each. Every program runs with the
+// environment a shell gives it (PlainEnvironment: not the huge-page malloc
+// tunable this sibling has). --quick uses 512x512.
 // Goals (issue 12): >= 5x faster than Gwyddion, <= 4x cp, peak memory
 // <= 1.5x (input + output).
 #include <fcntl.h>
@@ -46,6 +48,7 @@ json::Value bench_convert(const BenchOptions& options) {
       for (int c = 0; c < n; ++c) m.at(c, r) = 1e-8 * std::sin(0.01 * c) * std::cos(0.013 * r) + 1e-12 * ((c * 7 + r * 13) % 101);
     io::write_gsf(m, in);
   }
+  const PlainEnvironment plain;  // every program as a shell starts it
   const std::string front = sibling_path("telenano"), gwyddion = program_in_path("gwyddion");
   const int rounds = options.quick ? 1 : 5;
   RunSeries telenano, gwyd, cp;
@@ -91,6 +94,7 @@ json::Value bench_convert(const BenchOptions& options) {
     o["gwyddion_peak_memory_MB"] = gwyddion_peak_MB;
     o["gwyddion_over_telenano"] = gwyd.wall_ms_median() / t;
   }
+  o["environment"] = "as from a shell (no glibc.malloc.hugetlb for any program)";
   o["goals"] = "gwyddion_over_telenano >= 5, telenano_over_cp <= 4, telenano_peak_over_input_plus_output <= 1.5";
   return o;
 }

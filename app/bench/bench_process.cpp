@@ -123,4 +123,26 @@ ScratchDir::~ScratchDir() {
   std::filesystem::remove_all(path_, ec);
 }
 
+PlainEnvironment::PlainEnvironment() {
+  const char* value = std::getenv("GLIBC_TUNABLES");
+  if (!value) return;
+  had_ = true;
+  saved_ = value;
+  // The items of "a=1:b=2" but the hugetlb one.
+  std::string kept;
+  for (std::size_t at = 0; at <= saved_.size();) {
+    std::size_t end = saved_.find(':', at);
+    if (end == std::string::npos) end = saved_.size();
+    const std::string item = saved_.substr(at, end - at);
+    if (!item.empty() && item.rfind("glibc.malloc.hugetlb=", 0) != 0) kept += (kept.empty() ? "" : ":") + item;
+    at = end + 1;
+  }
+  if (kept.empty()) ::unsetenv("GLIBC_TUNABLES");
+  else ::setenv("GLIBC_TUNABLES", kept.c_str(), 1);
+}
+
+PlainEnvironment::~PlainEnvironment() {
+  if (had_) ::setenv("GLIBC_TUNABLES", saved_.c_str(), 1);
+}
+
 }  // namespace telenano::app

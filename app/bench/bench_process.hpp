@@ -48,6 +48,24 @@ struct RunSeries {
   void report(json::Value& out, const std::string& prefix) const;
 };
 
+// While it lives, programs started by run_measured/peak_memory_MB get the
+// environment a plain shell gives them: without the glibc.malloc.hugetlb
+// tunable the telenano front adds for its siblings (app/main.cpp,
+// sibling_environment; `bench` runs in a sibling, `convert` in the front).
+// Gwyddion given huge-page malloc converted a 4096² .gsf in 0.15-0.2 s
+// instead of the 1.4-2 s it takes from a shell (docs/files.md).
+class PlainEnvironment {
+ public:
+  PlainEnvironment();
+  ~PlainEnvironment();
+  PlainEnvironment(const PlainEnvironment&) = delete;
+  PlainEnvironment& operator=(const PlainEnvironment&) = delete;
+
+ private:
+  bool had_ = false;
+  std::string saved_;
+};
+
 // A fresh folder under the temp dir, removed with everything in it.
 class ScratchDir {
  public:
