@@ -5,12 +5,19 @@
 
 #include "app/bench/bench.hpp"
 #include "app/edge/assets.hpp"
+#include "physics/core/json_fields.hpp"
 #include "physics/pushing/push_run.hpp"
 #include "physics/pushing/push_sets.hpp"
 
 namespace telenano::app {
 
 namespace {
+
+// The simulator's counters, in the result's key order.
+const json::Fields<physics::PushState> kCounterFields = {
+    TELENANO_JSON_MEMBERS(physics::PushState, quasi_static_steps, rejected_steps),
+    json::field("slip_events", &physics::PushState::events),
+    TELENANO_JSON_MEMBERS(physics::PushState, event_substeps, lcp_pivots, warm_solves, faults)};
 
 json::Value time_push(const std::string& overrides, int reps) {
   const physics::Params p =
@@ -33,13 +40,7 @@ json::Value time_push(const std::string& overrides, int reps) {
   out["wall_median_s"] = median;
   out["faster_than_real_time"] = median > 0 ? run.final_state.time_s / median : 0.0;
   out["behaviour"] = physics::push_behaviour_name(run.motion.behaviour);
-  out["quasi_static_steps"] = run.final_state.quasi_static_steps;
-  out["rejected_steps"] = run.final_state.rejected_steps;
-  out["slip_events"] = run.final_state.events;
-  out["event_substeps"] = run.final_state.event_substeps;
-  out["lcp_pivots"] = run.final_state.lcp_pivots;
-  out["warm_solves"] = run.final_state.warm_solves;
-  out["faults"] = run.final_state.faults;
+  json::put(out, run.final_state, kCounterFields);
   return out;
 }
 

@@ -16,6 +16,7 @@
 #include "app/edge/assets.hpp"
 #include "haptics/session/scenarios.hpp"
 #include "physics/contact/contact.hpp"
+#include "physics/core/json_fields.hpp"
 #include "physics/params/params.hpp"
 
 namespace telenano::app {
@@ -34,6 +35,15 @@ double load_average_1min() {
   in >> load;
   return load;
 }
+
+// The loop's misses, in the result's key order.
+const json::Fields<haptics::LoopStats> kMissFields = {
+    TELENANO_JSON_MEMBERS(haptics::LoopStats, ticks, deadline_misses),
+    json::field<haptics::LoopStats>("miss_fraction",
+                                    [](const haptics::LoopStats& s) {
+                                      return s.ticks ? double(s.deadline_misses) / double(s.ticks) : 0.0;
+                                    }),
+    TELENANO_JSON_MEMBERS(haptics::LoopStats, skipped_periods, watchdog_trips)};
 
 }  // namespace
 
@@ -99,11 +109,7 @@ json::Value bench_realtime(const BenchOptions& options) {
   out["scheduling"] = result.scheduling;
   out["rate_hz"] = s.rate_hz;
   out["duration_s"] = run.duration_s;
-  out["ticks"] = s.ticks;
-  out["deadline_misses"] = s.deadline_misses;
-  out["miss_fraction"] = s.ticks ? double(s.deadline_misses) / double(s.ticks) : 0.0;
-  out["skipped_periods"] = s.skipped_periods;
-  out["watchdog_trips"] = s.watchdog_trips;
+  json::put(out, s, kMissFields);
   out["p99_period_error_s"] = result.summary.p99_period_error_s;
   out["max_abs_period_error_s"] = s.max_abs_period_error_s;
   out["median_compute_s"] = result.summary.median_compute_s;

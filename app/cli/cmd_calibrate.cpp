@@ -22,6 +22,7 @@
 #include "haptics/slaves/daq_rig_slave.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/file_write.hpp"
+#include "physics/core/json_fields.hpp"
 
 namespace telenano::app {
 
@@ -41,11 +42,30 @@ std::string short_number(double x) {
   return buf;
 }
 
-json::Value numbers(const std::vector<double>& v, std::size_t stride = 1) {
-  json::Array a;
-  for (std::size_t i = 0; i < v.size(); i += stride) a.emplace_back(v[i]);
-  return json::Value(a);
-}
+// The members of the JSON object, in its order (docs/rig.md): the value and
+// its uncertainty, then under "data" what it came from.
+using calibration::AxisStep;
+using calibration::DeflectionCalibration;
+using calibration::SpringCalibration;
+const json::Fields<DeflectionCalibration> kDeflectionFields = {
+    TELENANO_JSON_MEMBERS(DeflectionCalibration, S_m_per_V, S_uncertainty_m_per_V, V_off_V)};
+const json::Fields<DeflectionCalibration> kDeflectionDataFields = {
+    TELENANO_JSON_MEMBERS(DeflectionCalibration, free_V, slope_V_per_m, rms_residual_m, points_used),
+    json::field("contact_z_m", &DeflectionCalibration::approach, &haptics::ApproachResult::contact_z_m),
+    TELENANO_JSON_MEMBERS(DeflectionCalibration, z_m, deflection_V)};
+const json::Fields<SpringCalibration> kSpringFields = {
+    TELENANO_JSON_MEMBERS(SpringCalibration, k_c_N_per_m, k_c_uncertainty_N_per_m)};
+const json::Fields<SpringCalibration> kSpringDataFields = {
+    json::field("f_r_Hz", &SpringCalibration::fit, &calibration::ResonanceFit::f0_Hz),
+    json::field("quality_factor", &SpringCalibration::fit, &calibration::ResonanceFit::quality_factor),
+    json::field("mode_variance_V2", &SpringCalibration::fit, &calibration::ResonanceFit::mode_variance),
+    json::field("floor_V2_per_Hz", &SpringCalibration::fit, &calibration::ResonanceFit::floor),
+    TELENANO_JSON_MEMBERS(SpringCalibration, S_m_per_V, temperature_K, rate_hz, samples),
+    json::field("segments", &SpringCalibration::spectrum, &calibration::Spectrum::segments),
+    json::field("chi2_per_dof", &SpringCalibration::fit, &calibration::ResonanceFit::chi2_per_dof)};
+const json::Fields<AxisStep> kAxisFields = {
+    TELENANO_JSON_MEMBERS(AxisStep, settling_time_s, overshoot, step_m, final_error_m, noise_pp_m)};
+const json::Fields<AxisStep> kAxisDataFields = {TELENANO_JSON_MEMBERS(AxisStep, t_s, position_m)};
 
 // The rig a calibration reads its constants from: the slave's rig file, or
 // for the in-process simulator the shipped DAQ rig with the set's k_c, S, G1, G2.
@@ -133,18 +153,8 @@ int cmd_calibrate(const Argv& argv) {
   std::vector<edge::PlotPanel> panels;
   if (kind == "deflection") {
     const calibration::DeflectionCalibration c = calibration::calibrate_deflection(device, clock, rig);
-    out["S_m_per_V"] = c.S_m_per_V;
-    out["S_uncertainty_m_per_V"] = c.S_uncertainty_m_per_V;
-    out["V_off_V"] = c.V_off_V;
-    json::Value d;
-    d["free_V"] = c.free_V;
-    d["slope_V_per_m"] = c.slope_V_per_m;
-    d["rms_residual_m"] = c.rms_residual_m;
-    d["points_used"] = c.points_used;
-    d["contact_z_m"] = c.approach.contact_z_m;
-    d["z_m"] = numbers(c.z_m);
-    d["deflection_V"] = numbers(c.deflection_V);
-    out["data"] = d;
+    json::put(out, c, kDeflectionFields);
+    out["data"] = json::object(c, kDeflectionDataFields);
     rig.bridge.sensitivity_m_per_V = c.S_m_per_V;
     rig.bridge.offset_V = c.V_off_V;
     keys.insert(keys.end(), {"deflection_sensitivity_m_per_V", "bridge_offset_V"});
@@ -159,19 +169,8 @@ int cmd_calibrate(const Argv& argv) {
     o.samples = static_cast<std::size_t>(args.integer("--samples", 1 << 20, 4096, 1 << 22));
     o.expected_resonance_Hz = params.cantilever.resonance_Hz;
     const calibration::SpringCalibration c = calibration::calibrate_spring_constant(device, clock, rig, o);
-    out["k_c_N_per_m"] = c.k_c_N_per_m;
-    out["k_c_uncertainty_N_per_m"] = c.k_c_uncertainty_N_per_m;
-    json::Value d;
-    d["f_r_Hz"] = c.fit.f0_Hz;
-    d["quality_factor"] = c.fit.quality_factor;
-    d["mode_variance_V2"] = c.fit.mode_variance;
-    d["floor_V2_per_Hz"] = c.fit.floor;
-    d["S_m_per_V"] = c.S_m_per_V;
-    d["temperature_K"] = c.temperature_K;
-    d["rate_hz"] = c.rate_hz;
-    d["samples"] = c.samples;
-    d["segments"] = c.spectrum.segments;
-    d["chi2_per_dof"] = c.fit.chi2_per_dof;
+    json::put(out, c, kSpringFields);
+    json::Value d = json::object(c, kSpringDataFields);
     std::vector<double> f, p, m;
     for (std::size_t k = 0; k < c.spectrum.psd.size(); ++k) {
       const double fk = c.spectrum.frequency_Hz[k];
@@ -181,8 +180,8 @@ int cmd_calibrate(const Argv& argv) {
       const double dd = fk * fk - c.fit.f0_Hz * c.fit.f0_Hz, e = fk * c.fit.f0_Hz / c.fit.quality_factor;
       m.push_back(c.fit.amplitude / (dd * dd + e * e) + c.fit.floor);
     }
-    d["frequency_Hz"] = numbers(f);
-    d["psd_V2_per_Hz"] = numbers(p);
+    d["frequency_Hz"] = json::to_value(f);
+    d["psd_V2_per_Hz"] = json::to_value(p);
     out["data"] = d;
     rig.k_c_N_per_m = c.k_c_N_per_m;
     keys.push_back("cantilever_stiffness_N_per_m");
@@ -203,15 +202,9 @@ int cmd_calibrate(const Argv& argv) {
     const unsigned colours[3] = {0x1f77b4, 0x2ca02c, 0xd62728};
     for (int a = 0; a < 3; ++a) {
       const calibration::AxisStep& s = c.axes[std::size_t(a)];
-      json::Value v;
-      v["settling_time_s"] = s.settling_time_s;
-      v["overshoot"] = s.overshoot;
-      v["step_m"] = s.step_m;
-      v["final_error_m"] = s.final_error_m;
-      v["noise_pp_m"] = s.noise_pp_m;
+      json::Value v = json::object(s, kAxisFields);
       v["thesis_settling_time_s"] = thesis[a];
-      v["t_s"] = numbers(s.t_s);
-      v["position_m"] = numbers(s.position_m);
+      json::put(v, s, kAxisDataFields);
       out[names[a]] = v;
       rig.axes[std::size_t(a)].settling_time_s = s.settling_time_s;
       rig.axes[std::size_t(a)].overshoot = s.overshoot;

@@ -6,7 +6,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/params_cli.hpp"
 #include "physics/contact/contact.hpp"
-#include "physics/core/json.hpp"
+#include "physics/core/json_fields.hpp"
 
 namespace telenano::app {
 
@@ -16,6 +16,12 @@ std::string csv(double x) { return json::format_number(x == 0 ? 0.0 : x); }
 }  // namespace
 
 namespace {
+
+// The JSON summary, in its order (the keys of --help).
+const json::Fields<physics::ContactModel> kSummaryFields = {
+    json::field<physics::ContactModel>("model", &physics::ContactModel::name),
+    TELENANO_JSON_MEMBERS(physics::ContactModel, reduced_modulus_Pa, K_Pa, tabor_mu, maugis_lambda, pulloff_N,
+                          contact_radius_at_pulloff_m, contact_radius_zero_load_m, penetration_at_pulloff_m)};
 
 // The named options and the parameter keys they set.
 const std::vector<NamedParam> kNamed = {
@@ -108,17 +114,7 @@ int cmd_contact(const Argv& argv) {
                 << csv(pt.penetration_m) << '\n';
     return 0;
   }
-  json::Value out;
-  out["model"] = model->name();
-  out["reduced_modulus_Pa"] = model->reduced_modulus_Pa();
-  out["K_Pa"] = model->K_Pa();
-  out["tabor_mu"] = model->tabor_mu();
-  out["maugis_lambda"] = model->maugis_lambda();
-  out["pulloff_N"] = model->pulloff_N();
-  out["contact_radius_at_pulloff_m"] = model->contact_radius_at_pulloff_m();
-  out["contact_radius_zero_load_m"] = model->contact_radius_zero_load_m();
-  out["penetration_at_pulloff_m"] = model->penetration_at_pulloff_m();
-  std::cout << out.dump() << "\n";
+  std::cout << json::object(*model, kSummaryFields).dump() << "\n";
   return 0;
 }
 

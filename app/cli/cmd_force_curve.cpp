@@ -9,7 +9,7 @@
 #include "app/cli/params_cli.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/file_write.hpp"
-#include "physics/core/json.hpp"
+#include "physics/core/json_fields.hpp"
 #include "physics/forces/tip_sample_law.hpp"
 #include "physics/params/dynamics_params.hpp"
 #include "physics/probe/force_curve.hpp"
@@ -35,8 +35,6 @@ void write_curve_csv(const physics::ForceCurve& curve, const std::string& path) 
         << (p.retract ? "retract" : "approach") << '\n';
   file.commit();
 }
-
-json::Value number_or_null(double x) { return std::isfinite(x) ? json::Value(x) : json::Value(nullptr); }
 
 }  // namespace
 
@@ -88,9 +86,9 @@ int cmd_force_curve(const Argv& argv) {
 
   const physics::ForceCurveSummary& s = curve.summary;
   json::Value out;
-  out["jump_in_z_m"] = number_or_null(s.jump_in_z_m);
-  out["pulloff_N"] = number_or_null(s.pulloff_N);
-  out["contact_slope_N_per_m"] = number_or_null(s.contact_slope_N_per_m);
+  out["jump_in_z_m"] = json::number_or_null(s.jump_in_z_m);
+  out["pulloff_N"] = json::number_or_null(s.pulloff_N);
+  out["contact_slope_N_per_m"] = json::number_or_null(s.contact_slope_N_per_m);
   out["hysteresis_J"] = s.hysteresis_J;
   out["model"] = model_name;
   out["mode"] = mode_name;

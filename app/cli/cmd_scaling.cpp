@@ -2,23 +2,29 @@
 // structural and surface rules, the heuristic range rule 5.3), the step
 // counts N_p and N_f (5.4), and the scan-speed limit (5.6), as JSON.
 #include <iostream>
+#include <utility>
 
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/scaling_inputs.hpp"
 #include "haptics/control/scaling.hpp"
-#include "physics/core/json.hpp"
+#include "physics/core/json_fields.hpp"
 
 namespace telenano::app {
 
 namespace {
-json::Value rule_json(const haptics::ScalingRule& r) {
-  json::Value v;
-  v["alpha_p"] = r.alpha_p;
-  v["alpha_f"] = r.alpha_f;
-  v["master_force_span_N"] = r.master_force_span_N;
-  return v;
-}
+
+// The members of the JSON object, in its order (docs/haptics.md).
+const json::Fields<haptics::ScalingRule> kRuleFields = {
+    TELENANO_JSON_MEMBERS(haptics::ScalingRule, alpha_p, alpha_f, master_force_span_N)};
+const json::Fields<haptics::ScalingReport> kStepFields = {
+    TELENANO_JSON_MEMBERS(haptics::ScalingReport, N_p, N_f, master_N_p, master_N_f, speed_limit_m_per_s)};
+const json::Fields<haptics::ScalingReport> kSlaveDetailFields = {TELENANO_JSON_MEMBERS(
+    haptics::ScalingReport, slave_range_m, delta_max_limit_m, force_noise_N, force_step_N, delta_f_N, f_s_limit_N)};
+const json::Fields<haptics::ScalingReport> kMasterDetailFields = {
+    json::field("master_bandwidth_Hz", &haptics::ScalingReport::bandwidth_Hz),
+    TELENANO_JSON_MEMBERS(haptics::ScalingReport, feature_length_m)};
+
 }  // namespace
 
 int cmd_scaling(const Argv& argv) {
@@ -35,34 +41,21 @@ int cmd_scaling(const Argv& argv) {
 
   json::Value out;
   json::Value alpha_p, alpha_f, rules;
-  alpha_p["structural"] = r.structural.alpha_p;
-  alpha_p["surface"] = r.surface.alpha_p;
-  alpha_p["heuristic"] = r.heuristic.alpha_p;
-  alpha_f["structural"] = r.structural.alpha_f;
-  alpha_f["surface"] = r.surface.alpha_f;
-  alpha_f["heuristic"] = r.heuristic.alpha_f;
+  const std::pair<const char*, const haptics::ScalingRule*> by_rule[] = {
+      {"structural", &r.structural}, {"surface", &r.surface}, {"heuristic", &r.heuristic}};
+  for (const auto& [name, rule] : by_rule) {
+    alpha_p[name] = rule->alpha_p;
+    alpha_f[name] = rule->alpha_f;
+    rules[name] = json::object(*rule, kRuleFields);
+  }
   out["alpha_p"] = alpha_p;
   out["alpha_f"] = alpha_f;
-  rules["structural"] = rule_json(r.structural);
-  rules["surface"] = rule_json(r.surface);
-  rules["heuristic"] = rule_json(r.heuristic);
   out["rules"] = rules;
-  out["N_p"] = r.N_p;
-  out["N_f"] = r.N_f;
-  out["master_N_p"] = r.master_N_p;
-  out["master_N_f"] = r.master_N_f;
-  out["speed_limit_m_per_s"] = r.speed_limit_m_per_s;
-  json::Value details;
-  details["slave_range_m"] = r.slave_range_m;
-  details["delta_max_limit_m"] = r.delta_max_limit_m;
-  details["force_noise_N"] = r.force_noise_N;
-  details["force_step_N"] = r.force_step_N;
-  details["delta_f_N"] = r.delta_f_N;
-  details["f_s_limit_N"] = r.f_s_limit_N;
+  json::put(out, r, kStepFields);
+  json::Value details = json::object(r, kSlaveDetailFields);
   details["closed_loop"] = in.slave.closed_loop;
   details["master_range_m"] = in.master.range_m;
-  details["master_bandwidth_Hz"] = r.bandwidth_Hz;
-  details["feature_length_m"] = r.feature_length_m;
+  json::put(details, r, kMasterDetailFields);
   if (!in.preset.empty()) details["preset"] = in.preset;
   out["details"] = details;
   std::cout << out.dump_pretty() << "\n";

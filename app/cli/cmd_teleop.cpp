@@ -15,7 +15,7 @@
 #include "haptics/session/teleoperator.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/file_write.hpp"
-#include "physics/core/json.hpp"
+#include "physics/core/json_fields.hpp"
 
 namespace telenano::app {
 
@@ -107,7 +107,18 @@ void write_plot(const std::string& path, const haptics::ScenarioSetup& setup, ha
   edge::write_plot_png(path, panels);
 }
 
-json::Value number_or_null(double x) { return std::isfinite(x) ? json::Value(x) : json::Value(nullptr); }
+// The members of the JSON summary, in its order (docs/haptics.md).
+using haptics::ScenarioSummary;
+const json::Fields<ScenarioSummary> kSummaryFields = {
+    json::field_or_null("contact_time_s", &ScenarioSummary::contact_time_s),
+    TELENANO_JSON_MEMBERS(ScenarioSummary, rms_position_error_m, rms_force_error_N),
+    json::field_or_null("steady_force_ratio", &ScenarioSummary::steady_force_ratio),
+    json::field_or_null("steady_position_ratio", &ScenarioSummary::steady_position_ratio),
+    TELENANO_JSON_MEMBERS(ScenarioSummary, max_F_m_N)};
+const json::Fields<ScenarioSummary> kLoopFields = {
+    TELENANO_JSON_MEMBERS(ScenarioSummary, rate_hz, deadline_misses, p99_period_error_s, median_compute_s)};
+const json::Fields<haptics::ApproachResult> kApproachFields = {
+    TELENANO_JSON_MEMBERS(haptics::ApproachResult, contact_z_m, baseline_V, travel_m, time_s)};
 
 }  // namespace
 
@@ -200,27 +211,18 @@ int cmd_teleop(const Argv& argv) {
   json::Value out;
   out["scenario"] = setup.name;
   out["controller"] = controller;
-  out["contact_time_s"] = number_or_null(s.contact_time_s);
-  out["rms_position_error_m"] = s.rms_position_error_m;
-  out["rms_force_error_N"] = s.rms_force_error_N;
-  out["steady_force_ratio"] = number_or_null(s.steady_force_ratio);
-  out["steady_position_ratio"] = number_or_null(s.steady_position_ratio);
-  out["max_F_m_N"] = s.max_F_m_N;
+  json::put(out, s, kSummaryFields);
   json::Value faults;
   for (std::size_t k = 0; k < (slave ? haptics::kFaultKinds : haptics::kLoopFaultKinds); ++k)
     faults[haptics::fault_name(k)] = s.fault_ticks[k];
   out["faults"] = faults;
-  json::Value loop;
-  loop["rate_hz"] = s.rate_hz;
-  loop["deadline_misses"] = s.deadline_misses;
-  loop["p99_period_error_s"] = s.p99_period_error_s;
-  loop["median_compute_s"] = s.median_compute_s;
+  json::Value loop = json::object(s, kLoopFields);
   loop["scheduling"] = run.scheduling;
   loop["ticks"] = run.stats.ticks;
   out["loop"] = loop;
   json::Value steady;
-  steady["start_s"] = number_or_null(s.steady_window_start_s);
-  steady["end_s"] = number_or_null(s.steady_window_end_s);
+  steady["start_s"] = json::number_or_null(s.steady_window_start_s);
+  steady["end_s"] = json::number_or_null(s.steady_window_end_s);
   out["steady_window"] = steady;
   json::Array warnings;
   for (const auto& w : run.warnings) warnings.emplace_back(w);
@@ -230,12 +232,7 @@ int cmd_teleop(const Argv& argv) {
   if (slave) {
     json::Value sj = slave_json(slave->device().status());
     if (run.approach) {
-      json::Value a;
-      a["contact_z_m"] = run.approach->contact_z_m;
-      a["baseline_V"] = run.approach->baseline_V;
-      a["travel_m"] = run.approach->travel_m;
-      a["time_s"] = run.approach->time_s;
-      sj["approach"] = a;
+      sj["approach"] = json::object(*run.approach, kApproachFields);
     }
     out["slave"] = sj;
   }

@@ -13,6 +13,7 @@
 #include "physics/core/error.hpp"
 #include "physics/core/file_read.hpp"
 #include "physics/core/json.hpp"
+#include "physics/core/json_fields.hpp"
 #include "physics/tribology/tribology.hpp"
 
 namespace telenano::app {
@@ -69,6 +70,14 @@ physics::DeflectionTrace read_trace(const std::string& path) {
   return t;
 }
 
+// The members of the JSON objects, in their order.
+const json::Fields<physics::ShearPeak> kPeakFields = {
+    TELENANO_JSON_MEMBERS(physics::ShearPeak, t_s, zeta_z_m, deflection_m, drop_m)};
+const json::Fields<physics::TribologyEstimate> kClosedFormFields = {TELENANO_JSON_MEMBERS(
+    physics::TribologyEstimate, tip_friction_ratio, c_zeta_N_per_m, tip_normal_N, shear_force_N, mu_s, contact_radius_m)};
+const json::Fields<physics::TraceFeatures> kFeatureFields = {TELENANO_JSON_MEMBERS(
+    physics::TraceFeatures, level_m, noise_m, residual_rms_m, period_s, sine_r2, rise_fraction)};
+
 }  // namespace
 
 int cmd_tribology(const Argv& argv) {
@@ -96,16 +105,7 @@ int cmd_tribology(const Argv& argv) {
   const physics::TribologyResult r = physics::analyse_trace(model, trace, ratio);
 
   json::Value out;
-  json::Value peaks = json::Array{};
-  for (const auto& p : r.peaks) {
-    json::Value v;
-    v["t_s"] = p.t_s;
-    v["zeta_z_m"] = p.zeta_z_m;
-    v["deflection_m"] = p.deflection_m;
-    v["drop_m"] = p.drop_m;
-    peaks.push_back(v);
-  }
-  out["peaks"] = peaks;
+  out["peaks"] = json::array(r.peaks, kPeakFields);
   const bool on_curve = r.model_estimate.valid;
   auto value = [&](double curve, double closed) {
     return r.has_peak ? json::Value(on_curve ? curve : closed) : json::Value(nullptr);
@@ -115,23 +115,8 @@ int cmd_tribology(const Argv& argv) {
   out["contact_radius_m"] = value(r.model_estimate.contact_radius_m, r.estimate.contact_radius_m);
   out["behaviour"] = r.classification.behaviour;
   out["method"] = !r.has_peak ? "none (no shearing peak)" : on_curve ? "loading curve" : "Eq. 7.19-7.21 corrected";
-  json::Value closed;
-  closed["tip_friction_ratio"] = r.estimate.tip_friction_ratio;
-  closed["c_zeta_N_per_m"] = r.estimate.c_zeta_N_per_m;
-  closed["tip_normal_N"] = r.estimate.tip_normal_N;
-  closed["shear_force_N"] = r.estimate.shear_force_N;
-  closed["mu_s"] = r.estimate.mu_s;
-  closed["contact_radius_m"] = r.estimate.contact_radius_m;
-  out["closed_form"] = r.has_peak ? closed : json::Value(nullptr);
-  const auto& f = r.classification.features;
-  json::Value features;
-  features["level_m"] = f.level_m;
-  features["noise_m"] = f.noise_m;
-  features["residual_rms_m"] = f.residual_rms_m;
-  features["period_s"] = f.period_s;
-  features["sine_r2"] = f.sine_r2;
-  features["rise_fraction"] = f.rise_fraction;
-  out["shape"] = features;
+  out["closed_form"] = r.has_peak ? json::object(r.estimate, kClosedFormFields) : json::Value(nullptr);
+  out["shape"] = json::object(r.classification.features, kFeatureFields);
   out["reason"] = r.classification.reason;
   out["samples"] = trace.t_s.size();
   std::cout << out.dump_pretty() << "\n";

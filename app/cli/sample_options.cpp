@@ -5,6 +5,7 @@
 
 #include "physics/core/error.hpp"
 #include "physics/core/height_map_ops.hpp"
+#include "physics/core/json_fields.hpp"
 
 namespace telenano::app {
 
@@ -52,6 +53,11 @@ int pixel_count(const Args& args, double value) {
   if (value != std::floor(value)) args.fail("--pixels: " + json::format_number(value) + " is not an integer");
   return int(value);
 }
+
+// The particles and dots of the summary, in its key order (docs/samples.md).
+const json::Fields<physics::Particle> kParticleFields = {TELENANO_JSON_MEMBERS(physics::Particle, x_m, y_m, z_m, radius_m)};
+const json::Fields<physics::QuantumDot> kDotFields = {
+    TELENANO_JSON_MEMBERS(physics::QuantumDot, x_m, y_m, base_radius_m, height_m)};
 
 }  // namespace
 
@@ -212,28 +218,8 @@ json::Value sample_summary(const SimulatedSample& s) {
   const core::HeightStats st = core::stats(s.scan);
   out["z_min"] = st.min;
   out["z_max"] = st.max;
-  json::Array particles;
-  for (const physics::Particle& p : s.sample.particles) {
-    json::Value v;
-    v["x_m"] = p.x_m;
-    v["y_m"] = p.y_m;
-    v["z_m"] = p.z_m;
-    v["radius_m"] = p.radius_m;
-    particles.push_back(v);
-  }
-  out["particles"] = particles;
-  if (spec.kind == physics::SampleKind::qdots) {
-    json::Array dots;
-    for (const physics::QuantumDot& d : s.sample.dots) {
-      json::Value v;
-      v["x_m"] = d.x_m;
-      v["y_m"] = d.y_m;
-      v["base_radius_m"] = d.base_radius_m;
-      v["height_m"] = d.height_m;
-      dots.push_back(v);
-    }
-    out["dots"] = dots;
-  }
+  out["particles"] = json::array(s.sample.particles, kParticleFields);
+  if (spec.kind == physics::SampleKind::qdots) out["dots"] = json::array(s.sample.dots, kDotFields);
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include "app/edge/assets.hpp"
 #include "haptics/devices/param_fields.hpp"
 #include "physics/core/error.hpp"
+#include "physics/core/json_fields.hpp"
 
 namespace telenano::training {
 
@@ -197,27 +198,24 @@ const Course& default_course() {
   return course;
 }
 
+namespace {
+// The members of `train list`'s JSON (docs/training.md), in its order.
+const json::Fields<Exercise> kExerciseFields = {TELENANO_JSON_MEMBERS(
+    Exercise, id, title, skill, instructions, pass_criteria, proficiency, proficiency_passes)};
+const json::Fields<ExerciseLevel> kLevelFields = {TELENANO_JSON_MEMBERS(ExerciseLevel, level, preset)};
+const json::Fields<ExerciseLevel> kLevelScalingFields = {
+    TELENANO_JSON_MEMBERS(ExerciseLevel, alpha_p, alpha_f, time_limit_s, link_delay_s)};
+}  // namespace
+
 json::Value course_to_json(const Course& course) {
   json::Array exercises;
   for (const Exercise& e : course.exercises) {
-    json::Value x;
-    x["id"] = e.id;
-    x["title"] = e.title;
-    x["skill"] = e.skill;
-    x["instructions"] = e.instructions;
-    x["pass_criteria"] = e.pass_criteria;
-    x["proficiency"] = e.proficiency;
-    x["proficiency_passes"] = e.proficiency_passes;
+    json::Value x = json::object(e, kExerciseFields);
     json::Array levels;
     for (const ExerciseLevel& L : e.levels) {
-      json::Value l;
-      l["level"] = L.level;
-      l["preset"] = L.preset;
+      json::Value l = json::object(L, kLevelFields);
       if (!L.overrides.empty()) l["set"] = L.overrides;
-      l["alpha_p"] = L.alpha_p;
-      l["alpha_f"] = L.alpha_f;
-      l["time_limit_s"] = L.time_limit_s;
-      l["link_delay_s"] = L.link_delay_s;
+      json::put(l, L, kLevelScalingFields);
       auto put = [&](const char* key, double v) {
         if (v > 0) l[key] = v;
       };

@@ -2,7 +2,22 @@
 
 #include <algorithm>
 
+#include "physics/core/json_fields.hpp"
+
 namespace telenano::training {
+
+namespace {
+// The members of `train progress`'s JSON (docs/training.md), in its order.
+const json::Fields<AttemptRow> kAttemptFields = {
+    TELENANO_JSON_MEMBERS(AttemptRow, id, exercise, level, started_utc, passed, score, guidance, tip_damage_events),
+    json::field("operator", &AttemptRow::operator_name)};
+const json::Fields<ExerciseProgress> kProgressFields = {
+    TELENANO_JSON_MEMBERS(ExerciseProgress, exercise, attempts, level_reached, proficient, proficient_levels),
+    json::field("consecutive_passes", &ExerciseProgress::streak),
+    TELENANO_JSON_MEMBERS(ExerciseProgress, passes_needed, best_score),
+    json::field("tip_damage_events", &ExerciseProgress::damage_events),
+    TELENANO_JSON_MEMBERS(ExerciseProgress, guidance)};
+}  // namespace
 
 ExerciseProgress exercise_progress(const Exercise& ex, const std::vector<AttemptRow>& rows) {
   ExerciseProgress p;
@@ -43,39 +58,8 @@ json::Value progress_to_json(const std::string& trainee, const std::vector<Exerc
                              const std::vector<AttemptRow>& rows) {
   json::Value out;
   out["trainee"] = trainee;
-  json::Array attempts;
-  for (const AttemptRow& r : rows) {
-    json::Value a;
-    a["id"] = double(r.id);
-    a["exercise"] = r.exercise;
-    a["level"] = r.level;
-    a["started_utc"] = r.started_utc;
-    a["passed"] = r.passed;
-    a["score"] = r.score;
-    a["guidance"] = r.guidance;
-    a["tip_damage_events"] = r.tip_damage_events;
-    a["operator"] = r.operator_name;
-    attempts.push_back(std::move(a));
-  }
-  out["attempts"] = std::move(attempts);
-  json::Array list;
-  for (const ExerciseProgress& p : progress) {
-    json::Value e;
-    e["exercise"] = p.exercise;
-    e["attempts"] = p.attempts;
-    e["level_reached"] = p.level_reached;
-    e["proficient"] = p.proficient;
-    json::Array levels;
-    for (int l : p.proficient_levels) levels.emplace_back(double(l));
-    e["proficient_levels"] = std::move(levels);
-    e["consecutive_passes"] = p.streak;
-    e["passes_needed"] = p.passes_needed;
-    e["best_score"] = p.best_score;
-    e["tip_damage_events"] = p.damage_events;
-    e["guidance"] = p.guidance;
-    list.push_back(std::move(e));
-  }
-  out["exercises"] = std::move(list);
+  out["attempts"] = json::array(rows, kAttemptFields);
+  out["exercises"] = json::array(progress, kProgressFields);
   return out;
 }
 

@@ -7,6 +7,7 @@
 
 #include "app/edge/assets.hpp"
 #include "app/training/motion_metrics.hpp"
+#include "physics/core/json_fields.hpp"
 
 namespace telenano::training {
 
@@ -16,7 +17,13 @@ constexpr double kJerkDecades = 6;                   // NJ this many decades abo
 
 double unit(double x) { return std::isfinite(x) ? std::clamp(x, 0.0, 1.0) : 0.0; }
 
-json::Value number_or_null(double x) { return std::isfinite(x) ? json::Value(x) : json::Value(nullptr); }
+// The members of an attempt's JSON (docs/training.md), in its order.
+const json::Fields<AttemptMetrics> kMetricFields = {
+    TELENANO_JSON_MEMBERS(AttemptMetrics, time_s, peak_force_N, tip_damage_events),
+    json::field_or_null("position_error_m", &AttemptMetrics::position_error_m),
+    TELENANO_JSON_MEMBERS(AttemptMetrics, path_length_m, normalized_jerk)};
+const json::Fields<DamageEvent> kDamageFields = {
+    TELENANO_JSON_MEMBERS(DamageEvent, t_s, kind, load_N, lateral_N, peak_ratio, radius_before_m, radius_after_m)};
 }  // namespace
 
 double ScoreParts::score() const {
@@ -125,14 +132,8 @@ json::Value attempt_to_json(const Exercise& ex, const Attempt& a, const std::str
   out["trainee"] = trainee.empty() ? json::Value(nullptr) : json::Value(trainee);
   out["passed"] = a.passed;
   out["score"] = a.score;
-  json::Value m;
-  m["time_s"] = a.metrics.time_s;
-  m["peak_force_N"] = a.metrics.peak_force_N;
-  m["tip_damage_events"] = a.metrics.tip_damage_events;
-  m["position_error_m"] = number_or_null(a.metrics.position_error_m);
-  m["path_length_m"] = a.metrics.path_length_m;
-  m["normalized_jerk"] = a.metrics.normalized_jerk;
-  for (const auto& [k, v] : a.metrics.extra) m[k] = number_or_null(v);
+  json::Value m = json::object(a.metrics, kMetricFields);
+  for (const auto& [k, v] : a.metrics.extra) m[k] = json::number_or_null(v);
   out["metrics"] = std::move(m);
   out["proficiency"] = proficiency_text(ex, a.level);
   out["pass_score"] = a.pass_score;
@@ -140,19 +141,7 @@ json::Value attempt_to_json(const Exercise& ex, const Attempt& a, const std::str
   json::Array failures;
   for (const auto& f : a.failures) failures.push_back(f);
   out["failures"] = std::move(failures);
-  json::Array events;
-  for (const DamageEvent& d : a.damage) {
-    json::Value e;
-    e["t_s"] = d.t_s;
-    e["kind"] = d.kind;
-    e["load_N"] = d.load_N;
-    e["lateral_N"] = d.lateral_N;
-    e["peak_ratio"] = d.peak_ratio;
-    e["radius_before_m"] = d.radius_before_m;
-    e["radius_after_m"] = d.radius_after_m;
-    events.push_back(std::move(e));
-  }
-  out["damage_events"] = std::move(events);
+  out["damage_events"] = json::array(a.damage, kDamageFields);
   out["operator"] = a.operator_name;
   out["seed"] = double(a.seed);
   out["guidance"] = a.guidance;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "physics/core/json_fields.hpp"
 #include "physics/pushing/push_static.hpp"
 
 namespace telenano::physics {
@@ -96,15 +97,8 @@ std::vector<PushCondition> check_push_conditions(const PushModel& m) {
 
 json::Value conditions_json(const std::vector<PushCondition>& conditions) {
   json::Value out = json::Object{};
-  for (const auto& c : conditions) {
-    json::Value v;
-    v["holds"] = c.holds;
-    v["lhs"] = c.lhs;
-    v["rhs"] = c.rhs;
-    v["equation"] = c.equation;
-    v["why"] = c.why;
-    out[c.name] = v;
-  }
+  const json::Fields<PushCondition> fields = {TELENANO_JSON_MEMBERS(PushCondition, holds, lhs, rhs, equation, why)};
+  for (const auto& c : conditions) out[c.name] = json::object(c, fields);
   return out;
 }
 
