@@ -115,8 +115,6 @@ const json::Fields<ScenarioSummary> kSummaryFields = {
     json::field_or_null("steady_force_ratio", &ScenarioSummary::steady_force_ratio),
     json::field_or_null("steady_position_ratio", &ScenarioSummary::steady_position_ratio),
     TELENANO_JSON_MEMBERS(ScenarioSummary, max_F_m_N)};
-const json::Fields<ScenarioSummary> kLoopFields = {
-    TELENANO_JSON_MEMBERS(ScenarioSummary, rate_hz, deadline_misses, p99_period_error_s, median_compute_s)};
 const json::Fields<haptics::ApproachResult> kApproachFields = {
     TELENANO_JSON_MEMBERS(haptics::ApproachResult, contact_z_m, baseline_V, travel_m, time_s)};
 
@@ -216,7 +214,11 @@ int cmd_teleop(const Argv& argv) {
   for (std::size_t k = 0; k < (slave ? haptics::kFaultKinds : haptics::kLoopFaultKinds); ++k)
     faults[haptics::fault_name(k)] = s.fault_ticks[k];
   out["faults"] = faults;
-  json::Value loop = json::object(s, kLoopFields);
+  json::Value loop;
+  loop["rate_hz"] = s.rate_hz;
+  loop["deadline_misses"] = s.deadline_misses;
+  loop["p99_period_error_s"] = s.p99_period_error_s;
+  loop["median_compute_s"] = s.median_compute_s;
   loop["scheduling"] = run.scheduling;
   loop["ticks"] = run.stats.ticks;
   out["loop"] = loop;
