@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <cstdio>
+#include <optional>
 
+#include "physics/core/error.hpp"
 #include "physics/core/height_map.hpp"
 
 namespace telenano::fuzz {
@@ -17,6 +19,18 @@ namespace telenano::fuzz {
 [[noreturn]] inline void finding(const char* what) {
   std::fprintf(stderr, "fuzz finding: %s\n", what);
   std::abort();
+}
+
+// What `read()` accepted, or nullopt when it refused the input with
+// telenano::FileError, the one refusal allowed (anything else escapes to
+// libFuzzer, which reports it).
+template <class Read>
+auto accepted(Read read) -> std::optional<decltype(read())> {
+  try {
+    return read();
+  } catch (const FileError&) {
+    return std::nullopt;
+  }
 }
 
 inline bool same_value(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }

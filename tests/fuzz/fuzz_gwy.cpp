@@ -1,17 +1,13 @@
 // libFuzzer target: the Gwyddion .gwy reader (GWYP and GWYO), then a write
 // and re-read of whatever it accepted.
-#include "physics/core/error.hpp"
 #include "physics/io/gwy.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace telenano;
-  core::AfmFile file;
-  try {
-    file = io::read_gwy_bytes({data, size}, "fuzz.gwy");
-  } catch (const FileError&) {
-    return 0;
-  }
+  const auto read = fuzz::accepted([&] { return io::read_gwy_bytes({data, size}, "fuzz.gwy"); });
+  if (!read) return 0;
+  const core::AfmFile& file = *read;
   fuzz::check_valid(file);
   const auto bytes = io::gwy_bytes(file.channels);
   const auto again = io::read_gwy_bytes(bytes, "rewritten.gwy");

@@ -10,12 +10,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace telenano;
   const std::span<const std::uint8_t> bytes(data, size);
-  edge::GreyRaster grey;
-  try {
-    grey = edge::decode_png_grey(bytes, "fuzz.png");
-  } catch (const FileError&) {
-    return 0;
-  }
+  const auto read = fuzz::accepted([&] { return edge::decode_png_grey(bytes, "fuzz.png"); });
+  if (!read) return 0;
+  const edge::GreyRaster& grey = *read;
   if (grey.levels.size() != grey.area() || (grey.bits != 8 && grey.bits != 16)) fuzz::finding("grey raster malformed");
   // Round trip through the encoder at the decoded depth.
   std::vector<std::uint8_t> packed;

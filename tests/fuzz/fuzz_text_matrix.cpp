@@ -1,17 +1,13 @@
 // libFuzzer target: the plain-text matrix reader, then a write and re-read of
 // whatever it accepted (the text form round-trips exactly).
-#include "physics/core/error.hpp"
 #include "physics/io/text_matrix.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace telenano;
-  core::AfmFile file;
-  try {
-    file = io::read_text_matrix_bytes({data, size}, "fuzz.txt");
-  } catch (const FileError&) {
-    return 0;
-  }
+  const auto read = fuzz::accepted([&] { return io::read_text_matrix_bytes({data, size}, "fuzz.txt"); });
+  if (!read) return 0;
+  const core::AfmFile& file = *read;
   fuzz::check_valid(file);
   const std::string text = io::text_matrix_string(file.channels[0]);
   const auto again = io::read_text_matrix_bytes(

@@ -3,17 +3,13 @@
 // a 16-bit image it accepts must encode (telenano's LZW layout) and decode
 // to the same levels.
 #include "app/edge/tiff_codec.hpp"
-#include "physics/core/error.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace telenano;
-  edge::GreyRaster grey;
-  try {
-    grey = edge::decode_tiff_grey({data, size}, "fuzz.tif");
-  } catch (const FileError&) {
-    return 0;
-  }
+  const auto read = fuzz::accepted([&] { return edge::decode_tiff_grey({data, size}, "fuzz.tif"); });
+  if (!read) return 0;
+  const edge::GreyRaster& grey = *read;
   const std::size_t n = grey.bits == 32 ? grey.values.size() : grey.levels.size();
   if (n != grey.area()) fuzz::finding("raster size does not match its shape");
   if (grey.bits == 16) {
