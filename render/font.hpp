@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "physics/core/no_copy.hpp"
 #include "render/gl.hpp"
 
 namespace telenano::render {
@@ -14,13 +15,11 @@ namespace telenano::render {
 // Where Debian puts DejaVu Sans; $TELENANO_FONT overrides it.
 std::string default_font_path();
 
-class Font {
+class Font : core::NoCopy {
  public:
   // Throws std::runtime_error when the file cannot be read or baked.
   explicit Font(const std::string& ttf_path);
   ~Font();
-  Font(const Font&) = delete;
-  Font& operator=(const Font&) = delete;
 
   struct Glyph {
     float x0, y0, x1, y1;  // quad relative to the pen, at bake size (y down)

@@ -12,19 +12,18 @@
 #include <memory>
 
 #include "physics/core/image.hpp"
+#include "physics/core/no_copy.hpp"
 #include "render/gl.hpp"
 #include "render/shader.hpp"
 
 namespace telenano::render {
 
-class Framebuffer {
+class Framebuffer : core::NoCopy {
  public:
   // `samples` 0 or 1: no multisampling; 4 gives smooth edges (llvmpipe
   // supports it, at a cost in fill rate).
   Framebuffer(int width, int height, int samples = 0);
   ~Framebuffer();
-  Framebuffer(const Framebuffer&) = delete;
-  Framebuffer& operator=(const Framebuffer&) = delete;
 
   int width() const { return width_; }
   int height() const { return height_; }

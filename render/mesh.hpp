@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "physics/core/mesh_data.hpp"
+#include "physics/core/no_copy.hpp"
 #include "render/gl.hpp"
 
 namespace telenano::render {
@@ -15,12 +16,10 @@ namespace telenano::render {
 // Unit sphere centred on the origin.
 core::MeshData make_sphere(int slices = 40, int stacks = 20);
 
-class GpuMesh {
+class GpuMesh : core::NoCopy {
  public:
   explicit GpuMesh(const core::MeshData& mesh);
   ~GpuMesh();
-  GpuMesh(const GpuMesh&) = delete;
-  GpuMesh& operator=(const GpuMesh&) = delete;
   // Bound program: attribute 0 position, 1 normal.
   void draw() const;
   std::size_t triangles() const { return std::size_t(index_count_) / 3; }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "physics/core/no_copy.hpp"
 #include "render/font.hpp"
 #include "render/gl.hpp"
 #include "render/shader.hpp"
@@ -19,12 +20,10 @@ using Rgba = Eigen::Vector4f;  // straight alpha, 0..1
 
 enum class Align { left, center, right };
 
-class Overlay {
+class Overlay : core::NoCopy {
  public:
   Overlay(const std::string& shaders_dir, const Font* font);
   ~Overlay();
-  Overlay(const Overlay&) = delete;
-  Overlay& operator=(const Overlay&) = delete;
 
   // Start a batch for a target of this size (pixels).
   void begin(int target_width, int target_height);

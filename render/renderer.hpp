@@ -20,6 +20,7 @@
 
 #include "physics/core/height_map.hpp"
 #include "physics/core/image.hpp"
+#include "physics/core/no_copy.hpp"
 #include "physics/core/scene.hpp"
 #include "render/camera.hpp"
 #include "render/colormap.hpp"
@@ -95,12 +96,10 @@ struct PixelRect {
   float height() const { return y1 - y0; }
 };
 
-class Renderer {
+class Renderer : core::NoCopy {
  public:
   explicit Renderer(const RendererConfig& config);
   ~Renderer();
-  Renderer(const Renderer&) = delete;
-  Renderer& operator=(const Renderer&) = delete;
 
   // The map both views show (normalized on upload, Eq. 4.1).
   void set_height_map(const core::HeightMap& map);

@@ -8,16 +8,15 @@
 #include <string>
 #include <unordered_map>
 
+#include "physics/core/no_copy.hpp"
 #include "render/gl.hpp"
 
 namespace telenano::render {
 
-class Program {
+class Program : core::NoCopy {
  public:
   Program(const std::string& vertex_source, const std::string& fragment_source, const std::string& name);
   ~Program();
-  Program(const Program&) = delete;
-  Program& operator=(const Program&) = delete;
 
   // shaders_dir/<name>.vert + shaders_dir/<name>.frag.
   static std::unique_ptr<Program> from_files(const std::string& shaders_dir, const std::string& name);

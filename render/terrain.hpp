@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "physics/core/no_copy.hpp"
 #include "render/gl.hpp"
 #include "render/shader.hpp"
 
@@ -38,14 +39,12 @@ struct TerrainDrawStats {
   long long triangles = 0;
 };
 
-class Terrain {
+class Terrain : core::NoCopy {
  public:
   static constexpr int kPatchCells = 4;
 
   Terrain();
   ~Terrain();
-  Terrain(const Terrain&) = delete;
-  Terrain& operator=(const Terrain&) = delete;
 
   // Normalized heights ẑ ∈ [0,1], row-major, row 0 the map's top row.
   // Throws std::runtime_error when the map exceeds GL_MAX_TEXTURE_SIZE.

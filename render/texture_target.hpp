@@ -5,14 +5,14 @@
 // place and its pixels stay on the GPU.
 #pragma once
 
+#include "physics/core/no_copy.hpp"
+
 namespace telenano::render {
 
-class TextureTarget {
+class TextureTarget : core::NoCopy {
  public:
   TextureTarget() = default;
   ~TextureTarget();
-  TextureTarget(const TextureTarget&) = delete;
-  TextureTarget& operator=(const TextureTarget&) = delete;
   // (Re)allocate when the size changes; binds the framebuffer for drawing and
   // sets the viewport to the whole target. std::runtime_error when the GL
   // cannot complete the framebuffer.

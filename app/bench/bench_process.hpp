@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "physics/core/json.hpp"
+#include "physics/core/no_copy.hpp"
 
 namespace telenano::app {
 
@@ -49,12 +50,10 @@ struct RunSeries {
 };
 
 // A fresh folder under the temp dir, removed with everything in it.
-class ScratchDir {
+class ScratchDir : core::NoCopy {
  public:
   explicit ScratchDir(const std::string& name);
   ~ScratchDir();
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
   std::filesystem::path operator/(const std::string& file) const { return path_ / file; }
 
  private:

@@ -21,6 +21,8 @@
 #include <cstdint>
 #include <string>
 
+#include "physics/core/no_copy.hpp"
+
 namespace telenano::link {
 
 constexpr std::size_t kKeyBytes = 32, kHelloNonceBytes = 32, kAeadTagBytes = 16;
@@ -49,12 +51,10 @@ struct SessionKeys {
 SessionKeys derive_session_keys(const Key& psk, const std::uint8_t* client_nonce, const std::uint8_t* server_nonce);
 
 // One direction of ChaCha20-Poly1305 under one key.
-class Aead {
+class Aead : core::NoCopy {
  public:
   explicit Aead(const Key& key);
   ~Aead();
-  Aead(const Aead&) = delete;
-  Aead& operator=(const Aead&) = delete;
 
   // out = ciphertext (n bytes) followed by the 16-byte tag. False on an
   // internal failure.

@@ -33,6 +33,7 @@
 #include "haptics/slaves/slave_device.hpp"
 #include "physics/core/height_map.hpp"
 #include "physics/core/json.hpp"
+#include "physics/core/no_copy.hpp"
 
 namespace telenano::link {
 
@@ -54,13 +55,11 @@ struct SlaveServerConfig {
   std::function<void(const json::Value&)> report;
 };
 
-class SlaveServer {
+class SlaveServer : core::NoCopy {
  public:
   // Binds the sockets; telenano::InputError when it cannot.
   explicit SlaveServer(const SlaveServerConfig& config);
   ~SlaveServer();
-  SlaveServer(const SlaveServer&) = delete;
-  SlaveServer& operator=(const SlaveServer&) = delete;
 
   int tcp_port() const noexcept;
   int udp_port() const noexcept;

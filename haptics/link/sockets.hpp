@@ -13,6 +13,7 @@
 #include <string>
 
 #include "haptics/link/link_types.hpp"
+#include "physics/core/no_copy.hpp"
 
 namespace telenano::link {
 
@@ -27,13 +28,11 @@ struct SocketAddress {
 // HOST:PORT to an address (numeric or a name; the first IPv4/IPv6 result).
 SocketAddress resolve(const HostPort& where, bool passive = false);
 
-class UdpSocket {
+class UdpSocket : core::NoCopy {
  public:
   // Binds to host:port (port 0: any free port). telenano::InputError on failure.
   explicit UdpSocket(const HostPort& where);
   ~UdpSocket();
-  UdpSocket(const UdpSocket&) = delete;
-  UdpSocket& operator=(const UdpSocket&) = delete;
 
   int port() const noexcept { return port_; }
   int fd() const noexcept { return fd_; }
@@ -49,14 +48,12 @@ class UdpSocket {
   int fd_ = -1, port_ = 0;
 };
 
-class TcpStream {
+class TcpStream : core::NoCopy {
  public:
   // Connects within timeout_s. telenano::InputError on failure.
   TcpStream(const HostPort& where, double timeout_s);
   explicit TcpStream(int fd) : fd_(fd) {}  // an accepted connection (owned)
   ~TcpStream();
-  TcpStream(const TcpStream&) = delete;
-  TcpStream& operator=(const TcpStream&) = delete;
 
   int fd() const noexcept { return fd_; }
   // All n bytes before `timeout_s` has passed; false otherwise (the peer closed, an error, too slow).
@@ -72,12 +69,10 @@ class TcpStream {
   int fd_ = -1;
 };
 
-class TcpListener {
+class TcpListener : core::NoCopy {
  public:
   explicit TcpListener(const HostPort& where);
   ~TcpListener();
-  TcpListener(const TcpListener&) = delete;
-  TcpListener& operator=(const TcpListener&) = delete;
   int port() const noexcept { return port_; }
   int fd() const noexcept { return fd_; }
   // A new connection's descriptor, or -1 when none is waiting.

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "physics/core/no_copy.hpp"
+
 namespace telenano::nanonis {
 
 class LinkError : public std::runtime_error {
@@ -22,15 +24,13 @@ class LinkError : public std::runtime_error {
   Kind kind_;
 };
 
-class TcpStream {
+class TcpStream : core::NoCopy {
  public:
   TcpStream() = default;
   explicit TcpStream(int fd) : fd_(fd) {}
   ~TcpStream() { close(); }
   TcpStream(TcpStream&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
   TcpStream& operator=(TcpStream&& o) noexcept;
-  TcpStream(const TcpStream&) = delete;
-  TcpStream& operator=(const TcpStream&) = delete;
 
   // TCP_NODELAY on (small requests go out at once).
   static TcpStream connect(const std::string& host, int port, double timeout_s);
@@ -48,13 +48,11 @@ class TcpStream {
   int fd_ = -1;
 };
 
-class TcpListener {
+class TcpListener : core::NoCopy {
  public:
   // Binds host:port (port 0: the system picks one) and listens.
   TcpListener(const std::string& host, int port);
   ~TcpListener();
-  TcpListener(const TcpListener&) = delete;
-  TcpListener& operator=(const TcpListener&) = delete;
   int port() const noexcept { return port_; }
   // A connection, or nullopt when none came within timeout_s.
   std::optional<TcpStream> accept(double timeout_s);

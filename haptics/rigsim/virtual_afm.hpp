@@ -23,6 +23,7 @@
 
 #include "haptics/slaves/nano_simulator_slave.hpp"
 #include "physics/core/height_map.hpp"
+#include "physics/core/no_copy.hpp"
 #include "physics/params/params.hpp"
 
 namespace telenano::rigsim {
@@ -36,12 +37,10 @@ struct VirtualAfmOptions {
   double step_s = 1e-3;                 // the simulation thread's step
 };
 
-class VirtualAfm {
+class VirtualAfm : core::NoCopy {
  public:
   VirtualAfm(const physics::Params& params, VirtualAfmOptions options);
   ~VirtualAfm();
-  VirtualAfm(const VirtualAfm&) = delete;
-  VirtualAfm& operator=(const VirtualAfm&) = delete;
 
   // The signals (Signals.NamesGet): 128 names; Z, Deflection, X, Y among them.
   const std::vector<std::string>& signal_names() const { return names_; }

@@ -14,15 +14,15 @@
 
 #include <string>
 
+#include "physics/core/no_copy.hpp"
+
 namespace telenano::core {
 
 // A process group to kill if telenano is stopped while it runs.
-class ScopedProcessGroup {
+class ScopedProcessGroup : core::NoCopy {
  public:
   explicit ScopedProcessGroup(pid_t pgid);
   ~ScopedProcessGroup();
-  ScopedProcessGroup(const ScopedProcessGroup&) = delete;
-  ScopedProcessGroup& operator=(const ScopedProcessGroup&) = delete;
 
  private:
   int slot_;
@@ -30,12 +30,10 @@ class ScopedProcessGroup {
 
 // A file (or an empty folder, removed after its files) to delete if
 // telenano is stopped while it exists.
-class ScopedRemoval {
+class ScopedRemoval : core::NoCopy {
  public:
   explicit ScopedRemoval(const std::string& path);
   ~ScopedRemoval();
-  ScopedRemoval(const ScopedRemoval&) = delete;
-  ScopedRemoval& operator=(const ScopedRemoval&) = delete;
 
  private:
   int slot_;

@@ -22,19 +22,19 @@
 #include <string>
 #include <string_view>
 
+#include "physics/core/no_copy.hpp"
+
 namespace telenano::core {
 
 class ScopedRemoval;
 
-class OutputFile {
+class OutputFile : core::NoCopy {
  public:
   // Creates the temporary file (or opens the device). FileError when the
   // folder is missing or not writable, or NAME is a directory.
   explicit OutputFile(const std::string& path);
   // Without commit(): the temporary file is removed, NAME untouched.
   ~OutputFile();
-  OutputFile(const OutputFile&) = delete;
-  OutputFile& operator=(const OutputFile&) = delete;
 
   // A buffered stream into the file; a failed write is remembered and
   // reported by commit().
