@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <iostream>
 
@@ -23,17 +22,11 @@
 #include "physics/core/error.hpp"
 #include "physics/core/file_write.hpp"
 #include "physics/core/json_fields.hpp"
+#include "physics/core/utc_time.hpp"
 
 namespace telenano::app {
 
 namespace {
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
 
 // Four significant digits, for the plots' titles.
 std::string short_number(double x) {
@@ -86,7 +79,7 @@ haptics::RigConfig rig_for(const CliSlave& slave, const physics::Params& params)
 // Writes the calibration: this one's keys, and the earlier calibrations'
 // other keys from what `path` already holds (checked as a calibration).
 void save(const std::string& path, const haptics::RigConfig& rig, const std::vector<std::string>& keys) {
-  json::Value doc = haptics::calibration_document(rig, keys, utc_now());
+  json::Value doc = haptics::calibration_document(rig, keys, core::utc_now());
   if (std::filesystem::exists(path)) {
     const json::Value old = json::parse_file(path);
     haptics::RigConfig check = rig;
@@ -117,7 +110,7 @@ int cmd_calibrate(const Argv& argv) {
   args.positional("KIND", "deflection | spring-constant | stage");
   add_slave_options(args);
   add_param_options(args);
-  args.option("--output", "FILE", "save the calibration file here").alias("-o", "--output");
+  args.output("FILE", "save the calibration file here");
   args.flag("--save", "save it as RIG.cal.json beside the slave's rig file");
   args.option("--plot", "FILE.png", "draw the data and the fit")
       .option("--cantilever", "NAME", "the cantilever's name (default: the rig file's)")
@@ -148,7 +141,7 @@ int cmd_calibrate(const Argv& argv) {
   out["calibration"] = kind;
   out["slave"] = slave_kind_name(slave->spec.kind);
   out["cantilever"] = rig.cantilever_name;
-  out["date"] = utc_now();
+  out["date"] = core::utc_now();
   std::vector<std::string> keys = {"cantilever_name"};
   std::vector<edge::PlotPanel> panels;
   if (kind == "deflection") {

@@ -6,12 +6,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <thread>
 
 #include "physics/core/error.hpp"
+#include "physics/core/utc_time.hpp"
 
 namespace telenano::training {
 
@@ -38,15 +38,6 @@ static_assert(std::size(kMigrations) == TrainingDb::kSchemaVersion);
 
 [[noreturn]] void refuse(const std::string& path, const std::string& why) {
   throw InputError(path + ": " + why + "; the file is left as it is (give another --db)");
-}
-
-std::string now_utc() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return text;
 }
 
 // A statement with its bindings; finalized when it goes.
@@ -212,7 +203,7 @@ std::int64_t TrainingDb::record(const std::string& trainee, const Attempt& a, co
       exec("BEGIN IMMEDIATE");
       {
         Statement add(db_, "INSERT OR IGNORE INTO trainees(name, created_utc) VALUES(?, ?)", path_);
-        add.bind(1, trainee).bind(2, now_utc()).step();
+        add.bind(1, trainee).bind(2, core::utc_now()).step();
       }
       std::int64_t trainee_id = 0;
       {
@@ -226,7 +217,7 @@ std::int64_t TrainingDb::record(const std::string& trainee, const Attempt& a, co
                     "normalized_jerk, metrics_json, guidance) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
                     path_);
       const auto& m = a.metrics;
-      ins.bind(1, trainee_id).bind(2, a.exercise).bind(3, std::int64_t(a.level)).bind(4, now_utc());
+      ins.bind(1, trainee_id).bind(2, a.exercise).bind(3, std::int64_t(a.level)).bind(4, core::utc_now());
       ins.bind(5, a.operator_name).bind(6, std::int64_t(a.seed)).bind(7, std::int64_t(a.passed)).bind(8, a.score);
       ins.bind(9, a.pass_score).bind(10, m.time_s).bind(11, m.peak_force_N).bind(12, std::int64_t(m.tip_damage_events));
       ins.bind(13, std::isfinite(m.position_error_m) ? m.position_error_m : -1.0).bind(14, m.path_length_m);

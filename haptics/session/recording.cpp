@@ -7,11 +7,11 @@
 
 #include <cerrno>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 
 #include "physics/core/error.hpp"
 #include "physics/core/file_read.hpp"
+#include "physics/core/utc_time.hpp"
 
 namespace telenano::haptics {
 
@@ -52,15 +52,6 @@ double get_f64(const unsigned char* p) {
   double x;
   std::memcpy(&x, &bits, sizeof x);
   return x;
-}
-
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
 }
 
 // The field of a TeleopRecord for a column (kept beside sample_columns()).
@@ -182,7 +173,7 @@ RecordingWriter::RecordingWriter(const std::string& path, const json::Value& met
   json::Value header;
   header["format"] = "telenano-recording";
   header["version"] = 1;
-  header["created_utc"] = utc_now();
+  header["created_utc"] = core::utc_now();
   json::Array columns;
   for (const char* c : sample_columns()) columns.emplace_back(c);
   header["sample_columns"] = std::move(columns);
