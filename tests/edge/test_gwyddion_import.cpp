@@ -18,6 +18,7 @@
 #include "physics/core/error.hpp"
 #include "physics/io/gsf.hpp"
 #include "physics/io/gwy.hpp"
+#include "tests/common/file_error_of.hpp"
 #include "tests/common/cli_run.hpp"
 #include "tests/io/io_test_util.hpp"
 
@@ -65,12 +66,7 @@ std::string fake_converter(const test_util::ScratchDir& dir, const std::string& 
 }
 
 std::string error_of(const std::string& path, double timeout_s = 60) {
-  try {
-    edge::import_with_gwyddion(path, timeout_s);
-  } catch (const FileError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test_util::file_error_of([&] { edge::import_with_gwyddion(path, timeout_s); });
 }
 
 }  // namespace
@@ -219,7 +215,7 @@ TEST(GwyddionImport, TheDamagedParkTiffIsStoppedByTheLimits) {
   const std::string e = error_of(crasher);
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(20)) << e;
   EXPECT_EQ(e.rfind(crasher + ": ", 0), 0u) << e;
-  EXPECT_NE(e, "no error");
+  EXPECT_NE(e, "");  // refused with a FileError
   EXPECT_TRUE(std::filesystem::is_empty(tmp.path()));
   // As a plain TIFF (what Gwyddion's generic module took it for) it is
   // refused by telenano's own decoder, before allocating 134 M samples.

@@ -8,6 +8,7 @@
 #include "app/edge/image_io.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/height_map_ops.hpp"
+#include "tests/common/file_error_of.hpp"
 #include "tests/io/io_test_util.hpp"
 
 using namespace telenano;
@@ -16,12 +17,7 @@ using telenano::test_util::make_map;
 namespace {
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 std::string error_of(const std::string& path, const edge::ImageOptions& options = {}) {
-  try {
-    edge::read_image(path, options);
-  } catch (const FileError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test_util::file_error_of([&] { edge::read_image(path, options); });
 }
 }  // namespace
 

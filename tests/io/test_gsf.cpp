@@ -8,6 +8,7 @@
 
 #include "physics/core/error.hpp"
 #include "physics/io/gsf.hpp"
+#include "tests/common/file_error_of.hpp"
 #include "tests/io/io_test_util.hpp"
 
 using namespace telenano;
@@ -31,12 +32,7 @@ std::vector<std::uint8_t> gsf_file(const std::string& header_body, std::vector<f
 }
 
 std::string error_of(const std::vector<std::uint8_t>& bytes) {
-  try {
-    io::read_gsf_bytes(bytes, "x.gsf");
-  } catch (const FileError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test_util::file_error_of([&] { io::read_gsf_bytes(bytes, "x.gsf"); });
 }
 
 }  // namespace

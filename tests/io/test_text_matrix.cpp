@@ -5,6 +5,7 @@
 
 #include "physics/core/error.hpp"
 #include "physics/io/text_matrix.hpp"
+#include "tests/common/file_error_of.hpp"
 #include "tests/io/io_test_util.hpp"
 
 using namespace telenano;
@@ -16,12 +17,7 @@ core::HeightMap parse(const std::string& text) {
   return io::read_text_matrix_bytes(bytes_of(text), "m.txt").channels.at(0);
 }
 std::string error_of(const std::string& text) {
-  try {
-    io::read_text_matrix_bytes(bytes_of(text), "m.txt");
-  } catch (const FileError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test_util::file_error_of([&] { io::read_text_matrix_bytes(bytes_of(text), "m.txt"); });
 }
 }  // namespace
 

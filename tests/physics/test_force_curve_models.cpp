@@ -13,6 +13,7 @@
 #include "physics/forces/tip_sample_law.hpp"
 #include "physics/params/dynamics_params.hpp"
 #include "physics/probe/force_curve.hpp"
+#include "tests/common/preset_params.hpp"
 
 using namespace telenano;
 using namespace telenano::physics;
@@ -21,8 +22,7 @@ using namespace telenano::core;
 namespace {
 
 Params preset(const std::string& name, const std::string& overrides = "") {
-  return load_params(std::string(TELENANO_SOURCE_DIR) + "/assets/params/" + name + ".json",
-                     overrides.empty() ? ParamOverrides{} : parse_overrides(overrides));
+  return test_util::preset_params(name, overrides);
 }
 
 // Adhesion from the contact model only: no capillary, a negligible Hamaker

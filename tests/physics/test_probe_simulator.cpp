@@ -7,6 +7,7 @@
 #include <string>
 
 #include "physics/probe/probe_simulator.hpp"
+#include "tests/common/preset_params.hpp"
 
 using namespace telenano;
 using namespace telenano::physics;
@@ -14,8 +15,7 @@ using namespace telenano::core;
 
 namespace {
 Params preset(const std::string& name, const std::string& overrides = "") {
-  return load_params(std::string(TELENANO_SOURCE_DIR) + "/assets/params/" + name + ".json",
-                     overrides.empty() ? ParamOverrides{} : parse_overrides(overrides));
+  return test_util::preset_params(name, overrides);
 }
 }  // namespace
 

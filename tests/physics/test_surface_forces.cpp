@@ -10,6 +10,7 @@
 #include "physics/contact/contact.hpp"
 #include "physics/forces/surface_forces.hpp"
 #include "physics/params/params.hpp"
+#include "tests/common/preset_params.hpp"
 
 using namespace telenano;
 using namespace telenano::physics;
@@ -19,8 +20,7 @@ namespace {
 constexpr double pi = std::numbers::pi;
 
 Params preset(const std::string& name, const std::string& overrides = "") {
-  return load_params(std::string(TELENANO_SOURCE_DIR) + "/assets/params/" + name + ".json",
-                     overrides.empty() ? ParamOverrides{} : parse_overrides(overrides));
+  return test_util::preset_params(name, overrides);
 }
 
 // Largest |F(x + e) - F(x - e)| relative to `scale` for a tiny e: a
