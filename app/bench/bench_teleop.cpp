@@ -29,6 +29,20 @@ physics::Params scenario_params(const haptics::ScenarioSetup& setup) {
   return physics::load_params(edge::preset_path(setup.preset), overrides);
 }
 
+// Sec. 6.7.1's touch on silicon (FRS, MD contact) with a scripted hand
+// (haptics/session/scenarios.hpp), the run both benchmarks time.
+struct TouchRun {
+  haptics::ScenarioSetup setup = haptics::scenario_setup("touch-si");
+  physics::Params params = scenario_params(setup);
+  haptics::ScriptedOperator hand;
+  haptics::ScenarioRunOptions run;
+  TouchRun(const std::string& profile, double duration_s) : hand(haptics::parse_builtin_profile(profile, {})) {
+    run.controller = haptics::ControllerKind::ForceReflectingServo;
+    run.duration_s = duration_s;
+    run.hand = &hand;
+  }
+};
+
 double load_average_1min() {
   std::ifstream in("/proc/loadavg");
   double load = NAN;
@@ -50,14 +64,9 @@ const json::Fields<haptics::LoopStats> kMissFields = {
 json::Value bench_tick(const BenchOptions& options) {
   // Sec. 6.7.1's touch (FRS, MD contact on Si) held in contact: the
   // operator presses 2 N (1 uN on the tip) for the whole run.
-  haptics::ScenarioSetup setup = haptics::scenario_setup("touch-si");
-  const physics::Params params = scenario_params(setup);
-  haptics::ScriptedOperator hand(haptics::parse_builtin_profile("ramp,peak_N=2,start_s=0.05,rise_s=0.2", {}));
-  haptics::ScenarioRunOptions run;
-  run.controller = haptics::ControllerKind::ForceReflectingServo;
-  run.duration_s = options.quick ? 2.0 : 30.0;
-  run.hand = &hand;
-  const haptics::ScenarioRun result = haptics::run_scenario(setup, params, run);
+  TouchRun touch("ramp,peak_N=2,start_s=0.05,rise_s=0.2", options.quick ? 2.0 : 30.0);
+  const physics::Params& params = touch.params;
+  const haptics::ScenarioRun result = haptics::run_scenario(touch.setup, params, touch.run);
   std::vector<double> all, contact;
   for (const auto& r : result.records) {
     all.push_back(r.compute_s);
@@ -79,15 +88,10 @@ json::Value bench_tick(const BenchOptions& options) {
 }
 
 json::Value bench_realtime(const BenchOptions& options) {
-  haptics::ScenarioSetup setup = haptics::scenario_setup("touch-si");
-  const physics::Params params = scenario_params(setup);
-  haptics::ScriptedOperator hand(haptics::parse_builtin_profile("sine,peak_N=2,start_s=0.2,period_s=4", {}));
-  haptics::ScenarioRunOptions run;
-  run.controller = haptics::ControllerKind::ForceReflectingServo;
-  run.duration_s = options.quick ? 2.0 : 60.0;
+  TouchRun touch("sine,peak_N=2,start_s=0.2,period_s=4", options.quick ? 2.0 : 60.0);
+  haptics::ScenarioRunOptions& run = touch.run;
   run.rate_hz = 1000;
   run.realtime = true;
-  run.hand = &hand;
   // A core kept busy by a spinning thread at normal priority. Neither it
   // nor the loop is pinned: on this virtual machine a pinned loop thread
   // waits out its vCPU's preemptions (49 ms gaps, watchdog trips) where an
@@ -98,7 +102,7 @@ json::Value bench_realtime(const BenchOptions& options) {
     while (!stop.load(std::memory_order_relaxed)) x = x * 1.0000001 + 1e-9;
   });
   const double load_before = load_average_1min();
-  const haptics::ScenarioRun result = haptics::run_scenario(setup, params, run);
+  const haptics::ScenarioRun result = haptics::run_scenario(touch.setup, touch.params, run);
   const double load_after = load_average_1min();
   stop = true;
   busy.join();

@@ -70,6 +70,9 @@ Args& Args::alias(const std::string& short_name, const std::string& long_name) {
   aliases_[short_name] = long_name;
   return *this;
 }
+Args& Args::output(const std::string& value_name, const std::string& help) {
+  return option("--output", value_name, help).alias("-o", "--output");
+}
 
 const Args::Spec* Args::spec(const std::string& name) const {
   for (const auto& [n, s] : specs_)

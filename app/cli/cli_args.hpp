@@ -24,6 +24,9 @@ class Args {
   Args& repeated_positional(const std::string& name, const std::string& help);
   // Alias, e.g. "-o" for "--output".
   Args& alias(const std::string& short_name, const std::string& long_name);
+  // The file a command writes: --output VALUE_NAME, with -o for it (every
+  // command that writes one file spells it so).
+  Args& output(const std::string& value_name, const std::string& help);
 
   // Parse argv (without the program and subcommand names). Returns false when
   // --help was given (the help has been printed to stdout). Throws

@@ -23,13 +23,19 @@ const json::Fields<physics::ContactModel> kSummaryFields = {
     TELENANO_JSON_MEMBERS(physics::ContactModel, reduced_modulus_Pa, K_Pa, tabor_mu, maugis_lambda, pulloff_N,
                           contact_radius_at_pulloff_m, contact_radius_zero_load_m, penetration_at_pulloff_m)};
 
-// The named options and the parameter keys they set.
+// The named options, the parameter keys they set and their help (the last
+// three are declared below: their help names no key).
 const std::vector<NamedParam> kNamed = {
-    {"--radius-m", "tip_radius_m"},          {"--E1-Pa", "tip_youngs_modulus_Pa"},
-    {"--nu1", "tip_poisson_ratio"},          {"--E2-Pa", "sample_youngs_modulus_Pa"},
-    {"--nu2", "sample_poisson_ratio"},       {"--work-J-per-m2", "work_of_adhesion_J_per_m2"},
-    {"--z0-m", "md_z0_m"},                   {"--sigma0", "md_sigma0_convention"},
-    {"--shape", "tip_shape"},                {"--half-angle-deg", "tip_half_angle_deg"},
+    {"--radius-m", "tip_radius_m", "R", "tip radius"},
+    {"--E1-Pa", "tip_youngs_modulus_Pa", "E", "tip Young's modulus"},
+    {"--nu1", "tip_poisson_ratio", "N", "tip Poisson ratio"},
+    {"--E2-Pa", "sample_youngs_modulus_Pa", "E", "sample Young's modulus"},
+    {"--nu2", "sample_poisson_ratio", "N", "sample Poisson ratio"},
+    {"--work-J-per-m2", "work_of_adhesion_J_per_m2", "W", "work of adhesion w", "0 gives Hertz"},
+    {"--z0-m", "md_z0_m", "Z", "z0 of the Dugdale stress and of Tabor's mu", "default a0 = 1.98e-10"},
+    {"--sigma0", "md_sigma0_convention"},
+    {"--shape", "tip_shape"},
+    {"--half-angle-deg", "tip_half_angle_deg"},
 };
 
 physics::ContactModelKind kind_of(const std::string& name) {
@@ -41,26 +47,27 @@ physics::ContactModelKind kind_of(const std::string& name) {
 
 // Without a parameter set: each named option validated like a file value.
 physics::ContactInputs inputs_from_options(const Args& args, physics::ContactModelKind kind) {
-  auto value = [&](const char* option, const char* key, bool required, double fallback) {
+  auto value = [&](const char* option, bool required, double fallback) {
     auto text = args.opt_str(option);
     if (!text) {
       if (required) args.fail(std::string("missing ") + option + " (or give --preset NAME)");
       return fallback;
     }
+    const char* key = named_param(kNamed, option).key;
     return physics::validate_param(physics::raw_param_from_text(key, *text, std::string("command line ") + option));
   };
   physics::ContactInputs in;
-  in.radius_m = value("--radius-m", "tip_radius_m", true, 0);
-  const double E1 = value("--E1-Pa", "tip_youngs_modulus_Pa", true, 0);
-  const double nu1 = value("--nu1", "tip_poisson_ratio", true, 0);
-  const double E2 = value("--E2-Pa", "sample_youngs_modulus_Pa", true, 0);
-  const double nu2 = value("--nu2", "sample_poisson_ratio", true, 0);
+  in.radius_m = value("--radius-m", true, 0);
+  const double E1 = value("--E1-Pa", true, 0);
+  const double nu1 = value("--nu1", true, 0);
+  const double E2 = value("--E2-Pa", true, 0);
+  const double nu2 = value("--nu2", true, 0);
   in.reduced_modulus_Pa = physics::reduced_modulus_Pa(E1, nu1, E2, nu2);
-  in.work_J_per_m2 = value("--work-J-per-m2", "work_of_adhesion_J_per_m2", kind != physics::ContactModelKind::hertz, 0);
-  in.z0_m = value("--z0-m", "md_z0_m", false, physics::find_param("interatomic_distance_m")->default_value);
-  in.sigma0 = static_cast<physics::Sigma0Convention>(static_cast<int>(value("--sigma0", "md_sigma0_convention", false, 0)));
-  in.shape = static_cast<physics::ContactGeometry>(static_cast<int>(value("--shape", "tip_shape", false, 0)));
-  in.half_angle_rad = value("--half-angle-deg", "tip_half_angle_deg", false, 20) * 3.14159265358979323846 / 180;
+  in.work_J_per_m2 = value("--work-J-per-m2", kind != physics::ContactModelKind::hertz, 0);
+  in.z0_m = value("--z0-m", false, physics::find_param("interatomic_distance_m")->default_value);
+  in.sigma0 = static_cast<physics::Sigma0Convention>(static_cast<int>(value("--sigma0", false, 0)));
+  in.shape = static_cast<physics::ContactGeometry>(static_cast<int>(value("--shape", false, 0)));
+  in.half_angle_rad = value("--half-angle-deg", false, 20) * 3.14159265358979323846 / 180;
   return in;
 }
 
@@ -77,14 +84,8 @@ int cmd_contact(const Argv& argv) {
             "Pull-off is under load control. Material 1 is the tip, 2 the sample.");
   args.option("--model", "hertz|dmt|jkr|md", "contact model (default: the preset's contact_model)");
   add_param_options(args);
-  args.option("--radius-m", "R", "tip radius (tip_radius_m)")
-      .option("--E1-Pa", "E", "tip Young's modulus (tip_youngs_modulus_Pa)")
-      .option("--nu1", "N", "tip Poisson ratio (tip_poisson_ratio)")
-      .option("--E2-Pa", "E", "sample Young's modulus (sample_youngs_modulus_Pa)")
-      .option("--nu2", "N", "sample Poisson ratio (sample_poisson_ratio)")
-      .option("--work-J-per-m2", "W", "work of adhesion w (work_of_adhesion_J_per_m2; 0 gives Hertz)")
-      .option("--z0-m", "Z", "z0 of the Dugdale stress and of Tabor's mu (md_z0_m; default a0 = 1.98e-10)")
-      .option("--sigma0", "thesis|johnson-greenwood", "sigma0 = 1.03 w/z0 (default) or 16 w/(9 sqrt(3) z0)")
+  add_named_params(args, kNamed);
+  args.option("--sigma0", "thesis|johnson-greenwood", "sigma0 = 1.03 w/z0 (default) or 16 w/(9 sqrt(3) z0)")
       .option("--shape", "sphere|cone|flat-punch", "tip shape for Hertz (default sphere)")
       .option("--half-angle-deg", "PSI", "cone half angle (default 20)")
       .flag("--table", "print the curve as CSV a_m,P_N,delta_m instead of the JSON summary")

@@ -36,6 +36,14 @@ void write_curve_csv(const physics::ForceCurve& curve, const std::string& path) 
   file.commit();
 }
 
+// The options that set a parameter of the set by its own name.
+const std::vector<NamedParam> kNamed = {
+    {"--speed-m-per-s", "force_curve_speed_m_per_s", "V", "base speed"},
+    {"--start-gap-m", "force_curve_start_gap_m", "Z", "start and end base gap"},
+    {"--max-load-N", "force_curve_max_load_N", "F", "turn-around load"},
+    {"--step-m", "force_curve_step_m", "D", "base step between points"},
+};
+
 }  // namespace
 
 int cmd_force_curve(const Argv& argv) {
@@ -53,22 +61,14 @@ int cmd_force_curve(const Argv& argv) {
             "at the given speed (slower; the curve shows the ringing after each jump).");
   add_param_options(args);
   args.option("--model", "M", "contact model: hertz, dmt, jkr or md (default: the set's contact_model)")
-      .option("--mode", "MODE", "quasi-static (default) or dynamic")
-      .option("--speed-m-per-s", "V", "base speed (force_curve_speed_m_per_s)")
-      .option("--start-gap-m", "Z", "start and end base gap (force_curve_start_gap_m)")
-      .option("--max-load-N", "F", "turn-around load (force_curve_max_load_N)")
-      .option("--step-m", "D", "base step between points (force_curve_step_m)")
-      .option("--contact-rule", "R", "plus-surface (default: surface forces stay on in contact, so the contact\n"
+      .option("--mode", "MODE", "quasi-static (default) or dynamic");
+  add_named_params(args, kNamed);
+  args.option("--contact-rule", "R", "plus-surface (default: surface forces stay on in contact, so the contact\n"
                                       "hysteresis dissipates) or contact-only (Eq. 3.6 literally; docs/physics.md 5.1)")
-      .option("--output", "FILE", "CSV file to write")
-      .alias("-o", "--output");
+      .output("FILE", "CSV file to write");
   if (!args.parse(argv)) return 0;
   if (!args.has("--output")) args.fail("an output file is needed: -o curve.csv");
-  const physics::Params params =
-      params_from_args(args, {{"--speed-m-per-s", "force_curve_speed_m_per_s"},
-                              {"--start-gap-m", "force_curve_start_gap_m"},
-                              {"--max-load-N", "force_curve_max_load_N"},
-                              {"--step-m", "force_curve_step_m"}});
+  const physics::Params params = params_from_args(args, kNamed);
   const std::string default_model = physics::contact_model_name(params.interaction.contact_model);
   const std::string model_name = args.choice("--model", default_model, {"hertz", "dmt", "jkr", "md"});
   const std::string mode_name = args.choice("--mode", "quasi-static", {"quasi-static", "dynamic"});

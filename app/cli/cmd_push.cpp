@@ -98,8 +98,9 @@ struct SweepSpec {
 };
 
 // The options that set a parameter of the set by its own name.
-const std::vector<NamedParam> kNamedParams{{"--speed-m-per-s", "push_speed_m_per_s"},
-                                           {"--direction-deg", "push_direction_deg"}};
+const std::vector<NamedParam> kNamedParams{
+    {"--speed-m-per-s", "push_speed_m_per_s", "V", "stage speed"},
+    {"--direction-deg", "push_direction_deg", "PHI", "push direction from the cantilever axis", "0 = along it, today's push"}};
 
 SweepSpec parse_sweep(const Args& args, const std::string& text) {
   SweepSpec s;
@@ -245,11 +246,9 @@ int cmd_push(const Argv& argv) {
                 "the stage moved by D along +y at V, the deflection recorded: t_s,x_m,y_m,z_m,deflection_V,\n"
                 "zeta_z_m,F_N (the trace telenano tribology reads).");
   add_param_options(args);
-  args.option("--distance-m", "D", "stage travel (default 11e-6, Sec. 7.6.3)")
-      .option("--speed-m-per-s", "V", "stage speed (push_speed_m_per_s)")
-      .option("--direction-deg", "PHI",
-              "push direction from the cantilever axis (push_direction_deg; 0 = along it, today's push)")
-      .option("--rows", "N", "history rows (default 4000)")
+  args.option("--distance-m", "D", "stage travel (default 11e-6, Sec. 7.6.3)");
+  add_named_params(args, kNamedParams);
+  args.option("--rows", "N", "history rows (default 4000)")
       .option("--cantilever", "MODEL", "coupled (Eq. 3.3, default) or diagonal (k_y = k_c/c2, k_z = k_c as Eq. 7.8)")
       .flag("--lock-rotation", "keep the particle from turning (Eq. 7.8's static model)")
       .option("--sweep", "KEY=FROM:TO:N", "sweep a parameter (e.g. cantilever_tilt_deg=5:30:11)")

@@ -115,8 +115,7 @@ int cmd_replay(const Argv& argv) {
             "stretches, \"lost_bytes\" their size. \"complete\" is true only for a file closed by the app\n"
             "with nothing lost.");
   args.positional("FILE", "recording (.tnrec) written by the app")
-      .option("--output", "OUT.csv", "write the loop signals as CSV")
-      .alias("-o", "--output")
+      .output("OUT.csv", "write the loop signals as CSV")
       .option("--events", "OUT.jsonl", "write the UI events, one JSON object a line (with t_s)");
   if (!args.parse(argv)) return 0;
   const std::string path = args.positional_at(0);

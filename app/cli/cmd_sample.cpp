@@ -17,7 +17,7 @@ int cmd_sample(const Argv& argv) {
                 "). A .gwy file also holds the true surface as a second channel.\n"
                 "Prints a JSON summary: output, format, kind, mode, sizes, tip, particles.");
   args.positional("KIND", sample_kind_help());
-  args.option("--output", "OUT", "the file to write (required)").alias("-o", "--output");
+  args.output("OUT", "the file to write (required)");
   add_sample_options(args);
   if (!args.parse(argv)) return 0;
   const std::string out_path = args.str("--output");

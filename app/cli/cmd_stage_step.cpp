@@ -32,8 +32,7 @@ int cmd_stage_step(const Argv& argv) {
       .option("--duration-s", "T", "record length (default 0.1)")
       .option("--rate-hz", "R", "record (and stepping) rate (default 10000)")
       .option("--seed", "N", "noise seed (default 1)")
-      .option("--output", "FILE", "CSV file to write")
-      .alias("-o", "--output");
+      .output("FILE", "CSV file to write");
   if (!args.parse(argv)) return 0;
   if (!args.has("--output")) args.fail("an output file is needed: -o step.csv");
   const physics::Params params = params_from_args(args);

@@ -141,7 +141,7 @@ int cmd_teleop(const Argv& argv) {
       .option("--rate-hz", "R", "loop rate, 100 to 10000 Hz (default 1000)")
       .flag("--realtime", "run the loop thread on the wall clock (else a simulated clock, as fast as possible)")
       .option("--watchdog-periods", "N", "real time: latch the watchdog fault when the loop wakes N periods late (default 5)")
-      .option("--output", "FILE", "log CSV to write")
+      .output("FILE", "log CSV to write")
       .option("--plot", "FILE.png", "also draw the logged curves to a PNG")
       .option("--set", "KEY=VALUE[,...]", "override parameters of the scenario's preset (after its own overrides)")
       .option("--master-resolution-m", "M", "position sensor step of the virtual master (default 40e-6, Sec. 5.1.1; 0: exact)");
@@ -149,7 +149,6 @@ int cmd_teleop(const Argv& argv) {
   // slave-serve across the link (docs/network.md).
   add_slave_options(args, " | net://HOST:PORT (a telenano slave-serve across the link, docs/network.md)");
   add_link_options(args);
-  args.alias("-o", "--output");
   if (!args.parse(argv)) return 0;
   if (!args.has("--scenario")) args.fail("--scenario is required");
   haptics::ScenarioSetup setup = haptics::scenario_setup(args.str("--scenario"));

@@ -1,5 +1,7 @@
 #include "app/cli/params_cli.hpp"
 
+#include <stdexcept>
+
 #include "app/edge/assets.hpp"
 
 namespace telenano::app {
@@ -8,6 +10,18 @@ void add_param_options(Args& args) {
   args.option("--preset", "NAME", "parameter preset assets/params/NAME.json (e.g. thesis-6.3.4)")
       .option("--params", "FILE", "parameter file (JSON, format in docs/physics.md) instead of a preset")
       .option("--set", "KEY=VALUE[,...]", "override parameters of the set, validated like the file");
+}
+
+void add_named_params(Args& args, const std::vector<NamedParam>& named) {
+  for (const NamedParam& n : named)
+    if (n.doc)
+      args.option(n.option, n.value_name, std::string(n.doc) + " (" + n.key + (n.note ? std::string("; ") + n.note : "") + ")");
+}
+
+const NamedParam& named_param(const std::vector<NamedParam>& named, const std::string& option) {
+  for (const NamedParam& n : named)
+    if (option == n.option) return n;
+  throw std::logic_error("no named option " + option);
 }
 
 bool has_param_source(const Args& args) { return args.has("--preset") || args.has("--params"); }

@@ -8,25 +8,67 @@
 
 namespace telenano::app {
 
+namespace {
+
+// An option that sets one limit: its name, value and help, the field and
+// its bounds; declared and read from the same entry.
+template <class Limits>
+struct LimitOption {
+  const char* option;
+  const char* value_name;
+  const char* help;
+  double Limits::*field;
+  double min, max;
+};
+
+using haptics::MasterLimits;
+using haptics::SlaveLimits;
+// The slave's stage (then --open-loop), its cantilever and electronics, the
+// master's device: in --help's order.
+const LimitOption<SlaveLimits> kSlaveStage[] = {
+    {"--H-m", "M", "initial tip height above the contact point H [m] (default 0.1e-6)", &SlaveLimits::H_m, 0, 1e-3},
+    {"--delta-max-m", "M", "largest indentation delta_max [m] (default 0.3e-6; at most deflection limit * S)",
+     &SlaveLimits::delta_max_m, 0, 1e-3},
+    {"--delta-p-m", "M", "stage positioning resolution delta_p [m] (default 10e-9)", &SlaveLimits::delta_p_m, 1e-12, 1e-3},
+};
+const LimitOption<SlaveLimits> kSlaveSensor[] = {
+    {"--k-c-N-per-m", "K", "cantilever stiffness k_c [N/m] (default 8)", &SlaveLimits::k_c_N_per_m, 1e-4, 1e4},
+    {"--S-m-per-V", "S", "deflection sensitivity S [m/V] (default 0.033e-6)", &SlaveLimits::S_m_per_V, 1e-12, 1e-3},
+    {"--deflection-limit-V", "V", "deflection electronics saturation [V] (default 10)", &SlaveLimits::deflection_limit_V,
+     1e-3, 1e3},
+    {"--noise-pp-V", "V", "peak-to-peak deflection noise e_c [V] (default 0.05)", &SlaveLimits::noise_pp_V, 1e-9, 1e3},
+    {"--f-s-min-N", "F", "slave force span, lower end [N] (default -0.6e-6)", &SlaveLimits::f_s_min_N, -1, 1},
+    {"--f-s-max-N", "F", "slave force span, upper end [N] (default 2.6e-6)", &SlaveLimits::f_s_max_N, -1, 1},
+};
+const LimitOption<MasterLimits> kMaster[] = {
+    {"--master-range-m", "M", "master travel [m] (default 0.02)", &MasterLimits::range_m, 1e-6, 10},
+    {"--master-delta-p-m", "M", "master position resolution [m] (default 40e-6)", &MasterLimits::delta_p_m, 1e-12, 1},
+    {"--master-f-max-N", "F", "master force range, upper end [N] (default 18)", &MasterLimits::f_max_N, -1e4, 1e4},
+    {"--master-f-min-N", "F", "master force range, lower end [N] (default -18)", &MasterLimits::f_min_N, -1e4, 1e4},
+    {"--master-delta-f-N", "F", "master force resolution [N] (default 0.1)", &MasterLimits::delta_f_N, 1e-9, 1e3},
+    {"--bandwidth-hz", "F", "master bandwidth f_m of Eq. 5.6 [Hz] (default: computed from Table 4.1, 1.318 Hz)",
+     &MasterLimits::bandwidth_Hz, 0, 1e6},
+};
+
+template <class Limits, std::size_t N>
+void declare(Args& args, const LimitOption<Limits> (&options)[N]) {
+  for (const auto& o : options) args.option(o.option, o.value_name, o.help);
+}
+
+template <class Limits, std::size_t N>
+void read(const Args& args, const LimitOption<Limits> (&options)[N], Limits& limits) {
+  for (const auto& o : options) limits.*o.field = args.number(o.option, limits.*o.field, o.min, o.max);
+}
+
+}  // namespace
+
 void declare_scaling_options(Args& args) {
   add_param_options(args);  // --preset / --params / --set: k_c, S, deflection limit and noise, stage resolution
-  args.option("--H-m", "M", "initial tip height above the contact point H [m] (default 0.1e-6)")
-      .option("--delta-max-m", "M", "largest indentation delta_max [m] (default 0.3e-6; at most deflection limit * S)")
-      .option("--delta-p-m", "M", "stage positioning resolution delta_p [m] (default 10e-9)")
-      .flag("--open-loop", "stage in open loop: the force resolution is the deflection noise only")
-      .option("--k-c-N-per-m", "K", "cantilever stiffness k_c [N/m] (default 8)")
-      .option("--S-m-per-V", "S", "deflection sensitivity S [m/V] (default 0.033e-6)")
-      .option("--deflection-limit-V", "V", "deflection electronics saturation [V] (default 10)")
-      .option("--noise-pp-V", "V", "peak-to-peak deflection noise e_c [V] (default 0.05)")
-      .option("--f-s-min-N", "F", "slave force span, lower end [N] (default -0.6e-6)")
-      .option("--f-s-max-N", "F", "slave force span, upper end [N] (default 2.6e-6)")
-      .option("--master-range-m", "M", "master travel [m] (default 0.02)")
-      .option("--master-delta-p-m", "M", "master position resolution [m] (default 40e-6)")
-      .option("--master-f-max-N", "F", "master force range, upper end [N] (default 18)")
-      .option("--master-f-min-N", "F", "master force range, lower end [N] (default -18)")
-      .option("--master-delta-f-N", "F", "master force resolution [N] (default 0.1)")
-      .option("--bandwidth-hz", "F", "master bandwidth f_m of Eq. 5.6 [Hz] (default: computed from Table 4.1, 1.318 Hz)")
-      .option("--feature-m", "M", "feature length Delta_L of Eq. 5.6 [m] (default 10e-9)");
+  declare(args, kSlaveStage);
+  args.flag("--open-loop", "stage in open loop: the force resolution is the deflection noise only");
+  declare(args, kSlaveSensor);
+  declare(args, kMaster);
+  args.option("--feature-m", "M", "feature length Delta_L of Eq. 5.6 [m] (default 10e-9)");
 }
 
 ScalingInputs read_scaling_options(const Args& args) {
@@ -39,23 +81,10 @@ ScalingInputs read_scaling_options(const Args& args) {
     in.preset = p.preset.empty() ? p.origin : p.preset;
     s = haptics::slave_limits(p);
   }
-  haptics::MasterLimits& m = in.master;
-  s.H_m = args.number("--H-m", s.H_m, 0, 1e-3);
-  s.delta_max_m = args.number("--delta-max-m", s.delta_max_m, 0, 1e-3);
-  s.delta_p_m = args.number("--delta-p-m", s.delta_p_m, 1e-12, 1e-3);
+  read(args, kSlaveStage, s);
   if (args.has("--open-loop")) s.closed_loop = false;
-  s.k_c_N_per_m = args.number("--k-c-N-per-m", s.k_c_N_per_m, 1e-4, 1e4);
-  s.S_m_per_V = args.number("--S-m-per-V", s.S_m_per_V, 1e-12, 1e-3);
-  s.deflection_limit_V = args.number("--deflection-limit-V", s.deflection_limit_V, 1e-3, 1e3);
-  s.noise_pp_V = args.number("--noise-pp-V", s.noise_pp_V, 1e-9, 1e3);
-  s.f_s_min_N = args.number("--f-s-min-N", s.f_s_min_N, -1, 1);
-  s.f_s_max_N = args.number("--f-s-max-N", s.f_s_max_N, -1, 1);
-  m.range_m = args.number("--master-range-m", m.range_m, 1e-6, 10);
-  m.delta_p_m = args.number("--master-delta-p-m", m.delta_p_m, 1e-12, 1);
-  m.f_max_N = args.number("--master-f-max-N", m.f_max_N, -1e4, 1e4);
-  m.f_min_N = args.number("--master-f-min-N", m.f_min_N, -1e4, 1e4);
-  m.delta_f_N = args.number("--master-delta-f-N", m.delta_f_N, 1e-9, 1e3);
-  m.bandwidth_Hz = args.number("--bandwidth-hz", m.bandwidth_Hz, 0, 1e6);
+  read(args, kSlaveSensor, s);
+  read(args, kMaster, in.master);
   in.feature_length_m = args.number("--feature-m", in.feature_length_m, 0, 1);
   if (s.delta_max_m > s.deflection_limit_V * s.S_m_per_V * (1 + 1e-12))
     args.fail("--delta-max-m " + json::format_number(s.delta_max_m) + " exceeds the deflection limit * S = " +

@@ -67,8 +67,7 @@ int cmd_assemble(const Argv& argv) {
       .option("--camera-deg", "PHI,GAMMA", "the camera's true rotations of Eq. 7.14 (default 2,2.6)")
       .option("--rig-set", "K=V[,K=V...]", "the rig's true parameters differ from the nominal set by these")
       .option("--images", "DIR", "write the walk-through pictures there")
-      .option("--output", "FILE", "result JSON to write (required)")
-      .alias("-o", "--output");
+      .output("FILE", "result JSON to write (required)");
   add_param_options(args);
   add_sample_options(args);
   args.option("--slave", "SLAVE", "sim only here: on a rig the pipeline needs the optical microscope's frames from a "

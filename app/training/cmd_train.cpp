@@ -71,8 +71,7 @@ int train_run(const Argv& argv) {
       .option("--seed", "N", "seed of the noise and the operator model (default 1)")
       .option("--guidance", "MODE", "auto (fade with progress; off without --trainee) | on | off")
       .option("--answer", "K", "discriminate with a force script: the region named (1-based)")
-      .option("--output", "FILE", "the attempt's trace, CSV (100 rows per second)")
-      .alias("-o", "--output");
+      .output("FILE", "the attempt's trace, CSV (100 rows per second)");
   if (!args.parse(argv)) return 0;
   const Exercise& ex = course.exercise(args.positional_at(0));
   const std::string trainee = trainee_name(args, false);
@@ -118,8 +117,7 @@ int train_report(const Argv& argv) {
             "the attempts, the tip-damage events); --csv also exports the attempts.");
   args.option("--trainee", "NAME", "the trainee")
       .option("--db", "FILE", "training database")
-      .option("--output", "FILE", "the HTML page")
-      .alias("-o", "--output")
+      .output("FILE", "the HTML page")
       .option("--csv", "FILE", "the attempts as CSV");
   if (!args.parse(argv)) return 0;
   const std::string trainee = trainee_name(args, true);
@@ -143,7 +141,7 @@ int train_benchmark(const Argv& argv) {
   Args args("telenano train benchmark", "[-o benchmarks.json]",
             "Runs the expert model on every exercise and level (five seeds) and writes the proficiency\n"
             "benchmarks (assets/training/benchmarks.json): the pass score is 80 % of the expert's mean.");
-  args.option("--output", "FILE", "where to write (default: stdout)").alias("-o", "--output");
+  args.output("FILE", "where to write (default: stdout)");
   if (!args.parse(argv)) return 0;
   const Course& course = default_course();
   json::Array list;
