@@ -162,12 +162,8 @@ json::Value check_nanonis(const RigConfig& rig, const haptics::SlaveSpec& spec) 
     readings["x_m"] = xy.x_m;
     readings["y_m"] = xy.y_m;
     out["readings"] = readings;
-  } catch (const nanonis::LinkError& e) {
-    throw InputError(where + ": " + e.what());
-  } catch (const nanonis::ProtocolError& e) {
-    throw InputError(where + ": " + e.what());
-  } catch (const nanonis::ControllerError& e) {
-    throw InputError(where + ": " + e.what());
+  } catch (...) {
+    nanonis::rethrow_as_input_error(where);
   }
   return out;
 }

@@ -1,5 +1,7 @@
 #include "haptics/nanonis/client.hpp"
 
+#include "physics/core/error.hpp"
+
 namespace telenano::nanonis {
 
 Client::Client(const std::string& host, int port, double timeout_s)
@@ -25,6 +27,18 @@ std::vector<std::uint8_t> Client::call_raw(const std::string& command, const std
   stream_.recv_exact(body.data(), body.size(), timeout_s_);
   last_latency_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return body;
+}
+
+void rethrow_as_input_error(const std::string& what) {
+  try {
+    throw;
+  } catch (const LinkError& e) {
+    throw InputError(what + ": " + e.what());
+  } catch (const ProtocolError& e) {
+    throw InputError(what + ": " + e.what());
+  } catch (const ControllerError& e) {
+    throw InputError(what + ": " + e.what());
+  }
 }
 
 }  // namespace telenano::nanonis

@@ -32,6 +32,12 @@ class ControllerError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Inside a catch (...): the exception being handled, if it is one of the
+// client's failures (LinkError, ProtocolError, ControllerError), thrown
+// again as telenano::InputError "WHAT: why" (a rig check, a slave's open);
+// any other exception rethrown as it is.
+[[noreturn]] void rethrow_as_input_error(const std::string& what);
+
 class Client {
  public:
   Client(const std::string& host, int port, double timeout_s);

@@ -65,12 +65,8 @@ NanonisSlave::NanonisSlave(const RigConfig& rig, const NanonisSlaveOptions& opti
     y_command_m_ = y_reference_m_ = options_.model.y0_m;
     newest_.z_m = guard_.z_reference_m(), newest_.deflection_V = vals[0];
     newest_.x_m = x_reference_m_, newest_.y_m = y_reference_m_;
-  } catch (const nanonis::LinkError& e) {
-    throw InputError(where + ": " + e.what());
-  } catch (const nanonis::ProtocolError& e) {
-    throw InputError(where + ": " + e.what());
-  } catch (const nanonis::ControllerError& e) {
-    throw InputError(where + ": " + e.what());
+  } catch (...) {
+    nanonis::rethrow_as_input_error(where);
   }
 
   specs_.name = "nanonis (" + where + ")";
@@ -401,12 +397,8 @@ double NanonisSlave::deflection_burst(double rate_hz, std::size_t n, std::vector
     volts.clear();
     for (float v : data.y) volts.push_back(double(v) + rig_.bridge.gain_2 * rig_.bridge.offset_V);
     return data.dt_s;
-  } catch (const nanonis::LinkError& e) {
-    throw InputError(std::string("thermal burst: ") + e.what());
-  } catch (const nanonis::ProtocolError& e) {
-    throw InputError(std::string("thermal burst: ") + e.what());
-  } catch (const nanonis::ControllerError& e) {
-    throw InputError(std::string("thermal burst: ") + e.what());
+  } catch (...) {
+    nanonis::rethrow_as_input_error("thermal burst");
   }
 }
 
