@@ -215,6 +215,11 @@ int cmd_teleop(const Argv& argv) {
   loop["deadline_misses"] = s.deadline_misses;
   loop["p99_period_error_s"] = s.p99_period_error_s;
   loop["median_compute_s"] = s.median_compute_s;
+  // A watchdog trip explained: a wake that came late (the machine held the
+  // thread) shows in max_period_error_s, a slow tick in max_compute_s.
+  loop["max_period_error_s"] = run.stats.max_abs_period_error_s;
+  loop["max_compute_s"] = run.stats.max_compute_s;
+  loop["watchdog_trips"] = run.stats.watchdog_trips;
   loop["scheduling"] = run.scheduling;
   loop["ticks"] = run.stats.ticks;
   out["loop"] = loop;
