@@ -9,6 +9,8 @@
 
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/link_cli.hpp"
+#include "haptics/link/link_experiment.hpp"
 #include "app/cli/params_cli.hpp"
 #include "app/cli/slave_cli.hpp"
 #include "app/cli/stop_signals.hpp"
@@ -184,20 +186,60 @@ int run_sweep(const Args& args, const physics::Params& base, const SweepSpec& sw
   return 0;
 }
 
-// A push on a rig (--slave): the stage moves the sample under the tip in
-// contact and the deflection is recorded (haptics/slaves/procedures.hpp);
-// the trace is what `telenano tribology` reads (t_s, zeta_z_m).
+// The slave a push drives: a rig of its own (--slave comedi:..|nanonis://..)
+// or a telenano slave-serve across the link (--slave net://, docs/network.md),
+// whose server keeps its own safety: the procedure's approach and limits are
+// then the rig schema's defaults.
+struct PushSlave {
+  std::unique_ptr<CliSlave> rig;
+  std::unique_ptr<NetSession> net;
+  haptics::ApproachConfig approach;
+  haptics::SlaveSafetyLimits limits;
+  haptics::SlaveDevice& device() { return net ? *net->slave : rig->device(); }
+};
+
+std::unique_ptr<PushSlave> open_push_slave(const Args& args, const physics::Params& params,
+                                           const haptics::NanoSimulatorOptions& sim, double load_N) {
+  auto out = std::make_unique<PushSlave>();
+  if (auto server = net_slave_address(args.str("--slave"))) {
+    if (args.has("--dry-run") || args.has("--rig-set")) args.fail("--dry-run and --rig-set apply to a rig, not to net://");
+    if (!args.has("--preset")) args.fail("--slave net://: the slave loads a preset by name: give --preset, not --params");
+    if (link_scheme(args) == link::Scheme::model_mediated)
+      args.fail("--scheme model-mediated renders a scenario's local model (teleop); a push across the link takes "
+                "none, wave or tdpa");
+    json::Value request;  // the slave's Nano Simulator: the push's preset and --set
+    request["preset"] = args.str("--preset");
+    request["set"] = args.str("--set", "");
+    // The scheme's parameters in slave units: those of the thesis' press on
+    // silicon (touch-si), the link's tested session (docs/network.md).
+    const link::SchemeParams scheme = link::scenario_scheme_params(haptics::scenario_setup("touch-si"), link_scheme(args));
+    out->net = open_net_procedure(args, *server, scheme, request, params, sim, load_N);
+    const haptics::RigConfig defaults = haptics::rig_schema_defaults();
+    out->approach = defaults.approach, out->limits = defaults.limits;
+    return out;
+  }
+  refuse_link_options_without_net(args);
+  out->rig = open_cli_slave(args, params, sim);
+  out->approach = out->rig->opened.rig.approach, out->limits = out->rig->opened.rig.limits;
+  return out;
+}
+
+// A push on a rig or across the link (--slave): the stage moves the sample
+// under the tip in contact and the deflection is recorded
+// (haptics/slaves/procedures.hpp); the trace is what `telenano tribology`
+// reads (t_s, zeta_z_m).
 int push_on_slave(const Args& args, const physics::Params& params, double distance, const std::string& path) {
   if (args.has("--sweep")) args.fail("--sweep simulates; it does not run on a rig (--slave)");
   haptics::NanoSimulatorOptions sim;
   sim.contact_model = params.interaction.contact_model;
-  auto slave = open_cli_slave(args, params, sim);
+  const double load = args.number("--load-N", 50e-9, 1e-12, 1e-5);
+  auto slave = open_push_slave(args, params, sim, load);
   haptics::SlaveDevice& device = slave->device();
   haptics::ProcedureClock clock(device);
   clock.set_stop_flag(&stop_on_signals());
-  const double load = args.number("--load-N", 50e-9, 1e-12, 1e-5);
-  const haptics::RigPush push = haptics::push_on_rig(device, clock, slave->opened.rig.approach, slave->opened.rig.limits,
-                                                     load, distance, params.pushing.speed_m_per_s);
+  const haptics::RigPush push =
+      haptics::push_on_rig(device, clock, slave->approach, slave->limits, load, distance, params.pushing.speed_m_per_s);
+  if (slave->net) slave->net->slave->close();
   core::OutputFile file(path);  // whole or not at all (docs/files.md)
   std::ostream& out = file.stream();
   out << "t_s,x_m,y_m,z_m,deflection_V,zeta_z_m,F_N\n";
@@ -207,10 +249,14 @@ int push_on_slave(const Args& args, const physics::Params& params, double distan
         << json::format_number(r.zeta_z_m) << ',' << json::format_number(r.force_N) << '\n';
   file.commit();
   if (!push.fault.empty())
-    throw InputError("push on " + slave->spec.text + ": stopped after " + std::to_string(push.rows.size()) +
+    throw InputError("push on " + args.str("--slave") + ": stopped after " + std::to_string(push.rows.size()) +
                      " rows: " + push.fault + " (the rows so far are in " + path + ")");
   json::Value j;
   j["slave"] = slave_json(device.status());
+  if (slave->net) {
+    j["slave"]["kind"] = "net";
+    j["link"] = link_json(*slave->net->slave, slave->net->server, slave->net->scheme, slave->net->emulator);
+  }
   j["load_N"] = load;
   j["distance_m"] = distance;
   j["speed_m_per_s"] = params.pushing.speed_m_per_s;
@@ -243,7 +289,9 @@ int cmd_push(const Argv& argv) {
                 "settled values (Figs. 7.16-7.19).\n"
                 "With --slave (a rig, docs/rig.md) it pushes on the rig instead: the tip approached to --load-N,\n"
                 "the stage moved by D along +y at V, the deflection recorded: t_s,x_m,y_m,z_m,deflection_V,\n"
-                "zeta_z_m,F_N (the trace telenano tribology reads).");
+                "zeta_z_m,F_N (the trace telenano tribology reads). With --slave net://HOST:PORT (a telenano\n"
+                "slave-serve, docs/network.md; --preset is sent, the slave keeps its own safety) the same across\n"
+                "the link, with --scheme and the emulator's --link-*; the JSON gains \"link\".");
   add_param_options(args);
   args.option("--distance-m", "D", "stage travel (default 11e-6, Sec. 7.6.3)")
       .option("--speed-m-per-s", "V", "stage speed (push_speed_m_per_s)")
@@ -257,7 +305,8 @@ int cmd_push(const Argv& argv) {
       .option("--output", "FILE", "CSV file to write")
       .option("--load-N", "F", "with --slave: the normal load the tip is pressed with first (default 50e-9)")
       .alias("-o", "--output");
-  add_slave_options(args);
+  add_slave_options(args, " (net://: a telenano slave-serve across the link, docs/network.md)");
+  add_link_options(args);
   if (!args.parse(argv)) return 0;
   if (!args.has("--output")) args.fail("an output file is needed: -o push.csv");
   const physics::Params params = params_from_args(args, kNamedParams);
@@ -265,6 +314,7 @@ int cmd_push(const Argv& argv) {
   if (!(params.pushing.speed_m_per_s > 0)) args.fail("--speed-m-per-s: the stage must move (push_speed_m_per_s > 0)");
   const std::string path = args.str("--output");
   if (hardware_slave(args)) return push_on_slave(args, params, distance, path);
+  refuse_link_options_without_net(args);
   if (auto sweep = args.opt_str("--sweep")) return run_sweep(args, params, parse_sweep(args, *sweep), distance, path);
 
   const physics::PushModel model = physics::make_push_model(params, options_from(args));

@@ -188,6 +188,8 @@ int cmd_rig(const Argv& argv) {
   if (!args.has("--slave")) args.fail("--slave is required");
   const haptics::SlaveSpec spec = slave_spec(args);
   if (spec.kind == haptics::SlaveKind::sim) args.fail("--slave sim is the in-process simulator: no rig to check");
+  if (spec.kind == haptics::SlaveKind::net)
+    args.fail("--slave " + spec.text + " is a telenano slave-serve: its rig is checked where it runs");
   const std::string path = rig_path_of(spec);
   const RigConfig rig = spec.shipped_rig && spec.calibration.empty()
                             ? haptics::rig_from_json(json::parse_file(path), path)

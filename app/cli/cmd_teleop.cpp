@@ -138,7 +138,7 @@ int cmd_teleop(const Argv& argv) {
       .option("--master-resolution-m", "M", "position sensor step of the virtual master (default 40e-6, Sec. 5.1.1; 0: exact)");
   // --slave: sim, a rig (docs/rig.md) or net://HOST:PORT, a telenano
   // slave-serve across the link (docs/network.md).
-  add_slave_options(args, " | net://HOST:PORT (a telenano slave-serve across the link, docs/network.md)");
+  add_slave_options(args, " (net://: a telenano slave-serve across the link, docs/network.md)");
   add_link_options(args);
   args.alias("-o", "--output");
   if (!args.parse(argv)) return 0;

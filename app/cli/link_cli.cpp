@@ -1,6 +1,7 @@
 #include "app/cli/link_cli.hpp"
 
 #include "haptics/link/link_experiment.hpp"
+#include "haptics/slaves/slave_factory.hpp"
 
 namespace telenano::app {
 
@@ -15,9 +16,10 @@ void add_link_options(Args& args) {
 }
 
 std::optional<link::HostPort> net_slave_address(const std::string& text) {
-  const std::string prefix = "net://";
-  if (text.rfind(prefix, 0) != 0) return std::nullopt;
-  return link::parse_host_port(text.substr(prefix.size()), "--slave net://HOST:PORT");
+  // The one --slave parser (haptics/slaves/slave_factory.hpp) knows net://.
+  const haptics::SlaveSpec spec = haptics::parse_slave_spec(text);
+  if (spec.kind != haptics::SlaveKind::net) return std::nullopt;
+  return link::HostPort{spec.host, spec.port};
 }
 
 void refuse_link_options_without_net(const Args& args) {
@@ -44,27 +46,52 @@ link::EmulatorConfig link_emulator(const Args& args) {
 
 link::Scheme link_scheme(const Args& args) { return link::parse_scheme(args.str("--scheme", "none")); }
 
-std::unique_ptr<NetSession> open_net_session(const Args& args, const link::HostPort& server,
-                                             const haptics::ScenarioSetup& setup, const physics::Params& params,
-                                             const std::string& set) {
+namespace {
+// The NetSlave of a session whose scheme, request and local model are set.
+void connect(const Args& args, NetSession& s, link::NetSlaveConfig c) {
+  c.server = s.server;
+  c.key = link_key(args, s.server.host, "--slave net://");
+  c.emulator = s.emulator;
+  if (s.scheme == link::Scheme::model_mediated) c.model = &s.model;
+  s.slave = std::make_unique<link::NetSlave>(c);
+}
+std::unique_ptr<NetSession> new_session(const Args& args, const link::HostPort& server) {
   auto s = std::make_unique<NetSession>();
   s->server = server;
   s->scheme = link_scheme(args);
   s->emulator = link_emulator(args);
+  return s;
+}
+}  // namespace
+
+std::unique_ptr<NetSession> open_net_session(const Args& args, const link::HostPort& server,
+                                             const haptics::ScenarioSetup& setup, const physics::Params& params,
+                                             const std::string& set) {
+  auto s = new_session(args, server);
   link::NetSlaveConfig c;
-  c.server = server;
-  c.key = link_key(args, server.host, "--slave net://");
   c.scheme = link::scenario_scheme_params(setup, s->scheme);
-  c.emulator = s->emulator;
   c.force_limit_N = setup.safety.slave_force_limit_N;
   c.simulator["scenario"] = setup.name;
   c.simulator["preset"] = setup.preset;
   c.simulator["set"] = set;
-  if (s->scheme == link::Scheme::model_mediated) {
-    s->model = link::scenario_local_model(setup, params, s->model_surface);
-    c.model = &s->model;
-  }
-  s->slave = std::make_unique<link::NetSlave>(c);
+  if (s->scheme == link::Scheme::model_mediated) s->model = link::scenario_local_model(setup, params, s->model_surface);
+  connect(args, *s, c);
+  return s;
+}
+
+std::unique_ptr<NetSession> open_net_procedure(const Args& args, const link::HostPort& server,
+                                               const link::SchemeParams& scheme, const json::Value& simulator,
+                                               const physics::Params& params, const haptics::NanoSimulatorOptions& model,
+                                               double probe_force_N) {
+  auto s = new_session(args, server);
+  link::NetSlaveConfig c;
+  c.scheme = scheme;
+  c.scheme.scheme = s->scheme;
+  c.simulator = simulator;
+  s->model.params = &params;
+  s->model.options = model;
+  s->model.probe_force_N = probe_force_N;
+  connect(args, *s, c);
   return s;
 }
 

@@ -9,6 +9,7 @@
 #include "app/pictures/commands.hpp"
 #include "app/cli/params_cli.hpp"
 #include "app/cli/sample_options.hpp"
+#include "app/cli/slave_cli.hpp"
 #include "app/edge/assets.hpp"
 #include "app/tasks/assembly_session.hpp"
 #include "physics/core/error.hpp"
@@ -74,10 +75,11 @@ int cmd_assemble(const Argv& argv) {
   args.option("--slave", "SLAVE", "sim only here: on a rig the pipeline needs the optical microscope's frames from a "
                                   "camera (the desktop app's pushing mode; telenano push --slave pushes on a rig)");
   if (!args.parse(argv)) return 0;
-  if (args.str("--slave", "sim") != "sim")
+  // The one --slave parser first (a malformed text gets its line), then the refusal.
+  if (hardware_slave(args))
     args.fail("--slave " + args.str("--slave") +
-              ": the task-based pipeline on a rig needs the OM frames from a camera, which the command line does not "
-              "have (telenano push --slave pushes on a rig; docs/rig.md)");
+              ": the task-based pipeline on a rig or across the link needs the OM frames from a camera, which the "
+              "command line does not have (telenano push --slave pushes on a rig or net://; docs/rig.md)");
   if (!args.has("--output")) args.fail("an output file is needed: -o result.json");
   if (!args.has("--targets")) args.fail("a targets file is needed: --targets FILE");
   const bool from_sample = args.has("--sample");

@@ -10,6 +10,7 @@ namespace telenano::link {
 haptics::SlaveSample MasterHalf::sample_with_force(double force_N) const noexcept {
   haptics::SlaveSample s;
   s.z_m = last_.z_m;
+  s.x_m = last_.x_m, s.y_m = last_.y_m;
   s.force_N = force_N;
   s.deflection_V = k_c_ > 0 && S_m_per_V_ > 0 ? force_N / (k_c_ * S_m_per_V_) : last_.deflection_V;
   s.deflection_saturated = (last_.flags & kSlaveFlagSaturated) != 0;

@@ -128,6 +128,7 @@ void SlaveEndpoint::tick(double t_s, double dt_s, SlaveStream& out, DatagramHead
   const haptics::SlaveSample after = device_.read();
   const haptics::SlaveTruth truth = device_.truth();
   out.z_m = after.z_m;
+  out.x_m = after.x_m, out.y_m = after.y_m;
   out.deflection_V = after.deflection_V;
   out.force_N = after.force_N;
   out.z_target_m = z;

@@ -125,9 +125,8 @@ std::size_t encode(const SlaveStream& s, std::uint8_t* out) noexcept {
   Put w{out};
   for (double x : {s.z_m, s.deflection_V, s.force_N, s.z_target_m, s.wave_V, s.wave_E_J, s.energy_in_J,
                    s.est_surface_z_m, s.est_stiffness_N_per_m, s.est_adhesion_N, s.gap_m, s.surface_height_m,
-                   s.tip_x_m, s.tip_y_m, s.stage_z_m})
+                   s.tip_x_m, s.tip_y_m, s.stage_z_m, s.x_m, s.y_m})
     w.f64(x);
-  w.f64(0);  // reserved
   w.u32(s.faults);
   w.u32(s.flags);
   return w.n;
@@ -139,9 +138,8 @@ bool decode(const std::uint8_t* in, std::size_t size, SlaveStream& s) noexcept {
   SlaveStream v;
   for (double* x : {&v.z_m, &v.deflection_V, &v.force_N, &v.z_target_m, &v.wave_V, &v.wave_E_J, &v.energy_in_J,
                     &v.est_surface_z_m, &v.est_stiffness_N_per_m, &v.est_adhesion_N, &v.gap_m, &v.surface_height_m,
-                    &v.tip_x_m, &v.tip_y_m, &v.stage_z_m})
+                    &v.tip_x_m, &v.tip_y_m, &v.stage_z_m, &v.x_m, &v.y_m})
     *x = r.f64();
-  r.f64();
   v.faults = r.u32();
   v.flags = r.u32();
   if (!r.finite) return false;

@@ -17,7 +17,7 @@
 namespace telenano::link {
 
 constexpr std::uint32_t kWireMagic = 0x314c4e54;  // "TNL1" little-endian
-constexpr std::uint8_t kWireVersion = 1;
+constexpr std::uint8_t kWireVersion = 2;  // 2: the slave stream carries the lateral reading
 constexpr std::size_t kHeaderBytes = 44;
 constexpr std::size_t kTagBytes = 16;
 constexpr std::size_t kMaxDatagramBytes = 512;
@@ -67,6 +67,7 @@ struct SlaveStream {
   double est_adhesion_N = 0;     // pull-off force (> 0) [N]
   // What a simulator knows (0 for hardware), for observers and records.
   double gap_m = 0, surface_height_m = 0, tip_x_m = 0, tip_y_m = 0, stage_z_m = 0;
+  double x_m = 0, y_m = 0;       // lateral position as the stage sensors read it (version 2) [m]
   std::uint32_t faults = 0;      // kSlaveFlag* and the slave's latched fault bits
   std::uint32_t flags = 0;       // kSlaveFlag*
 };
@@ -76,7 +77,7 @@ constexpr std::uint32_t kSlaveFlagSurface = 1u << 2;     // est_surface_z_m and 
 constexpr std::uint32_t kSlaveFlagAdhesion = 1u << 3;    // est_adhesion_N is valid
 constexpr std::uint32_t kSlaveFlagRetreating = 1u << 4;  // the slave is retreating / retreated after a fault
 constexpr std::uint32_t kSlaveFlagForceLimit = 1u << 5;  // the slave's force limit acted this tick
-constexpr std::size_t kSlaveStreamBytes = 16 * 8 + 2 * 4;
+constexpr std::size_t kSlaveStreamBytes = 17 * 8 + 2 * 4;
 
 // Slave -> observers: the session as the views and plots show it.
 struct ObserverFrame {

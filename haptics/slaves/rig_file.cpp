@@ -295,6 +295,13 @@ RigConfig rig_from_json(const json::Value& doc, const std::string& origin) {
   return r;
 }
 
+RigConfig rig_schema_defaults() {
+  RigConfig r;
+  for (const auto& k : rig_schema())
+    if (k.kinds == kBoth && !k.required) set_default(r, k);
+  return r;
+}
+
 void apply_calibration(RigConfig& r, const json::Value& doc, const std::string& origin) {
   check_top_keys(doc, origin, {"calibration", "rig", "cantilever", "date", "data", "values"});
   const json::Value& values = values_of(doc, origin);

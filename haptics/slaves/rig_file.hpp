@@ -99,6 +99,10 @@ struct RigConfig {
 // given, or RIG.cal.json next to it when present; "" and no file: none).
 RigConfig load_rig(const std::string& path, const std::string& calibration = "");
 RigConfig rig_from_json(const json::Value& doc, const std::string& origin);
+// The schema's defaults of the keys every rig kind has (safety limits,
+// approach): for a slave with no rig file of its own here (net://, whose
+// server keeps its own safety).
+RigConfig rig_schema_defaults();
 // Applies a calibration document over `rig` (its values are rig keys).
 void apply_calibration(RigConfig& rig, const json::Value& doc, const std::string& origin);
 // Where calibrate --save writes for a rig file: RIG.cal.json beside RIG.json.

@@ -10,12 +10,15 @@
 
 namespace telenano::haptics {
 
-const char* slave_spec_help() { return "sim | comedi:RIG.json | comedi:sim | nanonis://HOST:PORT[?rig=RIG.json&cal=CAL.json]"; }
+const char* slave_spec_help() {
+  return "sim | comedi:RIG.json | comedi:sim | nanonis://HOST:PORT[?rig=RIG.json&cal=CAL.json] | net://HOST:PORT";
+}
 
 const char* slave_kind_name(SlaveKind kind) {
   switch (kind) {
     case SlaveKind::comedi: return "comedi";
     case SlaveKind::nanonis: return "nanonis";
+    case SlaveKind::net: return "net";
     case SlaveKind::sim: break;
   }
   return "sim";
@@ -54,18 +57,22 @@ SlaveSpec parse_slave_spec(const std::string& text) {
     if (!s.rig_path.empty()) throw bad("a comedi slave names its rig file after 'comedi:', not with rig=");
     s.shipped_rig = path == "sim";
     if (!s.shipped_rig) s.rig_path = path;
-  } else if (head.rfind("nanonis://", 0) == 0) {
-    s.kind = SlaveKind::nanonis;
-    const std::string address = head.substr(10);
+  } else if (head.rfind("nanonis://", 0) == 0 || head.rfind("net://", 0) == 0) {
+    // HOST:PORT after the scheme; a net:// slave (a telenano slave-serve) takes no options.
+    const bool net = head.rfind("net://", 0) == 0;
+    s.kind = net ? SlaveKind::net : SlaveKind::nanonis;
+    const std::string address = head.substr(net ? 6 : 10);
+    if (net && !query.empty()) throw bad("net:// takes no options");
     const auto colon = address.rfind(':');
-    if (colon == std::string::npos || colon == 0) throw bad("nanonis:// needs HOST:PORT");
+    if (colon == std::string::npos || colon == 0) throw bad(std::string(net ? "net" : "nanonis") + ":// needs HOST:PORT");
     s.host = address.substr(0, colon);
+    if (s.host.size() > 2 && s.host.front() == '[' && s.host.back() == ']') s.host = s.host.substr(1, s.host.size() - 2);
     const std::string port = address.substr(colon + 1);
     char* end = nullptr;
     const long p = std::strtol(port.c_str(), &end, 10);
     if (port.empty() || *end != '\0' || p < 1 || p > 65535) throw bad("port '" + port + "' is not 1..65535");
     s.port = static_cast<int>(p);
-    s.shipped_rig = s.rig_path.empty();
+    s.shipped_rig = !net && s.rig_path.empty();
   } else {
     throw bad("unknown slave kind");
   }
@@ -79,6 +86,9 @@ OpenedSlave open_slave(const SlaveSpec& spec, const std::string& rig_path, const
     out.device = std::make_unique<NanoSimulatorSlave>(*setup.params, setup.sim);
     return out;
   }
+  if (spec.kind == SlaveKind::net)
+    throw InputError("--slave " + spec.text + ": this command does not drive a slave across the network link " +
+                     "(teleop and push do; docs/network.md)");
   // A shipped rig file gets no calibration file beside it (assets/ is not
   // where a user's calibrations go): only an explicit cal=.
   out.rig = spec.shipped_rig && spec.calibration.empty() ? rig_from_json(json::parse_file(rig_path), rig_path)

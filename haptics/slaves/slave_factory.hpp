@@ -5,6 +5,8 @@
 //   comedi:sim               the simulated board wired as the thesis rig
 //                            (assets/rigs/thesis-daq-sim.json)
 //   nanonis://HOST:PORT      a Nanonis controller (or telenano rig-sim)
+//   net://HOST:PORT          a telenano slave-serve across the network link
+//                            (opened by the link, haptics/link; docs/network.md)
 // followed by optional ?key=value&... : rig=RIG.json (the rig file of a
 // nanonis slave; default assets/rigs/nanonis.json) and cal=CAL.json (the
 // calibration to apply; default RIG.cal.json beside the rig file, none for
@@ -22,7 +24,7 @@
 
 namespace telenano::haptics {
 
-enum class SlaveKind { sim, comedi, nanonis };
+enum class SlaveKind { sim, comedi, nanonis, net };
 
 struct SlaveSpec {
   SlaveKind kind = SlaveKind::sim;
@@ -34,11 +36,11 @@ struct SlaveSpec {
   std::string calibration;  // ?cal=PATH
 };
 
-// "sim | comedi:RIG.json | comedi:sim | nanonis://HOST:PORT[?rig=RIG.json&cal=CAL.json]"
+// "sim | comedi:RIG.json | comedi:sim | nanonis://HOST:PORT[?rig=RIG.json&cal=CAL.json] | net://HOST:PORT"
 const char* slave_spec_help();
 // telenano::InputError with one line for a malformed text.
 SlaveSpec parse_slave_spec(const std::string& text);
-// "sim", "comedi", "nanonis".
+// "sim", "comedi", "nanonis", "net".
 const char* slave_kind_name(SlaveKind kind);
 
 struct SlaveSetup {
@@ -59,7 +61,8 @@ struct OpenedSlave {
   bool has_rig = false;
 };
 
-// Opens the slave; `rig_path` is the rig file to use (the shipped one
+// Opens the slave (not net://: the link opens that one, telenano::InputError
+// here); `rig_path` is the rig file to use (the shipped one
 // resolved by the caller for comedi:sim and a nanonis slave without rig=).
 // telenano::InputError (one line) when it cannot.
 OpenedSlave open_slave(const SlaveSpec& spec, const std::string& rig_path, const SlaveSetup& setup);

@@ -11,7 +11,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <thread>
 
@@ -166,7 +168,11 @@ TEST(CliLink, UndelayedAcrossTwoProcessesTouchesAsTheSingleProcessRun) {
   const int port = listening_port(server.line(10));
   ASSERT_GT(port, 0);
   const auto local = run_line("teleop --scenario touch-si --duration-s 1.5");
-  const auto remote = run_line("teleop --scenario touch-si --duration-s 1.5 --slave net://127.0.0.1:" + std::to_string(port));
+  // --watchdog-periods 50: the shared 2-core machine holds every real-time
+  // thread 5-120 ms now and then (docs/network.md, "The watchdog trips under
+  // load"); a 5-period watchdog would then latch and leave nothing to compare.
+  const auto remote = run_line("teleop --scenario touch-si --duration-s 1.5 --watchdog-periods 50 --slave net://127.0.0.1:" +
+                               std::to_string(port));
   ASSERT_EQ(local.status, 0) << local.err;
   ASSERT_EQ(remote.status, 0) << remote.err;
   const json::Value a = json::parse(local.out), b = json::parse(remote.out);
@@ -175,15 +181,11 @@ TEST(CliLink, UndelayedAcrossTwoProcessesTouchesAsTheSingleProcessRun) {
   EXPECT_FALSE(a.find("link")) << "the single-process path has no link object";
   // 1.5 s at 1 kHz: simulated ticks here, wall-clock ticks there (the stop lands a few ticks late).
   EXPECT_NEAR(a.find("loop")->find("ticks")->as_number(), b.find("loop")->find("ticks")->as_number(), 15);
-  // Across the link the loop runs on the wall clock; a wake 5 periods late
-  // latches the master's watchdog (force zero, the stage held: the session
-  // is then not comparable). On this shared 2-core machine that happens in
-  // some runs; when it does not, contact comes within 20 ms of the
-  // single-process run's (about a tick each way on loopback).
-  if (b.find("faults")->find("watchdog")->as_number() == 0) {
-    ASSERT_TRUE(b.find("contact_time_s")->is_number()) << "contact reached across the link";
-    EXPECT_NEAR(b.find("contact_time_s")->as_number(), a.find("contact_time_s")->as_number(), 0.02);
-  }
+  // Contact comes within 20 ms of the single-process run's (about a tick
+  // each way on loopback, and the wall clock's wake jitter).
+  EXPECT_EQ(b.find("faults")->find("watchdog")->as_number(), 0);
+  ASSERT_TRUE(b.find("contact_time_s")->is_number()) << "contact reached across the link";
+  EXPECT_NEAR(b.find("contact_time_s")->as_number(), a.find("contact_time_s")->as_number(), 0.02);
   ASSERT_TRUE(server.exits_within(10));
 }
 
@@ -207,4 +209,58 @@ TEST(CliLink, AWrongKeyIsRefusedInOneLineAndTheRightOneIsServed) {
   ASSERT_TRUE(server.exits_within(10));
   std::remove(right.c_str());
   std::remove(wrong.c_str());
+}
+
+// `push --slave net://`: the rig procedure (approach to the load, then the
+// stage moved along +y) across the link, on the server's Nano Simulator.
+TEST(CliLink, APushAcrossTheLinkPressesAtTheLoadAndRecordsEachTick) {
+  ServerProcess server({"--listen", "127.0.0.1:0", "--sessions", "1"});
+  ASSERT_TRUE(server.started());
+  const int port = listening_port(server.line(10));
+  ASSERT_GT(port, 0);
+  const std::string slave = " --slave net://127.0.0.1:" + std::to_string(port);
+  const std::string csv = ::testing::TempDir() + "link-push-" + std::to_string(::getpid()) + ".csv";
+  // Refused in one line before any connection (the server still waits for its one session).
+  test_cli::expect_one_line_refusal(run_line("push --preset thesis-6.3.4 --scheme model-mediated -o " + csv + slave),
+                                    "model-mediated", "teleop");
+  test_cli::expect_one_line_refusal(run_line("push --preset thesis-6.3.4 --scheme wave -o " + csv), "--scheme",
+                                    "net://");
+  const auto r = run_line("push --preset thesis-6.3.4 --distance-m 1e-6 --load-N 50e-9 -o " + csv + slave);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json::Value v = json::parse(r.out);
+  // 1 um at the preset's 1 um/s, one row per 1 ms tick, both ends included.
+  EXPECT_EQ(v.find("rows")->as_number(), 1001);
+  const json::Value& link = *v.find("link");
+  EXPECT_EQ(link.find("dead_ticks")->as_number(), 0);
+  EXPECT_EQ(link.find("slave")->find("end")->as_string(), "bye");
+  EXPECT_LE(link.find("slave")->find("max_force_N")->as_number(), link.find("slave")->find("force_limit_N")->as_number());
+  // The push runs at the load the approach pressed to: the mean force of
+  // the trace within 20 % of 50 nN (it rises and falls as the stage slides
+  // under the tip; 49 nN measured, the rows between 32 and 65 nN).
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "t_s,x_m,y_m,z_m,deflection_V,zeta_z_m,F_N");
+  double sum = 0, y0 = NAN, y1 = NAN;
+  int n = 0;
+  while (std::getline(in, line)) {
+    std::vector<double> f;
+    for (std::size_t at = 0; at <= line.size();) {
+      const std::size_t end = std::min(line.find(',', at), line.size());
+      f.push_back(std::stod(line.substr(at, end - at)));
+      at = end + 1;
+    }
+    ASSERT_EQ(f.size(), 7u);
+    if (n == 0) y0 = f[2];
+    y1 = f[2], sum += f[6], ++n;
+  }
+  ASSERT_EQ(n, 1001);
+  EXPECT_NEAR(sum / n, 50e-9, 10e-9);
+  // The last row reads the stage a round trip plus the stage's settling
+  // (25 ms, thesis Fig. 3.17) behind the command: at 1 um/s, up to ~35 nm
+  // short of the distance (10 nm measured on loopback).
+  EXPECT_NEAR(y1 - y0, 1e-6, 40e-9) << "the stage moved the distance along +y";
+  EXPECT_LE(y1 - y0, 1e-6 + 1e-9) << "never beyond the command";
+  ASSERT_TRUE(server.exits_within(10));
+  std::remove(csv.c_str());
 }

@@ -27,6 +27,7 @@ tl::SlaveStream some_slave_stream() {
   s.wave_V = 1.5e-4, s.wave_E_J = 2e-9, s.energy_in_J = 7e-13;
   s.est_surface_z_m = 50.6e-6, s.est_stiffness_N_per_m = 7.9, s.est_adhesion_N = 3e-8;
   s.gap_m = 1e-9, s.surface_height_m = 2e-9, s.tip_x_m = 1e-6, s.tip_y_m = -1e-6, s.stage_z_m = 50.2e-6;
+  s.x_m = 12.5e-6, s.y_m = -3.25e-6;
   s.faults = 5, s.flags = 0x12;
   return s;
 }
@@ -44,6 +45,8 @@ TEST(LinkWire, PayloadsRoundTripBitExactly) {
   EXPECT_EQ(std::memcmp(&back.z_m, &s.z_m, sizeof(double)), 0);
   EXPECT_EQ(back.force_N, s.force_N);
   EXPECT_EQ(back.est_adhesion_N, s.est_adhesion_N);
+  EXPECT_EQ(back.x_m, s.x_m);
+  EXPECT_EQ(back.y_m, s.y_m);
   EXPECT_EQ(back.faults, 5u);
   EXPECT_EQ(back.flags, 0x12u);
 
@@ -84,7 +87,7 @@ TEST(LinkWire, DecodersRefuseWrongSizesMagicTypesAndNonFiniteValues) {
   buf[0] ^= 1;  // magic
   EXPECT_FALSE(tl::decode_header(buf, tl::kHeaderBytes, hb));
   tl::encode_header(h, buf);
-  buf[4] = 2;  // version
+  buf[4] = 1;  // version (1: before the slave stream's lateral reading)
   EXPECT_FALSE(tl::decode_header(buf, tl::kHeaderBytes, hb));
   tl::encode_header(h, buf);
   buf[5] = 9;  // type
