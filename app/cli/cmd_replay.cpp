@@ -44,7 +44,7 @@ void write_events_jsonl(const std::string& path, const haptics::Recording& rec) 
 json::Value summary(const std::string& path, const haptics::Recording& rec) {
   json::Value out;
   out["file"] = path;
-  for (const char* key : {"format", "version", "created_utc", "mode", "preset", "controller", "rate_hz"})
+  for (const char* key : {"format", "version", "created_utc", "mode", "preset", "controller", "rate_hz", "end", "scheme"})
     if (const json::Value* v = rec.header.find(key)) out[key] = *v;
   out["samples"] = static_cast<unsigned long long>(rec.samples.size());
   out["events"] = static_cast<unsigned long long>(rec.events.size());
@@ -91,6 +91,18 @@ json::Value summary(const std::string& path, const haptics::Recording& rec) {
     for (std::size_t k = 0; k < haptics::kFaultKinds; ++k)
       if (k < haptics::kLoopFaultKinds || fault_ticks[k] > 0) faults[haptics::fault_name(k)] = fault_ticks[k];
     out["fault_ticks"] = faults;
+    // Across the network link: the age of the other end's data per sample.
+    std::vector<double> delays;
+    for (const auto& r : rec.samples)
+      if (r.link_delay_s > 0) delays.push_back(r.link_delay_s);
+    if (!delays.empty()) {
+      std::sort(delays.begin(), delays.end());
+      json::Value d;
+      d["median"] = delays[delays.size() / 2];
+      d["max"] = delays.back();
+      d["samples"] = static_cast<unsigned long long>(delays.size());
+      out["link_delay_s"] = d;
+    }
   }
   std::map<std::string, unsigned long long> kinds;
   for (const auto& e : rec.events)
@@ -109,7 +121,10 @@ int cmd_replay(const Argv& argv) {
             "(samples, events, duration, contact events, faults, whether the file ends cleanly) and with -o\n"
             "writes every recorded loop tick as CSV, the exact recorded values, columns:\n"
             "t_s,x_m_m,F_m_N,x_s_m,F_s_N,alpha_p_x_m_m,alpha_f_F_s_N,tau_m_N,fault,x_mr_m,gap_m,deflection_V,\n"
-            "surface_height_m,tip_x_m,tip_y_m,stage_z_m,compute_s,contact. A recording cut short (the app was\n"
+            "surface_height_m,tip_x_m,tip_y_m,stage_z_m,compute_s,contact,link_delay_s. Recordings of a link\n"
+            "session (teleop --record at the master, slave-serve --record-dir at the slave; docs/network.md)\n"
+            "replay the same way, with \"end\", \"scheme\" and \"link_delay_s\" (median, max) in the summary.\n"
+            "A recording cut short (the app was\n"
             "killed) replays up to its last complete record; \"tail\" says what was left out. A damaged record\n"
             "inside is skipped (the next good one found by its framing and checksum): \"lost\" lists the\n"
             "stretches, \"lost_bytes\" their size. \"complete\" is true only for a file closed by the app\n"

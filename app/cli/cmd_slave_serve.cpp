@@ -2,6 +2,7 @@
 // (haptics/link/slave_server.hpp, docs/network.md). Prints one JSON line when
 // it listens, one per session when it ends, one when it stops.
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <unistd.h>
@@ -85,7 +86,8 @@ int cmd_slave_serve(const Argv& argv) {
       .option("--max-observers", "N", "observers served at once, 0 to 64 (default 8)")
       .option("--observer-rate-hz", "R", "frames per second to each observer, 1 to 200 (default 30)")
       .option("--key-file", "FILE", "pre-shared key, 64 hex digits, mode 600 (required beyond loopback)")
-      .option("--sample", "KIND", "a virtual sample under the tip (" + sample_kind_help() + ")");
+      .option("--sample", "KIND", "a virtual sample under the tip (" + sample_kind_help() + ")")
+      .option("--record-dir", "DIR", "record each master session at the slave to DIR/session-ID.tnrec (telenano replay)");
   add_sample_options(args);
   if (!args.parse(argv)) return 0;
   const link::HostPort listen = link::parse_host_port(args.str("--listen", "127.0.0.1:0"), "--listen", true);
@@ -101,6 +103,10 @@ int cmd_slave_serve(const Argv& argv) {
   config.max_observers = static_cast<int>(args.integer("--max-observers", 8, 0, 64));
   config.observer_rate_hz = args.number("--observer-rate-hz", 30, 1, 200);
   config.slave_kind = slave;
+  if (auto dir = args.opt_str("--record-dir")) {
+    if (!std::filesystem::is_directory(*dir)) args.fail("--record-dir " + *dir + ": not a folder");
+    config.record_dir = *dir;
+  }
 
   // The sample under the tip (and the observers' image): the surface the tip can reach.
   std::unique_ptr<core::HeightMap> sample;
@@ -125,6 +131,7 @@ int cmd_slave_serve(const Argv& argv) {
   hello["key"] = config.key_source;
   hello["max_observers"] = config.max_observers;
   hello["pid"] = static_cast<long long>(::getpid());
+  hello["record_dir"] = config.record_dir.empty() ? json::Value(nullptr) : json::Value(config.record_dir);
   std::cout << hello.dump() << std::endl;
 
   g_stop.store(false);

@@ -11,6 +11,7 @@
 #include "app/cli/link_cli.hpp"
 #include "app/edge/assets.hpp"
 #include "app/edge/line_plot.hpp"
+#include "haptics/session/recording.hpp"
 #include "haptics/session/scenarios.hpp"
 #include "haptics/session/teleoperator.hpp"
 #include "physics/core/error.hpp"
@@ -107,6 +108,26 @@ void write_plot(const std::string& path, const haptics::ScenarioSetup& setup, ha
   edge::write_plot_png(path, panels);
 }
 
+// The session recording of the run (haptics/session/recording.hpp): at the
+// master's end across the link (what the operator felt, with the link's
+// delay per sample), the only end otherwise.
+void write_recording(const std::string& path, const haptics::ScenarioSetup& setup, const std::string& controller,
+                     const NetSession* net, const std::vector<TeleopRecord>& rows) {
+  json::Value meta;
+  meta["mode"] = "teleop";
+  meta["end"] = net ? "master" : "single-process";
+  meta["scenario"] = setup.name;
+  meta["preset"] = setup.preset;
+  meta["controller"] = controller;
+  if (net) {
+    meta["server"] = net->server.host + ":" + std::to_string(net->server.port);
+    meta["scheme"] = link::scheme_name(net->scheme);
+  }
+  haptics::RecordingWriter writer(path, meta);
+  for (const TeleopRecord& r : rows) writer.add_sample(r);
+  writer.close();
+}
+
 json::Value number_or_null(double x) { return std::isfinite(x) ? json::Value(x) : json::Value(nullptr); }
 
 }  // namespace
@@ -134,6 +155,7 @@ int cmd_teleop(const Argv& argv) {
       .option("--watchdog-periods", "N", "real time: latch the watchdog fault when the loop wakes N periods late (default 5)")
       .option("--output", "FILE", "log CSV to write")
       .option("--plot", "FILE.png", "also draw the logged curves to a PNG")
+      .option("--record", "FILE.tnrec", "also write the session recording (telenano replay; with net://: the master's end)")
       .option("--set", "KEY=VALUE[,...]", "override parameters of the scenario's preset (after its own overrides)")
       .option("--master-resolution-m", "M", "position sensor step of the virtual master (default 40e-6, Sec. 5.1.1; 0: exact)");
   // --slave: sim, a rig (docs/rig.md) or net://HOST:PORT, a telenano
@@ -191,8 +213,10 @@ int cmd_teleop(const Argv& argv) {
     }
   }
 
+  if (auto path = args.opt_str("--record")) haptics::check_recording_target(*path);  // refused before the session
   const haptics::ScenarioRun run = haptics::run_scenario(setup, params, options);
   if (net) net->slave->close();
+  if (auto path = args.opt_str("--record")) write_recording(*path, setup, controller, net.get(), run.records);
   if (auto path = args.opt_str("--output")) write_log_csv(*path, run.records);
   if (auto path = args.opt_str("--plot")) write_plot(*path, setup, options.controller, run.records);
 

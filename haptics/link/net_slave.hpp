@@ -60,6 +60,7 @@ class NetSlave final : public haptics::SlaveDevice {
   void set_xy(double x_m, double y_m) noexcept override { master_->set_xy(x_m, y_m); }
   void advance(double t_s, double dt_s) noexcept override;
   haptics::SlaveTruth truth() const noexcept override { return master_->truth(); }
+  double link_delay_s() const noexcept override { return master_->stats().age_s; }
 
   // The teleoperator's last row, passed to the slave for its record and observers (not owned).
   void watch_master(const haptics::TeleopRecord* record) noexcept { master_record_ = record; }

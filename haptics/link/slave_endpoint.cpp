@@ -28,7 +28,8 @@ SlaveEndpoint::SlaveEndpoint(haptics::SlaveDevice& device, const SchemeParams& p
 void SlaveEndpoint::begin(double t_s) noexcept {
   const haptics::SlaveSample s = device_.read();
   half_->begin(s);
-  z_reference_m_ = s.z_m;
+  z_reference_m_ = z_start_m_ = s.z_m;
+  stage_start_m_ = device_.truth().stage_z_m;
   faults_ = 0;
   safety_.reset();
   live_ = true;
@@ -174,6 +175,27 @@ ObserverFrame SlaveEndpoint::frame(double t_s) const noexcept {
   f.scheme = static_cast<std::uint8_t>(params_.scheme);
   f.master_connected = live_ && !(faults_ & (kLinkFaultDead | kLinkFaultEnded)) ? 1 : 0;
   return f;
+}
+
+haptics::TeleopRecord SlaveEndpoint::record(double t_s) const noexcept {
+  haptics::TeleopRecord r{};
+  r.t_s = t_s;
+  r.master_x_m = r.master_x_ref_m = master_.master_x_m;
+  r.master_F_N = master_.master_F_N;
+  r.slave_x_m = out_.z_m - z_start_m_;
+  r.slave_F_N = out_.force_N;
+  r.alpha_p_master_x_m = params_.alpha_p * master_.master_x_m;
+  r.alpha_f_slave_F_N = params_.alpha_f * out_.force_N;
+  r.fault = faults_;
+  r.gap_m = out_.gap_m;
+  r.deflection_V = out_.deflection_V;
+  r.surface_height_m = out_.surface_height_m;
+  r.tip_x_m = out_.tip_x_m;
+  r.tip_y_m = out_.tip_y_m;
+  r.stage_z_m = out_.stage_z_m - stage_start_m_;
+  r.contact = (out_.flags & kSlaveFlagContact) != 0;
+  r.link_delay_s = std::max(0.0, stats_.rtt_s) / 2 + (t_s - last_rx_s_);
+  return r;
 }
 
 }  // namespace telenano::link

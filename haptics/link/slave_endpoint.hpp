@@ -26,6 +26,7 @@
 #include "haptics/control/safety.hpp"
 #include "haptics/link/datagram.hpp"
 #include "haptics/link/scheme.hpp"
+#include "haptics/session/teleop_snapshot.hpp"
 #include "haptics/slaves/slave_device.hpp"
 
 namespace telenano::link {
@@ -86,6 +87,11 @@ class SlaveEndpoint {
   const SlaveSafetySettings& safety() const noexcept { return settings_; }
   // The newest state as observers see it.
   ObserverFrame frame(double t_s) const noexcept;
+  // The slave's row of the session's recording (session_recorder.hpp) at
+  // t_s: the master's side as its newest datagram said, the slave's as
+  // measured (z from the session's start), the truth where a simulator
+  // knows it, and how old the master's data is (link_delay_s).
+  haptics::TeleopRecord record(double t_s) const noexcept;
 
  private:
   void latch(std::uint32_t bits) noexcept;
@@ -101,7 +107,7 @@ class SlaveEndpoint {
   std::uint32_t faults_ = 0;
   bool live_ = false, heard_ = false;
   double last_rx_s_ = 0, echo_s_ = -1, echo_rx_s_ = 0;
-  double z_reference_m_ = 0, fault_z_m_ = 0, fault_t_s_ = -1;
+  double z_reference_m_ = 0, fault_z_m_ = 0, fault_t_s_ = -1, z_start_m_ = 0, stage_start_m_ = 0;
   double x_m_ = 0, y_m_ = 0;
 };
 

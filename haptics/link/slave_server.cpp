@@ -9,6 +9,7 @@
 
 #include "haptics/link/datagram.hpp"
 #include "haptics/link/height_map_message.hpp"
+#include "haptics/link/session_recorder.hpp"
 #include "haptics/link/session_setup.hpp"
 #include "haptics/loop/fixed_rate_loop.hpp"
 #include "haptics/loop/spsc_queue.hpp"
@@ -67,6 +68,7 @@ struct Session {
   std::atomic<bool> retreat_done{false};
   std::atomic<std::uint32_t> faults{0};
   std::atomic<std::uint64_t> inbound_overflow{0}, outbound_overflow{0};
+  std::unique_ptr<SessionRecorder> recorder;  // the slave's record (null: not recording)
   std::unique_ptr<SessionLoop> target;
   std::unique_ptr<haptics::FixedRateLoop> loop;
   std::string end_reason;
@@ -86,6 +88,7 @@ void SessionLoop::tick(const haptics::TickContext& ctx) noexcept {
   e.tick(now, std::clamp(ctx.dt_s, 0.0, 10 * ctx.period_s), out.stream, out.header);
   if (!s_.outbound.push(out)) s_.outbound_overflow.fetch_add(1, std::memory_order_relaxed);
   s_.frames.publish(e.frame(now));
+  if (s_.recorder) s_.recorder->push(e.record(now));
   s_.faults.store(e.faults(), std::memory_order_release);
   const double since = e.stats().retreat_started_s;
   // A session ends once its retreat is done, for a dead link or its end;
@@ -380,12 +383,23 @@ void SlaveServer::Impl::open_master(std::unique_ptr<TcpStream> stream, const Cli
     reply.first.z_m = reply.first.z_target_m = first.z_m;
     reply.first.force_N = first.force_N;
     reply.first.deflection_V = first.deflection_V;
+    if (!config.record_dir.empty()) {
+      json::Value meta;
+      meta["mode"] = "link-slave";
+      meta["end"] = "slave";
+      meta["session"] = static_cast<unsigned long long>(s->id);
+      meta["scheme"] = scheme_name(request.scheme.scheme);
+      meta["slave"] = config.slave_kind;
+      meta["simulator"] = request.simulator;
+      s->recorder = std::make_unique<SessionRecorder>(
+          config.record_dir + "/session-" + std::to_string(s->id) + ".tnrec", meta);
+    }
     haptics::LoopConfig lc;
     lc.rate_hz = config.rate_hz;
     s->target = std::make_unique<SessionLoop>(*s, start);
     s->loop = std::make_unique<haptics::FixedRateLoop>(*s->target, lc);
     if (!s->channel->send_json(MessageType::setup_ok, session_reply_json(reply))) return;
-  } catch (const InputError& e) {
+  } catch (const std::runtime_error& e) {  // a refused request (InputError), a recording that cannot be written (FileError)
     json::Value err;
     err["error"] = e.what();
     s->channel->send_json(MessageType::error, err);
@@ -573,6 +587,15 @@ json::Value SlaveServer::Impl::session_summary(const Session& s) const {
 void SlaveServer::Impl::finish_session() {
   session->loop->stop();
   json::Value summary = session_summary(*session);
+  if (session->recorder) {
+    const std::string error = session->recorder->close();
+    json::Value rec;
+    rec["path"] = session->recorder->path();
+    rec["samples"] = static_cast<unsigned long long>(session->recorder->samples());
+    rec["dropped"] = static_cast<unsigned long long>(session->recorder->dropped());
+    rec["error"] = error.empty() ? json::Value(nullptr) : json::Value(error);
+    summary["recording"] = rec;
+  }
   {
     std::lock_guard<std::mutex> lock(observers_mutex);
     summary["observers"] = static_cast<unsigned long long>(observers.size());

@@ -50,6 +50,9 @@ struct SlaveServerConfig {
   std::function<std::unique_ptr<haptics::SlaveDevice>(const json::Value& simulator)> open_slave;
   std::string slave_kind = "sim";
   const core::HeightMap* sample = nullptr;  // sent on image requests (not owned; null: none)
+  // Non-empty: each master session is recorded at the slave, one row per
+  // tick, to RECORD_DIR/session-ID.tnrec (session_recorder.hpp).
+  std::string record_dir;
   // One JSON object per event (session summaries); called on the control thread.
   std::function<void(const json::Value&)> report;
 };

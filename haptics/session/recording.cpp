@@ -84,6 +84,7 @@ void set_sample_value(haptics::TeleopRecord& r, std::size_t column, double v) {
     case 15: r.stage_z_m = v; break;
     case 16: r.compute_s = v; break;
     case 17: r.contact = v != 0; break;
+    case 18: r.link_delay_s = v; break;
     default: break;
   }
 }
@@ -94,7 +95,7 @@ const std::array<const char*, kSampleColumnCount>& sample_columns() {
   static const std::array<const char*, kSampleColumnCount> names = {
       "t_s",     "x_m_m",    "F_m_N",         "x_s_m",     "F_s_N",   "alpha_p_x_m_m", "alpha_f_F_s_N",
       "tau_m_N", "fault",    "x_mr_m",        "gap_m",     "deflection_V", "surface_height_m", "tip_x_m",
-      "tip_y_m", "stage_z_m", "compute_s",    "contact"};
+      "tip_y_m", "stage_z_m", "compute_s",    "contact",   "link_delay_s"};
   return names;
 }
 
@@ -118,6 +119,7 @@ double sample_value(const haptics::TeleopRecord& r, std::size_t column) {
     case 15: return r.stage_z_m;
     case 16: return r.compute_s;
     case 17: return r.contact ? 1.0 : 0.0;
+    case 18: return r.link_delay_s;
     default: return 0.0;
   }
 }

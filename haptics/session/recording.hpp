@@ -36,7 +36,7 @@ namespace telenano::haptics {
 
 // The sample columns, in file order, named with their units (the replay
 // CSV's header). fault and contact are stored as exact small integers.
-constexpr std::size_t kSampleColumnCount = 18;
+constexpr std::size_t kSampleColumnCount = 19;
 const std::array<const char*, kSampleColumnCount>& sample_columns();
 
 // One value of a TeleopRecord by column index (fault, contact as doubles).

@@ -61,6 +61,9 @@ struct TeleopRecord {
   double stage_z_m;  // true stage position relative to its start (simulators) [m]
   bool contact;
   double tip_y_m;    // lateral tip position y (tip_x_m's partner) [m]
+  // Across the network link: how old the other end's data used this tick
+  // is (its one-way share of the round trip plus its wait; 0 in one process) [s].
+  double link_delay_s;
 };
 
 }  // namespace telenano::haptics

@@ -166,6 +166,7 @@ void Teleoperator::tick(const TickContext& ctx) noexcept {
   if (!truth_started_) truth_z0_ = truth.stage_z_m, truth_started_ = true;
   r.stage_z_m = truth.stage_z_m - truth_z0_;
   r.contact = truth.contact;
+  r.link_delay_s = slave_.link_delay_s();
   if (records_ && !records_->push(r)) ++dropped_records_;
 
   TeleopSnapshot& snap = snapshots_->back();

@@ -122,6 +122,8 @@ class SlaveDevice {
   // z never further toward the sample than this (set from the approach).
   virtual void set_soft_limit(double z_max_m) { (void)z_max_m; }
   virtual SlaveStatus status() const { return {}; }
+  // Across the network link: how old the slave data read this tick is [s] (0 here).
+  virtual double link_delay_s() const noexcept { return 0; }
   // Just before the loop starts (a model-mediated slave aligns its model).
   virtual void begin_loop() {}
   // Leave the outputs safe (idempotent; destructors call it, so a slave

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <thread>
 
@@ -263,4 +264,60 @@ TEST(CliLink, APushAcrossTheLinkPressesAtTheLoadAndRecordsEachTick) {
   EXPECT_LE(y1 - y0, 1e-6 + 1e-9) << "never beyond the command";
   ASSERT_TRUE(server.exits_within(10));
   std::remove(csv.c_str());
+}
+
+// Recording at both ends (docs/network.md, "Recording"): the master's
+// file (teleop --record, what the operator felt) and the slave's
+// (slave-serve --record-dir, the truth), each with the link's delay per
+// sample, both replayed by `telenano replay`.
+TEST(CliLink, BothEndsRecordTheSessionWithTheLinkDelayAndReplayReadsEither) {
+  const std::string dir = ::testing::TempDir() + "link-rec-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  ServerProcess server({"--listen", "127.0.0.1:0", "--sessions", "1", "--record-dir", dir});
+  ASSERT_TRUE(server.started());
+  const int port = listening_port(server.line(10));
+  ASSERT_GT(port, 0);
+  const std::string master = dir + "/master.tnrec";
+  // D = 25 ms one way: a 50 ms round trip.
+  const auto r = run_line("teleop --scenario touch-si --duration-s 1 --watchdog-periods 50 --link-delay-ms 25 --record " +
+                          master + " --slave net://127.0.0.1:" + std::to_string(port));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json::Value summary = json::parse(server.line(10));
+  const json::Value* rec = summary.find("recording");
+  ASSERT_TRUE(rec && rec->is_object()) << "the session's summary names its recording";
+  EXPECT_EQ(rec->find("dropped")->as_number(), 0);
+  EXPECT_TRUE(rec->find("error")->is_null());
+  const std::string slave = rec->find("path")->as_string();
+  ASSERT_TRUE(server.exits_within(10));
+
+  const auto m = run_line("replay " + master);
+  const auto s = run_line("replay " + slave + " -o " + dir + "/slave.csv");
+  ASSERT_EQ(m.status, 0) << m.err;
+  ASSERT_EQ(s.status, 0) << s.err;
+  const json::Value mj = json::parse(m.out), sj = json::parse(s.out);
+  EXPECT_EQ(mj.find("end")->as_string(), "master");
+  EXPECT_EQ(sj.find("end")->as_string(), "slave");
+  EXPECT_TRUE(mj.find("complete")->as_bool());
+  EXPECT_TRUE(sj.find("complete")->as_bool());
+  // The master: one row per tick of its 1 s; the slave: one per tick of its
+  // loop, which runs from the set-up to the end of its retreat (> 1 s).
+  EXPECT_NEAR(mj.find("samples")->as_number(), 1000, 15);
+  EXPECT_GT(sj.find("samples")->as_number(), 1000);
+  // The delay per sample at each end: the data's one-way share of the
+  // 50 ms round trip plus its wait for the next tick (<= 1 ms, the loop's
+  // period, a few ms when the shared machine holds a thread): 25-30 ms.
+  for (const json::Value* j : {&mj, &sj}) {
+    const json::Value* d = j->find("link_delay_s");
+    ASSERT_TRUE(d && d->is_object()) << j->dump();
+    EXPECT_GT(d->find("median")->as_number(), 0.025);
+    EXPECT_LT(d->find("median")->as_number(), 0.030);
+  }
+  // The slave's file holds the truth: the press reached the sample there.
+  EXPECT_TRUE(sj.find("first_contact_s")->is_number());
+  EXPECT_GT(sj.find("max_F_s_N")->as_number(), 0);
+  std::ifstream csv(dir + "/slave.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",link_delay_s"), std::string::npos) << header;
+  std::filesystem::remove_all(dir);
 }

@@ -111,7 +111,7 @@ TEST(Recording, RoundTripsEverySignalExactly) {
 
 // The end record the writer adds on close: 4 + 1 + 16 + 4 bytes.
 constexpr std::uintmax_t kEndRecordBytes = 25;
-constexpr std::uintmax_t kSampleRecordBytes = 4 + 1 + 18 * 8 + 4;
+constexpr std::uintmax_t kSampleRecordBytes = 4 + 1 + haptics::kSampleColumnCount * 8 + 4;
 
 // A kill leaves a record cut anywhere and no end record: every complete
 // record before it is kept, and the reader says what it left out.
@@ -356,4 +356,46 @@ TEST(Recording, LiveRecorderFromTheFirstRow) {
   // No row twice and none missing where the copy meets the live rows.
   for (std::size_t i = 1; i < rec.samples.size(); ++i)
     ASSERT_TRUE(same_bits(rec.samples[i].t_s, history[i].t_s)) << "row " << i;
+}
+
+// The link's delay per sample (docs/network.md, "Recording"): a column of
+// its own, and a file from before it (18 columns, no link_delay_s) still
+// reads, its delay 0 and every other value in place.
+TEST(Recording, LinkDelayColumnRoundTripsAndOlderFilesReadWithoutIt) {
+  TeleopRecord row{};
+  row.t_s = 0.25, row.slave_F_N = 2.5e-7, row.link_delay_s = 0.1015;
+  const std::string path = write_recording("delay.tnrec", {row});
+  const haptics::Recording back = haptics::read_recording(path);
+  ASSERT_EQ(back.samples.size(), 1u);
+  EXPECT_EQ(back.samples[0].link_delay_s, 0.1015);
+  EXPECT_EQ(haptics::sample_columns()[18], std::string("link_delay_s"));
+
+  std::string header = "{\"sample_columns\": [";
+  for (std::size_t c = 0; c < 18; ++c) header += std::string(c ? "," : "") + "\"" + haptics::sample_columns()[c] + "\"";
+  header += "]}";
+  std::string file = "TNREC01\n";
+  const auto put_u32 = [](std::string& out, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(char(v >> (8 * i)));
+  };
+  put_u32(file, std::uint32_t(header.size()));
+  file += header;
+  put_u32(file, haptics::crc32(header.data(), header.size()));
+  std::string record;
+  put_u32(record, 1 + 18 * 8);
+  record.push_back(char(1));  // a sample
+  for (std::size_t c = 0; c < 18; ++c) {
+    const double v = c == 4 ? 2.5e-7 : 0.0;  // F_s_N
+    char bytes[8];
+    std::memcpy(bytes, &v, 8);  // little-endian on this machine, as the format is
+    record.append(bytes, 8);
+  }
+  put_u32(record, haptics::crc32(record.data(), record.size()));
+  file += record;
+  const std::string old = temp_path("before-delay.tnrec");
+  std::ofstream(old, std::ios::binary) << file;
+  const haptics::Recording older = haptics::read_recording(old);
+  ASSERT_EQ(older.samples.size(), 1u);
+  EXPECT_EQ(older.samples[0].slave_F_N, 2.5e-7);
+  EXPECT_EQ(older.samples[0].link_delay_s, 0.0);
+  EXPECT_TRUE(older.lost.empty());
 }
