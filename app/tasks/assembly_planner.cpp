@@ -6,6 +6,7 @@
 
 #include "physics/core/error.hpp"
 #include "physics/core/geometry.hpp"
+#include "physics/pushing/push_model.hpp"
 
 namespace telenano::tasks {
 
@@ -81,7 +82,8 @@ std::vector<Vec2> targets_on_polyline(const std::vector<Vec2>& vertices, int cou
   return out;
 }
 
-PushLeg make_leg(const Vec2& from, const Vec2& to, double particle_radius_m, double tip_radius_m) {
+PushLeg make_leg(const Vec2& from, const Vec2& to, double particle_radius_m, double tip_radius_m,
+                 double cantilever_angle_rad) {
   PushLeg leg;
   leg.from_m = from;
   leg.to_m = to;
@@ -89,6 +91,7 @@ PushLeg make_leg(const Vec2& from, const Vec2& to, double particle_radius_m, dou
   leg.direction = leg.length_m > 0 ? Vec2((to - from) / leg.length_m) : Vec2(1, 0);
   leg.landing_point_m = from - (tip_radius_m + 3 * particle_radius_m) * leg.direction;  // Eq. 7.17
   leg.approach_angle_rad = std::atan2(-leg.direction.y(), -leg.direction.x());
+  leg.push_direction_rad = physics::push_direction_rad(leg.direction, cantilever_angle_rad);
   return leg;
 }
 
@@ -182,9 +185,12 @@ AssemblyPlan plan_assembly(const std::vector<PlannerParticle>& particles, const 
       remaining.push_back(int(t));
     }
   }
+  auto leg_of = [&](const Vec2& from, const Vec2& to, double radius) {
+    return make_leg(from, to, radius, rt, options.cantilever_angle_rad);
+  };
   auto straight = [&](int t) {
     const int p = plan.particle_of_target[std::size_t(t)];
-    return make_leg(pos[std::size_t(p)], targets[std::size_t(t)], radii[std::size_t(p)], rt);
+    return leg_of(pos[std::size_t(p)], targets[std::size_t(t)], radii[std::size_t(p)]);
   };
   while (!remaining.empty()) {
     int best = -1, best_blocks = 0;
@@ -202,7 +208,7 @@ AssemblyPlan plan_assembly(const std::vector<PlannerParticle>& particles, const 
       for (int u : remaining) {
         if (u == t) continue;
         const int q = plan.particle_of_target[std::size_t(u)];
-        const PushLeg other = make_leg(after[std::size_t(q)], targets[std::size_t(u)], radii[std::size_t(q)], rt);
+        const PushLeg other = leg_of(after[std::size_t(q)], targets[std::size_t(u)], radii[std::size_t(q)]);
         if (!leg_is_clear(other, q, after, radii, clearance, options)) ++blocks;
       }
       if (best < 0 || blocks < best_blocks || (blocks == best_blocks && leg.length_m < best_length)) {
@@ -227,11 +233,11 @@ AssemblyPlan plan_assembly(const std::vector<PlannerParticle>& particles, const 
               candidates.push_back(pos[j] + side * k * (radii[std::size_t(p)] + radii[j] + clearance + rt) * normal);
         }
         for (const Vec2& w : candidates) {
-          const PushLeg a = make_leg(pos[std::size_t(p)], w, radii[std::size_t(p)], rt);
+          const PushLeg a = leg_of(pos[std::size_t(p)], w, radii[std::size_t(p)]);
           if (a.length_m < in_place || !leg_is_clear(a, p, pos, radii, clearance, options)) continue;
           std::vector<Vec2> mid = pos;
           mid[std::size_t(p)] = w;
-          const PushLeg b = make_leg(w, targets[std::size_t(t)], radii[std::size_t(p)], rt);
+          const PushLeg b = leg_of(w, targets[std::size_t(t)], radii[std::size_t(p)]);
           if (!leg_is_clear(b, p, mid, radii, clearance, options)) continue;
           const double length = a.length_m + b.length_m;
           if (best < 0 || length < best_length) best = t, best_length = length, best_legs = {a, b};

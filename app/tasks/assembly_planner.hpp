@@ -45,6 +45,7 @@ struct PlannerOptions {
   double tip_radius_m;
   double clearance_m = -1;        // < 0: a quarter of the smallest radius
   double in_place_m = -1;         // a particle this close to its target needs no push; < 0: clearance / 2
+  double cantilever_angle_rad = 0;  // the beam on the sample, for each leg's phi (physics::push_direction_rad)
   // Workspace (sample coordinates), when the particles must stay inside.
   std::optional<Eigen::Vector2d> workspace_min_m, workspace_max_m;
 };
@@ -55,6 +56,7 @@ struct PushLeg {
   double length_m = 0;
   Eigen::Vector2d landing_point_m{0, 0}; // where the tip comes down (Eq. 7.17's P' seen on the sample)
   double approach_angle_rad = 0;         // direction the tip comes from (atan2 of -direction)
+  double push_direction_rad = 0;         // phi: the push to the cantilever (push_direction_deg of the model)
 };
 
 struct PlannedMove {
@@ -77,7 +79,7 @@ AssemblyPlan plan_assembly(const std::vector<PlannerParticle>& particles, const 
 
 // A straight leg of particle `moving` from its position in `positions` to `to`.
 PushLeg make_leg(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double particle_radius_m,
-                 double tip_radius_m);
+                 double tip_radius_m, double cantilever_angle_rad = 0);
 // Whether the leg is clear of the other particles (at `positions`), the tip
 // of options.tip_radius_m included; the first one in the way in *blocker
 // (-1 when clear).

@@ -56,6 +56,7 @@ AssemblySession::AssemblySession(const AssemblySetup& setup) : setup_(setup), im
   c.tip_over_sample_m = setup.tip_over_sample_m.value_or(Vector2d(0.5 * w, -3e-6));
   c.start_height_m = 4e-6;  // above every particle (2 R_a <= 2 um)
   c.seed = setup.seed;
+  c.cantilever_angle_deg = setup.camera.cantilever_angle_deg;  // the beam the camera sees
   rig_ = std::make_unique<tasks::VirtualTaskRig>(c);
   const Vector3d s = rig_->stage_true_m();
   ref_ = Vector3d(s.x(), s.y(), 0.0);
@@ -65,7 +66,8 @@ AssemblySession::AssemblySession(const AssemblySetup& setup) : setup_(setup), im
   for (std::size_t i = 0; i < rig_->particles().size(); ++i) {
     physics::Params p = setup.params;
     p.particle.radius_m = rig_->particles()[i].radius_m;
-    impl_->nominal.push_back(std::make_unique<physics::PushModel>(physics::make_push_model(p)));
+    impl_->nominal.push_back(
+        std::make_unique<physics::PushModel>(physics::make_push_model(p, rig_->config().push_options)));
   }
   const double ra = rig_->particles().empty() ? setup.params.particle.radius_m : rig_->particles()[0].radius_m;
   physics::Params p0 = setup.params;
@@ -141,14 +143,16 @@ void AssemblySession::start_leg(const tasks::PushLeg& leg, double ra, const core
   if (model == impl_->nominal.size()) {
     physics::Params p = setup_.params;
     p.particle.radius_m = ra;
-    impl_->nominal.push_back(std::make_unique<physics::PushModel>(physics::make_push_model(p)));
+    impl_->nominal.push_back(
+        std::make_unique<physics::PushModel>(physics::make_push_model(p, rig_->config().push_options)));
     impl_->hxy_settle.push_back(tasks::task_settings_for(setup_.params, *impl_->nominal.back()).hxy_settle_m);
   }
   leg_ = std::make_unique<RunningLeg>(settings_);
   RunningLeg& l = *leg_;
   l.settings.hxy_settle_m = impl_->hxy_settle[model];
   l.predictor = std::make_unique<physics::PushPredictor>(*impl_->nominal[model], l.settings.hxy_settle_m,
-                                                         0.5 * l.settings.scale_m_per_V * l.settings.noise_pp_V);
+                                                         0.5 * l.settings.scale_m_per_V * l.settings.noise_pp_V,
+                                                         rig_->config().cantilever_angle_deg * kPi / 180);
   // Click on the particle where it should be.
   vision::DetectOptions od;
   od.method = method;
@@ -456,7 +460,8 @@ AssemblyResult AssemblySession::run(const ProgressCallback& on_progress, double 
     targets_world.push_back(world_of_pixel(targets_px.back()));
     region_points.push_back(targets_px.back());
   }
-  const tasks::PlannerOptions po(setup_.params.tip.radius_m);
+  tasks::PlannerOptions po(setup_.params.tip.radius_m);
+  po.cantilever_angle_rad = rig_->config().cantilever_angle_deg * kPi / 180;
   const tasks::AssemblyPlan plan = tasks::plan_assembly(planner, targets_world, po);
   result.feasible = plan.feasible;
   json::Value pj;
@@ -480,6 +485,7 @@ AssemblyResult AssemblySession::run(const ProgressCallback& on_progress, double 
       lj["from_m"] = vec(sample_of_world(l.from_m));
       lj["to_m"] = vec(sample_of_world(l.to_m));
       lj["approach_deg"] = l.approach_angle_rad * 180 / kPi;
+      lj["push_direction_deg"] = l.push_direction_rad * 180 / kPi;
       legs.push_back(lj);
       picture_legs.push_back({pixel_of_world(l.from_m), pixel_of_world(l.to_m), pixel_of_world(l.landing_point_m),
                               li == 0 ? order : 0});

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "physics/core/error.hpp"
 #include "physics/params/dynamics_params.hpp"
@@ -178,7 +179,10 @@ void VirtualTaskRig::update_contact(double dt_s, const Vector2d& stage_delta) no
       contact_.direction = d;
       const double overlap = std::max(0.0, cd - r.norm());
       contact_.stage_at_contact_m = stage + overlap * d;  // stage travel is along -d
-      push_state_ = physics::initial_push_state(*models_[std::size_t(model_of_particle_[j])]);
+      contact_.push_direction_rad =
+          physics::push_direction_rad(d, config_.cantilever_angle_deg * std::numbers::pi / 180.0);
+      push_state_ =
+          physics::initial_push_state(*models_[std::size_t(model_of_particle_[j])], contact_.push_direction_rad);
       last_pushed_m_ = max_travel_m_ = 0;
       anchor_particle_ = p.center_m;
       anchor_tip_ = q_tip - overlap * d;

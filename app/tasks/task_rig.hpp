@@ -19,7 +19,9 @@
 //  - particles: while the tip is below a particle's top and within the
 //    contact distance of the pushing model, the particle is in contact and
 //    the pushing simulator (physics/pushing/push_simulator.hpp, Eq. 7.11) runs along
-//    the stage motion, its zeta_z adding to the measured deflection. In the
+//    the stage motion at the push's direction to the cantilever (phi of
+//    push_direction_rad: torsion and lateral bending for pushes across the
+//    beam), its zeta_z adding to the measured deflection. In the
 //    sample plane the particle moves with the tip while the push direction
 //    lies inside the tip's friction cone around the contact normal (offset
 //    contacts stay offset); outside it, the contact slides and the particle
@@ -74,12 +76,16 @@ struct RigParticle {
 
 struct VirtualRigConfig {
   physics::Params params;                       // the rig's true set
-  physics::PushOptions push_options;
+  physics::PushOptions push_options{.condense_lateral = true};  // real time: every leg in its (s, z) plane
   std::vector<RigParticle> particles;
   core::Plane substrate;                     // z = a + bx x + by y (sample frame, absolute x, y)
   Eigen::Vector2d tip_over_sample_m{0, 0};      // q_tip0
   Eigen::Vector2d stage_center_m{50e-6, 50e-6}; // X_c
   double start_height_m = 4e-6;                 // tip apex above the substrate at z = 0
+  // The beam's direction from the tip toward its base on the sample (0
+  // toward -y, 90 toward +x: app/vision/om_camera.hpp); each push is
+  // simulated at its direction's phi to it (physics::push_direction_rad).
+  double cantilever_angle_deg = 0;
   std::uint64_t seed = 1;
 };
 
@@ -87,6 +93,7 @@ struct VirtualRigConfig {
 struct RigContact {
   int particle = -1;                         // -1: no contact
   Eigen::Vector2d direction{1, 0};           // push direction on the sample
+  double push_direction_rad = 0;             // phi: that direction to the cantilever (the model's push)
   Eigen::Vector2d stage_at_contact_m{0, 0};
   double travel_m = 0;                       // stage travel along the push since contact
   physics::PushSample sample;                // the pushing simulator's view

@@ -104,13 +104,37 @@ PushFrame push_frame(const PushModel& m, double phi) noexcept {
   f.lateral_axis = r.transpose() * Vec3(1.0, 0.0, 0.0);
   const double couple = std::abs(f.compliance_m_per_N(0, 1)) + std::abs(f.compliance_m_per_N(2, 1));
   f.planar = couple <= 1e-12 * f.compliance_m_per_N.norm();
+  if (!f.planar && m.options.condense_lateral) {
+    // No lateral force: (s, z) sees the inverse of its compliance block.
+    const Eigen::Matrix3d& c = f.compliance_m_per_N;
+    Eigen::Matrix2d block;
+    block << c(0, 0), c(0, 2), c(2, 0), c(2, 2);
+    const Eigen::Matrix2d k = block.inverse();
+    f.stiffness_N_per_m.setZero();
+    f.stiffness_N_per_m(0, 0) = k(0, 0), f.stiffness_N_per_m(0, 2) = k(0, 1);
+    f.stiffness_N_per_m(2, 0) = k(1, 0), f.stiffness_N_per_m(2, 2) = k(1, 1);
+    f.stiffness_N_per_m(1, 1) = 1.0 / c(1, 1);
+    f.planar = f.condensed = true;
+  }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(f.stiffness_N_per_m, Eigen::EigenvaluesOnly);
   f.soft_period_s = 2 * pi * std::sqrt(m.mass_kg / eig.eigenvalues().minCoeff());
   f.stiff_period_s = 2 * pi * std::sqrt(m.mass_kg / eig.eigenvalues().maxCoeff());
   return f;
 }
 
-Deflections deflections_of_displacement(const PushFrame& f, const Vec3& u) noexcept {
+double push_direction_rad(const Vec2& d, double cantilever_angle_rad) noexcept {
+  // Away from the base: -(sin a, -cos a).
+  const Vec2 away(-std::sin(cantilever_angle_rad), std::cos(cantilever_angle_rad));
+  return std::atan2(away.x() * d.y() - away.y() * d.x(), away.dot(d));
+}
+
+Deflections deflections_of_displacement(const PushFrame& f, const Vec3& u_in) noexcept {
+  Vec3 u = u_in;
+  if (f.condensed) {
+    // The lateral deflection the in-plane force makes: u_l = C_ls F_s + C_lz F_z.
+    const Vec3 force = f.stiffness_N_per_m * Vec3(u.x(), 0.0, u.z());
+    u.y() = f.compliance_m_per_N(1, 0) * force.x() + f.compliance_m_per_N(1, 2) * force.z();
+  }
   return {f.beam_axis.dot(u), f.normal_axis.dot(u), f.lateral_axis.dot(u)};
 }
 

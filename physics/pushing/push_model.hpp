@@ -60,6 +60,14 @@ struct PushOptions {
   // Solve the spatial (3-D) contact problem even where the push is planar
   // (phi = 0 or 180 deg, where it reduces exactly to the (s, z) plane).
   bool spatial = false;
+  // Real-time use (the virtual rig, the predictive display): a push off
+  // the axis is stepped in its (s, z) plane with the lateral direction
+  // condensed out: no lateral contact force, so the in-plane stiffness is
+  // the inverse of C's (s, z) block and the tip's lateral deflection
+  // follows the in-plane force through C (zeta_lateral). Exact at phi = 0,
+  // 180 deg; the 3-D problem is 10-100x slower and its slip events can
+  // fail to verify (docs/pushing.md Sec. 12).
+  bool condense_lateral = false;
 };
 
 // One contact: its force law and elastic constants. Overlaps delta are
@@ -101,6 +109,7 @@ struct PushFrame {
   // The lateral direction decouples from (s, z) (phi = 0, 180 deg for the
   // coupled cantilever): the push stays in its plane.
   bool planar = true;
+  bool condensed = false;  // planar by PushOptions::condense_lateral (stiffness_N_per_m is the condensed one)
   // Periods of the tip on the cantilever alone, softest and stiffest direction.
   double soft_period_s = 0, stiff_period_s = 0;
 };
@@ -159,6 +168,19 @@ PushModel make_push_model(const Params& params, const PushOptions& options = {})
 
 // The cantilever seen by a push in direction phi (allocation-free).
 PushFrame push_frame(const PushModel& model, double direction_rad) noexcept;
+
+// The push direction phi (push_direction_deg) of a push that moves the
+// particle along `direction` on the sample (x, y; z up): phi is the angle
+// from the cantilever axis pointing away from its base to `direction`,
+// counter-clockwise from +x toward +y. `cantilever_angle_rad` is the beam's
+// direction from the tip toward its base on the sample: 0 toward -y, pi/2
+// toward +x (app/vision/om_camera.hpp's cantilever_angle_deg), so by
+// default phi = atan2(-d_x, d_y): a push along +y is the thesis' push.
+double push_direction_rad(const Vec2& direction, double cantilever_angle_rad = 0) noexcept;
+// The push frame's e_l = e_z x e_s on the sample for a push along the unit
+// `direction` (e_s, the stage motion, is -direction there): where the
+// simulator's particle_lateral_m points.
+inline Vec2 push_lateral_on_sample(const Vec2& direction) noexcept { return {direction.y(), -direction.x()}; }
 
 // Tip displacement u = C F (push frame) and the three measured deflections
 // of a force on the tip.

@@ -28,10 +28,12 @@ namespace telenano::physics {
 class PushPredictor {
  public:
   // `model` must outlive the predictor. settle_m: y° - y(0) (settling_offset_m).
-  PushPredictor(const PushModel& model, double settle_m, double noise_m = 0.0);
+  // cantilever_angle_rad: the beam on the sample (push_direction_rad).
+  PushPredictor(const PushModel& model, double settle_m, double noise_m = 0.0, double cantilever_angle_rad = 0.0);
 
   // Contact: the particle at `start_m` on the sample, pushed along the unit
-  // vector `direction` (sample frame).
+  // vector `direction` (sample frame); the model pushes at that direction's
+  // phi to the cantilever (push_direction_rad).
   void start(const Eigen::Vector2d& start_m, const Eigen::Vector2d& direction) noexcept;
   // One sample of the live data. Before start() it does nothing.
   void update(double dt_s, double stage_travel_m, double measured_zeta_z_m) noexcept;
@@ -48,7 +50,7 @@ class PushPredictor {
 
  private:
   const PushModel* model_;
-  double settle_m_, noise_m_;
+  double settle_m_, noise_m_, cantilever_angle_rad_;
   HxyEstimator hxy_;
   PushState state_;
   Eigen::Vector2d start_m_{0, 0}, direction_{1, 0};

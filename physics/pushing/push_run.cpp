@@ -39,7 +39,7 @@ PushRun run_push(const PushModel& m, const PushRunOptions& o) {
   const double v = o.speed_m_per_s > 0 ? o.speed_m_per_s : m.speed_m_per_s;
   const double step = o.sample_step_m > 0 ? o.sample_step_m : o.distance_m / 4000.0;
   const long n = std::max(1L, long(std::ceil(o.distance_m / step - 1e-9)));
-  PushState s = initial_push_state(m);
+  PushState s = o.direction_rad ? initial_push_state(m, *o.direction_rad) : initial_push_state(m);
   const auto t0 = std::chrono::steady_clock::now();
   if (o.record) {
     run.history.reserve(std::size_t(n) + 1);
@@ -58,19 +58,23 @@ PushRun run_push(const PushModel& m, const PushRunOptions& o) {
   return run;
 }
 
-PushPrediction predict_push(const PushModel& m, const Vec2& start, const Vec2& direction, double distance) {
+PushPrediction predict_push(const PushModel& m, const Vec2& start, const Vec2& direction, double distance,
+                            double cantilever_angle_rad) {
+  const double norm = direction.norm();
+  const Vec2 d = norm > 0 ? Vec2(direction / norm) : Vec2(0, 1);
   PushRunOptions o;
   o.distance_m = distance;
   o.record = false;
   o.sample_step_m = distance;
+  o.direction_rad = push_direction_rad(d, cantilever_angle_rad);
   const PushRun run = run_push(m, o);
   PushPrediction p;
   p.displacement_m = run.motion.pushed_m;
   p.behaviour = run.motion.behaviour;
   p.shear_point_m = run.final_state.shear_stage_m;
-  const double norm = direction.norm();
-  const Vec2 d = norm > 0 ? Vec2(direction / norm) : Vec2(0, 1);
-  p.final_xy_m = start + p.displacement_m * d;
+  // pushed_m along the push, the lateral drift beside it.
+  const PushSample last = observe(m, run.final_state);
+  p.final_xy_m = start + p.displacement_m * d + last.particle_lateral_m * push_lateral_on_sample(d);
   return p;
 }
 

@@ -4,6 +4,7 @@
 // allocates (the history), the simulator does not.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "physics/pushing/push_simulator.hpp"
@@ -19,6 +20,7 @@ struct PushRunOptions {
   double speed_m_per_s = 0;      // 0: the model's V
   double sample_step_m = 0;      // stage travel between history rows; 0: distance / 4000
   bool record = true;            // keep the history
+  std::optional<double> direction_rad;  // phi; unset: the model's (push_direction_deg)
 };
 
 // How the particle moved, from the simulated state (not from a trace):
@@ -44,8 +46,10 @@ struct PushRun {
 PushRun run_push(const PushModel& model, const PushRunOptions& options);
 
 // Planner: where a particle ends up when pushed `distance_m` of stage travel
-// along `direction` (a unit vector in the sample plane) from `start_xy`.
-// Runs the simulator without a history (a few ms for micrometres).
+// along `direction` (a vector in the sample plane) from `start_xy`, the
+// push simulated in that direction to the cantilever (push_direction_rad
+// with the beam at `cantilever_angle_rad`). Runs the simulator without a
+// history (a few ms for micrometres).
 struct PushPrediction {
   Vec2 final_xy_m{0, 0};
   double displacement_m = 0;     // along the push
@@ -53,6 +57,6 @@ struct PushPrediction {
   double shear_point_m = 0;      // stage travel before the particle moved
 };
 PushPrediction predict_push(const PushModel& model, const Vec2& start_xy_m, const Vec2& direction,
-                            double distance_m);
+                            double distance_m, double cantilever_angle_rad = 0);
 
 }  // namespace telenano::physics

@@ -371,6 +371,11 @@ void moreau_jean_step(const PushModel& m, PushState& s, double h, double theta, 
   if (s.mlcp.lcp.warm) ++s.warm_solves;
   if (!s.mlcp.refined) ++s.unrefined_solves;
   if (s.mlcp.lcp.status != LcpStatus::solved) return;
+  // In 3-D a basis that does not verify on the full system keeps the Schur
+  // LCP's values, which lose the particle's momentum against the tip's
+  // (masses 1e4 apart): not a step to take (the step control shortens it or
+  // resolves it as an event).
+  if (!planar && !s.mlcp.refined) return;
   out.solved = true;
   using DynVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kLcpMaxSize, 1>;
   DynVec z(nz);

@@ -8,9 +8,11 @@
 #include <numbers>
 #include <string>
 
+#include "app/tasks/assembly_planner.hpp"
 #include "app/tasks/push_tasks.hpp"
 #include "app/tasks/task_rig.hpp"
 #include "physics/params/params.hpp"
+#include "physics/pushing/push_predictor.hpp"
 
 using namespace telenano;
 
@@ -229,4 +231,61 @@ TEST(ContactLineScan, RecoversTheRigSubstrateTilt) {
   EXPECT_NEAR(t.phi_x_rad / kDeg, 0.4, 0.03);
   EXPECT_NEAR(t.phi_y_rad / kDeg, -0.2, 0.03);
   EXPECT_LT(t.x_line.rms_residual_m, 15e-9);
+}
+
+TEST(PushTask, APlannedLegIsSimulatedInItsDirectionToTheCantilever) {
+  // The walk-through's legs come from -94 and 177 deg (approach_deg): the
+  // leg's phi to the cantilever (beam toward -y, so phi = atan2(-d_x, d_y))
+  // is what the rig and the predictive display push at, not the axis.
+  const tp::Params p = preset();
+  constexpr double deg = std::numbers::pi / 180;
+  for (const double approach_deg : {-94.0, 177.0}) {
+    const Vector2d particle(24e-6, 22e-6);
+    const Vector2d d = -Vector2d(std::cos(approach_deg * deg), std::sin(approach_deg * deg));
+    const tasks::PushLeg leg = tasks::make_leg(particle, particle + 3e-6 * d, p.particle.radius_m, p.tip.radius_m);
+    EXPECT_NEAR(leg.approach_angle_rad, approach_deg * deg, 1e-12);
+    const double phi = std::atan2(-d.x(), d.y());  // -4 deg and -93 deg
+    EXPECT_NEAR(leg.push_direction_rad, phi, 1e-12) << approach_deg;
+
+    tasks::VirtualTaskRig rig(config(p, {{particle, p.particle.radius_m}}));
+    tasks::TaskSettings s = tasks::task_settings_for(p, rig.push_model(0));
+    Vector3d ref = reference_of(rig);
+    tasks::ParkTask t1;
+    t1.start(ref, s);
+    run(t1, rig, ref);
+    const Vector2d frozen(ref.x(), ref.y());
+    const Vector2d q_tip = rig.sample_under_tip(frozen);
+    tasks::PushTaskInput in(p.tip.radius_m, p.particle.radius_m);
+    in.particle_O_m = leg.from_m - q_tip;
+    in.target_T_m = leg.to_m - q_tip;
+    in.frozen_stage_m = frozen;
+    in.parked_z_m = t1.parked_z_m();
+    in.parked_at_m = frozen;
+    const tp::PushModel nominal = tp::make_push_model(p, rig.config().push_options);
+    tp::PushPredictor predictor(nominal, s.hxy_settle_m);
+    tasks::PushTask t3;
+    t3.start(in, s, ref, &predictor);
+    double rig_phi = NAN, max_lateral = 0;
+    for (long n = 0; !t3.finished() && n < 200000; ++n) {
+      ref = t3.tick(1e-3, rig.read());
+      rig.step(1e-3, ref);
+      if (rig.contact().particle == 0) {
+        rig_phi = rig.contact().push_direction_rad;
+        max_lateral = std::max(max_lateral, std::abs(rig.contact().sample.zeta_lateral_m));
+      }
+    }
+    ASSERT_FALSE(t3.failed()) << t3.result().failure;
+    // The rig's direction is the smoothed stage velocity's at the touch: 2 deg.
+    ASSERT_TRUE(std::isfinite(rig_phi)) << "no contact";
+    EXPECT_NEAR(rig_phi, phi, 2 * deg) << approach_deg;
+    // The predictor started on the leg's direction exactly.
+    ASSERT_TRUE(predictor.started());
+    EXPECT_NEAR(predictor.state().frame.direction_rad, phi, 1e-9) << approach_deg;
+    // Across the beam the push twists the cantilever (zeta_lateral of the
+    // in-plane force through C); near the axis the lateral signal is ~0.
+    if (approach_deg == 177.0) {
+      EXPECT_GT(max_lateral, 1e-11);
+    }
+    EXPECT_LT((rig.particles()[0].center_m - leg.to_m).norm(), 100e-9) << approach_deg;
+  }
 }
