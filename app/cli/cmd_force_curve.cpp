@@ -9,7 +9,7 @@
 #include "app/cli/params_cli.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/file_write.hpp"
-#include "physics/core/json.hpp"
+#include "physics/core/json_fields.hpp"
 #include "physics/forces/tip_sample_law.hpp"
 #include "physics/params/dynamics_params.hpp"
 #include "physics/probe/force_curve.hpp"
@@ -36,7 +36,13 @@ void write_curve_csv(const physics::ForceCurve& curve, const std::string& path) 
   file.commit();
 }
 
-json::Value number_or_null(double x) { return std::isfinite(x) ? json::Value(x) : json::Value(nullptr); }
+// The options that set a parameter of the set by its own name.
+const std::vector<NamedParam> kNamed = {
+    {"--speed-m-per-s", "force_curve_speed_m_per_s", "V", "base speed"},
+    {"--start-gap-m", "force_curve_start_gap_m", "Z", "start and end base gap"},
+    {"--max-load-N", "force_curve_max_load_N", "F", "turn-around load"},
+    {"--step-m", "force_curve_step_m", "D", "base step between points"},
+};
 
 }  // namespace
 
@@ -55,22 +61,14 @@ int cmd_force_curve(const Argv& argv) {
             "at the given speed (slower; the curve shows the ringing after each jump).");
   add_param_options(args);
   args.option("--model", "M", "contact model: hertz, dmt, jkr or md (default: the set's contact_model)")
-      .option("--mode", "MODE", "quasi-static (default) or dynamic")
-      .option("--speed-m-per-s", "V", "base speed (force_curve_speed_m_per_s)")
-      .option("--start-gap-m", "Z", "start and end base gap (force_curve_start_gap_m)")
-      .option("--max-load-N", "F", "turn-around load (force_curve_max_load_N)")
-      .option("--step-m", "D", "base step between points (force_curve_step_m)")
-      .option("--contact-rule", "R", "plus-surface (default: surface forces stay on in contact, so the contact\n"
+      .option("--mode", "MODE", "quasi-static (default) or dynamic");
+  add_named_params(args, kNamed);
+  args.option("--contact-rule", "R", "plus-surface (default: surface forces stay on in contact, so the contact\n"
                                       "hysteresis dissipates) or contact-only (Eq. 3.6 literally; docs/physics.md 5.1)")
-      .option("--output", "FILE", "CSV file to write")
-      .alias("-o", "--output");
+      .output("FILE", "CSV file to write");
   if (!args.parse(argv)) return 0;
   if (!args.has("--output")) args.fail("an output file is needed: -o curve.csv");
-  const physics::Params params =
-      params_from_args(args, {{"--speed-m-per-s", "force_curve_speed_m_per_s"},
-                              {"--start-gap-m", "force_curve_start_gap_m"},
-                              {"--max-load-N", "force_curve_max_load_N"},
-                              {"--step-m", "force_curve_step_m"}});
+  const physics::Params params = params_from_args(args, kNamed);
   const std::string default_model = physics::contact_model_name(params.interaction.contact_model);
   const std::string model_name = args.choice("--model", default_model, {"hertz", "dmt", "jkr", "md"});
   const std::string mode_name = args.choice("--mode", "quasi-static", {"quasi-static", "dynamic"});
@@ -88,9 +86,9 @@ int cmd_force_curve(const Argv& argv) {
 
   const physics::ForceCurveSummary& s = curve.summary;
   json::Value out;
-  out["jump_in_z_m"] = number_or_null(s.jump_in_z_m);
-  out["pulloff_N"] = number_or_null(s.pulloff_N);
-  out["contact_slope_N_per_m"] = number_or_null(s.contact_slope_N_per_m);
+  out["jump_in_z_m"] = json::number_or_null(s.jump_in_z_m);
+  out["pulloff_N"] = json::number_or_null(s.pulloff_N);
+  out["contact_slope_N_per_m"] = json::number_or_null(s.contact_slope_N_per_m);
   out["hysteresis_J"] = s.hysteresis_J;
   out["model"] = model_name;
   out["mode"] = mode_name;

@@ -162,12 +162,8 @@ json::Value check_nanonis(const RigConfig& rig, const haptics::SlaveSpec& spec) 
     readings["x_m"] = xy.x_m;
     readings["y_m"] = xy.y_m;
     out["readings"] = readings;
-  } catch (const nanonis::LinkError& e) {
-    throw InputError(where + ": " + e.what());
-  } catch (const nanonis::ProtocolError& e) {
-    throw InputError(where + ": " + e.what());
-  } catch (const nanonis::ControllerError& e) {
-    throw InputError(where + ": " + e.what());
+  } catch (...) {
+    nanonis::rethrow_as_input_error(where);
   }
   return out;
 }
@@ -188,6 +184,8 @@ int cmd_rig(const Argv& argv) {
   if (!args.has("--slave")) args.fail("--slave is required");
   const haptics::SlaveSpec spec = slave_spec(args);
   if (spec.kind == haptics::SlaveKind::sim) args.fail("--slave sim is the in-process simulator: no rig to check");
+  if (spec.kind == haptics::SlaveKind::net)
+    args.fail("--slave " + spec.text + " is a telenano slave-serve: its rig is checked where it runs");
   const std::string path = rig_path_of(spec);
   const RigConfig rig = spec.shipped_rig && spec.calibration.empty()
                             ? haptics::rig_from_json(json::parse_file(path), path)

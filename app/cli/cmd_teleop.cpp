@@ -11,11 +11,12 @@
 #include "app/cli/link_cli.hpp"
 #include "app/edge/assets.hpp"
 #include "app/edge/line_plot.hpp"
+#include "haptics/session/recording.hpp"
 #include "haptics/session/scenarios.hpp"
 #include "haptics/session/teleoperator.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/file_write.hpp"
-#include "physics/core/json.hpp"
+#include "physics/core/json_fields.hpp"
 
 namespace telenano::app {
 
@@ -107,7 +108,35 @@ void write_plot(const std::string& path, const haptics::ScenarioSetup& setup, ha
   edge::write_plot_png(path, panels);
 }
 
-json::Value number_or_null(double x) { return std::isfinite(x) ? json::Value(x) : json::Value(nullptr); }
+// The members of the JSON summary, in its order (docs/haptics.md).
+using haptics::ScenarioSummary;
+const json::Fields<ScenarioSummary> kSummaryFields = {
+    json::field_or_null("contact_time_s", &ScenarioSummary::contact_time_s),
+    TELENANO_JSON_MEMBERS(ScenarioSummary, rms_position_error_m, rms_force_error_N),
+    json::field_or_null("steady_force_ratio", &ScenarioSummary::steady_force_ratio),
+    json::field_or_null("steady_position_ratio", &ScenarioSummary::steady_position_ratio),
+    TELENANO_JSON_MEMBERS(ScenarioSummary, max_F_m_N)};
+const json::Fields<haptics::ApproachResult> kApproachFields = {
+    TELENANO_JSON_MEMBERS(haptics::ApproachResult, contact_z_m, baseline_V, travel_m, time_s)};
+// The session recording of the run (haptics/session/recording.hpp): at the
+// master's end across the link (what the operator felt, with the link's
+// delay per sample), the only end otherwise.
+void write_recording(const std::string& path, const haptics::ScenarioSetup& setup, const std::string& controller,
+                     const NetSession* net, const std::vector<TeleopRecord>& rows) {
+  json::Value meta;
+  meta["mode"] = "teleop";
+  meta["end"] = net ? "master" : "single-process";
+  meta["scenario"] = setup.name;
+  meta["preset"] = setup.preset;
+  meta["controller"] = controller;
+  if (net) {
+    meta["server"] = net->server.host + ":" + std::to_string(net->server.port);
+    meta["scheme"] = link::scheme_name(net->scheme);
+  }
+  haptics::RecordingWriter writer(path, meta);
+  for (const TeleopRecord& r : rows) writer.add_sample(r);
+  writer.close();
+}
 
 }  // namespace
 
@@ -132,15 +161,15 @@ int cmd_teleop(const Argv& argv) {
       .option("--rate-hz", "R", "loop rate, 100 to 10000 Hz (default 1000)")
       .flag("--realtime", "run the loop thread on the wall clock (else a simulated clock, as fast as possible)")
       .option("--watchdog-periods", "N", "real time: latch the watchdog fault when the loop wakes N periods late (default 5)")
-      .option("--output", "FILE", "log CSV to write")
+      .output("FILE", "log CSV to write")
       .option("--plot", "FILE.png", "also draw the logged curves to a PNG")
+      .option("--record", "FILE.tnrec", "also write the session recording (telenano replay; with net://: the master's end)")
       .option("--set", "KEY=VALUE[,...]", "override parameters of the scenario's preset (after its own overrides)")
       .option("--master-resolution-m", "M", "position sensor step of the virtual master (default 40e-6, Sec. 5.1.1; 0: exact)");
   // --slave: sim, a rig (docs/rig.md) or net://HOST:PORT, a telenano
   // slave-serve across the link (docs/network.md).
-  add_slave_options(args, " | net://HOST:PORT (a telenano slave-serve across the link, docs/network.md)");
+  add_slave_options(args, " (net://: a telenano slave-serve across the link, docs/network.md)");
   add_link_options(args);
-  args.alias("-o", "--output");
   if (!args.parse(argv)) return 0;
   if (!args.has("--scenario")) args.fail("--scenario is required");
   haptics::ScenarioSetup setup = haptics::scenario_setup(args.str("--scenario"));
@@ -191,8 +220,10 @@ int cmd_teleop(const Argv& argv) {
     }
   }
 
+  if (auto path = args.opt_str("--record")) haptics::check_recording_target(*path);  // refused before the session
   const haptics::ScenarioRun run = haptics::run_scenario(setup, params, options);
   if (net) net->slave->close();
+  if (auto path = args.opt_str("--record")) write_recording(*path, setup, controller, net.get(), run.records);
   if (auto path = args.opt_str("--output")) write_log_csv(*path, run.records);
   if (auto path = args.opt_str("--plot")) write_plot(*path, setup, options.controller, run.records);
 
@@ -200,12 +231,7 @@ int cmd_teleop(const Argv& argv) {
   json::Value out;
   out["scenario"] = setup.name;
   out["controller"] = controller;
-  out["contact_time_s"] = number_or_null(s.contact_time_s);
-  out["rms_position_error_m"] = s.rms_position_error_m;
-  out["rms_force_error_N"] = s.rms_force_error_N;
-  out["steady_force_ratio"] = number_or_null(s.steady_force_ratio);
-  out["steady_position_ratio"] = number_or_null(s.steady_position_ratio);
-  out["max_F_m_N"] = s.max_F_m_N;
+  json::put(out, s, kSummaryFields);
   json::Value faults;
   for (std::size_t k = 0; k < (slave ? haptics::kFaultKinds : haptics::kLoopFaultKinds); ++k)
     faults[haptics::fault_name(k)] = s.fault_ticks[k];
@@ -215,12 +241,17 @@ int cmd_teleop(const Argv& argv) {
   loop["deadline_misses"] = s.deadline_misses;
   loop["p99_period_error_s"] = s.p99_period_error_s;
   loop["median_compute_s"] = s.median_compute_s;
+  // A watchdog trip explained: a wake that came late (the machine held the
+  // thread) shows in max_period_error_s, a slow tick in max_compute_s.
+  loop["max_period_error_s"] = run.stats.max_abs_period_error_s;
+  loop["max_compute_s"] = run.stats.max_compute_s;
+  loop["watchdog_trips"] = run.stats.watchdog_trips;
   loop["scheduling"] = run.scheduling;
   loop["ticks"] = run.stats.ticks;
   out["loop"] = loop;
   json::Value steady;
-  steady["start_s"] = number_or_null(s.steady_window_start_s);
-  steady["end_s"] = number_or_null(s.steady_window_end_s);
+  steady["start_s"] = json::number_or_null(s.steady_window_start_s);
+  steady["end_s"] = json::number_or_null(s.steady_window_end_s);
   out["steady_window"] = steady;
   json::Array warnings;
   for (const auto& w : run.warnings) warnings.emplace_back(w);
@@ -230,12 +261,7 @@ int cmd_teleop(const Argv& argv) {
   if (slave) {
     json::Value sj = slave_json(slave->device().status());
     if (run.approach) {
-      json::Value a;
-      a["contact_z_m"] = run.approach->contact_z_m;
-      a["baseline_V"] = run.approach->baseline_V;
-      a["travel_m"] = run.approach->travel_m;
-      a["time_s"] = run.approach->time_s;
-      sj["approach"] = a;
+      sj["approach"] = json::object(*run.approach, kApproachFields);
     }
     out["slave"] = sj;
   }
