@@ -135,6 +135,7 @@ LinkCellResult run_link_cell(const haptics::ScenarioSetup& setup, const physics:
   r.compute_per_tick_s = n ? wall / double(n) : 0.0;
   if (n < 10) throw InputError("link cell: the run is too short");
   const double a_p = setup.scaling.alpha_p, a_f = setup.scaling.alpha_f, dt = 1e-3;
+  const auto lag = static_cast<std::size_t>(std::llround(o.rtt_s / 2 / dt));  // the one-way delay in ticks
 
   // What the slave really did, in the master's log rows (for the thesis' summary).
   std::vector<haptics::TeleopRecord> real(run.records.begin(), run.records.begin() + long(n));
@@ -165,7 +166,11 @@ LinkCellResult run_link_cell(const haptics::ScenarioSetup& setup, const physics:
       r.master_energy_min_J = std::min(r.master_energy_min_J, e_master);
       r.network_energy_min_J = std::min(r.network_energy_min_J, e_net);
     }
-    if (i >= n - n / 10) drift_sum += (k.stage_z_m - stage0) - (k.z_command_m - z0), ++drift_n;
+    // Drift: the stage against the command as it reached the slave (the
+    // command of one one-way delay earlier), so that a moving command's
+    // transport lag (v D) is not counted as drift.
+    if (i >= n - n / 10 && i >= lag)
+      drift_sum += (k.stage_z_m - stage0) - (trace_ticks[i - lag].z_command_m - z0), ++drift_n;
   }
   r.drift_m = drift_n ? drift_sum / double(drift_n) : 0.0;
   r.mean_rtt_s = rtt_n ? rtt_sum / double(rtt_n) : kNaN;

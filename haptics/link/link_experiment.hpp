@@ -8,7 +8,9 @@
 //    ideal response (Eq. 5.11) on what the slave really did;
 //  - rms force error against the undelayed run, the largest force felt
 //    (impacts at contact), the largest slave force against its limit,
-//    the drift of the slave from the master's command.
+//    the drift of the slave from the master's command as it arrived (the
+//    command one one-way delay earlier: a moving command's transport lag is
+//    not drift).
 #pragma once
 
 #include <string>
@@ -50,7 +52,7 @@ struct LinkCellResult {
   double max_felt_N = 0;            // largest alpha_f F shown to the controller [N]
   double max_slave_force_N = 0, force_limit_N = 0;
   bool within_limit = false;
-  double drift_m = 0;               // slave stage minus the master's command, mean of the last 10 % [m]
+  double drift_m = 0;               // slave stage minus the master's command delayed by the one-way delay, mean of the last 10 % [m]
   double mean_rtt_s = 0;            // measured by the master
   std::uint64_t force_limit_ticks = 0, ticks = 0;
   std::uint32_t slave_faults = 0;

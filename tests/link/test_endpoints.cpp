@@ -193,6 +193,31 @@ TEST(LinkedSlave, PerfectLinkWithNoneReproducesTheSingleProcessRun) {
   EXPECT_TRUE(r.within_limit);
 }
 
+// The drift column measures the slave against the command as it reached
+// it (one one-way delay earlier), not the transport lag of a moving
+// command: on touch-si the command still moves in the last 10 % (the
+// release), where v D alone was 47 nm at 10 ms and ~920 nm at 200 ms.
+// What remains is the stage's own tracking of that moving command, the
+// same at any delay: none at 10 ms and model-mediated at 200 ms (both keep
+// the operator's loop as undelayed) within 5 nm of the undelayed cell's
+// 38 nm (0.0 and 0.4 nm measured).
+TEST(LinkedSlave, DriftIsMeasuredAgainstTheDelayedCommand) {
+  const th::ScenarioSetup setup = th::scenario_setup("touch-si");
+  const auto params = scenario_params(setup);
+  const tl::LinkReference reference = tl::run_reference(setup, params);
+  auto drift = [&](tl::Scheme scheme, double rtt_s) {
+    tl::LinkCellOptions o;
+    o.scheme = scheme;
+    o.rtt_s = rtt_s;
+    o.scheme_params = tl::scenario_scheme_params(setup, scheme);
+    return tl::run_link_cell(setup, params, o, reference).drift_m;
+  };
+  const double undelayed = drift(tl::Scheme::none, 0);
+  EXPECT_GT(undelayed, 10e-9) << "the release still moves the command in the last 10 %";
+  EXPECT_NEAR(drift(tl::Scheme::none, 0.010), undelayed, 5e-9);
+  EXPECT_NEAR(drift(tl::Scheme::model_mediated, 0.200), undelayed, 5e-9);
+}
+
 TEST(LinkedSlave, EverySchemeKeepsTheTipSafeAt200MsAnd10PercentLoss) {
   for (const char* name : {"touch-si", "touch-mica"}) {
     const th::ScenarioSetup setup = th::scenario_setup(name);
