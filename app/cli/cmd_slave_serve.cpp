@@ -5,17 +5,21 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <unistd.h>
 
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/link_cli.hpp"
 #include "app/cli/sample_options.hpp"
+#include "app/cli/slave_cli.hpp"
 #include "app/edge/assets.hpp"
 #include "haptics/link/slave_server.hpp"
 #include "haptics/session/scenarios.hpp"
 #include "haptics/session/tactile_surface.hpp"
 #include "haptics/slaves/nano_simulator_slave.hpp"
+#include "haptics/slaves/procedures.hpp"
+#include "haptics/slaves/slave_factory.hpp"
 #include "physics/core/error.hpp"
 
 namespace telenano::app {
@@ -25,12 +29,18 @@ namespace {
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop.store(true); }
 
-// The simulated slave of a session: the server's preset (or the master's),
-// the master's overrides, and the scenario's gap, preload and sample when
-// the master names one; otherwise the server's --sample under the tip.
-class SimulatorFactory {
+// The slave of a session, of any kind of the one slave parser
+// (haptics/slaves/slave_factory.hpp) but net://: the server's preset (or the
+// master's), the master's overrides, and the scenario's gap, preload and
+// sample when the master names one; otherwise the server's --sample under
+// the tip. A rig slave (comedi:..., nanonis://...) is opened with its rig
+// file and approached first, as teleop does with one (docs/rig.md): the
+// approach sets its soft limit past the contact, and the rig keeps its own
+// slew and range limits and its own retreat whatever the link does.
+class SessionSlaveFactory {
  public:
-  SimulatorFactory(std::string preset, const core::HeightMap* sample) : preset_(std::move(preset)), sample_(sample) {}
+  SessionSlaveFactory(haptics::SlaveSpec spec, std::string preset, const core::HeightMap* sample)
+      : spec_(std::move(spec)), preset_(std::move(preset)), sample_(sample) {}
 
   std::unique_ptr<haptics::SlaveDevice> open(const json::Value& request) {
     auto text = [&](const char* key) -> std::string {
@@ -46,9 +56,10 @@ class SimulatorFactory {
     if (const std::string set = text("set"); !set.empty()) overrides = physics::parse_overrides(set, "the master's set");
     params_ = physics::load_params(edge::preset_path(preset), overrides);
     haptics::NanoSimulatorOptions options;
-    if (const std::string scenario = text("scenario"); !scenario.empty()) {
-      const haptics::ScenarioSetup setup = haptics::scenario_setup(scenario);
-      options = haptics::scenario_slave_options(setup, params_, surface_);
+    std::optional<haptics::ScenarioSetup> scenario;
+    if (const std::string name = text("scenario"); !name.empty()) {
+      scenario = haptics::scenario_setup(name);
+      options = haptics::scenario_slave_options(*scenario, params_, surface_);
     } else if (sample_) {
       options.surface = sample_;
       options.x0_m = sample_->xoff_m + sample_->xreal_m / 2;
@@ -56,10 +67,26 @@ class SimulatorFactory {
     }
     if (const json::Value* seed = request.find("seed"); seed && seed->is_number())
       options.seed = static_cast<std::uint64_t>(seed->as_number());
-    return std::make_unique<haptics::NanoSimulatorSlave>(params_, options);
+    if (spec_.kind == haptics::SlaveKind::sim) return std::make_unique<haptics::NanoSimulatorSlave>(params_, options);
+
+    haptics::SlaveSetup setup;
+    setup.params = &params_;
+    setup.sim = options;
+    setup.truth = params_;
+    if (const json::Value* seed = request.find("seed"); seed && seed->is_number())
+      setup.simulated_seed = static_cast<std::uint64_t>(seed->as_number());
+    haptics::OpenedSlave opened = haptics::open_slave(spec_, rig_path_of(spec_), setup);
+    // The approach to the scenario's gap (or preload); without a scenario, kDefaultGap_m.
+    haptics::ProcedureClock clock(*opened.device);
+    const double gap_m = scenario ? scenario->initial_gap_m : kDefaultGap_m;
+    const double preload_N = scenario ? scenario->preload_N : 0;
+    haptics::approach_surface(*opened.device, clock, opened.rig.approach, opened.rig.limits, gap_m, preload_N);
+    return std::move(opened.device);
   }
 
  private:
+  static constexpr double kDefaultGap_m = 100e-9;
+  haptics::SlaveSpec spec_;
   std::string preset_;
   const core::HeightMap* sample_;
   physics::Params params_;
@@ -70,7 +97,7 @@ class SimulatorFactory {
 
 int cmd_slave_serve(const Argv& argv) {
   Args args("telenano slave-serve",
-            "--listen HOST:PORT [--slave sim] [--preset P] [--sample KIND ...] [--key-file FILE] [--sessions N]",
+            "--listen HOST:PORT [--slave sim|comedi:RIG.json|nanonis://...] [--preset P] [--sample KIND ...] [--key-file FILE] [--sessions N]",
             "Serve a slave over the network link (docs/network.md): one controlling master at a time\n"
             "(telenano teleop --slave net://HOST:PORT) and up to --max-observers observers (telenano gui\n"
             "--observe HOST:PORT). UDP carries the haptic stream, TCP the set-up, commands and images; every\n"
@@ -80,7 +107,9 @@ int cmd_slave_serve(const Argv& argv) {
             "Prints one JSON line when it listens ({\"listening\", \"tcp_port\", \"udp_port\", ...}), one per\n"
             "session when it ends and one when it stops (SIGINT, SIGTERM, or after --sessions).");
   args.option("--listen", "HOST:PORT", "where to listen (TCP and UDP); PORT 0 picks a free one (default 127.0.0.1:0)")
-      .option("--slave", "sim", "the slave served: sim, the Nano Simulator (rig slaves: docs/rig.md, when built)")
+      .option("--slave", "SLAVE", "the slave served: sim (the Nano Simulator, default), comedi:RIG.json, comedi:sim,\n"
+              "nanonis://HOST:PORT[?rig=RIG.json&cal=CAL.json] (docs/rig.md; approached to the master's scenario gap\n"
+              "first); not net://")
       .option("--preset", "NAME", "the simulator's parameter set (default: the one the master asks for)")
       .option("--sessions", "N", "stop after N master sessions (default: serve until stopped)")
       .option("--max-observers", "N", "observers served at once, 0 to 64 (default 8)")
@@ -92,8 +121,9 @@ int cmd_slave_serve(const Argv& argv) {
   if (!args.parse(argv)) return 0;
   const link::HostPort listen = link::parse_host_port(args.str("--listen", "127.0.0.1:0"), "--listen", true);
   const std::string slave = args.str("--slave", "sim");
-  if (slave != "sim")
-    args.fail("--slave " + slave + ": this build serves the simulator only (the rig's slaves come with docs/rig.md)");
+  const haptics::SlaveSpec spec = haptics::parse_slave_spec(slave);
+  if (spec.kind == haptics::SlaveKind::net)
+    args.fail("--slave " + slave + ": slave-serve serves a slave, not another slave-serve (no chaining of net://)");
 
   link::SlaveServerConfig config;
   config.listen = listen;
@@ -102,7 +132,7 @@ int cmd_slave_serve(const Argv& argv) {
   config.sessions = static_cast<int>(args.integer("--sessions", 0, 0, 1000000));
   config.max_observers = static_cast<int>(args.integer("--max-observers", 8, 0, 64));
   config.observer_rate_hz = args.number("--observer-rate-hz", 30, 1, 200);
-  config.slave_kind = slave;
+  config.slave_kind = haptics::slave_kind_name(spec.kind);
   if (auto dir = args.opt_str("--record-dir")) {
     if (!std::filesystem::is_directory(*dir)) args.fail("--record-dir " + *dir + ": not a folder");
     config.record_dir = *dir;
@@ -117,7 +147,7 @@ int cmd_slave_serve(const Argv& argv) {
         haptics::reachable_surface(request.spec, nominal.tip.radius_m, nominal.tip.half_angle_deg));
   }
   config.sample = sample.get();
-  auto factory = std::make_shared<SimulatorFactory>(args.str("--preset"), sample.get());
+  auto factory = std::make_shared<SessionSlaveFactory>(spec, args.str("--preset"), sample.get());
   config.open_slave = [factory](const json::Value& request) { return factory->open(request); };
   config.report = [](const json::Value& summary) { std::cout << summary.dump() << std::endl; };
 

@@ -82,7 +82,10 @@ void SlaveEndpoint::tick(double t_s, double dt_s, SlaveStream& out, DatagramHead
   double z = z_reference_m_;
   if (faults_) {
     // Retreat: hold where the fault found the stage, then ramp away from the sample.
-    if (fault_t_s_ < 0) fault_t_s_ = t_s, stats_.retreat_started_s = t_s;
+    // A rig slave also gets its own retreat (latched, at the rig file's
+    // distance and speed, docs/rig.md "Safety"): it then owns z, whatever
+    // the reference; the simulator's is a hold the reference overrides.
+    if (fault_t_s_ < 0) fault_t_s_ = t_s, stats_.retreat_started_s = t_s, device_.retreat();
     const double moving = std::max(0.0, t_s - fault_t_s_ - settings_.retreat_hold_s);
     z = fault_z_m_ - std::min(settings_.retreat_distance_m, settings_.retreat_speed_m_per_s * moving);
     out.flags |= kSlaveFlagRetreating;

@@ -15,6 +15,8 @@
 //    found the stage for `retreat_hold_s`, then ramps away from the sample
 //    by `retreat_distance_m` at `retreat_speed_m_per_s`, and stays there,
 //    latched until a new session (or the master's reset with the link up);
+//    the device's own retreat() is called when it begins (a rig slave's
+//    latches and ramps z away by its rig file's rules, docs/rig.md);
 //  - a non-finite reading or command: the same retreat, latched;
 //  - the references stay inside the stage's travel.
 // tick() is noexcept and allocates nothing.

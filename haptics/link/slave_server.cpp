@@ -581,6 +581,18 @@ json::Value SlaveServer::Impl::session_summary(const Session& s) const {
   loop["deadline_misses"] = ls.deadline_misses;
   loop["scheduling"] = s.loop->scheduling();
   o["loop"] = loop;
+  // The device's own view (a rig slave: its latched faults, its retreat, the
+  // soft limit its approach set; docs/rig.md).
+  const haptics::SlaveStatus ds = s.device->status();
+  json::Value device;
+  device["kind"] = ds.kind;
+  json::Array device_faults;
+  for (std::size_t k = 0; k < haptics::kSlaveFaultKinds; ++k)
+    if (ds.faults & (1u << k)) device_faults.emplace_back(haptics::slave_fault_name(k));
+  device["faults"] = json::Value(device_faults);
+  device["retreated"] = ds.retreated;
+  device["soft_limit_z_m"] = std::isfinite(ds.soft_limit_z_m) ? json::Value(ds.soft_limit_z_m) : json::Value(nullptr);
+  o["device"] = device;
   return o;
 }
 

@@ -321,3 +321,55 @@ TEST(CliLink, BothEndsRecordTheSessionWithTheLinkDelayAndReplayReadsEither) {
   EXPECT_NE(header.find(",link_delay_s"), std::string::npos) << header;
   std::filesystem::remove_all(dir);
 }
+
+// A rig slave behind slave-serve (docs/network.md "Serving a rig"): the
+// simulated DAQ board wired as the thesis rig (comedi:sim), approached at
+// the server to the master's scenario gap, then driven across the link. The
+// touch matches `teleop --slave comedi:sim` in one process, and at the end
+// the rig's own retreat has latched (its "loop" fault), the soft limit of
+// its approach set.
+TEST(CliLink, ARigSlaveServedAcrossTheLinkTouchesAsInOneProcessAndRetreatsByItsOwnRules) {
+  ServerProcess server({"--listen", "127.0.0.1:0", "--sessions", "1", "--slave", "comedi:sim"});
+  ASSERT_TRUE(server.started());
+  const std::string hello = server.line(10);
+  const int port = listening_port(hello);
+  ASSERT_GT(port, 0);
+  EXPECT_EQ(json::parse(hello).find("slave")->as_string(), "comedi:sim");
+  const auto local = run_line("teleop --scenario touch-si --duration-s 1.5 --slave comedi:sim");
+  // --watchdog-periods 50: as in the undelayed test above (the shared machine's holds).
+  const auto remote = run_line("teleop --scenario touch-si --duration-s 1.5 --watchdog-periods 50 --slave net://127.0.0.1:" +
+                               std::to_string(port));
+  ASSERT_EQ(local.status, 0) << local.err;
+  ASSERT_EQ(remote.status, 0) << remote.err;
+  const json::Value a = json::parse(local.out), b = json::parse(remote.out);
+  ASSERT_TRUE(a.find("contact_time_s")->is_number());
+  ASSERT_TRUE(b.find("contact_time_s")->is_number()) << "contact reached across the link";
+  // Both approached to the same 0.6 um gap by the rig's approach, then the
+  // same operator: contact within 20 ms (a tick each way, the wall clock's wake jitter).
+  EXPECT_NEAR(b.find("contact_time_s")->as_number(), a.find("contact_time_s")->as_number(), 0.02);
+  // The steady force ratio is the FRS' (1 ideally, Eq. 5.11); the board's
+  // quantisation and noise and the link's tick keep it within 2 % of the local run's.
+  EXPECT_NEAR(b.find("steady_force_ratio")->as_number(), a.find("steady_force_ratio")->as_number(), 0.02);
+  const json::Value* at_slave = b.find("link")->find("slave");
+  EXPECT_EQ(at_slave->find("end")->as_string(), "bye");
+  EXPECT_LT(at_slave->find("max_force_N")->as_number(), at_slave->find("force_limit_N")->as_number());
+  const json::Value* device = at_slave->find("device");
+  ASSERT_TRUE(device) << "the session summary carries the device's own status";
+  EXPECT_EQ(device->find("kind")->as_string(), "comedi");
+  ASSERT_TRUE(device->find("soft_limit_z_m")->is_number()) << "the approach at the server set the soft limit";
+  bool loop_fault = false;
+  for (const auto& f : device->find("faults")->as_array()) loop_fault = loop_fault || f.as_string() == "loop";
+  EXPECT_TRUE(loop_fault) << "the session's end asked the rig for its own (latched) retreat";
+  ASSERT_TRUE(server.exits_within(10));
+}
+
+// A slave-serve does not serve another one: net:// is refused in one line, exit 2.
+TEST(CliLink, SlaveServeRefusesANetSlaveInOneLine) {
+  const std::string net = "slave-serve --listen 127.0.0.1:0 --slave net://127.0.0.1:9 --sessions 1";
+  const auto refused = run_line(net);
+  test_cli::expect_one_line_refusal(refused, net, "no chaining");
+  EXPECT_NE(refused.err.find("net://127.0.0.1:9"), std::string::npos) << "names what it refused";
+  EXPECT_TRUE(refused.out.empty()) << "no listening line: nothing was served";
+  const std::string empty = "slave-serve --listen 127.0.0.1:0 --slave comedi: --sessions 1";
+  test_cli::expect_one_line_refusal(run_line(empty), empty, "comedi: needs a rig file");
+}
