@@ -10,8 +10,10 @@
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/params_cli.hpp"
+#include "app/cli/push_recording.hpp"
 #include "app/cli/slave_cli.hpp"
 #include "app/cli/stop_signals.hpp"
+#include "haptics/session/recording.hpp"
 #include "haptics/slaves/procedures.hpp"
 #include "app/edge/line_plot.hpp"
 #include "physics/core/error.hpp"
@@ -256,6 +258,8 @@ int cmd_push(const Argv& argv) {
       .option("--plot", "FILE.png", "plot the histories (or the sweep) to a PNG")
       .option("--output", "FILE", "CSV file to write")
       .option("--load-N", "F", "with --slave: the normal load the tip is pressed with first (default 50e-9)")
+      .option("--record", "FILE.tnrec",
+              "record the push as a session (mode push: every row, the particle's track; telenano replay)")
       .alias("-o", "--output");
   add_slave_options(args);
   if (!args.parse(argv)) return 0;
@@ -266,6 +270,8 @@ int cmd_push(const Argv& argv) {
   const std::string path = args.str("--output");
   if (hardware_slave(args)) return push_on_slave(args, params, distance, path);
   if (auto sweep = args.opt_str("--sweep")) return run_sweep(args, params, parse_sweep(args, *sweep), distance, path);
+  const std::optional<std::string> record = args.opt_str("--record");
+  if (record) haptics::check_recording_target(*record);  // refused before the run
 
   const physics::PushModel model = physics::make_push_model(params, options_from(args));
   physics::PushRunOptions ro;
@@ -273,6 +279,8 @@ int cmd_push(const Argv& argv) {
   ro.sample_step_m = distance / double(args.integer("--rows", 4000, 10, 1000000));
   const physics::PushRun run = physics::run_push(model, ro);
   write_history_csv(run.history, path);
+  if (record)
+    write_push_recording(*record, model, run.history, {args.opt_str("--preset").value_or(params.origin), distance});
   const physics::TribologyResult tri = physics::analyse_trace(model, trace_of(run.history));
   if (auto plot = args.opt_str("--plot"))
     plot_history(run.history, *plot, std::string(physics::push_behaviour_name(run.motion.behaviour)));
@@ -319,6 +327,7 @@ int cmd_push(const Argv& argv) {
   out["speed_vs_real_time"] = number_or_null(run.wall_s > 0 ? s.time_s / run.wall_s : NAN);
   out["rows"] = run.history.size();
   out["output"] = path;
+  if (record) out["record"] = *record;
   std::cout << out.dump_pretty() << "\n";
   return 0;
 }

@@ -18,14 +18,38 @@ namespace telenano::app {
 
 namespace {
 
+// The most particles any frame of a pushing session holds (0: tele-touch).
+std::size_t particle_count(const haptics::Recording& rec) {
+  std::size_t n = 0;
+  for (const auto& f : rec.particle_frames) n = std::max(n, f.particles.size());
+  return n;
+}
+
+// Every tick; a pushing session's ticks also give each particle's last
+// recorded state (p<i>_x_m, p<i>_y_m, p<i>_angle_rad, p<i>_state, forces).
 void write_samples_csv(const std::string& path, const haptics::Recording& rec) {
   core::OutputFile file(path);
   std::ostream& out = file.stream();
   const auto& columns = haptics::sample_columns();
+  const auto& fields = haptics::particle_fields();
+  const std::size_t particles = particle_count(rec);
   for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
+  for (std::size_t i = 0; i < particles; ++i)
+    for (const char* f : fields) out << ",p" << i << '_' << f;
   out << '\n';
-  for (const auto& r : rec.samples) {
+  std::size_t frame = 0;
+  const haptics::ParticleFrame* current = nullptr;
+  for (std::size_t k = 0; k < rec.samples.size(); ++k) {
+    const auto& r = rec.samples[k];
     for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << json::format_number(haptics::sample_value(r, c));
+    while (frame < rec.particle_frames.size() && rec.particle_frames[frame].sample_index <= k)
+      current = &rec.particle_frames[frame++];
+    for (std::size_t i = 0; i < particles; ++i) {
+      const bool has = current && i < current->particles.size();
+      const haptics::RecordedParticle& p = has ? current->particles[i] : haptics::RecordedParticle{};
+      for (std::size_t f = 0; f < fields.size(); ++f)
+        out << ',' << (has ? json::format_number(haptics::particle_value(p, f)) : "");
+    }
     out << '\n';
   }
   file.commit();
@@ -47,6 +71,8 @@ json::Value summary(const std::string& path, const haptics::Recording& rec) {
   for (const char* key : {"format", "version", "created_utc", "mode", "preset", "controller", "rate_hz"})
     if (const json::Value* v = rec.header.find(key)) out[key] = *v;
   out["samples"] = static_cast<unsigned long long>(rec.samples.size());
+  out["particles"] = static_cast<unsigned long long>(particle_count(rec));
+  out["particle_frames"] = static_cast<unsigned long long>(rec.particle_frames.size());
   out["events"] = static_cast<unsigned long long>(rec.events.size());
   out["complete"] = rec.complete();
   out["tail"] = rec.tail;
@@ -109,7 +135,9 @@ int cmd_replay(const Argv& argv) {
             "(samples, events, duration, contact events, faults, whether the file ends cleanly) and with -o\n"
             "writes every recorded loop tick as CSV, the exact recorded values, columns:\n"
             "t_s,x_m_m,F_m_N,x_s_m,F_s_N,alpha_p_x_m_m,alpha_f_F_s_N,tau_m_N,fault,x_mr_m,gap_m,deflection_V,\n"
-            "surface_height_m,tip_x_m,tip_y_m,stage_z_m,compute_s,contact. A recording cut short (the app was\n"
+            "surface_height_m,tip_x_m,tip_y_m,stage_z_m,compute_s,contact; a pushing session (mode push,\n"
+            "assemble) adds per particle p<i>_x_m,p<i>_y_m,p<i>_angle_rad,p<i>_state (0 free, 1 pushed,\n"
+            "2 sliding, 3 rolling),p<i>_F_x_N,p<i>_F_y_N. A recording cut short (the app was\n"
             "killed) replays up to its last complete record; \"tail\" says what was left out. A damaged record\n"
             "inside is skipped (the next good one found by its framing and checksum): \"lost\" lists the\n"
             "stretches, \"lost_bytes\" their size. \"complete\" is true only for a file closed by the app\n"

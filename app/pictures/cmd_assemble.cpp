@@ -8,6 +8,7 @@
 #include "app/cli/cli_args.hpp"
 #include "app/pictures/commands.hpp"
 #include "app/cli/params_cli.hpp"
+#include "app/cli/push_recording.hpp"
 #include "app/cli/sample_options.hpp"
 #include "app/edge/assets.hpp"
 #include "app/tasks/assembly_session.hpp"
@@ -67,6 +68,9 @@ int cmd_assemble(const Argv& argv) {
       .option("--camera-deg", "PHI,GAMMA", "the camera's true rotations of Eq. 7.14 (default 2,2.6)")
       .option("--rig-set", "K=V[,K=V...]", "the rig's true parameters differ from the nominal set by these")
       .option("--images", "DIR", "write the walk-through pictures there")
+      .option("--record", "FILE.tnrec",
+              "record the session (mode assemble: tip, deflection, every particle each 10 ms, the task steps "
+              "and the plan as events; telenano replay)")
       .option("--output", "FILE", "result JSON to write (required)")
       .alias("-o", "--output");
   add_param_options(args);
@@ -119,8 +123,45 @@ int cmd_assemble(const Argv& argv) {
   setup.seed = std::uint64_t(args.integer("--seed", 1, 0, (1LL << 53)));
   setup.images_dir = args.str("--images");
 
+  std::unique_ptr<PushSessionRecorder> recorder;
+  if (auto record = args.opt_str("--record")) {
+    json::Value meta;
+    meta["mode"] = "assemble";
+    meta["preset"] = setup.params.origin;
+    recorder = std::make_unique<PushSessionRecorder>(*record, meta);  // refused before the run
+  }
   tasks::AssemblySession session(setup);
-  tasks::AssemblyResult result = session.run();
+  std::string activity;
+  std::vector<SessionParticle> tracked;
+  auto record_tick = [&](const tasks::SessionProgress& s) {
+    if (s.activity != activity) {
+      activity = s.activity;
+      json::Value e;
+      e["kind"] = "task";
+      e["activity"] = activity;
+      recorder->event(s.time_s, e);
+    }
+    tracked.resize(s.particles.size());
+    for (std::size_t i = 0; i < s.particles.size(); ++i) tracked[i].center_m = s.particles[i].center_m;
+    recorder->add(s.time_s, s.tip_over_sample_m, s.tip_height_m, s.deflection_V, tracked, s.pushing);
+    return true;
+  };
+  constexpr double kRecordInterval_s = 0.01;
+  tasks::AssemblyResult result = recorder ? session.run(record_tick, kRecordInterval_s) : session.run();
+  if (recorder) {
+    // The end: the particles where the run left them, and the plan.
+    const auto& ps = session.rig().particles();
+    tracked.resize(ps.size());
+    for (std::size_t i = 0; i < ps.size(); ++i) tracked[i].center_m = ps[i].center_m;
+    const double t_end = session.rig().read().time_s;
+    json::Value plan;
+    plan["kind"] = "plan";
+    if (const json::Value* p = result.report.find("plan")) plan["plan"] = *p;
+    recorder->event(t_end, plan);
+    recorder->add(t_end, session.rig().tip_over_sample_m(), session.rig().tip_above_substrate_m(),
+                  session.rig().read().deflection_V, tracked, -1);
+    recorder->close();
+  }
   const std::string path = args.str("--output");
   result.report["output"] = path;
   core::write_file_atomically(path, result.report.dump_pretty() + "\n");

@@ -18,7 +18,7 @@ namespace telenano::haptics {
 namespace {
 
 constexpr char kMagic[8] = {'T', 'N', 'R', 'E', 'C', '0', '1', '\n'};
-constexpr std::uint8_t kTypeSample = 1, kTypeEvent = 2, kTypeEnd = 3;
+constexpr std::uint8_t kTypeSample = 1, kTypeEvent = 2, kTypeEnd = 3, kTypeParticles = 4;
 constexpr std::uint32_t kMaxHeaderBytes = 1u << 20;  // a header is a few kB; more is not a recording
 constexpr std::uint32_t kMaxRecordBytes = 1u << 20;
 constexpr std::uint32_t kMaxEventBytes = 1u << 16;   // an event is a small JSON object
@@ -97,6 +97,40 @@ const std::array<const char*, kSampleColumnCount>& sample_columns() {
       "tip_y_m", "stage_z_m", "compute_s",    "contact"};
   return names;
 }
+
+const std::array<const char*, kParticleFieldCount>& particle_fields() {
+  static const std::array<const char*, kParticleFieldCount> names = {"x_m", "y_m", "angle_rad", "state", "F_x_N",
+                                                                     "F_y_N"};
+  return names;
+}
+
+double particle_value(const RecordedParticle& p, std::size_t field) {
+  switch (field) {
+    case 0: return p.x_m;
+    case 1: return p.y_m;
+    case 2: return p.angle_rad;
+    case 3: return double(p.state);
+    case 4: return p.F_x_N;
+    case 5: return p.F_y_N;
+    default: return 0.0;
+  }
+}
+
+namespace {
+
+void set_particle_value(RecordedParticle& p, std::size_t field, double v) {
+  switch (field) {
+    case 0: p.x_m = v; break;
+    case 1: p.y_m = v; break;
+    case 2: p.angle_rad = v; break;
+    case 3: p.state = v >= 0 && v <= 3 ? RecordedParticleState(int(v)) : RecordedParticleState::free; break;
+    case 4: p.F_x_N = v; break;
+    case 5: p.F_y_N = v; break;
+    default: break;
+  }
+}
+
+}  // namespace
 
 double sample_value(const haptics::TeleopRecord& r, std::size_t column) {
   switch (column) {
@@ -186,6 +220,9 @@ RecordingWriter::RecordingWriter(const std::string& path, const json::Value& met
   json::Array columns;
   for (const char* c : sample_columns()) columns.emplace_back(c);
   header["sample_columns"] = std::move(columns);
+  json::Array fields;
+  for (const char* f : particle_fields()) fields.emplace_back(f);
+  header["particle_fields"] = std::move(fields);
   if (meta.is_object())
     for (const auto& [key, value] : meta.as_object()) header[key] = value;
   const std::string text = header.dump();
@@ -237,6 +274,17 @@ void RecordingWriter::add_sample(const haptics::TeleopRecord& record) {
   for (std::size_t c = 0; c < kSampleColumnCount; ++c) put_f64(payload, sample_value(record, c));
   append_record(kTypeSample, payload);
   ++samples_;
+  sampled_ = true;
+}
+
+void RecordingWriter::add_particles(const std::vector<RecordedParticle>& particles) {
+  if (closed_ || !sampled_ || particles.size() > kMaxRecordedParticles) return;
+  std::string payload;
+  payload.reserve(4 + 8 * kParticleFieldCount * particles.size());
+  put_u32(payload, static_cast<std::uint32_t>(particles.size()));
+  for (const RecordedParticle& p : particles)
+    for (std::size_t f = 0; f < kParticleFieldCount; ++f) put_f64(payload, particle_value(p, f));
+  append_record(kTypeParticles, payload);
 }
 
 void RecordingWriter::add_event(double t_s, const json::Value& event) {
@@ -280,13 +328,16 @@ bool framed_at(const unsigned char* data, std::size_t size, std::size_t at) {
 // The same, and of a type this reader knows with the size it has: what a
 // resynchronising scan looks for (the strict sizes leave few candidates
 // whose checksum must be computed).
-bool record_at(const unsigned char* data, std::size_t size, std::size_t at, std::size_t sample_bytes) {
+bool record_at(const unsigned char* data, std::size_t size, std::size_t at, std::size_t sample_bytes,
+               std::size_t particle_bytes) {
   if (size - at < 4 + 1 + 4) return false;
   const std::uint32_t length = get_u32(data + at);
   const std::uint8_t type = data[at + 4];
   const bool size_ok = (type == kTypeSample && length == 1 + sample_bytes) ||
                        (type == kTypeEvent && length >= 9 && length <= kMaxEventBytes) ||
-                       (type == kTypeEnd && length == kEndBytes);
+                       (type == kTypeEnd && length == kEndBytes) ||
+                       (type == kTypeParticles && particle_bytes > 0 && length >= 5 &&
+                        (length - 5) % particle_bytes == 0 && (length - 5) / particle_bytes <= kMaxRecordedParticles);
   return size_ok && framed_at(data, size, at);
 }
 
@@ -339,6 +390,17 @@ Recording read_recording(const std::string& path) {
     column_map.push_back(index);
   }
   const std::size_t sample_bytes = 8 * column_map.size();
+  // The particle fields likewise (absent before issue 17: no particle records).
+  std::vector<int> field_map;
+  if (const json::Value* fields = rec.header.find("particle_fields"); fields && fields->is_array())
+    for (const json::Value& f : fields->as_array()) {
+      int index = -1;
+      if (f.is_string())
+        for (std::size_t k = 0; k < kParticleFieldCount; ++k)
+          if (f.as_string() == particle_fields()[k]) index = int(k);
+      field_map.push_back(index);
+    }
+  const std::size_t particle_bytes = 8 * field_map.size();
   at += 4 + header_length + 4;
   rec.valid_bytes = at;
 
@@ -360,7 +422,7 @@ Recording read_recording(const std::string& path) {
     if (!framed_at(data, size, at)) {
       const std::string why = "record at byte " + std::to_string(at) + " " + record_problem(data, size, at);
       std::size_t next = at + 1;
-      while (next < size && !record_at(data, size, next, sample_bytes)) ++next;
+      while (next < size && !record_at(data, size, next, sample_bytes, particle_bytes)) ++next;
       if (next >= size) {  // nothing good after it: the torn end of a killed session
         rec.tail = why;
         break;
@@ -390,6 +452,22 @@ Recording read_recording(const std::string& path) {
         rec.events.push_back(std::move(e));
       } catch (const InputError&) {  // CRC right, content wrong: that record only
         lose(at, at + 4 + length + 4, "event at byte " + std::to_string(at) + " is not JSON");
+      }
+    } else if (type == kTypeParticles) {
+      const std::uint32_t count = payload_size >= 4 ? get_u32(payload) : 0;
+      if (particle_bytes == 0 || payload_size < 4 || count > kMaxRecordedParticles ||
+          payload_size != 4 + std::size_t(count) * particle_bytes || rec.samples.empty()) {
+        lose(at, at + 4 + length + 4, "particle record at byte " + std::to_string(at) + " does not match the header");
+      } else {
+        ParticleFrame frame;
+        frame.sample_index = rec.samples.size() - 1;
+        frame.particles.resize(count);
+        for (std::uint32_t i = 0; i < count; ++i)
+          for (std::size_t f = 0; f < field_map.size(); ++f)
+            if (field_map[f] >= 0)
+              set_particle_value(frame.particles[i], std::size_t(field_map[f]),
+                                 get_f64(payload + 4 + i * particle_bytes + 8 * f));
+        rec.particle_frames.push_back(std::move(frame));
       }
     } else if (type == kTypeEnd && payload_size == kEndBytes - 1) {
       rec.ended = true;

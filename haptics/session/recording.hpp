@@ -11,6 +11,11 @@
 //                type 1, sample: the header's "sample_columns" as f64 each
 //                type 2, event:  f64 t_s, then a JSON object (UTF-8)
 //                type 3, end:    u64 samples, u64 events (written on close)
+//                type 4, particles (pushing sessions, issue 17): u32 count,
+//                        then per particle the header's "particle_fields"
+//                        as f64 each; it belongs to the sample before it
+// A file without "particle_fields" (every recording before issue 17) has
+// no type-4 records and reads as before.
 // The writer only appends whole records and hands them to the kernel at
 // least every 100 ms, so a killed app leaves a file whose last record may be
 // torn, and without the end record. The reader keeps every good record: one
@@ -46,6 +51,27 @@ double sample_value(const haptics::TeleopRecord& record, std::size_t column);
 // continuing from `crc` (0 to start).
 std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc = 0);
 
+// One particle of a pushing session at a tick: on the sample, its turn
+// (theta, about -e_l), its contact state, the tip's force on it in the
+// sample plane.
+enum class RecordedParticleState : std::uint8_t { free = 0, pushed = 1, sliding = 2, rolling = 3 };
+struct RecordedParticle {
+  double x_m = 0, y_m = 0, angle_rad = 0;
+  RecordedParticleState state = RecordedParticleState::free;
+  double F_x_N = 0, F_y_N = 0;
+};
+// The per-particle fields in file order (the replay CSV's p<i>_<field>).
+constexpr std::size_t kParticleFieldCount = 6;
+const std::array<const char*, kParticleFieldCount>& particle_fields();
+double particle_value(const RecordedParticle& particle, std::size_t field);  // state as a double
+inline constexpr std::uint32_t kMaxRecordedParticles = 1024;
+
+// The particles after sample `sample_index` (the number of samples before them, less one).
+struct ParticleFrame {
+  std::size_t sample_index = 0;
+  std::vector<RecordedParticle> particles;
+};
+
 struct RecordingEvent {
   double t_s = 0;      // loop time of the event [s]
   json::Value data;    // {"kind": "...", ...}
@@ -65,6 +91,8 @@ class RecordingWriter {
   RecordingWriter& operator=(const RecordingWriter&) = delete;
 
   void add_sample(const haptics::TeleopRecord& record);
+  // The particles at the last sample's tick (pushing sessions).
+  void add_particles(const std::vector<RecordedParticle>& particles);
   void add_event(double t_s, const json::Value& event);
   // Hand the buffered records to the kernel (one write per call).
   // telenano::FileError when the write fails.
@@ -85,12 +113,14 @@ class RecordingWriter {
   int fd_ = -1;
   std::string buffer_;
   std::uint64_t samples_ = 0, events_ = 0, bytes_written_ = 0;
+  bool sampled_ = false;
 };
 
 struct Recording {
   json::Value header;
   std::vector<haptics::TeleopRecord> samples;
   std::vector<RecordingEvent> events;
+  std::vector<ParticleFrame> particle_frames;  // pushing sessions; empty for tele-touch and older files
   std::uint64_t file_bytes = 0;
   std::uint64_t valid_bytes = 0;   // up to the end of the last good record
   std::string tail;                // "" when the file ends with its end record, else what is wrong with its end

@@ -128,6 +128,11 @@ double push_direction_rad(const Vec2& d, double cantilever_angle_rad) noexcept {
   return std::atan2(away.x() * d.y() - away.y() * d.x(), away.dot(d));
 }
 
+Vec2 push_direction_on_sample(double phi, double cantilever_angle_rad) noexcept {
+  const double a = cantilever_angle_rad + phi;  // "away from the base" turned by phi
+  return Vec2(-std::sin(a), std::cos(a));
+}
+
 Deflections deflections_of_displacement(const PushFrame& f, const Vec3& u_in) noexcept {
   Vec3 u = u_in;
   if (f.condensed) {

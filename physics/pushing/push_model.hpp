@@ -177,6 +177,8 @@ PushFrame push_frame(const PushModel& model, double direction_rad) noexcept;
 // toward +x (app/vision/om_camera.hpp's cantilever_angle_deg), so by
 // default phi = atan2(-d_x, d_y): a push along +y is the thesis' push.
 double push_direction_rad(const Vec2& direction, double cantilever_angle_rad = 0) noexcept;
+// Its inverse: the unit direction on the sample of a push at phi.
+Vec2 push_direction_on_sample(double direction_rad, double cantilever_angle_rad = 0) noexcept;
 // The push frame's e_l = e_z x e_s on the sample for a push along the unit
 // `direction` (e_s, the stage motion, is -direction there): where the
 // simulator's particle_lateral_m points.

@@ -2,8 +2,12 @@
 // T3 pipeline end to end on a seeded virtual sample.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "physics/core/json.hpp"
 #include "tests/common/cli_run.hpp"
@@ -66,7 +70,9 @@ TEST(AssembleCli, PushesTwoParticlesIntoALineInTheRightOrder) {
                   {"x_m": 8e-6, "y_m": 25e-6, "radius_m": 1e-6}]})");
   const std::string targets = write(d / "line.json", R"({"line_m": [[18e-6, 12.5e-6], [22e-6, 12.5e-6]], "count": 2})");
   const std::string out = (d / "result.json").string();
-  const auto r = run({"assemble", sample, "--targets", targets, "--seed", "4", "--images", (d / "img").string(), "-o", out});
+  const std::string rec = (d / "assemble.tnrec").string();
+  const auto r = run({"assemble", sample, "--targets", targets, "--seed", "4", "--images", (d / "img").string(), "-o", out,
+                      "--record", rec});
   ASSERT_EQ(r.status, 0) << r.err;
   const telenano::json::Value summary = telenano::json::parse(r.out);
   EXPECT_TRUE(summary.find("feasible")->as_bool());
@@ -112,6 +118,34 @@ TEST(AssembleCli, PushesTwoParticlesIntoALineInTheRightOrder) {
     }
   }
   EXPECT_LT(res.find("max_error_m")->as_number(), 150e-9);
+  // --record (issue 17): the session replays with mode "assemble", every
+  // particle's track, and its last frame is where the run left them.
+  {
+    const std::string csv = (d / "assemble.csv").string();
+    const auto rp = run({"replay", rec, "-o", csv});
+    ASSERT_EQ(rp.status, 0) << rp.err;
+    const telenano::json::Value j = telenano::json::parse(rp.out);
+    EXPECT_EQ(j.find("mode")->as_string(), "assemble");
+    EXPECT_EQ(j.find("particles")->as_number(), 3);
+    EXPECT_TRUE(j.find("complete")->as_bool());
+    EXPECT_GE(j.find("event_kinds")->find("task")->as_number(), 5);
+    EXPECT_EQ(j.find("event_kinds")->find("plan")->as_number(), 1);
+    std::ifstream in(csv);
+    std::string header, line, last;
+    std::getline(in, header);
+    EXPECT_NE(header.find(",p0_x_m,p0_y_m,p0_angle_rad,p0_state,p0_F_x_N,p0_F_y_N,p1_x_m"), std::string::npos);
+    while (std::getline(in, line)) last = line;
+    std::vector<double> cells;
+    std::stringstream ss(last);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c.empty() ? NAN : std::stod(c));
+    ASSERT_EQ(cells.size(), 18u + 3 * 6);
+    for (const auto& p : ps) {
+      const std::size_t i = std::size_t(p.find("particle")->as_number());
+      const auto& final_m = p.find("final_m")->as_array();
+      EXPECT_EQ(cells[18 + 6 * i], final_m[0].as_number()) << i;
+      EXPECT_EQ(cells[18 + 6 * i + 1], final_m[1].as_number()) << i;
+    }
+  }
   // --images: the walk-through pictures are listed and written as PNG files.
   const auto& images = res.find("images")->as_array();
   for (const char* name : {"om-start.png", "om-detect.png", "om-plan.png", "om-predictive-1.png", "om-final.png",

@@ -110,3 +110,57 @@ TEST_F(PushCli, BadInputIsRefusedWithOneLine) {
   EXPECT_EQ(run("push --help").status, 0);
   EXPECT_EQ(run("tribology --help").status, 0);
 }
+
+// --record (issue 17): the push as a session recording, mode "push", its
+// particle track in the replay CSV equal to the live run's history.
+TEST_F(PushCli, RecordedPushIsReplayedWithTheLiveTrack) {
+  for (const char* phi : {"0", "180"}) {
+    const std::string base = std::string("p") + phi;
+    const Result r = run(std::string("push --preset thesis-7.5.4 --distance-m 0.3e-6 --rows 200 --direction-deg ") +
+                         phi + " -o " + base + ".csv --record " + base + ".tnrec");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Result rp = run("replay " + base + ".tnrec -o " + base + "-replay.csv");
+    ASSERT_EQ(rp.status, 0) << rp.err;
+    const json::Value j = json::parse(rp.out);
+    EXPECT_EQ(j.find("mode")->as_string(), "push");
+    EXPECT_EQ(j.find("particles")->as_number(), 1);
+    EXPECT_EQ(j.find("samples")->as_number(), 201);
+    EXPECT_TRUE(j.find("complete")->as_bool());
+    const auto live = lines(base + ".csv"), replay = lines(base + "-replay.csv");
+    ASSERT_EQ(live.size(), replay.size());
+    auto cells = [](const std::string& line) {
+      std::vector<std::string> out;
+      std::stringstream ss(line);
+      std::string c;
+      while (std::getline(ss, c, ',')) out.push_back(c);
+      return out;
+    };
+    auto column = [&](const std::vector<std::string>& header, const std::string& name) {
+      for (std::size_t i = 0; i < header.size(); ++i)
+        if (header[i] == name) return i;
+      ADD_FAILURE() << name;
+      return std::size_t(0);
+    };
+    const auto lh = cells(live[0]), rh = cells(replay[0]);
+    const std::size_t pushed = column(lh, "pushed_m"), theta = column(lh, "theta_rad"), t = column(lh, "t_s");
+    const std::size_t px = column(rh, "p0_x_m"), py = column(rh, "p0_y_m"), pa = column(rh, "p0_angle_rad"),
+                      ps = column(rh, "p0_state"), rt = column(rh, "t_s");
+    EXPECT_EQ(rh.back(), "p0_F_y_N");
+    for (std::size_t k = 1; k < live.size(); ++k) {
+      const auto l = cells(live[k]), p = cells(replay[k]);
+      ASSERT_EQ(p.size(), rh.size()) << k;
+      EXPECT_EQ(p[rt], l[t]) << k;
+      EXPECT_EQ(p[pa], l[theta]) << k;  // the same double, the same text
+      const int state = std::stoi(p[ps]);
+      EXPECT_TRUE(state >= 1 && state <= 3) << k;  // in contact all along
+      if (std::string(phi) == "0") {
+        EXPECT_EQ(p[py], l[pushed]) << k;  // the push along +y: exactly the live pushed_m
+      } else {
+        // phi = 180: toward the base, along -y on the sample (beam toward -y), to round-off.
+        EXPECT_NEAR(std::stod(p[py]), -std::stod(l[pushed]), 1e-15 + 1e-12 * std::abs(std::stod(l[pushed]))) << k;
+        EXPECT_LT(std::abs(std::stod(p[px])), 1e-15) << k;
+      }
+    }
+  }
+  expect_refused("push --preset thesis-7.5.4 --distance-m 0.1e-6 -o x.csv --record /proc/x.tnrec", "/proc/x.tnrec");
+}

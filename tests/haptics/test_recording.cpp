@@ -357,3 +357,112 @@ TEST(Recording, LiveRecorderFromTheFirstRow) {
   for (std::size_t i = 1; i < rec.samples.size(); ++i)
     ASSERT_TRUE(same_bits(rec.samples[i].t_s, history[i].t_s)) << "row " << i;
 }
+
+// Pushing sessions (issue 17): the particles' states round-trip bit for bit,
+// each frame attached to the sample it follows.
+TEST(Recording, ParticleFramesRoundTripExactly) {
+  const std::string path = temp_path("particles.tnrec");
+  std::vector<std::vector<haptics::RecordedParticle>> frames;
+  {
+    json::Value meta;
+    meta["mode"] = "assemble";
+    haptics::RecordingWriter w(path, meta);
+    for (int k = 0; k < 5; ++k) {
+      TeleopRecord r{};
+      r.t_s = 1e-3 * k + 1.0 / 3.0;
+      w.add_sample(r);
+      std::vector<haptics::RecordedParticle> ps(std::size_t(k % 3 + 1));
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        ps[i].x_m = 1e-6 * double(i) + 1e-9 / 7.0 * k;
+        ps[i].y_m = -2e-6 / 3.0 * double(k);
+        ps[i].angle_rad = 0.1 * k - 0.05 * double(i);
+        ps[i].state = haptics::RecordedParticleState(int((k + i) % 4));
+        ps[i].F_x_N = 1e-8 / 3.0, ps[i].F_y_N = -4e-9 * k;
+      }
+      if (k != 2) {  // a tick without a particle record
+        w.add_particles(ps);
+        frames.push_back(ps);
+      }
+    }
+    w.close();
+  }
+  const haptics::Recording rec = haptics::read_recording(path);
+  EXPECT_TRUE(rec.complete());
+  ASSERT_EQ(rec.samples.size(), 5u);
+  ASSERT_EQ(rec.particle_frames.size(), 4u);
+  const std::size_t expected_index[] = {0, 1, 3, 4};
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const haptics::ParticleFrame& got = rec.particle_frames[f];
+    EXPECT_EQ(got.sample_index, expected_index[f]);
+    ASSERT_EQ(got.particles.size(), frames[f].size());
+    for (std::size_t i = 0; i < got.particles.size(); ++i)
+      for (std::size_t c = 0; c < haptics::kParticleFieldCount; ++c)
+        EXPECT_TRUE(same_bits(haptics::particle_value(got.particles[i], c),
+                              haptics::particle_value(frames[f][i], c)))
+            << f << " " << i << " " << haptics::particle_fields()[c];
+  }
+}
+
+// A recording in the format before issue 17 (a header without
+// "particle_fields", samples and events only), built byte by byte as that
+// writer wrote it: it reads completely, with no particles, and replays with
+// the 18 columns alone.
+TEST(Recording, AnOldFormatRecordingStaysReadable) {
+  auto u32 = [](std::string& out, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(char((v >> (8 * i)) & 0xff));
+  };
+  auto u64 = [](std::string& out, std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) out.push_back(char((v >> (8 * i)) & 0xff));
+  };
+  auto record = [&](std::string& out, char type, const std::string& payload) {
+    std::string r;
+    u32(r, std::uint32_t(payload.size() + 1));
+    r.push_back(type);
+    r += payload;
+    u32(r, haptics::crc32(r.data(), r.size()));
+    out += r;
+  };
+  std::string header =
+      "{\"format\":\"telenano-recording\",\"version\":1,\"mode\":\"tele-touch\",\"preset\":\"thesis-6.7.1\","
+      "\"sample_columns\":[\"t_s\",\"x_m_m\",\"F_m_N\",\"x_s_m\",\"F_s_N\",\"alpha_p_x_m_m\",\"alpha_f_F_s_N\","
+      "\"tau_m_N\",\"fault\",\"x_mr_m\",\"gap_m\",\"deflection_V\",\"surface_height_m\",\"tip_x_m\",\"tip_y_m\","
+      "\"stage_z_m\",\"compute_s\",\"contact\"]}";
+  std::string file = std::string("TNREC01\n", 8);
+  u32(file, std::uint32_t(header.size()));
+  file += header;
+  u32(file, haptics::crc32(header.data(), header.size()));
+  for (int k = 0; k < 3; ++k) {
+    std::string payload;
+    for (int c = 0; c < 18; ++c) {
+      const double v = c == 0 ? 0.001 * k : c == 3 ? -1e-9 * k : 0.0;
+      std::uint64_t bits;
+      std::memcpy(&bits, &v, 8);
+      u64(payload, bits);
+    }
+    record(file, 1, payload);
+  }
+  std::string end;
+  u64(end, 3);
+  u64(end, 0);
+  record(file, 3, end);
+  const std::string path = temp_path("old-format.tnrec");
+  std::ofstream(path, std::ios::binary) << file;
+
+  const haptics::Recording rec = haptics::read_recording(path);
+  EXPECT_TRUE(rec.complete()) << rec.tail;
+  ASSERT_EQ(rec.samples.size(), 3u);
+  EXPECT_EQ(rec.samples[2].slave_x_m, -2e-9);
+  EXPECT_TRUE(rec.particle_frames.empty());
+  const std::string csv = temp_path("old-format.csv");
+  const auto result = test_cli::run({"replay", path, "-o", csv});
+  ASSERT_EQ(result.status, 0) << result.err;
+  const json::Value summary = json::parse(result.out);
+  EXPECT_EQ(summary.find("mode")->as_string(), "tele-touch");
+  EXPECT_EQ(summary.find("particles")->as_number(), 0);
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line,
+            "t_s,x_m_m,F_m_N,x_s_m,F_s_N,alpha_p_x_m_m,alpha_f_F_s_N,tau_m_N,fault,x_mr_m,gap_m,deflection_V,"
+            "surface_height_m,tip_x_m,tip_y_m,stage_z_m,compute_s,contact");
+}
