@@ -68,7 +68,7 @@ void write_events_jsonl(const std::string& path, const haptics::Recording& rec) 
 json::Value summary(const std::string& path, const haptics::Recording& rec) {
   json::Value out;
   out["file"] = path;
-  for (const char* key : {"format", "version", "created_utc", "mode", "preset", "controller", "rate_hz"})
+  for (const char* key : {"format", "version", "created_utc", "mode", "preset", "controller", "rate_hz", "end", "scheme"})
     if (const json::Value* v = rec.header.find(key)) out[key] = *v;
   out["samples"] = static_cast<unsigned long long>(rec.samples.size());
   out["particles"] = static_cast<unsigned long long>(particle_count(rec));
@@ -117,6 +117,18 @@ json::Value summary(const std::string& path, const haptics::Recording& rec) {
     for (std::size_t k = 0; k < haptics::kFaultKinds; ++k)
       if (k < haptics::kLoopFaultKinds || fault_ticks[k] > 0) faults[haptics::fault_name(k)] = fault_ticks[k];
     out["fault_ticks"] = faults;
+    // Across the network link: the age of the other end's data per sample.
+    std::vector<double> delays;
+    for (const auto& r : rec.samples)
+      if (r.link_delay_s > 0) delays.push_back(r.link_delay_s);
+    if (!delays.empty()) {
+      std::sort(delays.begin(), delays.end());
+      json::Value d;
+      d["median"] = delays[delays.size() / 2];
+      d["max"] = delays.back();
+      d["samples"] = static_cast<unsigned long long>(delays.size());
+      out["link_delay_s"] = d;
+    }
   }
   std::map<std::string, unsigned long long> kinds;
   for (const auto& e : rec.events)
@@ -135,16 +147,18 @@ int cmd_replay(const Argv& argv) {
             "(samples, events, duration, contact events, faults, whether the file ends cleanly) and with -o\n"
             "writes every recorded loop tick as CSV, the exact recorded values, columns:\n"
             "t_s,x_m_m,F_m_N,x_s_m,F_s_N,alpha_p_x_m_m,alpha_f_F_s_N,tau_m_N,fault,x_mr_m,gap_m,deflection_V,\n"
-            "surface_height_m,tip_x_m,tip_y_m,stage_z_m,compute_s,contact; a pushing session (mode push,\n"
-            "assemble) adds per particle p<i>_x_m,p<i>_y_m,p<i>_angle_rad,p<i>_state (0 free, 1 pushed,\n"
-            "2 sliding, 3 rolling),p<i>_F_x_N,p<i>_F_y_N. A recording cut short (the app was\n"
+            "surface_height_m,tip_x_m,tip_y_m,stage_z_m,compute_s,contact,link_delay_s. Recordings of a link\n"
+            "session (teleop --record at the master, slave-serve --record-dir at the slave; docs/network.md)\n"
+            "replay the same way, with \"end\", \"scheme\" and \"link_delay_s\" (median, max) in the summary.\n"
+            "A pushing session (mode push, assemble) adds per particle p<i>_x_m,p<i>_y_m,p<i>_angle_rad,\n"
+            "p<i>_state (0 free, 1 pushed, 2 sliding, 3 rolling),p<i>_F_x_N,p<i>_F_y_N.\n"
+            "A recording cut short (the app was\n"
             "killed) replays up to its last complete record; \"tail\" says what was left out. A damaged record\n"
             "inside is skipped (the next good one found by its framing and checksum): \"lost\" lists the\n"
             "stretches, \"lost_bytes\" their size. \"complete\" is true only for a file closed by the app\n"
             "with nothing lost.");
   args.positional("FILE", "recording (.tnrec) written by the app")
-      .option("--output", "OUT.csv", "write the loop signals as CSV")
-      .alias("-o", "--output")
+      .output("OUT.csv", "write the loop signals as CSV")
       .option("--events", "OUT.jsonl", "write the UI events, one JSON object a line (with t_s)");
   if (!args.parse(argv)) return 0;
   const std::string path = args.positional_at(0);

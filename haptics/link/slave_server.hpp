@@ -33,6 +33,7 @@
 #include "haptics/slaves/slave_device.hpp"
 #include "physics/core/height_map.hpp"
 #include "physics/core/json.hpp"
+#include "physics/core/no_copy.hpp"
 
 namespace telenano::link {
 
@@ -50,17 +51,18 @@ struct SlaveServerConfig {
   std::function<std::unique_ptr<haptics::SlaveDevice>(const json::Value& simulator)> open_slave;
   std::string slave_kind = "sim";
   const core::HeightMap* sample = nullptr;  // sent on image requests (not owned; null: none)
+  // Non-empty: each master session is recorded at the slave, one row per
+  // tick, to RECORD_DIR/session-ID.tnrec (session_recorder.hpp).
+  std::string record_dir;
   // One JSON object per event (session summaries); called on the control thread.
   std::function<void(const json::Value&)> report;
 };
 
-class SlaveServer {
+class SlaveServer : core::NoCopy {
  public:
   // Binds the sockets; telenano::InputError when it cannot.
   explicit SlaveServer(const SlaveServerConfig& config);
   ~SlaveServer();
-  SlaveServer(const SlaveServer&) = delete;
-  SlaveServer& operator=(const SlaveServer&) = delete;
 
   int tcp_port() const noexcept;
   int udp_port() const noexcept;

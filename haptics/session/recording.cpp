@@ -7,11 +7,11 @@
 
 #include <cerrno>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 
 #include "physics/core/error.hpp"
 #include "physics/core/file_read.hpp"
+#include "physics/core/utc_time.hpp"
 
 namespace telenano::haptics {
 
@@ -54,15 +54,6 @@ double get_f64(const unsigned char* p) {
   return x;
 }
 
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 // The field of a TeleopRecord for a column (kept beside sample_columns()).
 void set_sample_value(haptics::TeleopRecord& r, std::size_t column, double v) {
   switch (column) {
@@ -84,6 +75,7 @@ void set_sample_value(haptics::TeleopRecord& r, std::size_t column, double v) {
     case 15: r.stage_z_m = v; break;
     case 16: r.compute_s = v; break;
     case 17: r.contact = v != 0; break;
+    case 18: r.link_delay_s = v; break;
     default: break;
   }
 }
@@ -94,7 +86,7 @@ const std::array<const char*, kSampleColumnCount>& sample_columns() {
   static const std::array<const char*, kSampleColumnCount> names = {
       "t_s",     "x_m_m",    "F_m_N",         "x_s_m",     "F_s_N",   "alpha_p_x_m_m", "alpha_f_F_s_N",
       "tau_m_N", "fault",    "x_mr_m",        "gap_m",     "deflection_V", "surface_height_m", "tip_x_m",
-      "tip_y_m", "stage_z_m", "compute_s",    "contact"};
+      "tip_y_m", "stage_z_m", "compute_s",    "contact",   "link_delay_s"};
   return names;
 }
 
@@ -152,6 +144,7 @@ double sample_value(const haptics::TeleopRecord& r, std::size_t column) {
     case 15: return r.stage_z_m;
     case 16: return r.compute_s;
     case 17: return r.contact ? 1.0 : 0.0;
+    case 18: return r.link_delay_s;
     default: return 0.0;
   }
 }
@@ -216,7 +209,7 @@ RecordingWriter::RecordingWriter(const std::string& path, const json::Value& met
   json::Value header;
   header["format"] = "telenano-recording";
   header["version"] = 1;
-  header["created_utc"] = utc_now();
+  header["created_utc"] = core::utc_now();
   json::Array columns;
   for (const char* c : sample_columns()) columns.emplace_back(c);
   header["sample_columns"] = std::move(columns);

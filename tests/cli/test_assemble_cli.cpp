@@ -2,6 +2,7 @@
 // T3 pipeline end to end on a seeded virtual sample.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -138,12 +139,13 @@ TEST(AssembleCli, PushesTwoParticlesIntoALineInTheRightOrder) {
     std::vector<double> cells;
     std::stringstream ss(last);
     for (std::string c; std::getline(ss, c, ',');) cells.push_back(c.empty() ? NAN : std::stod(c));
-    ASSERT_EQ(cells.size(), 18u + 3 * 6);
+    const std::size_t first = std::size_t(std::count(header.begin(), header.begin() + long(header.find(",p0_x_m")), ',')) + 1;
+    ASSERT_EQ(cells.size(), first + 3 * 6);
     for (const auto& p : ps) {
       const std::size_t i = std::size_t(p.find("particle")->as_number());
       const auto& final_m = p.find("final_m")->as_array();
-      EXPECT_EQ(cells[18 + 6 * i], final_m[0].as_number()) << i;
-      EXPECT_EQ(cells[18 + 6 * i + 1], final_m[1].as_number()) << i;
+      EXPECT_EQ(cells[first + 6 * i], final_m[0].as_number()) << i;
+      EXPECT_EQ(cells[first + 6 * i + 1], final_m[1].as_number()) << i;
     }
   }
   // --images: the walk-through pictures are listed and written as PNG files.
