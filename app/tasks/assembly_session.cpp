@@ -608,6 +608,7 @@ AssemblyResult AssemblySession::run(const ProgressCallback& on_progress, double 
       lj["contact_found"] = lr.task.contact_found;
       lj["stopped_on_saturation"] = lr.task.stopped_on_saturation;
       lj["hxy_sheared"] = lr.task.hxy_sheared;
+      lj["stopped_at_end_point"] = lr.task.stopped_at_end_point;
       lj["push_travel_m"] = lr.task.push_travel_m;
       lj["estimated_displacement_m"] = lr.task.estimated_displacement_m;
       lj["peak_deflection_V"] = lr.task.peak_deflection_V;

@@ -322,6 +322,7 @@ Vector3d PushTask::tick(double dt, const TaskRigReading& r) noexcept {
         // Step 9: S (Eq. 7.18); with H_xy the ramp may go on past S until
         // the estimate says the particle has travelled dL.
         const Vector2d s_point = tasks::push_end_point(result_.geometry, result_.contact_stage_m);
+        end_point_S_m_ = s_point;
         const double extra = s_.control == PushControl::hxy ? 0.5 * result_.geometry.length_m + 1e-6 : 0.0;
         const Vector2d end = s_point - extra * dir;
         ramp_.start(ref_, Vector3d(end.x(), end.y(), ref_.z()), s_.push_speed_m_per_s);
@@ -341,6 +342,11 @@ Vector3d PushTask::tick(double dt, const TaskRigReading& r) noexcept {
       if (s_.control == PushControl::hxy && hxy_.sheared() &&
           result_.estimated_displacement_m >= result_.geometry.length_m)
         stop = true;
+      // The ramp runs past S only for H_xy to stop it: without a shear seen
+      // (a particle that rolled, a peak lost in the noise) its estimate is
+      // the stage's travel, so stop at S as open control does.
+      if (s_.control == PushControl::hxy && !hxy_.sheared() && (xy(ref_) - end_point_S_m_).dot(-dir) >= 0)
+        result_.stopped_at_end_point = stop = true;
       if (!stop) {
         ref_ = ramp_.advance(dt);
         ref_.z() = park_z(xy(ref_));

@@ -157,6 +157,9 @@ struct PushTaskResult {
   bool contact_found = false;
   bool stopped_on_saturation = false;
   bool hxy_sheared = false;
+  // H_xy control whose estimate never saw the shear: the push stopped at S
+  // (Eq. 7.18), as in open control, instead of running on past it.
+  bool stopped_at_end_point = false;
   tasks::PushTaskGeometry geometry;
   Eigen::Vector2d approach_stage_m{0, 0};  // the stage at P' (Step 5)
   Eigen::Vector2d contact_stage_m{0, 0};   // P (Step 8)
@@ -203,6 +206,7 @@ class PushTask {
   int n_ = 0;
   bool touched_ = false;
   Eigen::Vector2d last_free_{0, 0};
+  Eigen::Vector2d end_point_S_m_{0, 0};  // S of Eq. 7.18 (stage), set at contact
   PushTaskResult result_;
 };
 

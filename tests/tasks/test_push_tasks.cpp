@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <string>
 
@@ -112,10 +113,11 @@ struct PushOutcome {
 
 // T1 then T3 of the particle 0 to `target` (sample frame), positions exact.
 PushOutcome push_once(const tp::Params& p, const Vector2d& particle, const Vector2d& target, tasks::PushControl control,
-                      double tilt_x_deg = 0) {
+                      double tilt_x_deg = 0, const std::function<void(tasks::TaskSettings&)>& adjust = {}) {
   tasks::VirtualTaskRig rig(config(p, {{particle, p.particle.radius_m}}, tilt_x_deg, 0));
   tasks::TaskSettings s = tasks::task_settings_for(p, rig.push_model(0));
   s.control = control;
+  if (adjust) adjust(s);
   Vector3d ref = reference_of(rig);
   tasks::ParkTask t1;
   t1.start(ref, s);
@@ -159,6 +161,34 @@ TEST(PushTask, PushesTheParticleToTheTargetWithHxy) {
   // settling offset against the rolling particle's real one, the stage's
   // lag and noise): tens of nm on a 5 um push.
   EXPECT_LT((o.particle_final - target).norm(), 60e-9);
+}
+
+// H_xy control runs the ramp past S and relies on the estimate to stop it.
+// When the estimate never sees the shear (here blinded: a noise figure so
+// large that no drop of the deflection counts), the push must stop at S as
+// open control does, not run on 0.5 dL + 1 um further (the L pattern of
+// docs/pushing.md overshot 5.5 and 11.4 um so before the guard).
+TEST(PushTask, WithoutAShearSeenTheHxyPushStopsAtSAsOpenControlDoes) {
+  const tp::Params p = preset();
+  const Vector2d particle(24e-6, 22e-6), target(20e-6, 22e-6);
+  const auto blind = [](tasks::TaskSettings& s) {
+    s.touch_threshold_V = std::max(s.noise_pp_V, 1e-3);  // the touch as before
+    s.noise_pp_V = 1e3;                                    // H_xy's drop test: 3 x noise, never met
+  };
+  const PushOutcome o = push_once(p, particle, target, tasks::PushControl::hxy, 0, blind);
+  ASSERT_FALSE(o.failed) << o.result.failure;
+  EXPECT_FALSE(o.result.hxy_sheared);
+  EXPECT_TRUE(o.result.stopped_at_end_point);
+  // Stopped within one tick's travel (1 um/s x 1 ms = 1 nm) past S.
+  const Vector2d s_point = tasks::push_end_point(o.result.geometry, o.result.contact_stage_m);
+  EXPECT_LT((o.result.end_stage_m - s_point).norm(), 2e-9);
+  // Where open control leaves it (the next test: tens of nm past the target).
+  const PushOutcome open = push_once(p, particle, target, tasks::PushControl::open);
+  EXPECT_LT((o.particle_final - open.particle_final).norm(), 5e-9);
+  // A push that saw its shear does not stop at S on this guard.
+  const PushOutcome seen = push_once(p, particle, target, tasks::PushControl::hxy);
+  EXPECT_TRUE(seen.result.hxy_sheared);
+  EXPECT_FALSE(seen.result.stopped_at_end_point);
 }
 
 TEST(PushTask, OpenLoopPushOvershootsByTheTravelBeforeTheContactWasDetected) {
