@@ -111,6 +111,26 @@ struct PushOutcome {
   double max_V = 0;
 };
 
+// T1 (park), then T3's input for a push from `from` to `to` (sample frame):
+// world positions at the frozen frame, relative to the tip. `ref` is the
+// stage reference, left where T1 parked it.
+tasks::PushTaskInput park_and_frame(tasks::VirtualTaskRig& rig, const tasks::TaskSettings& s, const tp::Params& p,
+                                    Vector3d& ref, const Vector2d& from, const Vector2d& to) {
+  tasks::ParkTask t1;
+  t1.start(ref, s);
+  run(t1, rig, ref);
+  const Vector2d frozen(ref.x(), ref.y());
+  const Vector2d q_tip = rig.sample_under_tip(frozen);
+  tasks::PushTaskInput in(p.tip.radius_m, p.particle.radius_m);
+  in.tip_M_m = Vector2d::Zero();
+  in.particle_O_m = from - q_tip;
+  in.target_T_m = to - q_tip;
+  in.frozen_stage_m = frozen;
+  in.parked_z_m = t1.parked_z_m();
+  in.parked_at_m = frozen;
+  return in;
+}
+
 // T1 then T3 of the particle 0 to `target` (sample frame), positions exact.
 PushOutcome push_once(const tp::Params& p, const Vector2d& particle, const Vector2d& target, tasks::PushControl control,
                       double tilt_x_deg = 0, const std::function<void(tasks::TaskSettings&)>& adjust = {}) {
@@ -119,19 +139,7 @@ PushOutcome push_once(const tp::Params& p, const Vector2d& particle, const Vecto
   s.control = control;
   if (adjust) adjust(s);
   Vector3d ref = reference_of(rig);
-  tasks::ParkTask t1;
-  t1.start(ref, s);
-  run(t1, rig, ref);
-  const Vector2d frozen(ref.x(), ref.y());
-  // World positions at the frozen frame: relative to the tip.
-  const Vector2d q_tip = rig.sample_under_tip(frozen);
-  tasks::PushTaskInput in(p.tip.radius_m, p.particle.radius_m);
-  in.tip_M_m = Vector2d::Zero();
-  in.particle_O_m = particle - q_tip;
-  in.target_T_m = target - q_tip;
-  in.frozen_stage_m = frozen;
-  in.parked_z_m = t1.parked_z_m();
-  in.parked_at_m = frozen;
+  const tasks::PushTaskInput in = park_and_frame(rig, s, p, ref, particle, target);
   tasks::PushTask t3;
   t3.start(in, s, ref);
   PushOutcome out;
@@ -280,17 +288,7 @@ TEST(PushTask, APlannedLegIsSimulatedInItsDirectionToTheCantilever) {
     tasks::VirtualTaskRig rig(config(p, {{particle, p.particle.radius_m}}));
     tasks::TaskSettings s = tasks::task_settings_for(p, rig.push_model(0));
     Vector3d ref = reference_of(rig);
-    tasks::ParkTask t1;
-    t1.start(ref, s);
-    run(t1, rig, ref);
-    const Vector2d frozen(ref.x(), ref.y());
-    const Vector2d q_tip = rig.sample_under_tip(frozen);
-    tasks::PushTaskInput in(p.tip.radius_m, p.particle.radius_m);
-    in.particle_O_m = leg.from_m - q_tip;
-    in.target_T_m = leg.to_m - q_tip;
-    in.frozen_stage_m = frozen;
-    in.parked_z_m = t1.parked_z_m();
-    in.parked_at_m = frozen;
+    const tasks::PushTaskInput in = park_and_frame(rig, s, p, ref, leg.from_m, leg.to_m);
     const tp::PushModel nominal = tp::make_push_model(p, rig.config().push_options);
     tp::PushPredictor predictor(nominal, s.hxy_settle_m);
     tasks::PushTask t3;
