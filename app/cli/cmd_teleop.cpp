@@ -9,6 +9,7 @@
 #include "app/cli/slave_cli.hpp"
 #include "app/cli/stop_signals.hpp"
 #include "app/cli/link_cli.hpp"
+#include "app/cli/scenario_slave.hpp"
 #include "app/edge/assets.hpp"
 #include "app/edge/line_plot.hpp"
 #include "haptics/session/recording.hpp"
@@ -195,35 +196,33 @@ int cmd_teleop(const Argv& argv) {
 
   // Another slave than the in-process simulator: across the network link
   // (docs/network.md), or a rig (docs/rig.md), opened, then approached.
-  std::unique_ptr<NetSession> net;
-  core::HeightMap surface;
-  std::unique_ptr<CliSlave> slave;
-  const std::string slave_text = args.str("--slave", "sim");
-  if (auto server = net_slave_address(slave_text)) {
+  const SlaveOptions slave_opts = slave_options(args);
+  const std::optional<link::HostPort> server = net_slave_address(slave_opts.slave);
+  if (server) {
     if (args.has("--dry-run") || args.has("--rig-set")) args.fail("--dry-run and --rig-set apply to a rig, not to net://");
-    std::string set = setup.preset_overrides;
-    if (auto more = args.opt_str("--set")) set += (set.empty() ? "" : ",") + *more;
-    net = open_net_session(args, *server, setup, params, set);
-    options.slave = net->slave.get();
-    options.attach = [&](haptics::Teleoperator& t) { net->slave->watch_master(&t.last_record()); };
+    refuse_remote_without_key(args, server->host, "--slave net://");
   } else {
     refuse_link_options_without_net(args);
-    if (hardware_slave(args)) {
-      slave = open_cli_slave(args, params, haptics::scenario_slave_options(setup, params, surface));
-      options.slave = &slave->device();
-      // A dry run writes nothing, so nothing moves: no approach.
-      if (!args.has("--dry-run")) options.approach = slave->opened.rig.approach;
-      options.limits = slave->opened.rig.limits;
-      options.stop = &stop_on_signals();
-    } else if (args.has("--dry-run") || args.has("--rig-set")) {
+    if (!hardware_slave(args) && (args.has("--dry-run") || args.has("--rig-set")))
       open_cli_slave(args, params, {});  // refuses them on the sim slave, in one line
-    }
   }
+  core::HeightMap surface;
+  haptics::NanoSimulatorOptions sim;
+  if (hardware_slave(args) && !server) sim = haptics::scenario_slave_options(setup, params, surface);
+  std::string set = setup.preset_overrides;
+  if (auto more = args.opt_str("--set")) set += (set.empty() ? "" : ",") + *more;
+  const std::unique_ptr<ScenarioSlave> slave = open_scenario_slave(slave_opts, link_options(args), setup, params, sim, set);
+  NetSession* net = slave->net.get();
+  options.slave = slave->device();
+  options.approach = slave->approach;
+  options.limits = slave->limits;
+  options.attach = slave->attach();
+  if (slave->rig) options.stop = &stop_on_signals();
 
   if (auto path = args.opt_str("--record")) haptics::check_recording_target(*path);  // refused before the session
   const haptics::ScenarioRun run = haptics::run_scenario(setup, params, options);
-  if (net) net->slave->close();
-  if (auto path = args.opt_str("--record")) write_recording(*path, setup, controller, net.get(), run.records);
+  slave->close();
+  if (auto path = args.opt_str("--record")) write_recording(*path, setup, controller, net, run.records);
   if (auto path = args.opt_str("--output")) write_log_csv(*path, run.records);
   if (auto path = args.opt_str("--plot")) write_plot(*path, setup, options.controller, run.records);
 
@@ -233,7 +232,7 @@ int cmd_teleop(const Argv& argv) {
   out["controller"] = controller;
   json::put(out, s, kSummaryFields);
   json::Value faults;
-  for (std::size_t k = 0; k < (slave ? haptics::kFaultKinds : haptics::kLoopFaultKinds); ++k)
+  for (std::size_t k = 0; k < (slave->rig ? haptics::kFaultKinds : haptics::kLoopFaultKinds); ++k)
     faults[haptics::fault_name(k)] = s.fault_ticks[k];
   out["faults"] = faults;
   json::Value loop;
@@ -258,8 +257,8 @@ int cmd_teleop(const Argv& argv) {
   if (args.has("--dry-run"))
     warnings.emplace_back("dry run: every value the slave would have written went to stderr; nothing moved, no approach");
   out["notes"] = json::Value(warnings);
-  if (slave) {
-    json::Value sj = slave_json(slave->device().status());
+  if (slave->rig) {
+    json::Value sj = slave_json(slave->rig->device().status());
     if (run.approach) {
       sj["approach"] = json::object(*run.approach, kApproachFields);
     }

@@ -2,6 +2,7 @@
 
 #include "haptics/link/link_experiment.hpp"
 #include "haptics/slaves/slave_factory.hpp"
+#include "physics/core/error.hpp"
 
 namespace telenano::app {
 
@@ -27,11 +28,25 @@ void refuse_link_options_without_net(const Args& args) {
     if (args.has(o)) args.fail(std::string(o) + " needs --slave net://HOST:PORT");
 }
 
-link::Key link_key(const Args& args, const std::string& host, const std::string& what) {
-  if (auto file = args.opt_str("--key-file")) return link::load_key_file(*file);
-  if (!link::is_loopback_host(host))
-    args.fail(what + " " + host + " is not a loopback address: a --key-file is required (docs/network.md)");
+namespace {
+std::string key_required(const std::string& host, const std::string& what) {
+  return what + " " + host + " is not a loopback address: a --key-file is required (docs/network.md)";
+}
+}  // namespace
+
+void refuse_remote_without_key(const Args& args, const std::string& host, const std::string& what) {
+  if (!args.has("--key-file") && !link::is_loopback_host(host)) args.fail(key_required(host, what));
+}
+
+link::Key link_key(const std::optional<std::string>& key_file, const std::string& host, const std::string& what) {
+  if (key_file) return link::load_key_file(*key_file);
+  if (!link::is_loopback_host(host)) throw InputError(key_required(host, what));
   return link::loopback_key();
+}
+
+link::Key link_key(const Args& args, const std::string& host, const std::string& what) {
+  refuse_remote_without_key(args, host, what);
+  return link_key(args.opt_str("--key-file"), host, what);
 }
 
 link::EmulatorConfig link_emulator(const Args& args) {
@@ -46,20 +61,28 @@ link::EmulatorConfig link_emulator(const Args& args) {
 
 link::Scheme link_scheme(const Args& args) { return link::parse_scheme(args.str("--scheme", "none")); }
 
+LinkOptions link_options(const Args& args) {
+  LinkOptions o;
+  o.scheme = link_scheme(args);
+  o.emulator = link_emulator(args);
+  o.key_file = args.opt_str("--key-file");
+  return o;
+}
+
 namespace {
 // The NetSlave of a session whose scheme, request and local model are set.
-void connect(const Args& args, NetSession& s, link::NetSlaveConfig c) {
+void connect(const LinkOptions& o, NetSession& s, link::NetSlaveConfig c) {
   c.server = s.server;
-  c.key = link_key(args, s.server.host, "--slave net://");
+  c.key = link_key(o.key_file, s.server.host, "--slave net://");
   c.emulator = s.emulator;
   if (s.scheme == link::Scheme::model_mediated) c.model = &s.model;
   s.slave = std::make_unique<link::NetSlave>(c);
 }
-std::unique_ptr<NetSession> new_session(const Args& args, const link::HostPort& server) {
+std::unique_ptr<NetSession> new_session(const LinkOptions& o, const link::HostPort& server) {
   auto s = std::make_unique<NetSession>();
   s->server = server;
-  s->scheme = link_scheme(args);
-  s->emulator = link_emulator(args);
+  s->scheme = o.scheme;
+  s->emulator = o.emulator;
   return s;
 }
 }  // namespace
@@ -67,7 +90,14 @@ std::unique_ptr<NetSession> new_session(const Args& args, const link::HostPort& 
 std::unique_ptr<NetSession> open_net_session(const Args& args, const link::HostPort& server,
                                              const haptics::ScenarioSetup& setup, const physics::Params& params,
                                              const std::string& set) {
-  auto s = new_session(args, server);
+  refuse_remote_without_key(args, server.host, "--slave net://");
+  return open_net_session(link_options(args), server, setup, params, set);
+}
+
+std::unique_ptr<NetSession> open_net_session(const LinkOptions& options, const link::HostPort& server,
+                                             const haptics::ScenarioSetup& setup, const physics::Params& params,
+                                             const std::string& set) {
+  auto s = new_session(options, server);
   link::NetSlaveConfig c;
   c.scheme = link::scenario_scheme_params(setup, s->scheme);
   c.force_limit_N = setup.safety.slave_force_limit_N;
@@ -75,7 +105,7 @@ std::unique_ptr<NetSession> open_net_session(const Args& args, const link::HostP
   c.simulator["preset"] = setup.preset;
   c.simulator["set"] = set;
   if (s->scheme == link::Scheme::model_mediated) s->model = link::scenario_local_model(setup, params, s->model_surface);
-  connect(args, *s, c);
+  connect(options, *s, c);
   return s;
 }
 
@@ -83,7 +113,9 @@ std::unique_ptr<NetSession> open_net_procedure(const Args& args, const link::Hos
                                                const link::SchemeParams& scheme, const json::Value& simulator,
                                                const physics::Params& params, const haptics::NanoSimulatorOptions& model,
                                                double probe_force_N) {
-  auto s = new_session(args, server);
+  refuse_remote_without_key(args, server.host, "--slave net://");
+  const LinkOptions options = link_options(args);
+  auto s = new_session(options, server);
   link::NetSlaveConfig c;
   c.scheme = scheme;
   c.scheme.scheme = s->scheme;
@@ -91,7 +123,7 @@ std::unique_ptr<NetSession> open_net_procedure(const Args& args, const link::Hos
   s->model.params = &params;
   s->model.options = model;
   s->model.probe_force_N = probe_force_N;
-  connect(args, *s, c);
+  connect(options, *s, c);
   return s;
 }
 

@@ -21,6 +21,13 @@ namespace telenano::app {
 // Declares --scheme, --link-delay-ms, --link-jitter-ms, --link-loss,
 // --link-seed and --key-file.
 void add_link_options(Args& args);
+// Those options as values (a command reads them, the app's chooser fills them).
+struct LinkOptions {
+  link::Scheme scheme = link::Scheme::none;
+  link::EmulatorConfig emulator;           // off unless --link-* are given
+  std::optional<std::string> key_file;     // the pre-shared key (loopback: the published one)
+};
+LinkOptions link_options(const Args& args);
 // "net://HOST:PORT" -> the address; nullopt for any other slave text.
 std::optional<link::HostPort> net_slave_address(const std::string& slave_text);
 // A usage error when a link option is given without a net:// slave.
@@ -29,6 +36,10 @@ void refuse_link_options_without_net(const Args& args);
 // key; a non-loopback `host` without --key-file is refused (`what` names
 // the option that gave the host).
 link::Key link_key(const Args& args, const std::string& host, const std::string& what);
+// The rule alone, as the command's usage error (before anything connects).
+void refuse_remote_without_key(const Args& args, const std::string& host, const std::string& what);
+// The same rule; telenano::InputError for a non-loopback host without a key file.
+link::Key link_key(const std::optional<std::string>& key_file, const std::string& host, const std::string& what);
 link::EmulatorConfig link_emulator(const Args& args);
 link::Scheme link_scheme(const Args& args);
 
@@ -44,6 +55,9 @@ struct NetSession {
   link::LocalModel model;
   std::unique_ptr<link::NetSlave> slave;
 };
+std::unique_ptr<NetSession> open_net_session(const LinkOptions& options, const link::HostPort& server,
+                                             const haptics::ScenarioSetup& setup, const physics::Params& params,
+                                             const std::string& set);
 std::unique_ptr<NetSession> open_net_session(const Args& args, const link::HostPort& server,
                                              const haptics::ScenarioSetup& setup, const physics::Params& params,
                                              const std::string& set);

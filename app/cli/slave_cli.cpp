@@ -14,6 +14,14 @@ void add_slave_options(Args& args, const std::string& more_kinds) {
       .flag("--dry-run", "log every value the slave would write (CSV on stderr) instead of writing it");
 }
 
+SlaveOptions slave_options(const Args& args) {
+  SlaveOptions o;
+  o.slave = args.str("--slave", "sim");
+  o.rig_set = args.opt_str("--rig-set");
+  o.dry_run = args.has("--dry-run");
+  return o;
+}
+
 haptics::SlaveSpec slave_spec(const Args& args) { return haptics::parse_slave_spec(args.str("--slave", "sim")); }
 
 bool hardware_slave(const Args& args) { return slave_spec(args).kind != haptics::SlaveKind::sim; }
@@ -23,31 +31,46 @@ std::string rig_path_of(const haptics::SlaveSpec& spec) {
   return edge::assets_dir() + (spec.kind == haptics::SlaveKind::comedi ? "/rigs/thesis-daq-sim.json" : "/rigs/nanonis.json");
 }
 
-std::unique_ptr<CliSlave> open_cli_slave(const Args& args, const physics::Params& params,
+namespace {
+// Why the options do not go together ("" when they do).
+std::string conflict(const SlaveOptions& o, haptics::SlaveKind kind) {
+  if (o.rig_set && kind != haptics::SlaveKind::comedi)
+    return "--rig-set applies to the simulated board (--slave comedi:sim) only";
+  if (o.dry_run && kind == haptics::SlaveKind::sim) return "--dry-run applies to a hardware slave (comedi:..., nanonis://...)";
+  return "";
+}
+}  // namespace
+
+std::unique_ptr<CliSlave> open_cli_slave(const SlaveOptions& o, const physics::Params& params,
                                          const haptics::NanoSimulatorOptions& sim, double slew_override_m_per_s) {
   auto out = std::make_unique<CliSlave>();
-  out->spec = slave_spec(args);
-  if (args.has("--rig-set") && out->spec.kind != haptics::SlaveKind::comedi)
-    args.fail("--rig-set applies to the simulated board (--slave comedi:sim) only");
-  if (args.has("--dry-run") && out->spec.kind == haptics::SlaveKind::sim)
-    args.fail("--dry-run applies to a hardware slave (comedi:..., nanonis://...)");
+  out->spec = haptics::parse_slave_spec(o.slave);
+  if (const std::string why = conflict(o, out->spec.kind); !why.empty()) throw InputError(why);
   haptics::SlaveSetup setup;
   setup.params = &params;
   setup.sim = sim;
   setup.truth = params;
-  if (auto set = args.opt_str("--rig-set")) {
+  if (o.rig_set) {
     physics::ParamOverrides overrides;
-    for (const auto& [k, v] : physics::params_to_json(params).find("values")->as_object())
+    const json::Value nominal = physics::params_to_json(params);  // kept: the loop reads into it
+    for (const auto& [k, v] : nominal.find("values")->as_object())
       overrides.push_back({k, v, "--rig-set"});
-    const physics::ParamOverrides more = physics::parse_overrides(*set, "--rig-set");
+    const physics::ParamOverrides more = physics::parse_overrides(*o.rig_set, "--rig-set");
     overrides.insert(overrides.end(), more.begin(), more.end());
     setup.truth = physics::params_from_overrides(overrides);
   }
-  if (args.has("--dry-run")) out->dry_run = std::make_unique<haptics::DryRunLog>(std::cerr);
+  if (o.dry_run) out->dry_run = std::make_unique<haptics::DryRunLog>(std::cerr);
   setup.dry_run = out->dry_run.get();
   setup.slew_override_m_per_s = slew_override_m_per_s;
   out->opened = haptics::open_slave(out->spec, rig_path_of(out->spec), setup);
   return out;
+}
+
+std::unique_ptr<CliSlave> open_cli_slave(const Args& args, const physics::Params& params,
+                                         const haptics::NanoSimulatorOptions& sim, double slew_override_m_per_s) {
+  const SlaveOptions o = slave_options(args);
+  if (const std::string why = conflict(o, slave_spec(args).kind); !why.empty()) args.fail(why);
+  return open_cli_slave(o, params, sim, slew_override_m_per_s);
 }
 
 json::Value slave_json(const haptics::SlaveStatus& s) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/cli/cli_args.hpp"
@@ -14,9 +15,18 @@
 
 namespace telenano::app {
 
+// --slave, --rig-set and --dry-run as values: a command reads them from its
+// options (slave_options), the app's slave chooser fills them itself.
+struct SlaveOptions {
+  std::string slave = "sim";            // the --slave text (slave_factory.hpp)
+  std::optional<std::string> rig_set;   // comedi:sim only: K=V,... of the hidden truth
+  bool dry_run = false;
+};
+
 // Declares --slave, --rig-set and --dry-run; `more_kinds` adds a command's
 // own slave kinds to the --slave help (teleop: " | net://HOST:PORT ...").
 void add_slave_options(Args& args, const std::string& more_kinds = "");
+SlaveOptions slave_options(const Args& args);
 // The --slave text parsed (default "sim").
 haptics::SlaveSpec slave_spec(const Args& args);
 // True when --slave names anything but the in-process simulator.
@@ -33,6 +43,10 @@ struct CliSlave {
 
 // Opens the slave of --slave. `params` is the nominal set (the sim slave's,
 // a local model's); the simulated board's truth is it with --rig-set on top.
+// telenano::InputError (one line) when it cannot or the options conflict.
+std::unique_ptr<CliSlave> open_cli_slave(const SlaveOptions& options, const physics::Params& params,
+                                         const haptics::NanoSimulatorOptions& sim, double slew_override_m_per_s = 0);
+// The same from a command's options (a conflict is its usage error).
 std::unique_ptr<CliSlave> open_cli_slave(const Args& args, const physics::Params& params,
                                          const haptics::NanoSimulatorOptions& sim, double slew_override_m_per_s = 0);
 

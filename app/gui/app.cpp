@@ -45,6 +45,14 @@ std::string fault_list(std::uint32_t bits) {
   return s;
 }
 
+// The status bar's slave field: "slave comedi 1000 Hz  p50 40 µs  p99 41 µs".
+std::string slave_line(const haptics::SlaveStatus& s) {
+  std::string out = "slave " + s.kind + " " + core::format_si(s.io_rate_hz, "Hz", 3) + "  p50 " +
+                    core::format_si(s.latency_p50_s, "s", 2) + "  p99 " + core::format_si(s.latency_p99_s, "s", 2);
+  if (s.faults) out += s.retreated ? "  FAULT (retreated)" : "  FAULT (retreating)";
+  return out;
+}
+
 // A panel's name in its top-left corner.
 void panel_label(ImDrawList* dl, const ImVec4& r, const char* text) {
   const ImVec2 ts = ImGui::CalcTextSize(text);
@@ -160,7 +168,8 @@ void GuiApp::frame(double now_s) {
   status_bar(H, kStatusHeight);
   float y = kTopBarHeight;
   const haptics::TeleopSnapshot* snap = session_.snapshot();
-  if ((snap && snap->latched_faults) || !session_.error().empty()) {
+  const std::optional<haptics::SlaveStatus> slave = session_.slave_status();
+  if ((snap && snap->latched_faults) || !session_.error().empty() || (slave && slave->faults)) {
     fault_banner(y, kBannerHeight);
     y += kBannerHeight;
   }
@@ -264,6 +273,15 @@ void GuiApp::readouts() {
     probe_.value("gap_m", snap->gap_m);
   }
   if (session_.live()) probe_.value("recording", session_.recording());
+  probe_.value("slave", session_.disconnected() ? "" : session_.slave_text());
+  probe_.value("session_error", session_.error());
+  if (const auto slave = session_.slave_status()) {
+    probe_.value("slave_kind", slave->kind);
+    probe_.value("slave_io_rate_hz", slave->io_rate_hz);
+    probe_.value("slave_latency_ms_p50", slave->latency_p50_s * 1e3);
+    probe_.value("slave_latency_ms_p99", slave->latency_p99_s * 1e3);
+    probe_.value("slave_faults", static_cast<unsigned long long>(slave->faults));
+  }
   active_->readouts(probe_);
 }
 
@@ -363,6 +381,15 @@ void GuiApp::status_bar(float y, float height) {
   ImGui::SameLine(0, spacing);
   ImGui::TextColored(faults ? ImVec4(1.f, 0.45f, 0.35f, 1.f) : ImVec4(0.45f, 0.8f, 0.5f, 1.f), "%s", fault_text.c_str());
   probe_.item("faults");
+  // The slave: its kind, I/O rate and latency (median, p99; teleop's JSON "slave").
+  if (session_.live() && !own) {
+    ImGui::SameLine(0, spacing);
+    const std::optional<haptics::SlaveStatus> slave = session_.slave_status();
+    const std::string text = slave ? slave_line(*slave) : "slave sim (in process)";
+    if (slave && slave->faults) ImGui::TextColored(ImVec4(1.f, 0.45f, 0.35f, 1.f), "%s", text.c_str());
+    else ImGui::TextUnformatted(text.c_str());
+    probe_.item("slave_status");
+  }
   // Right: what runs the loop, and the recording.
   std::string right;
   const haptics::LiveSession* live = session_.live();
@@ -389,9 +416,12 @@ void GuiApp::fault_banner(float y, float height) {
   if (!session_.error().empty()) {
     ImGui::TextUnformatted(("The session could not start: " + session_.error()).c_str());
   } else {
-    const std::uint32_t latched = session_.snapshot()->latched_faults;
+    const std::uint32_t latched = session_.snapshot() ? session_.snapshot()->latched_faults : 0;
     std::string what = "FAULT latched: " + fault_list(latched);
     if (latched & haptics::kFaultsZeroingForce) what += " — the master force is zeroed and the stage holds";
+    // A rig's own fault: what it saw, and its retreat (docs/rig.md "Safety").
+    if (const auto slave = session_.slave_status(); slave && slave->faults)
+      what += " — the " + slave->kind + " slave: " + slave->fault_message + (slave->retreated ? " (retreated)" : " (retreating)");
     if (latched & haptics::kFaultDeflectionSaturated) what += " — the deflection saturated: the approach stopped";
     ImGui::TextUnformatted(what.c_str());
     ImGui::SameLine();

@@ -46,7 +46,7 @@ struct GuiOptions {
   std::string replay;              // open this recording
   double replay_speed = 1;
   std::string out_dir = "out";     // screenshots, recordings, exports
-  SessionOptions session;          // the loop's scheduling and watchdog
+  SessionOptions session;          // the loop's scheduling and watchdog, the slave
 };
 
 class GuiApp final : private ModeHost {
@@ -62,6 +62,8 @@ class GuiApp final : private ModeHost {
   ScriptHooks script_hooks();
   // The numbers a test or report wants at the end: fps, loop rate, misses.
   json::Value summary() const;
+  // Why the session could not start ("" when it runs): --slave's opening.
+  const std::string& session_error() const { return session_.error(); }
 
  private:
   // ModeHost: what the modes use of the app.

@@ -12,6 +12,8 @@
 
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/link_cli.hpp"
+#include "app/cli/slave_cli.hpp"
 #include "app/gui/app.hpp"
 #include "app/gui/mode_replay.hpp"
 #include "app/gui/script.hpp"
@@ -27,10 +29,12 @@ const char* kHeadless =
 }
 
 int cmd_gui(const Argv& argv) {
-  Args args("telenano gui", "[FILE] [--script FILE] [--mode tele-touch|tactile|viewer|push|training] [options]",
+  Args args("telenano gui", "[FILE] [--script FILE] [--mode tele-touch|tactile|viewer|push|training] [--slave S] [options]",
             "The desktop app: the Nano Visulator's 3-D view, 2-D view and OM panel, the virtual master and\n"
             "live plots, in training mode (virtual master, Nano Simulator, virtual sample) unless FILE opens\n"
-            "the file viewer. Needs a display (X11); docs/user-guide.md walks through it.");
+            "the file viewer. Needs a display (X11); docs/user-guide.md walks through it.\n"
+            "With --slave the teleoperation session drives a rig or a telenano slave-serve (the chooser in\n"
+            "the tele-touch panel changes it); a slave that cannot be opened is refused in one line.");
   args.positional("FILE", "an AFM file to open in the file viewer", false)
       .option("--mode", "MODE", "tele-touch (default), tactile, viewer, push (task-based pushing) or training (the course)")
       .option("--scenario", "NAME", "touch-si | touch-mica | tactile-grating | tactile-qdots (default: the mode's first)")
@@ -44,6 +48,9 @@ int cmd_gui(const Argv& argv) {
       .option("--max-fps", "F", "frame-rate cap, 1 to 240 (default 60)")
       .option("--watchdog-periods", "N", "latch the watchdog fault when the loop wakes N periods late (default 5)")
       .flag("--no-realtime", "run the loop thread without asking for SCHED_FIFO");
+  // The slave the teleoperation session drives (docs/rig.md, docs/network.md).
+  add_slave_options(args, " (net://: a telenano slave-serve across the link, docs/network.md)");
+  add_link_options(args);
   if (!args.parse(argv)) return 0;
 
   gui::GuiOptions options;
@@ -58,6 +65,15 @@ int cmd_gui(const Argv& argv) {
   options.out_dir = args.str("--out-dir", "out");
   options.session.realtime_priority = !args.has("--no-realtime");
   options.session.watchdog_periods = int(args.integer("--watchdog-periods", 5, 1, 1000));
+  // The slave's text and options checked before any window opens (exit 2, one line).
+  options.session.slave = slave_options(args);
+  if (const auto server = net_slave_address(options.session.slave.slave)) {
+    if (args.has("--dry-run") || args.has("--rig-set")) args.fail("--dry-run and --rig-set apply to a rig, not to net://");
+    refuse_remote_without_key(args, server->host, "--slave net://");
+    options.session.link = link_options(args);
+  } else {
+    refuse_link_options_without_net(args);
+  }
   const int width = int(args.integer("--width", 1600, 640, 8192));
   const int height = int(args.integer("--height", 1000, 480, 8192));
   const double max_fps = args.number("--max-fps", 60, 1, 240);
@@ -72,6 +88,9 @@ int cmd_gui(const Argv& argv) {
     throw InputError(std::string(e.what()) + "; " + kHeadless);
   }
   gui::GuiApp app(*window, options);
+  // A --slave that cannot be opened ends here (the chooser shows it in the app).
+  if (hardware_slave(args) && !app.session_error().empty())
+    throw InputError("--slave " + options.session.slave.slave + ": " + app.session_error());
   // Scripted runs draw the mouse pointer (screenshots show where it acts).
   if (script) ImGui::GetIO().MouseDrawCursor = true;
   const gui::ScriptHooks hooks = app.script_hooks();

@@ -35,6 +35,7 @@ void TouchMode::controls() {
   host_.probe().rect("master", session_.master_widget().rect());
   host_.probe().rect("force_gauge", session_.master_widget().gauge_rect());
   ImGui::Spacing();
+  if (ImGui::CollapsingHeader("Slave", ImGuiTreeNodeFlags_DefaultOpen)) chooser_.draw(session_, host_.probe());
   if (ImGui::CollapsingHeader("Session", ImGuiTreeNodeFlags_DefaultOpen)) session_.controls(false);
 }
 

@@ -1,12 +1,14 @@
 // Tele-touch (Sec. 6.7.1, Fig. 6.13): the operator drives the tip's z
 // through the virtual master and feels the force; a click on the 2-D view
-// (or on the surface in the 3-D view) moves the tip there. Live plots of x_m
+// (or on the surface in the 3-D view) moves the tip there; the slave chooser
+// picks what the session drives (the simulator, a rig, a slave-serve). Live plots of x_m
 // and the scaled slave, F_m and α_f·F_s, and the F-h curve (Figs. 6.17, 6.18).
 #pragma once
 
 #include "app/gui/mode.hpp"
 #include "app/gui/plot.hpp"
 #include "app/gui/session_host.hpp"
+#include "app/gui/slave_chooser.hpp"
 
 namespace telenano::app::gui {
 
@@ -27,6 +29,7 @@ class TouchMode final : public GuiMode {
   ModeHost& host_;
   SessionHost& session_;
   Plot plot_curve_;
+  SlaveChooser chooser_;
 };
 
 }  // namespace telenano::app::gui

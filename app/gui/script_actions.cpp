@@ -130,6 +130,7 @@ const std::vector<ActionSpec>& actions() {
         {2, 1, Camera::kMinZoom, Camera::kMaxZoom}},
        nullptr},
       {"controller", "vi|frs", 1, 1, {}, [](const auto& a) { return one_of(a[0], {"vi", "frs"}, "a controller"); }},
+      {"slave", "SLAVE|disconnect", 1, 1, {}, nullptr},
       {"set", "KEY=VALUE...", 1, 64, {},
        [](const auto& a) -> std::string {
          for (const auto& kv : a)

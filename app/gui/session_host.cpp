@@ -94,6 +94,7 @@ void SessionHost::load_scenario(const std::string& scenario, bool start_it) {
 
 void SessionHost::start() {
   stop();
+  if (disconnected_) return;
   error_.clear();
   history_.clear();
   path_history_.clear();
@@ -113,20 +114,60 @@ void SessionHost::start() {
     if (new_sample || path_speed_m_per_s_ <= 0 || path_speed_m_per_s_ > setup_->speed_limit_m_per_s)
       path_speed_m_per_s_ = setup_->speed_limit_m_per_s;
     if (setup_->tactile) master_.set_held_force(held_force_N_);
-    live_ = std::make_unique<haptics::LiveSession>(setup_->params, setup_->config);
+    // Another slave: opened for this scenario by the command line's factory
+    // (app/cli/scenario_slave.hpp), a rig approached as the session starts.
+    haptics::SessionConfig& config = setup_->config;
+    slave_ = open_scenario_slave(options_.slave, options_.link, setup_->scenario, setup_->params, config.slave,
+                                 setup_->scenario.preset_overrides);
+    config.device = slave_->device();
+    config.approach = slave_->approach;
+    config.limits = slave_->limits;
+    config.attach = slave_->attach();
+    live_ = std::make_unique<haptics::LiveSession>(setup_->params, config);
     // The loop logs the lateral position it was last told: tell it where the tip is.
     live_->post({haptics::LoopCommand::Kind::SetTipXY, setup_->tip_x0_m, setup_->tip_y0_m});
     params_.mark_applied();
   } catch (const std::exception& e) {
     error_ = e.what();
     live_.reset();
+    slave_.reset();
   }
 }
 
 void SessionHost::stop() {
   if (recording()) stop_recording();
   live_.reset();
+  // The link's goodbye, then a rig's outputs left safe (its destructor).
+  if (slave_) {
+    try {
+      slave_->close();
+    } catch (const std::exception& e) {
+      error_ = std::string("closing the slave: ") + e.what();
+    }
+  }
+  slave_.reset();
   have_snap_ = false;
+}
+
+// [SECTION] The slave ---------------------------------------------------------------
+
+void SessionHost::connect(const std::string& slave) {
+  stop();
+  disconnected_ = false;
+  options_.slave = SlaveOptions{};
+  options_.slave.slave = slave;
+  start();
+}
+
+void SessionHost::disconnect() {
+  stop();
+  disconnected_ = true;
+  error_.clear();
+}
+
+std::optional<haptics::SlaveStatus> SessionHost::slave_status() const {
+  if (!live_ || !slave_ || !slave_->device()) return std::nullopt;
+  return live_->session().slave().status();
 }
 
 void SessionHost::post(const haptics::LoopCommand& command) {
@@ -506,6 +547,10 @@ std::optional<std::string> SessionHost::action(const std::string& name, const st
     hold_finger(action_number(args, 0));
   } else if (name == "release") {
     master_.release();
+  } else if (name == "slave") {
+    // As Connect in the chooser: a slave that cannot be opened is error(), not a script error.
+    if (args[0] == "disconnect") disconnect();
+    else connect(args[0]);
   } else if (name == "reset-faults") {
     post({haptics::LoopCommand::Kind::ResetFaults});
   } else if (name == "controller") {

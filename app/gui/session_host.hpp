@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/scenario_slave.hpp"
 #include "app/gui/master_widget.hpp"
 #include "app/gui/mode.hpp"
 #include "app/gui/param_editor.hpp"
@@ -57,6 +58,8 @@ struct PathHistory {
 struct SessionOptions {
   bool realtime_priority = true;
   int watchdog_periods = 5;  // the loop's watchdog (haptics/loop/fixed_rate_loop.hpp)
+  SlaveOptions slave;        // the slave the session drives (--slave; default sim)
+  LinkOptions link;          // with net://: the scheme, the emulator, the key
 };
 
 class SessionHost {
@@ -85,6 +88,20 @@ class SessionHost {
   // Tactile: follow `path_m` at the chosen speed (the path history restarts).
   void follow(const std::vector<Eigen::Vector2d>& path_m);
   bool following() const { return live_ && live_->following_path(); }
+
+  // [SECTION] The slave ------------------------------------------------------
+  // Drive `slave` (the --slave text: sim, comedi:..., nanonis://, net://):
+  // the session restarts on it; it opens (and a rig is approached) on the
+  // UI thread. A failure is error() and no session runs (never the simulator
+  // in its place).
+  void connect(const std::string& slave);
+  // Stop the session and close the slave: nothing runs until connect().
+  void disconnect();
+  bool disconnected() const { return disconnected_; }
+  const std::string& slave_text() const { return options_.slave.slave; }
+  // The slave's status while a session runs on another slave than the
+  // session's own simulator (kind, I/O rate, latency, latched faults).
+  std::optional<haptics::SlaveStatus> slave_status() const;
 
   // [SECTION] Once a frame ----------------------------------------------------
   // The newest snapshot and log rows of the running loop; the finger of the
@@ -148,7 +165,7 @@ class SessionHost {
   void set_feature_length(double feature_m);
 
   // The actions of the session: scenario, finger, release, reset-faults,
-  // controller, set (nullopt: not one of them).
+  // controller, set, slave (nullopt: not one of them).
   std::optional<std::string> action(const std::string& name, const std::vector<std::string>& args);
 
  private:
@@ -160,8 +177,10 @@ class SessionHost {
   TrainingChoices choices_;
   ParamEditor params_;
   std::unique_ptr<TrainingSetup> setup_;
+  std::unique_ptr<ScenarioSlave> slave_;  // another slave than the session's own simulator (after setup_: it uses its surface)
   std::unique_ptr<haptics::LiveSession> live_;
   std::string error_;
+  bool disconnected_ = false;
   haptics::TeleopSnapshot snap_{};
   bool have_snap_ = false, replaying_ = false;
   std::uint64_t next_row_ = 0;

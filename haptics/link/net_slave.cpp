@@ -86,6 +86,28 @@ void NetSlave::advance(double, double dt_s) noexcept {
   Outbound out;
   master_->step(now, dt_s, z_command_m_, master_record_, out.stream, out.header);
   if (!outbound_->push(out)) outbound_overflow_.fetch_add(1, std::memory_order_relaxed);
+  // The status figures: a round trip when a new one came, the datagrams, the time.
+  const MasterEndpointStats& st = master_->stats();
+  if (st.rtt_count != rtt_seen_ && st.rtt_s >= 0) round_trips_.push(st.rtt_s);
+  rtt_seen_ = st.rtt_count;
+  round_trips_.add_ios(st.slave_datagrams - datagrams_seen_);
+  datagrams_seen_ = st.slave_datagrams;
+  round_trips_.add_time(dt_s);
+  dead_.store(master_->dead(), std::memory_order_release);
+}
+
+haptics::SlaveStatus NetSlave::status() const {
+  haptics::SlaveStatus s;
+  s.kind = "net";
+  s.requests = round_trips_.ios();
+  s.io_rate_hz = round_trips_.rate_hz();
+  round_trips_.quantiles(s.latency_p50_s, s.latency_p99_s);
+  if (dead_.load(std::memory_order_acquire)) {
+    s.faults = haptics::kSlaveFaultLinkLost;
+    s.fault_message = "the link is dead: no datagram from the slave for " + std::to_string(config_.dead_heartbeats) +
+                      " heartbeat periods";
+  }
+  return s;
 }
 
 void NetSlave::link_main() {

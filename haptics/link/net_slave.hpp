@@ -28,6 +28,7 @@
 #include "haptics/link/link_emulator.hpp"
 #include "haptics/link/master_endpoint.hpp"
 #include "haptics/loop/spsc_queue.hpp"
+#include "haptics/slaves/latency_ring.hpp"
 #include "haptics/slaves/slave_device.hpp"
 #include "physics/core/json.hpp"
 
@@ -61,6 +62,10 @@ class NetSlave final : public haptics::SlaveDevice {
   void advance(double t_s, double dt_s) noexcept override;
   haptics::SlaveTruth truth() const noexcept override { return master_->truth(); }
   double link_delay_s() const noexcept override { return master_->stats().age_s; }
+  // Any thread, while the loop runs: kind "net", the slave's datagrams
+  // received per second of loop time, the round trips' median and p99, a
+  // dead link as link_lost (the status bar's figures).
+  haptics::SlaveStatus status() const override;
 
   // The teleoperator's last row, passed to the slave for its record and observers (not owned).
   void watch_master(const haptics::TeleopRecord* record) noexcept { master_record_ = record; }
@@ -102,6 +107,9 @@ class NetSlave final : public haptics::SlaveDevice {
   std::unique_ptr<haptics::SpscQueue<Inbound, 1024>> inbound_;
   std::unique_ptr<haptics::SpscQueue<Outbound, 1024>> outbound_;
   const haptics::TeleopRecord* master_record_ = nullptr;
+  haptics::LatencyRing round_trips_;  // written by advance()
+  std::uint64_t rtt_seen_ = 0, datagrams_seen_ = 0;  // loop thread
+  std::atomic<bool> dead_{false};
   double z_command_m_ = 0;
   std::chrono::steady_clock::time_point start_;
   std::thread link_;

@@ -10,14 +10,34 @@ TeleopSession::TeleopSession(const physics::Params& params, const SessionConfig&
   master_ = std::move(choice.device);
   master_kind_ = choice.kind;
   device_message_ = choice.message;
-  slave_ = std::make_unique<NanoSimulatorSlave>(params, c.slave);
+  if (c.device) {
+    slave_ = c.device;
+  } else {
+    own_slave_ = std::make_unique<NanoSimulatorSlave>(params, c.slave);
+    slave_ = own_slave_.get();
+  }
+  if (c.device && c.approach) {
+    ProcedureClock clock(*slave_, 1.0 / c.loop.rate_hz);
+    approach_ = approach_surface(*slave_, clock, *c.approach, c.limits, c.slave.initial_gap_m, c.slave.preload_N);
+  }
   if (c.controller == ControllerKind::VirtualImpedance)
     controller_ = std::make_unique<VirtualImpedanceController>(c.vi, c.scaling);
   else
     controller_ = std::make_unique<ForceReflectingServoController>(c.frs, c.scaling);
   teleop_ = std::make_unique<Teleoperator>(*master_, *slave_, *controller_, c.teleop);
   teleop_->set_spring_operator(hand_.get());
+  if (c.attach) c.attach(*teleop_);
   loop_ = std::make_unique<FixedRateLoop>(*teleop_, c.loop);
+}
+
+// Once, just before the first tick (a model-mediated slave aligns its model).
+void TeleopSession::begin() {
+  if (!begun_) slave_->begin_loop(), begun_ = true;
+}
+
+void TeleopSession::start() {
+  begin();
+  loop_->start();
 }
 
 TeleopSession::~TeleopSession() {

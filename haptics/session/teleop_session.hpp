@@ -1,7 +1,8 @@
 // Everything the desktop app needs for live teleoperation in one object: the
 // master (virtual with a spring operator the mouse/keyboard moves, Comedi
-// with fallback, or null), the Nano Simulator slave, the controller, the
-// Teleoperator and the fixed-rate loop thread.
+// with fallback, or null), the slave (its own Nano Simulator, or one the
+// caller opened: a rig, a Nanonis controller, a slave-serve across the link;
+// docs/rig.md), the controller, the Teleoperator and the fixed-rate loop thread.
 //
 // Threads: start() runs the loop on its own thread. From the UI thread use
 // only send() (commands, lock-free SPSC) and latest() (the newest snapshot,
@@ -15,7 +16,9 @@
 //   session.stop();
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "haptics/control/controllers.hpp"
@@ -27,6 +30,8 @@
 #include "haptics/loop/fixed_rate_loop.hpp"
 #include "haptics/session/teleoperator.hpp"
 #include "haptics/slaves/nano_simulator_slave.hpp"
+#include "haptics/slaves/procedures.hpp"
+#include "haptics/slaves/slave_device.hpp"
 #include "physics/params/params.hpp"
 
 namespace telenano::haptics {
@@ -43,12 +48,23 @@ struct SessionConfig {
   LinearScaling scaling{4e-3, 2e6};
   TeleopConfig teleop;
   LoopConfig loop;
-  NanoSimulatorOptions slave;
+  NanoSimulatorOptions slave;  // the session's own Nano Simulator (and the start gap, the preload)
+  // Another slave (not owned; it outlives the session), opened by the
+  // slave factory (haptics/slaves/slave_factory.hpp) or the link. Null: the
+  // session builds its own Nano Simulator from `slave` (the default).
+  SlaveDevice* device = nullptr;
+  // With a device: approach it first to slave.initial_gap_m above the
+  // surface (or to slave.preload_N), the soft limit from `limits`.
+  std::optional<ApproachConfig> approach;
+  SlaveSafetyLimits limits;
+  // Called with the teleoperator before the loop runs (a link slave watches its record).
+  std::function<void(Teleoperator&)> attach;
 };
 
 class TeleopSession {
  public:
-  // Throws telenano::InputError for bad parameters.
+  // Throws telenano::InputError for bad parameters, and when the approach
+  // of another slave fails (it blocks until the approach is done).
   TeleopSession(const physics::Params& params, const SessionConfig& config);
   ~TeleopSession();
 
@@ -56,17 +72,24 @@ class TeleopSession {
   MasterKind master_kind() const { return master_kind_; }
   const std::string& device_message() const { return device_message_; }
 
-  void start() { loop_->start(); }
+  void start();
   void stop() { loop_->stop(); }
   bool running() const { return loop_->running(); }
   const std::string& scheduling() const { return loop_->scheduling(); }
   // Headless / tests: run ticks on the simulated clock in this thread.
-  void run_simulated(std::uint64_t ticks) { loop_->run_simulated(ticks); }
+  void run_simulated(std::uint64_t ticks) {
+    begin();
+    loop_->run_simulated(ticks);
+  }
 
   // Every tick's log row goes to `queue` (not owned; null: none). Set it
   // before start(); its one consumer may be any thread (the app's recorder).
   void set_record_queue(RecordQueue* queue) noexcept { teleop_->set_record_queue(queue); }
   std::uint64_t dropped_records() const noexcept { return teleop_->dropped_records(); }
+  // The slave the loop drives (its specs; status() from any thread).
+  const SlaveDevice& slave() const { return *slave_; }
+  // The approach done before the loop (with config.approach).
+  const std::optional<ApproachResult>& approach() const { return approach_; }
   // Ticks run so far (any thread).
   std::uint64_t ticks_done() const noexcept { return loop_->ticks_done(); }
   double rate_hz() const noexcept { return loop_->config().rate_hz; }
@@ -78,9 +101,13 @@ class TeleopSession {
   bool latest(TeleopSnapshot& out) { return teleop_->snapshots().read(out); }
 
  private:
+  void begin();
   std::unique_ptr<SpringOperator> hand_;
   std::unique_ptr<MasterDevice> master_;
-  std::unique_ptr<NanoSimulatorSlave> slave_;
+  std::unique_ptr<NanoSimulatorSlave> own_slave_;
+  SlaveDevice* slave_ = nullptr;
+  std::optional<ApproachResult> approach_;
+  bool begun_ = false;
   std::unique_ptr<Controller> controller_;
   std::unique_ptr<Teleoperator> teleop_;
   std::unique_ptr<FixedRateLoop> loop_;

@@ -50,7 +50,6 @@ DaqRigSlave::DaqRigSlave(const RigConfig& rig, std::unique_ptr<Daq> daq, const D
       guard_(rig.limits, rig.limits.travel_margin_m, rig.stage_travel_m - rig.limits.travel_margin_m) {
   const DaqBoardInfo& board = daq_->info();
   check_rig_channels(rig_, board);
-  read_times_s_.assign(kReadTimes, 0.0);
   std::vector<DaqChannel> used;
   for (int i = 0; i < 3; ++i) {
     used.push_back(rig_.axes[i].reference);
@@ -122,9 +121,10 @@ SlaveSample DaqRigSlave::read() noexcept {
   if (!daq_->read_V(inputs_.data(), inputs_.size(), v)) guard_.latch(kSlaveFaultDevice, "an A/D read failed");
   // The read's duration: the board's own conversions on the simulated board,
   // the wall clock on a real one.
-  read_times_s_[read_count_++ % kReadTimes] =
+  reads_.add_ios(1);
+  reads_.push(
       specs_.simulated ? double(inputs_.size()) * daq_->info().subdevices[std::size_t(inputs_[0].subdevice)].conversion_time_s
-                       : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                       : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   bool finite = true;
   for (std::size_t i = 0; i < 4; ++i) {
     finite = finite && std::isfinite(v[i]);
@@ -168,7 +168,7 @@ void DaqRigSlave::retreat() noexcept { guard_.latch(kSlaveFaultLoop, "the loop l
 
 void DaqRigSlave::advance(double, double dt_s) noexcept {
   dt_s_ = std::clamp(std::isfinite(dt_s) ? dt_s : 1e-3, 1e-6, 0.1);
-  loop_time_s_ += dt_s_;
+  reads_.add_time(dt_s_);
   if (guard_.faulted() && !guard_.retreated()) {
     guard_.retreat_step(dt_s_);
     write_z();
@@ -190,14 +190,9 @@ SlaveStatus DaqRigSlave::status() const {
   s.fault_message = guard_.message();
   s.retreated = guard_.retreated();
   if (guard_.has_soft_limit()) s.soft_limit_z_m = guard_.soft_limit_m();
-  s.requests = read_count_;
-  s.io_rate_hz = loop_time_s_ > 0 ? double(read_count_) / loop_time_s_ : 0.0;
-  std::vector<double> t(read_times_s_.begin(), read_times_s_.begin() + std::ptrdiff_t(std::min(read_count_, kReadTimes)));
-  if (!t.empty()) {
-    std::sort(t.begin(), t.end());
-    s.latency_p50_s = t[t.size() / 2];
-    s.latency_p99_s = t[std::min(t.size() - 1, static_cast<std::size_t>(0.99 * double(t.size() - 1) + 0.5))];
-  }
+  s.requests = reads_.ios();
+  s.io_rate_hz = reads_.rate_hz();
+  reads_.quantiles(s.latency_p50_s, s.latency_p99_s);
   return s;
 }
 

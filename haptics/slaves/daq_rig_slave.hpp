@@ -24,6 +24,7 @@
 
 #include "haptics/slaves/daq.hpp"
 #include "haptics/slaves/dry_run.hpp"
+#include "haptics/slaves/latency_ring.hpp"
 #include "haptics/slaves/rig_file.hpp"
 #include "haptics/slaves/slave_device.hpp"
 #include "haptics/slaves/slave_guard.hpp"
@@ -84,11 +85,8 @@ class DaqRigSlave final : public SlaveDevice {
   SlaveSample sample_;
   bool closed_ = false;
   char target_names_[4][16] = {};          // dry-run targets "ao1.0", ...
-  // The A/D reads' wall-clock durations (a ring) and the loop time.
-  static constexpr std::size_t kReadTimes = 4096;
-  std::vector<double> read_times_s_;
-  std::size_t read_count_ = 0;
-  double loop_time_s_ = 0;
+  // The A/D reads' durations and the loop time (status() reads them from any thread).
+  LatencyRing reads_;
 };
 
 }  // namespace telenano::haptics

@@ -150,7 +150,7 @@ class NanonisSlave final : public SlaveDevice {
   std::size_t history_next_ = 0, history_count_ = 0;
   NanonisMeasurement last_used_;
   double model_error_sum2_ = 0;
-  std::uint64_t model_error_count_ = 0;
+  std::atomic<std::uint64_t> model_error_count_{0};  // status() reads it from any thread
   std::atomic<double> model_rms_N_{0};
   double x_reference_m_ = 0, y_reference_m_ = 0, dt_s_ = 1e-3;
   double x_offset_m_ = 0, y_offset_m_ = 0;  // controller X, Y = sample x, y + offset

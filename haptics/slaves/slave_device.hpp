@@ -80,7 +80,7 @@ constexpr std::size_t kSlaveFaultKinds = 9;
 const char* slave_fault_name(std::size_t bit_index);
 
 struct SlaveStatus {
-  std::string kind = "sim";          // sim | comedi | nanonis
+  std::string kind = "sim";          // sim | comedi | nanonis | net
   std::uint32_t faults = 0;          // latched SlaveFault bits
   std::string fault_message;         // the first fault, one line ("" when none)
   bool retreated = false;            // the retreat after a fault has completed
@@ -121,6 +121,9 @@ class SlaveDevice {
   virtual double deflection_burst(double rate_hz, std::size_t n, std::vector<double>& volts_out);
   // z never further toward the sample than this (set from the approach).
   virtual void set_soft_limit(double z_max_m) { (void)z_max_m; }
+  // Any thread, also while the loop runs (the app's status bar polls it):
+  // implementations keep what the tick writes in atomics or under a lock
+  // the tick never waits on (latency_ring.hpp).
   virtual SlaveStatus status() const { return {}; }
   // Across the network link: how old the slave data read this tick is [s] (0 here).
   virtual double link_delay_s() const noexcept { return 0; }
