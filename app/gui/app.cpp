@@ -273,6 +273,7 @@ void GuiApp::readouts() {
     probe_.value("gap_m", snap->gap_m);
   }
   if (session_.live()) probe_.value("recording", session_.recording());
+  probe_.value("session_running", session_.live() != nullptr);
   probe_.value("slave", session_.disconnected() ? "" : session_.slave_text());
   probe_.value("session_error", session_.error());
   if (const auto slave = session_.slave_status()) {

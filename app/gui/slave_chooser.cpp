@@ -71,8 +71,7 @@ void SlaveChooser::draw(SessionHost& session, UiProbe& probe) {
   if (session.disconnected())
     ImGui::TextDisabled("disconnected: no session runs (Connect starts one)");
   else if (!session.error().empty())
-    ImGui::TextColored({1.f, 0.45f, 0.35f, 1.f}, "no session on %s: %s", session.slave_text().c_str(),
-                       session.error().c_str());
+    ImGui::TextColored({1.f, 0.45f, 0.35f, 1.f}, "no session: %s", session.error().c_str());
   else if (session.live())
     ImGui::TextDisabled("driving %s", session.slave_text().c_str());
   ImGui::PopTextWrapPos();

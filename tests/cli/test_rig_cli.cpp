@@ -151,6 +151,9 @@ TEST_F(RigCli, TeleopSlaveTextsGoToTheirRoutes) {
                  "--dry-run and --rig-set apply to a rig, not to net://");
   expect_refused("teleop --scenario touch-si --slave bogus -o log.csv", "expected sim | comedi:RIG.json");
   expect_refused("teleop --scenario touch-si --dry-run -o log.csv", "--dry-run applies to a hardware slave");
+  // --rig-set's keys are the parameter set's: a typo is named (it read a
+  // destroyed JSON object once: bad_alloc, exit 1).
+  expect_refused("teleop --scenario touch-si --slave comedi:sim --rig-set nope=1 -o log.csv", "--rig-set: unknown key 'nope'");
 }
 
 TEST_F(RigCli, RigSimPrintsItsLineAndStopsOnSigterm) {
