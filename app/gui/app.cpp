@@ -274,6 +274,13 @@ void GuiApp::readouts() {
   }
   if (session_.live()) probe_.value("recording", session_.recording());
   probe_.value("session_running", session_.live() != nullptr);
+  if (session_.observing()) {
+    probe_.value("observing", session_.observed());
+    probe_.value("observer_frames", static_cast<unsigned long long>(session_.observer_frames()));
+    probe_.value("observer_master_connected", session_.observed_master_connected());
+    probe_.value("observer_answer", session_.observer_answer());
+    probe_.value("refused_commands", static_cast<unsigned long long>(session_.refused_commands()));
+  }
   probe_.value("slave", session_.disconnected() ? "" : session_.slave_text());
   probe_.value("session_error", session_.error());
   if (const auto slave = session_.slave_status()) {
@@ -355,7 +362,12 @@ void GuiApp::status_bar(float y, float height) {
   std::snprintf(fps, sizeof fps, "GUI %.1f fps", clock_.fps);
   const std::optional<ModeStatus> own = active_->status();
   const haptics::TeleopSnapshot* snap = session_.snapshot();
-  if (own) {
+  if (session_.observing() && !own) {
+    // The remote session: its loop as the frames count its ticks, the frames received.
+    std::snprintf(loop, sizeof loop, "observing %s", session_.observed().c_str());
+    std::snprintf(jitter, sizeof jitter, "remote loop %.0f Hz", session_.measured_rate_hz());
+    std::snprintf(misses, sizeof misses, "frames %llu", static_cast<unsigned long long>(session_.observer_frames()));
+  } else if (own) {
     std::snprintf(loop, sizeof loop, "%s", own->loop.c_str());
     std::snprintf(jitter, sizeof jitter, "%s", own->clock.c_str());
     misses[0] = 0;
@@ -383,7 +395,7 @@ void GuiApp::status_bar(float y, float height) {
   ImGui::TextColored(faults ? ImVec4(1.f, 0.45f, 0.35f, 1.f) : ImVec4(0.45f, 0.8f, 0.5f, 1.f), "%s", fault_text.c_str());
   probe_.item("faults");
   // The slave: its kind, I/O rate and latency (median, p99; teleop's JSON "slave").
-  if (session_.live() && !own) {
+  if (session_.live() && !own && !session_.observing()) {
     ImGui::SameLine(0, spacing);
     const std::optional<haptics::SlaveStatus> slave = session_.slave_status();
     const std::string text = slave ? slave_line(*slave) : "slave sim (in process)";

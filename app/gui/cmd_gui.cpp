@@ -18,6 +18,7 @@
 #include "app/gui/mode_replay.hpp"
 #include "app/gui/script.hpp"
 #include "app/gui/window.hpp"
+#include "haptics/link/link_types.hpp"
 #include "haptics/session/recording.hpp"
 #include "physics/core/error.hpp"
 
@@ -29,12 +30,15 @@ const char* kHeadless =
 }
 
 int cmd_gui(const Argv& argv) {
-  Args args("telenano gui", "[FILE] [--script FILE] [--mode tele-touch|tactile|viewer|push|training] [--slave S] [options]",
+  Args args("telenano gui",
+            "[FILE] [--script FILE] [--mode tele-touch|tactile|viewer|push|training] [--slave S | --observe HOST:PORT] [options]",
             "The desktop app: the Nano Visulator's 3-D view, 2-D view and OM panel, the virtual master and\n"
             "live plots, in training mode (virtual master, Nano Simulator, virtual sample) unless FILE opens\n"
             "the file viewer. Needs a display (X11); docs/user-guide.md walks through it.\n"
             "With --slave the teleoperation session drives a rig or a telenano slave-serve (the chooser in\n"
-            "the tele-touch panel changes it); a slave that cannot be opened is refused in one line.");
+            "the tele-touch panel changes it); a slave that cannot be opened is refused in one line.\n"
+            "With --observe the app shows a running slave-serve session (tip, force, master, sample) and\n"
+            "commands nothing.");
   args.positional("FILE", "an AFM file to open in the file viewer", false)
       .option("--mode", "MODE", "tele-touch (default), tactile, viewer, push (task-based pushing) or training (the course)")
       .option("--scenario", "NAME", "touch-si | touch-mica | tactile-grating | tactile-qdots (default: the mode's first)")
@@ -48,9 +52,10 @@ int cmd_gui(const Argv& argv) {
       .option("--max-fps", "F", "frame-rate cap, 1 to 240 (default 60)")
       .option("--watchdog-periods", "N", "latch the watchdog fault when the loop wakes N periods late (default 5)")
       .flag("--no-realtime", "run the loop thread without asking for SCHED_FIFO");
-  // The slave the teleoperation session drives (docs/rig.md, docs/network.md).
+  // The slave the teleoperation session drives (docs/rig.md, docs/network.md), or a session observed.
   add_slave_options(args, " (net://: a telenano slave-serve across the link, docs/network.md)");
   add_link_options(args);
+  args.option("--observe", "HOST:PORT", "watch a telenano slave-serve's session, read-only (docs/network.md \"Observers\")");
   if (!args.parse(argv)) return 0;
 
   gui::GuiOptions options;
@@ -67,7 +72,16 @@ int cmd_gui(const Argv& argv) {
   options.session.watchdog_periods = int(args.integer("--watchdog-periods", 5, 1, 1000));
   // The slave's text and options checked before any window opens (exit 2, one line).
   options.session.slave = slave_options(args);
-  if (const auto server = net_slave_address(options.session.slave.slave)) {
+  if (auto observe = args.opt_str("--observe")) {
+    if (args.has("--slave") || args.has("--dry-run") || args.has("--rig-set"))
+      args.fail("--observe drives no slave: --slave, --dry-run and --rig-set do not go with it");
+    for (const char* o : {"--scheme", "--link-delay-ms", "--link-jitter-ms", "--link-loss", "--link-seed"})
+      if (args.has(o)) args.fail(std::string(o) + " needs --slave net://HOST:PORT (an observer closes no loop)");
+    const link::HostPort at = link::parse_host_port(*observe, "--observe");
+    refuse_remote_without_key(args, at.host, "--observe");
+    options.session.observe = *observe;
+    options.session.link.key_file = args.opt_str("--key-file");
+  } else if (const auto server = net_slave_address(options.session.slave.slave)) {
     if (args.has("--dry-run") || args.has("--rig-set")) args.fail("--dry-run and --rig-set apply to a rig, not to net://");
     refuse_remote_without_key(args, server->host, "--slave net://");
     options.session.link = link_options(args);
@@ -88,7 +102,10 @@ int cmd_gui(const Argv& argv) {
     throw InputError(std::string(e.what()) + "; " + kHeadless);
   }
   gui::GuiApp app(*window, options);
-  // A --slave that cannot be opened ends here (the chooser shows it in the app).
+  // A --slave that cannot be opened, or a session that cannot be observed,
+  // ends here (the chooser shows a later failure in the app).
+  if (args.has("--observe") && !app.session_error().empty())
+    throw InputError("--observe " + options.session.observe + ": " + app.session_error());
   if (hardware_slave(args) && !app.session_error().empty())
     throw InputError("--slave " + options.session.slave.slave + ": " + app.session_error());
   // Scripted runs draw the mouse pointer (screenshots show where it acts).

@@ -25,18 +25,29 @@ void TouchMode::pull() { session_.show_views(host_.views()); }
 void TouchMode::controls() {
   mode_heading(host_.fonts(), "Tele-touch", "Sec. 6.7.1: feel the tip touch the sample",
                "Push the finger (drag down on the master, wheel, or Up/Down; Space lets go).");
+  // An observer sees the remote session and commands nothing: said here, the controls off.
+  const bool observing = session_.observing();
+  if (observing) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextColored({1.f, 0.75f, 0.3f, 1.f}, "Observing %s: read-only, the controls are off (observers cannot command)",
+                       session_.observed().c_str());
+    ImGui::PopTextWrapPos();
+    host_.probe().item("observer_notice");
+  }
   MasterView v = session_.master_view();
   if (!session_.snapshot()) v.cursor_m += v.operator_force_N / 500.0;  // a replay: the spring's stretch
   const bool replaying = session_.replaying();
-  const bool keys = !ImGui::GetIO().WantTextInput && !replaying;
-  if (replaying) ImGui::BeginDisabled();
+  const bool keys = !ImGui::GetIO().WantTextInput && !replaying && !observing;
+  if (replaying || observing) ImGui::BeginDisabled();
   session_.master_widget().draw(v, {ImGui::GetContentRegionAvail().x, 300}, keys, host_.fonts().large);
-  if (replaying) ImGui::EndDisabled();
+  if (replaying || observing) ImGui::EndDisabled();
   host_.probe().rect("master", session_.master_widget().rect());
   host_.probe().rect("force_gauge", session_.master_widget().gauge_rect());
   ImGui::Spacing();
+  if (observing) ImGui::BeginDisabled();
   if (ImGui::CollapsingHeader("Slave", ImGuiTreeNodeFlags_DefaultOpen)) chooser_.draw(session_, host_.probe());
   if (ImGui::CollapsingHeader("Session", ImGuiTreeNodeFlags_DefaultOpen)) session_.controls(false);
+  if (observing) ImGui::EndDisabled();
 }
 
 void TouchMode::views_input(const ViewInput2D& input) {

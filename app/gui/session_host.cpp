@@ -114,6 +114,11 @@ void SessionHost::start() {
     if (new_sample || path_speed_m_per_s_ <= 0 || path_speed_m_per_s_ > setup_->speed_limit_m_per_s)
       path_speed_m_per_s_ = setup_->speed_limit_m_per_s;
     if (setup_->tactile) master_.set_held_force(held_force_N_);
+    if (observing()) {
+      open_observer();
+      params_.mark_applied();
+      return;
+    }
     // Another slave: opened for this scenario by the command line's factory
     // (app/cli/scenario_slave.hpp), a rig approached as the session starts.
     haptics::SessionConfig& config = setup_->config;
@@ -137,6 +142,7 @@ void SessionHost::start() {
 void SessionHost::stop() {
   if (recording()) stop_recording();
   live_.reset();
+  observer_.reset();
   // The link's goodbye, then a rig's outputs left safe (its destructor).
   if (slave_) {
     try {
@@ -172,6 +178,65 @@ std::optional<haptics::SlaveStatus> SessionHost::slave_status() const {
 
 void SessionHost::post(const haptics::LoopCommand& command) {
   if (live_) live_->post(command);
+  if (!observer_) return;
+  // An observer commands nothing: a reset goes to the server, which refuses
+  // it (and counts it); the others stay here.
+  ++refused_commands_;
+  if (command.kind != haptics::LoopCommand::Kind::ResetFaults) {
+    observer_answer_ = "observing: read-only, the command was not sent";
+    return;
+  }
+  try {
+    const json::Value answer = observer_->try_command("reset_faults");
+    const json::Value* why = answer.find("error");
+    observer_answer_ = why && why->is_string() ? why->as_string() : answer.dump();
+  } catch (const std::exception& e) {
+    observer_answer_ = e.what();
+  }
+}
+
+// [SECTION] Observing --------------------------------------------------------------
+
+void SessionHost::open_observer() {
+  const link::HostPort at = link::parse_host_port(options_.observe, "--observe");
+  observer_ = std::make_unique<link::ObserverClient>(at, link_key(options_.link.key_file, at.host, "--observe"));
+  observer_started_ = false;
+  // The remote sample for the views (a rig's slave-serve has none: the scenario's stays).
+  try {
+    observed_map_ = observer_->sample_image();
+    om_ = core::Image{};
+    shown_map_.reset();
+  } catch (const InputError&) {
+    observed_map_ = core::HeightMap{};
+  }
+}
+
+void SessionHost::pull_observer() {
+  if (!observer_->poll(0)) return;
+  const link::ObserverFrame& f = observer_->frame();
+  if (!observer_started_) observer_z0_m_ = f.z_m, observer_started_ = true;
+  const haptics::TeleopRecord r = link::observer_record(f, observer_z0_m_);
+  if (f.alpha_p > 0) history_.alpha_p = f.alpha_p;
+  history_.append(r);
+  trim_history();
+  snap_ = haptics::TeleopSnapshot{};
+  snap_.seq = f.ticks;
+  snap_.t_s = r.t_s;
+  snap_.master_x_m = snap_.cursor_m = snap_.master_x_ref_m = r.master_x_m;
+  snap_.master_F_N = r.master_F_N;
+  snap_.slave_x_m = r.slave_x_m;
+  snap_.z_command_m = f.z_target_m;
+  snap_.slave_F_N = r.slave_F_N;
+  snap_.deflection_V = r.deflection_V;
+  snap_.gap_m = r.gap_m;
+  snap_.surface_height_m = r.surface_height_m;
+  snap_.tip_x_m = r.tip_x_m, snap_.tip_y_m = r.tip_y_m;
+  snap_.contact = r.contact;
+  snap_.alpha_p = f.alpha_p, snap_.alpha_f = f.alpha_f;
+  snap_.alpha_p_master_x_m = r.alpha_p_master_x_m;
+  snap_.alpha_f_slave_F_N = r.alpha_f_slave_F_N;
+  snap_.loop.ticks = f.ticks;
+  have_snap_ = true;
 }
 
 void SessionHost::follow(const std::vector<Eigen::Vector2d>& path_m) {
@@ -194,6 +259,7 @@ void SessionHost::set_feature_length(double feature_m) {
 // [SECTION] Once a frame ----------------------------------------------------------------
 
 void SessionHost::pull(bool finger) {
+  if (observer_ && !replaying_) return pull_observer();
   if (!live_ || replaying_) return;
   if (live_->latest(snap_)) have_snap_ = true;
   fresh_.clear();
@@ -223,10 +289,11 @@ void SessionHost::update_loop_rate(double now_s) {
 void SessionHost::show_views(ViewPanel& views) {
   if (!setup_) return;
   if (shown_map_ && *shown_map_ == views.map_serial()) return;
-  const core::HeightMap& surface = setup_->sample.surface;
+  const bool remote = observer_ && !observed_map_.data.empty();
+  const core::HeightMap& surface = remote ? observed_map_ : setup_->sample.surface;
   if (om_.empty()) {
     std::vector<core::ParticleState> particles;
-    for (std::size_t i = 0; i < setup_->sample.particles.size(); ++i) {
+    for (std::size_t i = 0; !remote && i < setup_->sample.particles.size(); ++i) {
       const auto& p = setup_->sample.particles[i];
       particles.push_back({{p.x_m, p.y_m, p.z_m}, p.radius_m, int(i), false, false});
     }

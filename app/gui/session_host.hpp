@@ -20,6 +20,7 @@
 #include "app/gui/param_editor.hpp"
 #include "app/gui/plot.hpp"
 #include "app/gui/training.hpp"
+#include "haptics/link/observer_client.hpp"
 #include "haptics/session/live_session.hpp"
 #include "haptics/session/teleop_snapshot.hpp"
 #include "physics/core/image.hpp"
@@ -59,7 +60,8 @@ struct SessionOptions {
   bool realtime_priority = true;
   int watchdog_periods = 5;  // the loop's watchdog (haptics/loop/fixed_rate_loop.hpp)
   SlaveOptions slave;        // the slave the session drives (--slave; default sim)
-  LinkOptions link;          // with net://: the scheme, the emulator, the key
+  LinkOptions link;          // with net://: the scheme, the emulator, the key (also --observe's)
+  std::string observe;       // HOST:PORT: observe that slave-serve's session, read-only (no local session)
 };
 
 class SessionHost {
@@ -102,6 +104,17 @@ class SessionHost {
   // The slave's status while a session runs on another slave than the
   // session's own simulator (kind, I/O rate, latency, latched faults).
   std::optional<haptics::SlaveStatus> slave_status() const;
+
+  // [SECTION] Observing (--observe) --------------------------------------------
+  // A remote session's frames in place of the loop's: the views, plots and
+  // master show them; nothing commands (a reset is sent and refused by the
+  // server: observer_answer()).
+  bool observing() const { return !options_.observe.empty(); }
+  const std::string& observed() const { return options_.observe; }
+  std::uint64_t observer_frames() const { return observer_ ? observer_->frames() : 0; }
+  bool observed_master_connected() const { return observer_ && observer_->frame().master_connected; }
+  const std::string& observer_answer() const { return observer_answer_; }
+  std::uint64_t refused_commands() const { return refused_commands_; }
 
   // [SECTION] Once a frame ----------------------------------------------------
   // The newest snapshot and log rows of the running loop; the finger of the
@@ -170,6 +183,8 @@ class SessionHost {
 
  private:
   json::Value recording_meta(ModeKind mode) const;
+  void open_observer();
+  void pull_observer();
   void set_scaling(const haptics::LinearScaling& s);
 
   ModeHost& host_;
@@ -181,6 +196,12 @@ class SessionHost {
   std::unique_ptr<haptics::LiveSession> live_;
   std::string error_;
   bool disconnected_ = false;
+  std::unique_ptr<link::ObserverClient> observer_;
+  double observer_z0_m_ = 0;
+  bool observer_started_ = false;
+  core::HeightMap observed_map_;  // the remote sample (empty: the scenario's is shown)
+  std::string observer_answer_;   // the server's answer to the last command sent
+  std::uint64_t refused_commands_ = 0;
   haptics::TeleopSnapshot snap_{};
   bool have_snap_ = false, replaying_ = false;
   std::uint64_t next_row_ = 0;

@@ -67,4 +67,26 @@ json::Value ObserverClient::try_command(const std::string& kind) {
   return answer;
 }
 
+haptics::TeleopRecord observer_record(const ObserverFrame& f, double z0_m) {
+  haptics::TeleopRecord r{};
+  r.t_s = f.t_s;
+  r.master_x_m = f.master_x_m;
+  r.master_F_N = f.master_F_N;
+  r.slave_x_m = f.z_m - z0_m;
+  r.slave_F_N = f.force_N;
+  r.alpha_p_master_x_m = f.alpha_p * f.master_x_m;
+  r.alpha_f_slave_F_N = f.alpha_f * f.force_N;
+  r.fault = f.faults;
+  r.master_x_ref_m = f.master_x_m;
+  r.gap_m = f.gap_m;
+  r.deflection_V = f.deflection_V;
+  r.surface_height_m = f.surface_height_m;
+  r.tip_x_m = f.tip_x_m;
+  r.tip_y_m = f.tip_y_m;
+  r.stage_z_m = f.z_m - z0_m;
+  r.contact = (f.flags & kSlaveFlagContact) != 0;
+  r.link_delay_s = f.rtt_s > 0 ? f.rtt_s / 2 : 0.0;
+  return r;
+}
+
 }  // namespace telenano::link

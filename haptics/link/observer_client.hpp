@@ -11,6 +11,7 @@
 
 #include "haptics/link/control_channel.hpp"
 #include "haptics/link/datagram.hpp"
+#include "haptics/session/teleop_snapshot.hpp"
 #include "physics/core/height_map.hpp"
 
 namespace telenano::link {
@@ -41,5 +42,12 @@ class ObserverClient {
   std::uint64_t frames_ = 0;
   json::Value welcome_;
 };
+
+// A frame as one of the loop's log rows (the app's plots and views draw
+// it like a local session's): the slave's z relative to `z0_m` (the first
+// frame's, so that the positions plot starts at 0 as a local session's
+// does), the scaled master and slave, contact from the simulator's flag,
+// the link delay as half the slave's round trip.
+haptics::TeleopRecord observer_record(const ObserverFrame& frame, double z0_m);
 
 }  // namespace telenano::link

@@ -3,13 +3,15 @@
 // thesis rig) and `--slave net://` against a `telenano slave-serve` this
 // test starts on loopback (bounded: --sessions 1, killed by its pid if the
 // test fails first), each driven by a scripted press on the virtual master
-// under Xvfb; the slave chooser's failure line and its disconnect; bad
-// --slave texts refused in one line with exit 2.
+// under Xvfb; `--observe` on a session a teleop master drives there; the
+// slave chooser's failure line and its disconnect; bad --slave and
+// --observe texts refused in one line with exit 2.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "physics/core/json.hpp"
 #include "tests/common/cli_run.hpp"
@@ -123,6 +125,50 @@ TEST(GuiSlave, NetSlaveServeReachesContactAndTheStatusBarShowsTheLinksFigures) {
   EXPECT_TRUE(server.exits_within(10));
 }
 
+// An observer of a slave-serve session that `telenano teleop --slave net://`
+// drives (6 s of touch-si): the frames come live (the remote loop's ticks
+// grow between two screenshots), the master is seen connected, and a reset
+// is refused by the server, which counts it in its last line.
+TEST(GuiSlave, AnObserverSeesTheRemoteSessionLiveAndItsCommandIsRefused) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  test_cli::ServerProcess server({"--listen", "127.0.0.1:0", "--sessions", "1"});
+  ASSERT_TRUE(server.started());
+  const int port = test_cli::listening_port(server.line(10));
+  ASSERT_GT(port, 0) << "slave-serve prints its listening line";
+  const std::string at = "127.0.0.1:" + std::to_string(port);
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-observe");
+  test_cli::Result master;
+  std::thread teleop([&] {
+    master = test_cli::run_line("teleop --scenario touch-si --duration-s 6 --slave net://" + at + " -o " +
+                                test_cli::shell_quote((dir / "master.csv").string()));
+  });
+  const std::string script = "until observer_master_connected 20\nwait 0.5\nscreenshot " + (dir / "a.png").string() +
+                             "\nwait 1.0\ndo reset-faults\nwait 0.3\nscreenshot " + (dir / "b.png").string() + "\nquit\n";
+  const auto run = play(dir, script, {"--observe", at});
+  teleop.join();
+  ASSERT_EQ(run.status, 0) << run.err;
+  ASSERT_EQ(master.status, 0) << master.err;
+  const json::Value a = read_json(dir / "a.json"), b = read_json(dir / "b.json");
+  EXPECT_EQ(text(a, "observing"), at);
+  EXPECT_EQ(number(a, "observer_master_connected"), 1);
+  EXPECT_EQ(number(a, "session_running"), 0) << "an observer runs no session of its own";
+  EXPECT_NE(a.find("widgets")->find("observer_notice"), nullptr) << "read-only, said on screen";
+  // Live: 1.3 s between the screenshots is ~1300 ticks of the remote 1 kHz
+  // loop and ~40 frames at the observers' 30 Hz (half of each on a loaded machine).
+  EXPECT_GT(number(b, "loop_ticks"), number(a, "loop_ticks") + 500);
+  EXPECT_GT(number(b, "observer_frames"), number(a, "observer_frames") + 10);
+  EXPECT_EQ(text(b, "observer_answer"), "observers cannot command");
+  EXPECT_EQ(number(b, "refused_commands"), 1);
+  // The server's lines: the session's summary, then its stop with the refusal counted.
+  std::string last;
+  for (std::string l = server.line(15); !l.empty(); l = server.line(5)) last = l;
+  ASSERT_FALSE(last.empty());
+  const json::Value stopped = json::parse(last);
+  EXPECT_TRUE(stopped.find("stopped")->as_bool()) << last;
+  EXPECT_EQ(stopped.find("refused_commands")->as_number(), 1) << last;
+  EXPECT_TRUE(server.exits_within(10));
+}
+
 // The chooser's Connect on a slave that is not there: one line in the app
 // (the session error), no session at all (never the simulator in its
 // place), the app still running; Connect on sim brings a session back;
@@ -163,6 +209,11 @@ TEST(GuiSlave, BadSlaveAddressesAreRefusedInOneLine) {
                                     "--link-delay-ms needs --slave net://");
   test_cli::expect_one_line_refusal(test_cli::run_line("gui --slave net://192.0.2.1:5000"), "no key",
                                     "a --key-file is required");
+  test_cli::expect_one_line_refusal(test_cli::run_line("gui --observe 127.0.0.1:5000 --slave comedi:sim"), "both",
+                                    "--observe drives no slave");
+  test_cli::expect_one_line_refusal(test_cli::run_line("gui --observe nowhere"), "--observe nowhere", "--observe");
+  test_cli::expect_one_line_refusal(test_cli::run_line("gui --observe 192.0.2.1:5000"), "observe, no key",
+                                    "a --key-file is required");
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   // Port 1 on loopback: nothing listens (connection refused at once).
   const fs::path dir = test_cli::scratch_dir("telenano-test-gui-badslave");
@@ -170,4 +221,6 @@ TEST(GuiSlave, BadSlaveAddressesAreRefusedInOneLine) {
   test_cli::expect_one_line_refusal(refused, "net://127.0.0.1:1", "--slave net://127.0.0.1:1");
   const auto missing = play(dir, "wait 5\nquit\n", {"--slave", "comedi:/nonexistent/rig.json"});
   test_cli::expect_one_line_refusal(missing, "comedi:/nonexistent", "/nonexistent/rig.json");
+  const auto unobserved = play(dir, "wait 5\nquit\n", {"--observe", "127.0.0.1:1"});
+  test_cli::expect_one_line_refusal(unobserved, "--observe 127.0.0.1:1", "--observe 127.0.0.1:1");
 }
