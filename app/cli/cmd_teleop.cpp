@@ -8,6 +8,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/slave_cli.hpp"
 #include "app/cli/stop_signals.hpp"
+#include "app/cli/teleop_push3d.hpp"
 #include "app/cli/link_cli.hpp"
 #include "app/edge/assets.hpp"
 #include "app/edge/line_plot.hpp"
@@ -142,7 +143,7 @@ void write_recording(const std::string& path, const haptics::ScenarioSetup& setu
 
 int cmd_teleop(const Argv& argv) {
   Args args("telenano teleop",
-            "--scenario touch-si|touch-mica|tactile-grating|tactile-qdots --controller vi|frs "
+            "--scenario touch-si|touch-mica|tactile-grating|tactile-qdots|push-3d --controller vi|frs "
             "[--operator builtin:NAME|FILE.csv] [--duration-s T] [--rate-hz R] [--realtime] [--slave S] -o log.csv",
             "Scaled bilateral teleoperation of the Nano Simulator with the virtual linear-motor master and a\n"
             "scripted operator (thesis Sec. 6.7). Writes the log (t_s,x_m_m,F_m_N,x_s_m,F_s_N,alpha_p_x_m_m,\n"
@@ -153,8 +154,12 @@ int cmd_teleop(const Argv& argv) {
             "rise_s, hold_s, fall_s, period_s, offset_N (e.g. builtin:sine,peak_N=1).\n"
             "With --slave other than sim (docs/rig.md) the slave is first approached to the scenario's gap (or\n"
             "preload), a slave that is not simulated runs on the wall clock, and the JSON gains \"slave\": its\n"
-            "kind, link rate and latency (median, p99), faults and the soft limit the approach set.");
-  args.option("--scenario", "NAME", "touch-si | touch-mica | tactile-grating | tactile-qdots")
+            "kind, link rate and latency (median, p99), faults and the soft limit the approach set.\n"
+            "push-3d (issue 17): the virtual 3-DOF master (three linear-motor arms) pushing a particle with the\n"
+            "pushing model moved in x, y, z, a controller per axis; its log has per-axis columns (x_m_m,y_m_m,\n"
+            "z_m_m,F_m_x_N,...,F_s_z_N; docs/haptics.md) and its JSON the contact, the particle's push\n"
+            "(pushed_m) and force_ratios / position_ratios per axis (F_m/F_s = alpha_f, x_s/x_m = alpha_p ideally).");
+  args.option("--scenario", "NAME", "touch-si | touch-mica | tactile-grating | tactile-qdots | push-3d")
       .option("--controller", "vi|frs", "teleoperation controller (default: the scenario's, FRS or VI as in the thesis)")
       .option("--operator", "SPEC", "builtin:NAME[,key=value...] or a CSV file with columns t_s,F_N (default: the scenario's)")
       .option("--duration-s", "T", "simulated time [s] (default: the scenario's)")
@@ -165,13 +170,15 @@ int cmd_teleop(const Argv& argv) {
       .option("--plot", "FILE.png", "also draw the logged curves to a PNG")
       .option("--record", "FILE.tnrec", "also write the session recording (telenano replay; with net://: the master's end)")
       .option("--set", "KEY=VALUE[,...]", "override parameters of the scenario's preset (after its own overrides)")
-      .option("--master-resolution-m", "M", "position sensor step of the virtual master (default 40e-6, Sec. 5.1.1; 0: exact)");
+      .option("--master-resolution-m", "M", "position sensor step of the virtual master (default 40e-6, Sec. 5.1.1; 0: exact)")
+      .option("--seed", "N", "push-3d: the noise seed (default 1)");
   // --slave: sim, a rig (docs/rig.md) or net://HOST:PORT, a telenano
   // slave-serve across the link (docs/network.md).
   add_slave_options(args, " (net://: a telenano slave-serve across the link, docs/network.md)");
   add_link_options(args);
   if (!args.parse(argv)) return 0;
   if (!args.has("--scenario")) args.fail("--scenario is required");
+  if (args.str("--scenario") == "push-3d") return teleop_push3d(args);
   haptics::ScenarioSetup setup = haptics::scenario_setup(args.str("--scenario"));
   setup.master.position_resolution_m = args.number("--master-resolution-m", setup.master.position_resolution_m, 0, 1e-3);
   haptics::ScenarioRunOptions options;
