@@ -52,13 +52,17 @@ Push3dSetup push3d_setup() {
   // finger, below the force sensor's 0.1 N step.
   s.alpha_f = {1e7, 1e7, 1e7};
   s.frs = {10, 0, 10, true};
-  s.vi = {0.1, 20, 0, 10};
-  // z: press 0.3 N from 0.2 s (the tip comes down 50 nm and is held on the
-  // substrate); x, y: push along 45 deg with 0.7 N each from 2.5 s (the
-  // particle needs about 0.57 N per axis), then ease to 0.4 N: the push
-  // stops and the tip rests against the particle (a static steady state).
-  s.operators[2] = {{0.2, 0.0}, {0.7, 0.3}};
-  s.operators[0] = {{2.5, 0.0}, {3.0, 0.7}, {8.0, 0.7}, {8.5, 0.4}};
+  // VI: B_v sets the free-space speed K_f F_m / B_v (1.4 mm/s at 0.7 N), which
+  // the arms (1.3 Hz, Sec. 4.2) can follow; Fig. 6.18's 20 N s/m would ask 0.35 m/s.
+  s.vi = {0.5, 5000, 0, 10};
+  // z: press 1.2 N from 0.2 s (the tip comes down 50 nm and is held on the
+  // substrate: more than the push's own normal reaction, about 1 N here,
+  // which would lift it); x, y: push along 45 deg with 0.8 N each from
+  // 2.5 s (the particle needs about 0.6 N per axis), then ease to 0.4 N:
+  // the push stops and the tip rests against the particle (a static
+  // steady state).
+  s.operators[2] = {{0.2, 0.0}, {0.7, 1.2}};
+  s.operators[0] = {{2.5, 0.0}, {3.0, 0.8}, {7.0, 0.8}, {7.5, 0.4}};
   s.operators[1] = s.operators[0];
   s.slave.start_height_m = 50e-9;
   s.duration_s = 14;
@@ -107,7 +111,7 @@ Push3dRun run_push3d(const Push3dSetup& setup_in, const physics::Params& params,
   loop_config.rate_hz = opt.rate_hz;
   loop_config.watchdog_periods = opt.watchdog_periods;
   FixedRateLoop loop(teleop, loop_config);
-  const auto ticks = std::uint64_t(std::llround(opt.duration_s * opt.rate_hz)) + 1;
+  const auto ticks = std::uint64_t(std::llround(opt.duration_s * opt.rate_hz));
   run.records.reserve(ticks);
   // The simulated clock, tick by tick (the record is read after each).
   for (std::uint64_t i = 0; i < ticks; ++i) {
