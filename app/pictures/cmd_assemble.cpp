@@ -58,7 +58,8 @@ int cmd_assemble(const Argv& argv) {
             "{\"targets_m\": [[x, y], ...]} or {\"line_m\": [[x0, y0], [x1, y1]], \"count\": N} or\n"
             "{\"polyline_m\": [...], \"count\": N} in sample coordinates (metres, from the top-left corner).\n"
             "Writes result.json and prints a JSON summary: {\"max_error_m\", \"rms_error_m\", \"feasible\",\n"
-            "\"particles\": [{\"particle\", \"target\", \"error_m\"}], \"output\"}.");
+            "\"particles\": [{\"particle\", \"target\", \"error_m\"}], \"output\"} (and \"slave\", as teleop's, with\n"
+            "--slave comedi:...).");
   args.positional("FILE", "sample description (the JSON `telenano sample` prints)", false)
       .option("--sample", "KIND", "a virtual sample: particles (default 30 um, 4 particles of R_a)")
       .option("--targets", "FILE", "target points, a line or a pattern (JSON; required)")
@@ -75,14 +76,22 @@ int cmd_assemble(const Argv& argv) {
       .output("FILE", "result JSON to write (required)");
   add_param_options(args);
   add_sample_options(args);
-  args.option("--slave", "SLAVE", "sim only here: on a rig the pipeline needs the optical microscope's frames from a "
-                                  "camera (the desktop app's pushing mode; telenano push --slave pushes on a rig)");
+  args.option("--slave", "SLAVE",
+              "sim (default: the virtual rig in process) | comedi:sim | comedi:RIG.json (device sim): T1-T3 drive "
+              "the thesis DAQ rig slave, its safety included, on the simulated board whose world is the sample; "
+              "the OM frames are that world's (docs/rig.md). nanonis:// and net:// are refused: no camera frames");
   if (!args.parse(argv)) return 0;
-  // The one --slave parser first (a malformed text gets its line), then the refusal.
-  if (hardware_slave(args))
-    args.fail("--slave " + args.str("--slave") +
-              ": the task-based pipeline on a rig or across the link needs the OM frames from a camera, which the "
-              "command line does not have (telenano push --slave pushes on a rig or net://; docs/rig.md)");
+  // The one --slave parser first (a malformed text gets its line), then the
+  // kinds that have no optical microscope's frames.
+  const haptics::SlaveSpec slave = slave_spec(args);
+  if (slave.kind == haptics::SlaveKind::nanonis)
+    args.fail("--slave " + slave.text +
+              ": a Nanonis controller has no camera, and the task-based pipeline needs the optical microscope's "
+              "frames (assemble runs on comedi:sim; telenano push --slave pushes on a Nanonis rig; docs/rig.md)");
+  if (slave.kind == haptics::SlaveKind::net)
+    args.fail("--slave " + slave.text +
+              ": slave-serve does not send camera frames over the link yet, and the task-based pipeline needs "
+              "them (assemble runs on comedi:sim; telenano push --slave net:// pushes across the link)");
   if (!args.has("--output")) args.fail("an output file is needed: -o result.json");
   if (!args.has("--targets")) args.fail("a targets file is needed: --targets FILE");
   const bool from_sample = args.has("--sample");
@@ -123,6 +132,7 @@ int cmd_assemble(const Argv& argv) {
   setup.camera = cam.empty() ? vision::thesis_camera() : vision::thesis_camera(cam[0], cam[1]);
   setup.seed = std::uint64_t(args.integer("--seed", 1, 0, (1LL << 53)));
   setup.images_dir = args.str("--images");
+  if (slave.kind == haptics::SlaveKind::comedi) setup.daq_rig = haptics::load_slave_rig(slave, rig_path_of(slave));
 
   std::unique_ptr<PushSessionRecorder> recorder;
   if (auto record = args.opt_str("--record")) {
@@ -165,10 +175,12 @@ int cmd_assemble(const Argv& argv) {
   }
   const std::string path = args.str("--output");
   result.report["output"] = path;
+  if (haptics::SlaveDevice* rig = session.slave()) result.report["slave"] = slave_json(rig->status());
   core::write_file_atomically(path, result.report.dump_pretty() + "\n");
   json::Value summary;
   summary["feasible"] = result.feasible;
-  if (const json::Value* why = result.report.find("plan")->find("why")) summary["why"] = *why;
+  const json::Value* plan = result.report.find("plan");  // none when a fault stopped the calibrations
+  if (const json::Value* why = plan ? plan->find("why") : nullptr) summary["why"] = *why;
   summary["max_error_m"] = result.max_error_m;
   summary["rms_error_m"] = result.rms_error_m;
   json::Array ps;
@@ -181,9 +193,15 @@ int cmd_assemble(const Argv& argv) {
     }
   summary["particles"] = ps;
   summary["output"] = path;
+  if (const json::Value* rig = result.report.find("slave")) summary["slave"] = *rig;
   std::cout << summary.dump() << "\n";
+  if (result.slave_fault) {
+    std::cerr << "telenano assemble: --slave " << slave.text << ": the rig latched a fault and retreated: "
+              << session.slave()->status().fault_message << "\n";
+    return 1;
+  }
   if (!result.feasible) {
-    const json::Value* why = result.report.find("plan")->find("why");
+    const json::Value* why = plan ? plan->find("why") : nullptr;
     std::cerr << "telenano assemble: no feasible plan: " << (why ? why->as_string() : "unknown") << "\n";
     return 2;
   }

@@ -58,7 +58,23 @@ AssemblySession::AssemblySession(const AssemblySetup& setup) : setup_(setup), im
   c.seed = setup.seed;
   c.cantilever_angle_deg = setup.camera.cantilever_angle_deg;  // the beam the camera sees
   rig_ = std::make_unique<tasks::VirtualTaskRig>(c);
-  const Vector3d s = rig_->stage_true_m();
+  stage_ = rig_.get();
+  if (setup.daq_rig) {
+    if (setup.daq_rig->device != "sim")
+      throw InputError(setup.daq_rig->origin + ": device " + setup.daq_rig->device +
+                       ": assemble on a board needs the optical microscope's frames from a camera, which this "
+                       "command does not read yet (device sim: the simulated board with the rig's world)");
+    daq_world_ = std::make_unique<tasks::RigDaqWorld>(*rig_);
+    haptics::SimulatedDaqOptions o;
+    o.world.seed = setup.seed;
+    auto board = std::make_unique<haptics::SimulatedDaq>(*daq_world_, o);
+    daq_slave_ = std::make_unique<haptics::DaqRigSlave>(*setup.daq_rig, std::move(board));
+    const Vector3d at = rig_->stage_true_m();  // the tasks' z starts at 0
+    slave_rig_ = std::make_unique<tasks::SlaveTaskRig>(*daq_slave_, Vector3d(at.x(), at.y(), 0.0),
+                                                       setup.params.electronics.noise_pp_V);
+    stage_ = slave_rig_.get();
+  }
+  const Vector3d s = stage_->read().stage_m;
   ref_ = Vector3d(s.x(), s.y(), 0.0);
   frozen_stage_ = Vector2d(s.x(), s.y());
   // The nominal models (the same set: the display predicts with the rig's
@@ -112,7 +128,7 @@ void AssemblySession::publish(const char* activity, int pushing, const physics::
   s.activity = activity;
   s.tip_over_sample_m = rig_->tip_over_sample_m();
   s.tip_height_m = rig_->tip_above_substrate_m();
-  s.deflection_V = rig_->read().deflection_V;
+  s.deflection_V = stage_->read().deflection_V;
   s.particles = rig_->particles();
   s.pushing = pushing;
   if (predictor && predictor->started()) {
@@ -124,11 +140,23 @@ void AssemblySession::publish(const char* activity, int pushing, const physics::
   if (!on_progress_(s)) aborted_ = true;
 }
 
+void AssemblySession::tick_rig() {
+  stage_->step(kTaskTick_s, ref_);
+  if (slave_rig_ && slave_rig_->faulted() && !slave_fault_) slave_fault_ = aborted_ = true;
+}
+
+void AssemblySession::finish_retreat() {
+  if (!daq_slave_) return;
+  // The slave's retreat ramps z away at its own speed: 10 simulated seconds
+  // is far more than any retreat distance the rig file allows needs.
+  for (int i = 0; i < 10000 && !daq_slave_->status().retreated; ++i) stage_->step(kTaskTick_s, ref_);
+}
+
 template <class Task>
 void AssemblySession::run_task(Task& task, const char* activity, long limit) {
   for (long ticks = 0; !task.finished() && !aborted_ && ticks < limit; ++ticks) {
-    ref_ = task.tick(kTaskTick_s, rig_->read());
-    rig_->step(kTaskTick_s, ref_);
+    ref_ = task.tick(kTaskTick_s, stage_->read());
+    tick_rig();
     publish(activity, -1, nullptr);
   }
 }
@@ -174,8 +202,8 @@ bool AssemblySession::step_leg() {
   RunningLeg& l = *leg_;
   if (aborted_ || l.over()) return false;
   ++l.ticks;
-  ref_ = l.task.tick(kTaskTick_s, rig_->read());
-  rig_->step(kTaskTick_s, ref_);
+  ref_ = l.task.tick(kTaskTick_s, stage_->read());
+  tick_rig();
   return true;
 }
 
@@ -338,7 +366,9 @@ json::Value AssemblySession::calibrate_tip() {
   const Vector2d q_tip_now = rig_->sample_under_tip(Vector2d(ref_.x(), ref_.y()));
   const Vector2d scan_center = q_tip_now + wanted_rel;  // known: the scan is programmed relative to the tip
   impl_->tip_afm = rig_->afm_image(scan_center, 15e-6, 256, scan);
-  const tasks::HeightCentroid c = tasks::height_threshold_centroid(impl_->tip_afm);
+  // The particle T2 brought to the middle of the image (another, as high,
+  // may lie at its edge).
+  const tasks::HeightCentroid c = tasks::height_threshold_centroid(impl_->tip_afm, 0.5, scan_center);
   if (!c.found) throw InputError("tip calibration: no particle in the AFM image");
   impl_->tip_afm_centroid = c.center_m;
   // The particle relative to the tip on the sample, from the image alone.
@@ -374,6 +404,16 @@ json::Value AssemblySession::park() {
   parked_z_ = t1.parked_z_m();
   parked_at_ = Vector2d(ref_.x(), ref_.y());
   parked_ = true;
+  if (slave_rig_) {
+    // The rig's soft limit from this approach (docs/rig.md "Safety"): the
+    // contact plus the rig file's margin, plus what the calibrated tilt
+    // lowers the substrate across the field (the pushes go anywhere in it).
+    const double slope = settings_.tilt ? std::max(std::abs(std::tan(settings_.tilt->phi_x_rad)),
+                                                   std::abs(std::tan(settings_.tilt->phi_y_rad)))
+                                        : 0.0;
+    const double field_m = std::hypot(setup_.sample.surface.xreal_m, setup_.sample.surface.yreal_m);
+    slave_rig_->set_soft_limit(t1.contact_z_m() + setup_.daq_rig->limits.beyond_contact_m + slope * field_m);
+  }
   frozen_stage_ = parked_at_;
   json::Value out;
   out["h_set_m"] = settings_.park_height_m;
@@ -387,6 +427,13 @@ json::Value AssemblySession::park() {
 
 // ------------------------------------------------ the whole pipeline
 AssemblyResult AssemblySession::run(const ProgressCallback& on_progress, double interval) {
+  AssemblyResult result = run_pipeline(on_progress, interval);
+  result.slave_fault = slave_fault_;
+  if (slave_fault_) finish_retreat();
+  return result;
+}
+
+AssemblyResult AssemblySession::run_pipeline(const ProgressCallback& on_progress, double interval) {
   on_progress_ = on_progress;
   progress_interval_s_ = interval;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -535,7 +582,7 @@ AssemblyResult AssemblySession::run(const ProgressCallback& on_progress, double 
         if (!picture_this || !t3.pushing()) continue;
         const double now = rig_->read().time_s - t0;
         impl_->trace_t.push_back(now);
-        impl_->trace_V.push_back(rig_->read().deflection_V);
+        impl_->trace_V.push_back(stage_->read().deflection_V);
         impl_->trace_model_V.push_back(predictor.started() ? predictor.model_zeta_z_m() / s.scale_m_per_V : 0.0);
         if (predictor.started() && trace_touch_s < 0) trace_touch_s = now;
         if (t3.step() != 10) continue;

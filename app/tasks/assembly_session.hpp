@@ -29,12 +29,17 @@
 #include <vector>
 
 #include "app/tasks/assembly_planner.hpp"
+#include "app/tasks/rig_daq_world.hpp"
+#include "app/tasks/slave_task_rig.hpp"
 #include "app/tasks/push_tasks.hpp"
 #include "app/tasks/surface_tilt.hpp"
 #include "app/tasks/task_rig.hpp"
 #include "app/vision/detect.hpp"
 #include "app/vision/om_camera.hpp"
 #include "app/vision/om_frame.hpp"
+#include "haptics/slaves/daq_rig_slave.hpp"
+#include "haptics/slaves/rig_file.hpp"
+#include "haptics/slaves/simulated_daq.hpp"
 #include "physics/core/json.hpp"
 #include "physics/imaging/virtual_sample.hpp"
 #include "physics/params/params.hpp"
@@ -67,6 +72,13 @@ struct AssemblySetup {
   std::uint64_t seed = 1;
   std::string images_dir;            // "" no pictures
   int predictive_frames = 3;         // pictures of the predictive display per push (images_dir)
+  // The rig the tasks drive. None: the virtual rig in process (the tasks
+  // step it directly). A rig file (kind comedi, device sim): the thesis DAQ
+  // rig slave (haptics/slaves/daq_rig_slave.hpp) with that file's channels,
+  // constants and safety, on the simulated board whose analog world is the
+  // virtual rig (rig_daq_world.hpp); the OM frames are that world's, as the
+  // rig moved its particles.
+  std::optional<haptics::RigConfig> daq_rig;
 };
 
 // What the views draw while the pipeline runs (copied out to a UI thread).
@@ -99,7 +111,8 @@ struct LegResult {
 
 struct AssemblyResult {
   json::Value report;          // everything below, as JSON (the CLI's result.json)
-  bool aborted = false;        // the callback asked to stop: the report holds what was done
+  bool aborted = false;        // the callback asked to stop, or the slave faulted: the report holds what was done
+  bool slave_fault = false;    // the rig slave latched a fault (and retreated): report["slave"] says which
   bool feasible = false;
   std::vector<LegResult> legs;
   std::vector<double> final_error_m;  // per target
@@ -119,6 +132,12 @@ class AssemblySession {
   // Pieces, for the desktop app and the tests.
   core::Image frame(const std::optional<vision::Roi>& roi = std::nullopt);  // what the camera sees now
   const tasks::VirtualTaskRig& rig() const { return *rig_; }
+  // What the tasks drive: the virtual rig itself, or the rig slave over it.
+  const tasks::TaskRig& stage() const { return *stage_; }
+  // The rig slave when there is one (setup.daq_rig), else null; after a
+  // fault it latched, run() has let its retreat finish.
+  haptics::SlaveDevice* slave() { return daq_slave_.get(); }
+  bool slave_faulted() const { return slave_fault_; }
   const AssemblySetup& setup() const { return setup_; }
   const vision::OmFrame& frame_calibration() const { return frame_; }
   Eigen::Vector2d tip_pixel() const { return tip_px_; }
@@ -182,9 +201,20 @@ class AssemblySession {
   void move_stage_to(const Eigen::Vector2d& xy, const char* activity);
   void publish(const char* activity, int pushing, const physics::PushPredictor* predictor, bool force = false);
   Eigen::Vector2d simulated_click(const Eigen::Vector2d& sample_m, double radius_m);
+  // One tick of the tasks' rig toward ref_; a slave's latched fault stops the session.
+  void tick_rig();
+  // After a slave's fault: let its retreat run to the end (bounded).
+  void finish_retreat();
+  AssemblyResult run_pipeline(const ProgressCallback& on_progress, double progress_interval_s);
 
   AssemblySetup setup_;
   std::unique_ptr<tasks::VirtualTaskRig> rig_;
+  // With setup.daq_rig: the board's analog world (rig_), the board, the slave.
+  std::unique_ptr<tasks::RigDaqWorld> daq_world_;
+  std::unique_ptr<haptics::DaqRigSlave> daq_slave_;
+  std::unique_ptr<tasks::SlaveTaskRig> slave_rig_;
+  tasks::TaskRig* stage_ = nullptr;  // rig_ or slave_rig_
+  bool slave_fault_ = false;
   tasks::TaskSettings settings_;
   Eigen::Vector3d ref_ = Eigen::Vector3d::Zero();
   Eigen::Vector2d frozen_stage_{0, 0};

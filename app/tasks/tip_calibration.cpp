@@ -41,7 +41,8 @@ std::vector<double> levelled(const core::HeightMap& m, const Eigen::Vector3d& co
 
 }  // namespace
 
-HeightCentroid height_threshold_centroid(const core::HeightMap& map, double threshold_fraction) {
+HeightCentroid height_threshold_centroid(const core::HeightMap& map, double threshold_fraction,
+                                         const std::optional<Eigen::Vector2d>& near_m) {
   map.validate();
   if (!(threshold_fraction > 0 && threshold_fraction < 1))
     throw InputError("height threshold centroid: the threshold fraction must lie in (0, 1)");
@@ -77,7 +78,16 @@ HeightCentroid height_threshold_centroid(const core::HeightMap& map, double thre
   out.peak_m = peak;
   out.threshold_m = threshold_fraction * peak;
   if (!(peak > 0)) return out;
-  // The connected region above the threshold around the highest pixel.
+  if (near_m) {
+    double best = 1e300;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(std::isfinite(z[i]) && z[i] >= out.threshold_m)) continue;
+      const int c = int(i % std::size_t(map.xres)), r = int(i / std::size_t(map.xres));
+      const double d = (Eigen::Vector2d(map.x_of_col(c), map.y_of_row(r)) - *near_m).squaredNorm();
+      if (d < best) best = d, top = i;
+    }
+  }
+  // The connected region above the threshold around that pixel.
   std::vector<char> seen(n, 0);
   std::vector<std::size_t> stack{top};
   seen[top] = 1;

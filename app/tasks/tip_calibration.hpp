@@ -36,8 +36,12 @@ struct HeightCentroid {
 // fitted to the pixels below the threshold, twice), threshold the heights at
 // `threshold_fraction` of the peak above the substrate, and average the
 // positions of the connected thresholded region that contains the highest
-// pixel (so that a second particle in the image does not pull the mean).
-HeightCentroid height_threshold_centroid(const core::HeightMap& afm_image, double threshold_fraction = 0.5);
+// pixel (so that a second particle in the image does not pull the mean) or,
+// given `near_m` (map coordinates), the thresholded pixel nearest to it (the
+// particle brought there: two particles of one size are equally high, and
+// the one cut by the image's edge must not win on a nanometre of noise).
+HeightCentroid height_threshold_centroid(const core::HeightMap& afm_image, double threshold_fraction = 0.5,
+                                         const std::optional<Eigen::Vector2d>& near_m = std::nullopt);
 
 // Eq. 7.15 as printed (pixels; particle_afm_m from the AFM image origin; s in m/pixel).
 Eigen::Vector2d eq_7_15_tip_pixel(const Eigen::Vector2d& particle_pixel, const Eigen::Vector2d& particle_afm_m,

@@ -59,10 +59,23 @@ SimulatedDaq::SimulatedDaq(const physics::Params& truth, const SimulatedDaqOptio
   for (int i = 0; i < 3; ++i) ao_V_[std::size_t(kReference[i])] = at[i] / kStage_m_per_V;
 }
 
+SimulatedDaq::SimulatedDaq(DaqAnalogWorld& world, const SimulatedDaqOptions& options)
+    : info_(simulated_board(options.conversion_time_s)),
+      options_(options),
+      external_(&world),
+      noise_(core::derive_seed(options.world.seed, 0xdac)) {
+  const Eigen::Vector3d at = world.stage_rest_m();
+  for (int i = 0; i < 3; ++i) ao_V_[std::size_t(kReference[i])] = at[i] / kStage_m_per_V;
+}
+
 bool SimulatedDaq::write_V(const DaqChannel& c, double volts) noexcept {
   if (c.subdevice != kAnalogOut || c.channel < 0 || c.channel >= 4 || c.range != 0) return false;
   const DaqSubdeviceInfo& ao = info_.subdevices[kAnalogOut];
   ao_V_[std::size_t(c.channel)] = code_to_volts(volts_to_code(volts, ao.ranges[0], ao.maxdata), ao.ranges[0], ao.maxdata);
+  if (external_) {
+    external_->command_stage(Eigen::Vector3d(ao_V_[0], ao_V_[1], ao_V_[2]) * kStage_m_per_V);
+    return true;
+  }
   world_->command_stage(ao_V_[0] * kStage_m_per_V, ao_V_[1] * kStage_m_per_V, ao_V_[2] * kStage_m_per_V);
   electronics_.offset_V = ao_V_[kOffset];
   return true;
@@ -70,6 +83,12 @@ bool SimulatedDaq::write_V(const DaqChannel& c, double volts) noexcept {
 
 double SimulatedDaq::analog_input_V(int channel) noexcept {
   const double adc_noise = options_.adc_noise_V * noise_.fast_gaussian();
+  if (external_) {
+    for (int i = 0; i < 3; ++i)
+      if (channel == kSensor[i]) return external_->stage_measured_m()[i] / kStage_m_per_V + adc_noise;
+    if (channel == kDeflection) return external_->deflection_output_V(ao_V_[kOffset]) + adc_noise;
+    return adc_noise;
+  }
   for (int i = 0; i < 3; ++i)
     if (channel == kSensor[i]) return world_->probe().stage_measured_m()[i] / kStage_m_per_V + adc_noise;
   if (channel == kDeflection) {
@@ -114,7 +133,7 @@ void SimulatedDaq::read_burst(const DaqChannel& c, double rate_hz, std::size_t n
   if (c.subdevice != kAnalogIn || c.channel < 0 || c.channel >= 16 || c.range < 0 || c.range >= 4)
     throw InputError("sim DAQ: burst from a channel the board does not have");
   const double dt = 1.0 / rate_hz;
-  if (c.channel == kDeflection) {
+  if (c.channel == kDeflection && !external_) {
     // The fast path: the stage held, the thermal mode sampled at the rate.
     std::vector<double> zeta(n);
     world_->deflection_burst_m(dt, n, zeta.data());
@@ -135,7 +154,10 @@ void SimulatedDaq::read_burst(const DaqChannel& c, double rate_hz, std::size_t n
 
 void SimulatedDaq::run(double dt_s) noexcept {
   if (!(dt_s > 0)) return;
-  world_->advance(time_s_, dt_s);
+  if (external_)
+    external_->advance(dt_s);
+  else
+    world_->advance(time_s_, dt_s);
   time_s_ += dt_s;
 }
 

@@ -17,12 +17,16 @@
 // clips at its ranges; reading n channels takes n conversion times, during
 // which the analog world moves on (advance() then runs the rest of the tick).
 // Unwired inputs read the A/D's own noise around 0 V.
+// A caller's own analog world (daq_analog_world.hpp) can stand behind the
+// same board instead of the Nano Simulator (the task rig's particles, for
+// `telenano assemble --slave comedi:sim`).
 #pragma once
 
 #include <array>
 #include <memory>
 
 #include "haptics/slaves/daq.hpp"
+#include "haptics/slaves/daq_analog_world.hpp"
 #include "haptics/slaves/nano_simulator_slave.hpp"
 #include "physics/core/seeded_random.hpp"
 #include "physics/params/params.hpp"
@@ -42,6 +46,9 @@ class SimulatedDaq final : public Daq {
   // The board and wiring are fixed; which channel means what follows the
   // constants below. Throws telenano::InputError for a bad parameter set.
   SimulatedDaq(const physics::Params& truth, const SimulatedDaqOptions& options = {});
+  // The board wired the same way to `world` (not owned; it outlives the
+  // board); options.world is not used, options.world.seed seeds the A/D noise.
+  SimulatedDaq(DaqAnalogWorld& world, const SimulatedDaqOptions& options = {});
 
   static constexpr int kAnalogIn = 0, kAnalogOut = 1;
   static constexpr int kReference[3] = {0, 1, 2}, kOffset = 3;  // D/A
@@ -54,7 +61,8 @@ class SimulatedDaq final : public Daq {
   void read_burst(const DaqChannel& channel, double rate_hz, std::size_t n, double* volts) override;
   void advance(double dt_s) noexcept override;
 
-  // The analog world, for tests and truth (not what the rig slave sees).
+  // The analog world, for tests and truth (not what the rig slave sees);
+  // only with the Nano Simulator behind the board.
   const NanoSimulatorSlave& world() const { return *world_; }
   double time_s() const noexcept { return time_s_; }
   double written_V(int ao_channel) const noexcept { return ao_V_[std::size_t(ao_channel)]; }
@@ -67,6 +75,7 @@ class SimulatedDaq final : public Daq {
   DaqBoardInfo info_;
   SimulatedDaqOptions options_;
   std::unique_ptr<NanoSimulatorSlave> world_;
+  DaqAnalogWorld* external_ = nullptr;  // a caller's world instead of world_
   physics::DeflectionElectronicsParams electronics_;
   double noise_pp_V_ = 0;
   std::array<double, 4> ao_V_{};

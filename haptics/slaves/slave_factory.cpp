@@ -79,6 +79,18 @@ SlaveSpec parse_slave_spec(const std::string& text) {
   return s;
 }
 
+RigConfig load_slave_rig(const SlaveSpec& spec, const std::string& rig_path) {
+  // A shipped rig file gets no calibration file beside it (assets/ is not
+  // where a user's calibrations go): only an explicit cal=.
+  RigConfig rig = spec.shipped_rig && spec.calibration.empty() ? rig_from_json(json::parse_file(rig_path), rig_path)
+                                                               : load_rig(rig_path, spec.calibration);
+  const RigKind expected = spec.kind == SlaveKind::comedi ? RigKind::comedi : RigKind::nanonis;
+  if (rig.kind != expected)
+    throw InputError(rig_path + ": key 'kind' is " + (rig.kind == RigKind::comedi ? "comedi" : "nanonis") +
+                     ", but --slave asks for a " + slave_kind_name(spec.kind) + " slave");
+  return rig;
+}
+
 OpenedSlave open_slave(const SlaveSpec& spec, const std::string& rig_path, const SlaveSetup& setup) {
   OpenedSlave out;
   if (spec.kind == SlaveKind::sim) {
@@ -89,17 +101,10 @@ OpenedSlave open_slave(const SlaveSpec& spec, const std::string& rig_path, const
   if (spec.kind == SlaveKind::net)
     throw InputError("--slave " + spec.text + ": this command does not drive a slave across the network link " +
                      "(teleop and push do; docs/network.md)");
-  // A shipped rig file gets no calibration file beside it (assets/ is not
-  // where a user's calibrations go): only an explicit cal=.
-  out.rig = spec.shipped_rig && spec.calibration.empty() ? rig_from_json(json::parse_file(rig_path), rig_path)
-                                                         : load_rig(rig_path, spec.calibration);
+  out.rig = load_slave_rig(spec, rig_path);
   out.has_rig = true;
   if (setup.slew_override_m_per_s > 0)
     out.rig.limits.z_slew_m_per_s = out.rig.limits.xy_slew_m_per_s = setup.slew_override_m_per_s;
-  const RigKind expected = spec.kind == SlaveKind::comedi ? RigKind::comedi : RigKind::nanonis;
-  if (out.rig.kind != expected)
-    throw InputError(rig_path + ": key 'kind' is " + (out.rig.kind == RigKind::comedi ? "comedi" : "nanonis") +
-                     ", but --slave asks for a " + slave_kind_name(spec.kind) + " slave");
   if (spec.kind == SlaveKind::comedi) {
     std::unique_ptr<Daq> daq;
     if (out.rig.device == "sim") {

@@ -66,5 +66,9 @@ struct OpenedSlave {
 // resolved by the caller for comedi:sim and a nanonis slave without rig=).
 // telenano::InputError (one line) when it cannot.
 OpenedSlave open_slave(const SlaveSpec& spec, const std::string& rig_path, const SlaveSetup& setup);
+// The rig file of a comedi or nanonis spec with its calibration (a shipped
+// rig file takes only an explicit cal=), checked to be of the spec's kind;
+// what open_slave loads. telenano::InputError (one line) when it cannot.
+RigConfig load_slave_rig(const SlaveSpec& spec, const std::string& rig_path);
 
 }  // namespace telenano::haptics

@@ -162,3 +162,34 @@ TEST(AssembleCli, PushesTwoParticlesIntoALineInTheRightOrder) {
   }
   fs::remove_all(d);
 }
+
+// --slave: the kinds without an optical microscope's frames are refused with
+// one line; on a rig file of the simulated board whose deflection A/D range
+// is +-1 V, the first contact rails it, the rig latches the fault and
+// retreats, and the command says so (exit 1, one line, "slave" in the JSON).
+TEST(AssembleCli, OnARigSlaveTheFaultIsReportedAndOtherKindsAreRefused) {
+  const fs::path d = temp_dir();
+  const std::string targets = write(d / "t.json", R"({"targets_m": [[15e-6, 10e-6]]})");
+  const std::string out = (d / "r.json").string();
+  for (const char* slave : {"nanonis://127.0.0.1:1", "net://127.0.0.1:1"}) {
+    const auto r = run({"assemble", "--sample", "particles", "--targets", targets, "-o", out, "--slave", slave});
+    EXPECT_EQ(r.status, 2) << slave;
+    EXPECT_NE(r.err.find("frames"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  telenano::json::Value rig = telenano::json::parse_file(std::string(TELENANO_SOURCE_DIR) + "/assets/rigs/thesis-daq-sim.json");
+  rig["values"]["deflection_range"] = 3;  // +-1 V
+  const std::string rig_path = write(d / "rig.json", rig.dump_pretty());
+  const auto r = run({"assemble", "--sample", "particles", "--count", "2", "--targets", targets, "-o", out, "--slave",
+                      "comedi:" + rig_path});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("latched a fault and retreated"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  const telenano::json::Value summary = telenano::json::parse(r.out);
+  const telenano::json::Value* slave = summary.find("slave");
+  ASSERT_NE(slave, nullptr) << r.out;
+  EXPECT_EQ(slave->find("kind")->as_string(), "comedi");
+  EXPECT_TRUE(slave->find("retreated")->as_bool());
+  EXPECT_EQ(slave->find("faults")->as_array().at(0).as_string(), "saturation");
+  fs::remove_all(d);
+}

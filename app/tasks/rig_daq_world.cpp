@@ -1,0 +1,24 @@
+#include "app/tasks/rig_daq_world.hpp"
+
+#include <algorithm>
+
+namespace telenano::tasks {
+
+using Eigen::Vector3d;
+
+RigDaqWorld::RigDaqWorld(VirtualTaskRig& rig)
+    : rig_(rig), reference_m_(stage_rest_m()), gain_2_(rig.config().params.electronics.gain_2) {}
+
+void RigDaqWorld::advance(double dt_s) noexcept { rig_.step(dt_s, reference_m_ - Vector3d(0, 0, kZRest_m)); }
+
+Vector3d RigDaqWorld::stage_rest_m() const noexcept { return rig_.stage_true_m() + Vector3d(0, 0, kZRest_m); }
+
+Vector3d RigDaqWorld::stage_measured_m() const noexcept { return rig_.read().stage_m + Vector3d(0, 0, kZRest_m); }
+
+double RigDaqWorld::deflection_output_V(double offset_V) noexcept {
+  // The amplifier is linear up to its rails: the offset input adds G2 V_off.
+  const double rail = rig_.saturation_V();
+  return std::clamp(rig_.read().deflection_V + gain_2_ * offset_V, -rail, rail);
+}
+
+}  // namespace telenano::tasks
