@@ -23,6 +23,14 @@ gui --script "$scripts/viewer.txt"
 gui --script "$scripts/params.txt"
 gui --script "$scripts/push.txt"
 gui --script "$scripts/training.txt"
+gui --slave comedi:sim --script "$scripts/slave-comedi.txt"
+# An observer: a slave-serve on loopback (one session), a teleop master on it, the app watching.
+"$telenano" slave-serve --listen 127.0.0.1:0 --sessions 1 > serve.out &
+sleep 2
+port=$(sed -n 's/.*"tcp_port": \([0-9]*\).*/\1/p' serve.out | head -1)
+"$telenano" teleop --scenario touch-si --duration-s 8 --slave "net://127.0.0.1:$port" -o shots/observed.csv > /dev/null &
+gui --observe "127.0.0.1:$port" --script "$scripts/observe.txt"
+wait
 # The OM camera's noise makes these large: 256-colour palettes.
 /usr/bin/python3 "$shrink" shots/guide-push-*.png
 for f in shots/*.png; do cp "$f" "$images/"; done

@@ -10,28 +10,21 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <thread>
 
 #include "physics/core/json.hpp"
 #include "tests/common/cli_run.hpp"
 #include "tests/common/server_process.hpp"
+#include "tests/gui/window_run.hpp"
 
 using namespace telenano;
 namespace fs = std::filesystem;
 
 namespace {
 
-const char* kXvfb = "xvfb-run -a -s '-screen 0 1600x1000x24'";
-
-bool have_xvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
-
-json::Value read_json(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return json::parse(ss.str(), p.string());
-}
+using test_gui::have_xvfb;
+using test_gui::kXvfb;
+using test_gui::read_json;
 
 const json::Value& values(const json::Value& doc) { return *doc.find("values"); }
 double number(const json::Value& doc, const std::string& name) {
@@ -42,6 +35,11 @@ double number(const json::Value& doc, const std::string& name) {
 std::string text(const json::Value& doc, const std::string& name) {
   const json::Value* v = values(doc).find(name);
   return v && v->is_string() ? v->as_string() : "";
+}
+
+// The port a slave-serve listens on (its first line; 0: none within 10 s).
+int served_port(test_cli::ServerProcess& server) {
+  return server.started() ? test_cli::listening_port(server.line(10)) : 0;
 }
 
 // A press on the virtual master (150 px: a 1.5 N finger) held until the
@@ -99,8 +97,7 @@ TEST(GuiSlave, ComediSimReachesContactAndTheStatusBarShowsTheBoardsFigures) {
 TEST(GuiSlave, NetSlaveServeReachesContactAndTheStatusBarShowsTheLinksFigures) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   test_cli::ServerProcess server({"--listen", "127.0.0.1:0", "--sessions", "1"});
-  ASSERT_TRUE(server.started());
-  const int port = test_cli::listening_port(server.line(10));
+  const int port = served_port(server);
   ASSERT_GT(port, 0) << "slave-serve prints its listening line";
   const fs::path dir = test_cli::scratch_dir("telenano-test-gui-net");
   const std::string slave = "net://127.0.0.1:" + std::to_string(port);
@@ -132,8 +129,7 @@ TEST(GuiSlave, NetSlaveServeReachesContactAndTheStatusBarShowsTheLinksFigures) {
 TEST(GuiSlave, AnObserverSeesTheRemoteSessionLiveAndItsCommandIsRefused) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   test_cli::ServerProcess server({"--listen", "127.0.0.1:0", "--sessions", "1"});
-  ASSERT_TRUE(server.started());
-  const int port = test_cli::listening_port(server.line(10));
+  const int port = served_port(server);
   ASSERT_GT(port, 0) << "slave-serve prints its listening line";
   const std::string at = "127.0.0.1:" + std::to_string(port);
   const fs::path dir = test_cli::scratch_dir("telenano-test-gui-observe");

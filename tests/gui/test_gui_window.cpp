@@ -17,22 +17,16 @@
 #include "app/vision/om_camera.hpp"
 #include "physics/core/json.hpp"
 #include "tests/common/cli_run.hpp"
+#include "tests/gui/window_run.hpp"
 
 using namespace telenano;
 namespace fs = std::filesystem;
 
 namespace {
 
-const char* kXvfb = "xvfb-run -a -s '-screen 0 1600x1000x24'";
-
-bool have_xvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
-
-json::Value read_json(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return json::parse(ss.str(), p.string());
-}
+using test_gui::have_xvfb;
+using test_gui::kXvfb;
+using test_gui::read_json;
 
 struct Rect {
   int x0, y0, x1, y1;
