@@ -233,7 +233,7 @@ int cmd_teleop(const Argv& argv) {
   out["controller"] = controller;
   json::put(out, s, kSummaryFields);
   json::Value faults;
-  for (std::size_t k = 0; k < (slave ? haptics::kFaultKinds : haptics::kLoopFaultKinds); ++k)
+  for (std::size_t k = 0; k < (slave || net ? haptics::kFaultKinds : haptics::kLoopFaultKinds); ++k)
     faults[haptics::fault_name(k)] = s.fault_ticks[k];
   out["faults"] = faults;
   json::Value loop;

@@ -117,6 +117,13 @@ json::Value link_json(const link::NetSlave& slave, const link::HostPort& server,
   o["datagrams"] = link::counters_json(slave.counters(), true);
   o["slave_datagrams"] = s.slave_datagrams;
   o["dead_ticks"] = s.dead_ticks;
+  // The faults the slave latched during the session (it retreats after any),
+  // as its streams said, and when the master first heard of one.
+  json::Array slave_faults;
+  for (std::size_t k = 0; k < link::kLinkFaultKinds; ++k)
+    if (s.slave_faults_seen & (1u << k)) slave_faults.emplace_back(link::link_fault_name(k));
+  o["slave_faults"] = json::Value(slave_faults);
+  o["slave_fault_s"] = s.slave_fault_s >= 0 ? json::Value(s.slave_fault_s) : json::Value(nullptr);
   o["slave"] = slave.slave_summary().is_object() ? slave.slave_summary() : json::Value(nullptr);
   return o;
 }

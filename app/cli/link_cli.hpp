@@ -58,7 +58,9 @@ std::unique_ptr<NetSession> open_net_procedure(const Args& args, const link::Hos
 
 // {"server", "scheme", "rtt_ms": {"mean", "max", "last"}, "emulator":
 //  {"delay_ms", "jitter_ms", "loss", "seed"} (when on), "datagrams": {...},
-//  "dead_ticks", "slave": the slave's own summary of the session}.
+//  "dead_ticks", "slave_faults": [the slave's latched faults the master heard
+//  of: link_dead, non_finite, deflection_saturation, ended, device],
+//  "slave_fault_s" (when first; null), "slave": the slave's own summary}.
 json::Value link_json(const link::NetSlave& slave, const link::HostPort& server, link::Scheme scheme,
                       const link::EmulatorConfig& emulator);
 

@@ -31,6 +31,8 @@ void MasterEndpoint::receive(const Received& r, double t_s) noexcept {
   if (r.header.type != DatagramType::slave_stream) return;
   ++stats_.slave_datagrams;
   stats_.slave_faults = r.slave.faults;
+  stats_.slave_faults_seen |= r.slave.faults;
+  if (r.slave.faults && stats_.slave_fault_s < 0) stats_.slave_fault_s = t_s;
   half_->receive(r.slave);
 }
 
@@ -58,6 +60,8 @@ void MasterEndpoint::step(double t_s, double dt_s, double z_command_m, const hap
 haptics::SlaveSample MasterEndpoint::rendered() const noexcept {
   haptics::SlaveSample s = half_->rendered();
   if (dead_) s.force_N = s.deflection_V = std::numeric_limits<double>::quiet_NaN();
+  // The slave retreats after a fault it latched: the loop fails safe too (kFaultSlave).
+  s.fault = s.fault || stats_.slave_faults != 0;
   return s;
 }
 

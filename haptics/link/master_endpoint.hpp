@@ -27,6 +27,8 @@ struct MasterEndpointStats {
   std::uint64_t rtt_count = 0;
   double age_s = 0;       // how old the slave data rendered this tick is: its one-way share (rtt/2) plus its wait [s]
   std::uint32_t slave_faults = 0;  // the slave's latched faults, as it last said
+  std::uint32_t slave_faults_seen = 0;  // every fault the slave said it latched in the session
+  double slave_fault_s = -1;       // when the master first heard one (-1: never) [s]
 };
 
 class MasterEndpoint {

@@ -6,7 +6,8 @@
 namespace telenano::link {
 
 const char* link_fault_name(std::size_t bit_index) {
-  static const char* const names[kLinkFaultKinds] = {"link_dead", "non_finite", "deflection_saturation", "ended"};
+  static const char* const names[kLinkFaultKinds] = {"link_dead", "non_finite", "deflection_saturation", "ended",
+                                                           "device"};
   return bit_index < kLinkFaultKinds ? names[bit_index] : "?";
 }
 
@@ -31,6 +32,7 @@ void SlaveEndpoint::begin(double t_s) noexcept {
   z_reference_m_ = z_start_m_ = s.z_m;
   stage_start_m_ = device_.truth().stage_z_m;
   faults_ = 0;
+  retreat_asked_ = false;
   safety_.reset();
   live_ = true;
   heard_ = false;
@@ -75,6 +77,11 @@ void SlaveEndpoint::tick(double t_s, double dt_s, SlaveStream& out, DatagramHead
   const haptics::SlaveSpecs& specs = device_.specs();
   safety_.begin_tick();
   if (!std::isfinite(s.z_m) || !std::isfinite(s.force_N) || !std::isfinite(s.deflection_V)) latch(kLinkFaultNonFinite);
+  // A rig that latched a fault of its own (a lost controller, a railed
+  // input) is retreating by its rules: the session retreats with it, and
+  // the master hears it in every stream that follows.
+  // (Not the rig's answer to a retreat this end asked for.)
+  if (s.fault && !retreat_asked_) latch(kLinkFaultDevice);
   const double silence_s = heard_ ? settings_.dead_heartbeats * settings_.heartbeat_s : settings_.first_datagram_s;
   if (live_ && t_s - last_rx_s_ > silence_s) latch(kLinkFaultDead);
   if (!live_ && !faults_) latch(kLinkFaultEnded);  // no session: keep the tip away
@@ -85,7 +92,7 @@ void SlaveEndpoint::tick(double t_s, double dt_s, SlaveStream& out, DatagramHead
     // A rig slave also gets its own retreat (latched, at the rig file's
     // distance and speed, docs/rig.md "Safety"): it then owns z, whatever
     // the reference; the simulator's is a hold the reference overrides.
-    if (fault_t_s_ < 0) fault_t_s_ = t_s, stats_.retreat_started_s = t_s, device_.retreat();
+    if (fault_t_s_ < 0) fault_t_s_ = t_s, stats_.retreat_started_s = t_s, retreat_asked_ = true, device_.retreat();
     const double moving = std::max(0.0, t_s - fault_t_s_ - settings_.retreat_hold_s);
     z = fault_z_m_ - std::min(settings_.retreat_distance_m, settings_.retreat_speed_m_per_s * moving);
     out.flags |= kSlaveFlagRetreating;

@@ -39,9 +39,11 @@ enum SlaveLinkFault : std::uint32_t {
   kLinkFaultNonFinite = 1u << 1,     // a NaN or Inf in the reading or the reference
   kLinkFaultDeflection = 1u << 2,    // the deflection saturated (approach stopped)
   kLinkFaultEnded = 1u << 3,         // the master ended the session (the tip withdrawn)
+  kLinkFaultDevice = 1u << 4,        // the served slave latched a fault of its own (a rig: it retreats by its rules)
 };
-constexpr std::size_t kLinkFaultKinds = 4;
-const char* link_fault_name(std::size_t bit_index);  // "link_dead", "non_finite", "deflection_saturation", "ended"
+constexpr std::size_t kLinkFaultKinds = 5;
+// "link_dead", "non_finite", "deflection_saturation", "ended", "device".
+const char* link_fault_name(std::size_t bit_index);
 
 struct SlaveSafetySettings {
   double force_limit_N = 2.64e-6;        // the slave's force limit [N]
@@ -108,6 +110,7 @@ class SlaveEndpoint {
   SlaveEndpointStats stats_;
   std::uint32_t faults_ = 0;
   bool live_ = false, heard_ = false;
+  bool retreat_asked_ = false;  // this end asked the device for its retreat (its fault is then ours)
   double last_rx_s_ = 0, echo_s_ = -1, echo_rx_s_ = 0;
   double z_reference_m_ = 0, fault_z_m_ = 0, fault_t_s_ = -1, z_start_m_ = 0, stage_start_m_ = 0;
   double x_m_ = 0, y_m_ = 0;

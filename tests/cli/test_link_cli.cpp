@@ -29,7 +29,9 @@ namespace {
 // `telenano slave-serve ARGS`, its stdout on a pipe; killed on destruction if still running.
 class ServerProcess {
  public:
-  explicit ServerProcess(const std::vector<std::string>& args) {
+  explicit ServerProcess(const std::vector<std::string>& args) : ServerProcess("slave-serve", args) {}
+  // `telenano COMMAND ARGS` (rig-sim: the Nanonis-protocol server).
+  ServerProcess(const std::string& command, const std::vector<std::string>& args) {
     int fds[2];
     if (::pipe(fds) != 0) return;
     pid_ = ::fork();
@@ -37,7 +39,7 @@ class ServerProcess {
       ::dup2(fds[1], STDOUT_FILENO);
       ::close(fds[0]);
       ::close(fds[1]);
-      std::vector<std::string> all = {TELENANO_BINARY, "slave-serve"};
+      std::vector<std::string> all = {TELENANO_BINARY, command};
       all.insert(all.end(), args.begin(), args.end());
       std::vector<char*> argv;
       for (auto& a : all) argv.push_back(a.data());
@@ -90,6 +92,13 @@ class ServerProcess {
   }
   int status() const { return status_; }
   bool started() const { return pid_ > 0 && out_ >= 0; }
+  // Stops it now (SIGKILL: a controller that dies mid-session) and reaps it.
+  void kill_now() {
+    if (pid_ <= 0 || exited_) return;
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, nullptr, 0);
+    exited_ = true;
+  }
 
  private:
   pid_t pid_ = -1;
@@ -372,4 +381,82 @@ TEST(CliLink, SlaveServeRefusesANetSlaveInOneLine) {
   EXPECT_TRUE(refused.out.empty()) << "no listening line: nothing was served";
   const std::string empty = "slave-serve --listen 127.0.0.1:0 --slave comedi: --sessions 1";
   test_cli::expect_one_line_refusal(run_line(empty), empty, "comedi: needs a rig file");
+}
+
+// A Nanonis controller behind slave-serve, three processes on loopback
+// (docs/network.md "Serving a rig"): `rig-sim` (the Nanonis-protocol
+// virtual AFM), `slave-serve --slave nanonis://` (approaches it to the
+// scenario's gap, keeps the rig's safety) and `teleop --slave net://`. The
+// touch reaches contact and its steady force ratio is within 10 % of the
+// in-process run's (issue 14's "done" for nanonis://, here across two
+// links: the rig's TCP round trips and the link's UDP).
+TEST(CliLink, ANanonisRigBehindSlaveServeAcrossThreeProcessesTouchesAsInProcess) {
+  ServerProcess rig("rig-sim", {"--nanonis-port", "0"});
+  ASSERT_TRUE(rig.started());
+  const std::string rig_hello = rig.line(10);
+  ASSERT_FALSE(rig_hello.empty()) << "rig-sim did not listen";
+  const int nanonis_port = int(json::parse(rig_hello).find("nanonis_port")->as_number());
+  ServerProcess server({"--listen", "127.0.0.1:0", "--sessions", "1", "--slave",
+                        "nanonis://127.0.0.1:" + std::to_string(nanonis_port)});
+  ASSERT_TRUE(server.started());
+  const int port = listening_port(server.line(10));
+  ASSERT_GT(port, 0);
+  const auto local = run_line("teleop --scenario touch-si --duration-s 1.5");
+  const auto remote = run_line("teleop --scenario touch-si --duration-s 1.5 --watchdog-periods 50 --slave net://127.0.0.1:" +
+                               std::to_string(port));
+  ASSERT_EQ(local.status, 0) << local.err;
+  ASSERT_EQ(remote.status, 0) << remote.err;
+  const json::Value a = json::parse(local.out), b = json::parse(remote.out);
+  ASSERT_TRUE(b.find("contact_time_s")->is_number()) << "contact reached across both links";
+  const double ra = a.find("steady_force_ratio")->as_number(), rb = b.find("steady_force_ratio")->as_number();
+  EXPECT_NEAR(rb, ra, 0.1 * std::abs(ra));
+  const json::Value* device = b.find("link")->find("slave")->find("device");
+  ASSERT_TRUE(device);
+  EXPECT_EQ(device->find("kind")->as_string(), "nanonis");
+  EXPECT_TRUE(b.find("link")->find("slave_faults")->as_array().empty() ||
+              b.find("link")->find("slave_faults")->as_array()[0].as_string() == "ended")
+      << "no fault before the session's end";
+  ASSERT_TRUE(server.exits_within(10));
+}
+
+// A rig fault at the served side reaches the master during the session:
+// the Nanonis controller (rig-sim) dies mid-session; the served slave
+// latches "link_lost" and retreats by the rig's rules, the session's stream
+// says "device" from then on, the master's loop fails safe (its "slave"
+// fault counts ticks) and its JSON names the fault and when it heard it.
+TEST(CliLink, ARigFaultAtTheServedSideReachesTheMasterDuringTheSession) {
+  ServerProcess rig("rig-sim", {"--nanonis-port", "0"});
+  ASSERT_TRUE(rig.started());
+  const std::string rig_hello = rig.line(10);
+  ASSERT_FALSE(rig_hello.empty()) << "rig-sim did not listen";
+  const int nanonis_port = int(json::parse(rig_hello).find("nanonis_port")->as_number());
+  ServerProcess server({"--listen", "127.0.0.1:0", "--sessions", "1", "--slave",
+                        "nanonis://127.0.0.1:" + std::to_string(nanonis_port)});
+  ASSERT_TRUE(server.started());
+  const int port = listening_port(server.line(10));
+  ASSERT_GT(port, 0);
+  // The controller dies 1.5 s after the master starts (its set-up and the
+  // rig's approach take well under that on loopback), inside the 3 s session.
+  std::thread killer([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    rig.kill_now();
+  });
+  const auto remote = run_line("teleop --scenario touch-si --duration-s 3 --watchdog-periods 50 --slave net://127.0.0.1:" +
+                               std::to_string(port));
+  killer.join();
+  ASSERT_EQ(remote.status, 0) << remote.err;
+  const json::Value b = json::parse(remote.out);
+  const json::Value* link = b.find("link");
+  bool device = false;
+  for (const auto& f : link->find("slave_faults")->as_array()) device = device || f.as_string() == "device";
+  EXPECT_TRUE(device) << remote.out;
+  ASSERT_TRUE(link->find("slave_fault_s")->is_number());
+  EXPECT_GT(b.find("faults")->find("slave")->as_number(), 0) << "the master's loop failed safe";
+  const json::Value* at_slave = link->find("slave")->find("device");
+  ASSERT_TRUE(at_slave);
+  bool lost = false;
+  for (const auto& f : at_slave->find("faults")->as_array()) lost = lost || f.as_string() == "link_lost";
+  EXPECT_TRUE(lost) << "the served rig latched the lost controller";
+  EXPECT_TRUE(at_slave->find("retreated")->as_bool());
+  ASSERT_TRUE(server.exits_within(10));
 }
