@@ -10,6 +10,7 @@
 
 #include "app/edge/png_file.hpp"
 #include "app/gui/mode_push.hpp"
+#include "app/gui/mode_push3d.hpp"
 #include "app/gui/mode_replay.hpp"
 #include "app/gui/mode_tactile.hpp"
 #include "app/gui/mode_touch.hpp"
@@ -73,6 +74,7 @@ GuiApp::GuiApp(GuiWindow& window, const GuiOptions& options)
   modes_.push_back(std::move(viewer));
   modes_.push_back(std::make_unique<PushMode>(host, session_));
   modes_.push_back(std::make_unique<TrainMode>(host, session_));
+  modes_.push_back(std::make_unique<Push3dMode>(host, session_));
   modes_.push_back(std::move(replay));
 
   const ModeKind first = options_.file.empty() ? options_.mode : ModeKind::viewer;

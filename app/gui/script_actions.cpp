@@ -107,10 +107,28 @@ std::string check_train(const std::vector<std::string>& a) {
   return "unknown train action '" + sub + "' (start, stop, exercise, trainee, db, guidance, answer)";
 }
 
+// `push3d` (app/gui/mode_push3d.cpp): master cursors within the arms'
+// travel, targets as map fractions.
+std::string check_push3d(const std::vector<std::string>& a) {
+  const std::string& sub = a[0];
+  const auto numbers = [&](std::size_t n, double lo, double hi) -> std::string {
+    if (a.size() != n + 1) return "'push3d " + sub + "' takes " + std::to_string(n) + " argument" + (n == 1 ? "" : "s");
+    for (std::size_t i = 1; i <= n; ++i)
+      if (const std::string why = number_problem(a[i], lo, hi); !why.empty()) return "push3d " + sub + ": " + why;
+    return "";
+  };
+  if (sub == "restart") return numbers(0, 0, 0);
+  if (sub == "cursor") return numbers(3, -0.01, 0.01);
+  if (sub == "z") return numbers(1, -0.01, 0.01);
+  if (sub == "target") return numbers(2, kFractionMin, kFractionMax);
+  if (sub == "controller") return a.size() == 2 ? one_of(a[1], {"vi", "frs"}, "a controller") : "'push3d controller' takes vi or frs";
+  return "unknown push3d action '" + sub + "' (cursor, target, z, controller, restart)";
+}
+
 const std::vector<ActionSpec>& actions() {
   using Camera = render::OrbitCamera;
   static const std::vector<ActionSpec> table = {
-      {"mode", "tele-touch|tactile|viewer|push|training", 1, 1, {},
+      {"mode", "tele-touch|tactile|viewer|push|training|push-3d", 1, 1, {},
        [](const auto& a) { return one_of(a[0], mode_words(), "a mode"); }},
       {"scenario", "NAME", 1, 1, {}, [](const auto& a) { return one_of(a[0], training_scenarios(), "a scenario"); }},
       {"finger", "F_N", 1, 1, {{0, 1, -MasterWidget::kSensorRange_N, MasterWidget::kSensorRange_N}}, nullptr},
@@ -140,6 +158,7 @@ const std::vector<ActionSpec>& actions() {
       {"params", "[hide]", 0, 1, {}, [](const auto& a) { return a.empty() ? "" : one_of(a[0], {"hide"}, "params' word"); }},
       {"param", "KEY VALUE", 2, 2, {}, nullptr},
       {"train", "start|stop|exercise ID [LEVEL]|trainee NAME|db FILE|guidance auto|on|off|answer K", 1, 3, {}, check_train},
+      {"push3d", "cursor X_M Y_M Z_M|target FX FY|z Z_M|controller vi|frs|restart", 1, 4, {}, check_push3d},
   };
   return table;
 }

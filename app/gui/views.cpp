@@ -36,6 +36,11 @@ void ViewPanel::set_om_frame(const core::Image& om_frame) {
   ++changes_;
 }
 
+void ViewPanel::set_tip_meshes(const core::MeshData& tip, const core::MeshData& cantilever) {
+  renderer_->set_tip_meshes(tip, cantilever);
+  ++changes_;
+}
+
 void ViewPanel::set_om_large(bool large) {
   if (large != om_large_) om_large_ = large, ++changes_;
 }

@@ -63,6 +63,9 @@ class ViewPanel {
   bool has_map() const { return renderer_->has_height_map(); }
   // A new OM frame only (a live camera, the pushing mode's view).
   void set_om_frame(const core::Image& om_frame);
+  // The tip and cantilever meshes that edit_3d().tip_model = mesh draws.
+  void set_tip_meshes(const core::MeshData& tip, const core::MeshData& cantilever);
+  bool has_tip_meshes() const { return renderer_->has_tip_meshes(); }
   const core::HeightMap& map_info() const { return renderer_->map_info(); }
   // Counts set_map() calls: a mode that set the map knows whether it still shows.
   std::uint64_t map_serial() const { return map_serial_; }

@@ -23,6 +23,7 @@ gui --script "$scripts/viewer.txt"
 gui --script "$scripts/params.txt"
 gui --script "$scripts/push.txt"
 gui --script "$scripts/training.txt"
+gui --script "$scripts/push3d.txt"
 # The OM camera's noise makes these large: 256-colour palettes.
 /usr/bin/python3 "$shrink" shots/guide-push-*.png
 for f in shots/*.png; do cp "$f" "$images/"; done

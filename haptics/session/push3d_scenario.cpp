@@ -69,7 +69,6 @@ Push3dSetup push3d_setup() {
   s.master.position_resolution_m = 0;
   s.notes.push_back("master positions read exactly (the 0.004 cm step is 8 nm in the plane here; "
                     "--master-resolution-m restores it)");
-  s.safety.slave_force_limit_N = 10 * 0.033e-6 * 8;  // replaced by 10 V k_c S of the set in run_push3d
   return s;
 }
 
@@ -81,14 +80,34 @@ double push3d_range_rule_lateral_alpha_f(const Push3dSetup& setup, const Push3dS
   return torsional_alpha_f(setup.alpha_f[2], slave.k_c_N_per_m(), slave.lateral_stiffness_N_per_m());
 }
 
+void bind_params(Push3dSetup& setup, const physics::Params& params, std::uint64_t seed) {
+  setup.slave.params = params;
+  setup.slave.seed = seed;
+  setup.safety.slave_force_limit_N =
+      params.electronics.saturation_V * params.cantilever.stiffness_N_per_m * params.electronics.sensitivity_m_per_V;
+}
+
+Push3dSession::Push3dSession(const Push3dSetup& setup, ControllerKind controller, const std::array<Operator*, 3>& hands,
+                             double rate_hz, int watchdog_periods)
+    : rate_hz_(rate_hz), scaling_(push3d_scaling(setup)) {
+  master_ = std::make_unique<Virtual3DofMaster>(std::array<LinearMotorParams, 3>{setup.master, setup.master, setup.master},
+                                                hands);
+  slave_ = std::make_unique<Push3dSlave>(setup.slave);
+  controller_ = std::make_unique<AxesController>(controller, setup.vi, setup.frs, scaling_);
+  TeleopConfig config;
+  config.safety = setup.safety;
+  teleop_ = std::make_unique<Teleoperator3d>(master_->device(), *slave_, *controller_, config);
+  LoopConfig loop_config;
+  loop_config.rate_hz = rate_hz;
+  loop_config.watchdog_periods = watchdog_periods;
+  loop_ = std::make_unique<FixedRateLoop>(*teleop_, loop_config);
+}
+
 Push3dRun run_push3d(const Push3dSetup& setup_in, const physics::Params& params, const Push3dRunOptions& opt) {
   if (!(opt.duration_s > 0 && opt.duration_s <= 600)) throw InputError("--duration-s must be in (0, 600] s");
   Push3dSetup setup = setup_in;
   setup.controller = opt.controller;
-  setup.slave.params = params;
-  setup.slave.seed = opt.seed;
-  setup.safety.slave_force_limit_N =
-      params.electronics.saturation_V * params.cantilever.stiffness_N_per_m * params.electronics.sensitivity_m_per_V;
+  bind_params(setup, params, opt.seed);
   Push3dRun run;
   run.notes = setup.notes;
 
@@ -97,30 +116,22 @@ Push3dRun run_push3d(const Push3dSetup& setup_in, const physics::Params& params,
     if (setup.operators[k].empty()) throw InputError("push-3d: axis " + std::to_string(k) + " has no operator script");
     hands[k] = make_hand(setup.operators[k]);
   }
-  Virtual3DofMaster master({setup.master, setup.master, setup.master}, {hands[0].get(), hands[1].get(), hands[2].get()});
-  Push3dSlave slave(setup.slave);
+  Push3dSession session(setup, opt.controller, {hands[0].get(), hands[1].get(), hands[2].get()}, opt.rate_hz,
+                        opt.watchdog_periods);
+  const Push3dSlave& slave = session.slave();
+  const Teleoperator3d& teleop = session.teleoperator();
   run.particle_radius_m = slave.model().particle_radius_m;
-  const std::vector<LinearScaling> scaling = push3d_scaling(setup);
   run.range_rule_lateral_alpha_f = push3d_range_rule_lateral_alpha_f(setup, slave);
-  AxesController controller(opt.controller, setup.vi, setup.frs, scaling);
-  TeleopConfig config;
-  config.safety = setup.safety;
-  Teleoperator3d teleop(master.device(), slave, controller, config);
-
-  LoopConfig loop_config;
-  loop_config.rate_hz = opt.rate_hz;
-  loop_config.watchdog_periods = opt.watchdog_periods;
-  FixedRateLoop loop(teleop, loop_config);
   const auto ticks = std::uint64_t(std::llround(opt.duration_s * opt.rate_hz));
   run.records.reserve(ticks);
   // The simulated clock, tick by tick (the record is read after each).
   for (std::uint64_t i = 0; i < ticks; ++i) {
-    loop.run_simulated(1);
+    session.run_ticks(1);
     run.records.push_back(teleop.last_record());
   }
   run.scheduling = "simulated clock";
-  run.stats = loop.stats();
-  run.summary = summarize_push3d(run.records, setup, scaling);
+  run.stats = session.loop().stats();
+  run.summary = summarize_push3d(run.records, setup, session.scaling());
   run.summary.fault_ticks.assign(teleop.safety().counts().begin(), teleop.safety().counts().end());
   run.summary.pushes = slave.truth().pushes;
   return run;

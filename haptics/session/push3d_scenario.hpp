@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "haptics/control/safety.hpp"
 #include "haptics/devices/linear_motor.hpp"
 #include "haptics/devices/operators.hpp"
+#include "haptics/loop/fixed_rate_loop.hpp"
 #include "haptics/loop/loop_stats.hpp"
 #include "haptics/session/teleoperator3d.hpp"
 #include "haptics/slaves/push3d_slave.hpp"
@@ -36,7 +38,7 @@ struct Push3dSetup {
   // The scripted hand on x, y, z: force knots (t_s strictly increasing,
   // linear between, held after the last).
   std::array<std::vector<std::array<double, 2>>, 3> operators;
-  Push3dSlaveConfig slave;          // params are filled in by run_push3d
+  Push3dSlaveConfig slave;          // params and seed: bind_params
   double duration_s = 0;            // the default run length (push3d_setup)
   LinearMotorParams master;         // every axis' arm
   SafetyConfig safety;
@@ -44,11 +46,43 @@ struct Push3dSetup {
 };
 
 Push3dSetup push3d_setup();
+// The set into the setup: the slave's parameters and noise seed, the slave
+// force limit 10 V k_c S of the set (as the 1-DOF scenarios).
+void bind_params(Push3dSetup& setup, const physics::Params& params, std::uint64_t seed);
 
 std::vector<LinearScaling> push3d_scaling(const Push3dSetup& setup);
 // Sec. 5.1.1's range rule for the lateral alpha_f (torsional_alpha_f with
 // the slave's stiffnesses), reported beside the scenario's.
 double push3d_range_rule_lateral_alpha_f(const Push3dSetup& setup, const Push3dSlave& slave);
+
+// The parts of one 3-DOF tele-push, wired: the virtual 3-DOF master with
+// the given hands (not owned; null: none), the slave, the controllers, the
+// teleoperator and its loop, stepped on the simulated clock by the caller
+// (the scenario tick by tick, the app's mode a frame at a time).
+class Push3dSession {
+ public:
+  // The setup after bind_params; InputError for a bad setup.
+  Push3dSession(const Push3dSetup& setup, ControllerKind controller, const std::array<Operator*, 3>& hands,
+                double rate_hz = 1000, int watchdog_periods = 5);
+  void run_ticks(std::uint64_t n) { loop_->run_simulated(n); }
+  double time_s() const noexcept { return loop_->simulated_time_s(); }
+  double rate_hz() const noexcept { return rate_hz_; }
+  Teleoperator3d& teleoperator() noexcept { return *teleop_; }
+  const Push3dSlave& slave() const noexcept { return *slave_; }
+  const Virtual3DofMaster& master() const noexcept { return *master_; }
+  const AxesController& controller() const noexcept { return *controller_; }
+  const std::vector<LinearScaling>& scaling() const noexcept { return scaling_; }
+  const FixedRateLoop& loop() const noexcept { return *loop_; }
+
+ private:
+  double rate_hz_;
+  std::vector<LinearScaling> scaling_;
+  std::unique_ptr<Virtual3DofMaster> master_;
+  std::unique_ptr<Push3dSlave> slave_;
+  std::unique_ptr<AxesController> controller_;
+  std::unique_ptr<Teleoperator3d> teleop_;
+  std::unique_ptr<FixedRateLoop> loop_;
+};
 
 struct Push3dAxisSummary {
   double alpha_p = 0, alpha_f = 0;

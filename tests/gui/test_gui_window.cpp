@@ -651,3 +651,49 @@ TEST(GuiWindow, TrainingModeRunsTouchWithTheMasterAndRecordsIt) {
     EXPECT_EQ(a.find("operator")->as_string(), "gui:virtual-master");
   }
 }
+
+// The 3-DOF tele-push mode (issue 17): the script presses the tip down with
+// the z arm and pulls the x and y arms toward a cursor beyond the particle
+// (a spring hand on each arm, 200 N/m); the tip comes down, meets the
+// particle at 45 deg and pushes it until the hands' forces fall to what the
+// particle resists. At rest the FRS master feels alpha_f F_s on every axis
+// (tau_m + F_m = 0, Eq. 5.7): the felt forces (the frame's mean) equal the
+// hands' to 10 % (the deflection noise through the stiff in-plane
+// directions, ~20 nN a tick, is ~0.05 N on a frame's mean of ~30 ticks, and
+// the arm may still creep), each a few tenths of a newton.
+TEST(GuiWindow, ThreeDofPushModeMovesTheParticleAndFeelsTheForces) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push3d");
+  std::ostringstream script;
+  script << "do mode push-3d\n"
+            "wait 0.3\n"
+            "screenshot " << (dir / "start.png").string() << "\n"
+            "do push3d cursor 0 0 0.006\n"
+            "wait 1.5\n"
+            "do push3d cursor 0.0085 0.0085 0.006\n"
+            "until push3d_particle_contact 60\n"
+            "wait 6\n"
+            "screenshot " << (dir / "pushed.png").string() << "\n"
+            "quit\n";
+  const auto run = play(dir, "push3d.txt", script.str());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json::Value start = read_json(dir / "start.json");
+  EXPECT_EQ(start.find("values")->find("push3d_controller")->as_string(), "frs");
+  EXPECT_EQ(value(start, "push3d_particle_contact"), 0);
+  const json::Value pushed = read_json(dir / "pushed.json");
+  EXPECT_EQ(value(pushed, "push3d_contact"), 1);           // on the substrate
+  EXPECT_EQ(value(pushed, "push3d_particle_contact"), 1);  // resting against the particle
+  EXPECT_EQ(value(pushed, "push3d_pushes"), 1);
+  EXPECT_GT(value(pushed, "push3d_pushed_m"), 0.5e-6);
+  EXPECT_EQ(value(pushed, "push3d_faults"), 0);
+  for (const char* axis : {"x", "y", "z"}) {
+    const double hand = value(pushed, std::string("push3d_hand_") + axis + "_N"),
+                 felt = value(pushed, std::string("push3d_felt_") + axis + "_N");
+    EXPECT_GT(felt, 0.2) << axis;
+    EXPECT_NEAR(felt / hand, 1.0, 0.10) << axis;
+  }
+  // The force display draws the felt forces in the slave's blue (style.hpp 80,160,240).
+  const core::Image img = edge::read_png((dir / "pushed.png").string());
+  const auto blue = [](int r, int g, int b) { return b > 200 && g > 130 && g < 190 && r < 120; };
+  EXPECT_GT(count(img, widget(pushed, "push3d_forces"), blue), 150);
+}

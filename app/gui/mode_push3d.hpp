@@ -1,0 +1,87 @@
+// 3-DOF tele-push (issue 17, "A 3-DOF master"; thesis Ch. 8's future work):
+// the operator moves the tip in x, y (a drag on the 2-D view, the arrow
+// keys) and z (the press slider, Page Down / Page Up) through
+// the virtual 3-DOF master, and feels the normal force (z) and the lateral
+// force read from the torsional signal (x, y) while pushing a particle with
+// the Nano Simulator's pushing model (haptics/session/push3d_scenario.hpp:
+// the same parts as `telenano teleop --scenario push-3d`). The operator's
+// hand on each arm is a spring to a cursor; the 3-D view shows the tip and
+// its cantilever (the meshes of assets/meshes/) and the particle, the panel
+// the forces as an arrow (lateral) and a bar (normal).
+//
+// The session runs on the UI thread, a frame's worth of ticks at a time on
+// its simulated clock (at most kMaxFrameStep_s a frame: a slow frame slows
+// the push instead of jumping it), as the Training mode steps its attempts.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/gui/mode.hpp"
+#include "app/gui/plot.hpp"
+#include "app/gui/session_host.hpp"
+#include "haptics/devices/operators.hpp"
+#include "haptics/session/push3d_scenario.hpp"
+#include "physics/core/height_map.hpp"
+
+namespace telenano::app::gui {
+
+class Push3dMode final : public GuiMode {
+ public:
+  Push3dMode(ModeHost& host, SessionHost& session);
+  ~Push3dMode() override;
+  ModeKind kind() const override { return ModeKind::push3d; }
+  void enter() override;
+  void leave() override;
+  void pull() override;
+  void controls() override;
+  core::Scene scene() const override;
+  void views_input(const ViewInput2D& input) override;
+  void plots(ImVec2 size) override;
+  ModeLayout layout() const override { return {"2-D  (drag: move the tip)", "OM  optical microscope", 0.62f}; }
+  std::optional<ModeStatus> status() const override;
+  // push3d cursor X Y Z | target FX FY | z Z | controller vi|frs | restart
+  std::optional<std::string> action(const std::string& name, const std::vector<std::string>& args) override;
+  void readouts(UiProbe& probe) const override;
+
+  static constexpr double kMaxFrameStep_s = 0.1;
+  // The hand on each arm: a spring to its cursor (N/m, N s/m, N).
+  static constexpr double kHandStiffness_N_per_m = 200, kHandDamping_N_s_per_m = 5, kHandMax_N = 2;
+
+ private:
+  std::string restart();
+  void set_cursor(std::size_t axis, double cursor_m);
+  // The master cursor that puts the tip at `tip_m` over the sample (x, y)
+  // in free space: the steady position ratio of the controller.
+  double cursor_for_tip(std::size_t axis, double tip_m) const;
+  void force_display();
+  double pushed_m() const;  // the particle from where it started
+
+  ModeHost& host_;
+  SessionHost& session_;
+  haptics::ControllerKind controller_ = haptics::ControllerKind::ForceReflectingServo;
+  haptics::Push3dSetup setup_;
+  std::array<std::unique_ptr<haptics::SpringOperator>, 3> hands_;
+  std::unique_ptr<haptics::Push3dSession> live_;
+  std::array<double, 3> cursor_m_{};
+  haptics::Teleop3dRecord latest_{};
+  // The ticks of the last frame (through the loop's record queue) and their
+  // means: the forces shown and read out (the per-tick deflection noise,
+  // some 20 nN through the stiff in-plane directions, averages out).
+  std::unique_ptr<haptics::Teleop3dRecordQueue> records_;
+  std::array<double, 3> felt_mean_N_{}, hand_mean_N_{};
+  std::string error_;
+  core::HeightMap map_;
+  Eigen::Vector2d particle_start_m_{0, 0};
+  bool dragging_ = false;
+  double om_next_s_ = 0;  // UI time of the next OM frame
+  // The signals of the plot (time, felt and operator forces per axis).
+  std::vector<double> t_s_;
+  std::array<std::vector<double>, 3> felt_N_, hand_N_;
+  Plot plot_;
+};
+
+}  // namespace telenano::app::gui
