@@ -31,6 +31,7 @@ port=$(sed -n 's/.*"tcp_port": \([0-9]*\).*/\1/p' serve.out | head -1)
 "$telenano" teleop --scenario touch-si --duration-s 8 --slave "net://127.0.0.1:$port" -o shots/observed.csv > /dev/null &
 gui --observe "127.0.0.1:$port" --script "$scripts/observe.txt"
 wait
+gui --script "$scripts/push3d.txt"
 # The OM camera's noise makes these large: 256-colour palettes.
 /usr/bin/python3 "$shrink" shots/guide-push-*.png
 for f in shots/*.png; do cp "$f" "$images/"; done
