@@ -214,8 +214,17 @@ void SessionHost::open_observer() {
 void SessionHost::pull_observer() {
   if (!observer_->poll(0)) return;
   const link::ObserverFrame& f = observer_->frame();
-  if (!observer_started_) observer_z0_m_ = f.z_m, observer_started_ = true;
-  const haptics::TeleopRecord r = link::observer_record(f, observer_z0_m_);
+  if (!observer_started_) {
+    observer_z0_m_ = f.z_m, observer_started_ = true;
+    observer_xy0_m_ = {f.tip_x_m, f.tip_y_m};
+  }
+  haptics::TeleopRecord r = link::observer_record(f, observer_z0_m_);
+  // A server with no sample image: the views show the scenario's sample, and
+  // the tip moves from its start point there as the remote tip moves.
+  if (observed_map_.data.empty() && setup_) {
+    r.tip_x_m += setup_->tip_x0_m - observer_xy0_m_.x();
+    r.tip_y_m += setup_->tip_y0_m - observer_xy0_m_.y();
+  }
   if (f.alpha_p > 0) history_.alpha_p = f.alpha_p;
   history_.append(r);
   trim_history();

@@ -197,7 +197,8 @@ class SessionHost {
   std::string error_;
   bool disconnected_ = false;
   std::unique_ptr<link::ObserverClient> observer_;
-  double observer_z0_m_ = 0;
+  double observer_z0_m_ = 0;           // the first frame's z and tip (the plots start at 0)
+  Eigen::Vector2d observer_xy0_m_{0, 0};
   bool observer_started_ = false;
   core::HeightMap observed_map_;  // the remote sample (empty: the scenario's is shown)
   std::string observer_answer_;   // the server's answer to the last command sent
