@@ -36,7 +36,7 @@ void Teleoperator3d::tick(const TickContext& ctx) noexcept {
   // Sensors, relative to where teleoperation started.
   std::array<MasterSample, 3> m;
   for (std::size_t k = 0; k < 3; ++k) m[k] = master_.read(k);
-  const Push3dReading& s = slave_.read();
+  const Push3dReading s = slave_.read();  // a copy: the tick logs what it read, before the slave advances
   if (!started_) {
     for (std::size_t k = 0; k < 3; ++k) {
       x_m0_[k] = m[k].position_m, x_s0_[k] = s.position_m[k];

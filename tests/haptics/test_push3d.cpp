@@ -147,7 +147,7 @@ TEST(Push3dSlave, SensedForceIsTheModelsAndPushesAlongTheLineOfCentres) {
 // push-3d with FRS (seeded, 5 mV deflection noise): contact, a push of more
 // than a micrometre, and at the static end (every operator holding) the
 // force ratios F_m / F_s = alpha_f on every axis (the arm at rest:
-// tau_m + F_m = 0; within 0.5 %: the deflection noise, measured 0.11 %) and
+// tau_m + F_m = 0; within 0.5 %: the deflection noise, measured 0.14 %) and
 // the position ratios x_s / x_m = K_p/(1 + K_p) alpha_p (5.16, to 0.5 %).
 TEST(Push3dScenario, FrsReachesContactPushesAndReflectsAlphaF) {
   const Push3dRun r = run(ControllerKind::ForceReflectingServo);
