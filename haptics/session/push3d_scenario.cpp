@@ -88,8 +88,8 @@ void bind_params(Push3dSetup& setup, const physics::Params& params, std::uint64_
 }
 
 Push3dSession::Push3dSession(const Push3dSetup& setup, ControllerKind controller, const std::array<Operator*, 3>& hands,
-                             double rate_hz, int watchdog_periods)
-    : rate_hz_(rate_hz), scaling_(push3d_scaling(setup)) {
+                             const LoopConfig& loop_config)
+    : rate_hz_(loop_config.rate_hz), scaling_(push3d_scaling(setup)) {
   master_ = std::make_unique<Virtual3DofMaster>(std::array<LinearMotorParams, 3>{setup.master, setup.master, setup.master},
                                                 hands);
   slave_ = std::make_unique<Push3dSlave>(setup.slave);
@@ -97,9 +97,6 @@ Push3dSession::Push3dSession(const Push3dSetup& setup, ControllerKind controller
   TeleopConfig config;
   config.safety = setup.safety;
   teleop_ = std::make_unique<Teleoperator3d>(master_->device(), *slave_, *controller_, config);
-  LoopConfig loop_config;
-  loop_config.rate_hz = rate_hz;
-  loop_config.watchdog_periods = watchdog_periods;
   loop_ = std::make_unique<FixedRateLoop>(*teleop_, loop_config);
 }
 
@@ -116,8 +113,10 @@ Push3dRun run_push3d(const Push3dSetup& setup_in, const physics::Params& params,
     if (setup.operators[k].empty()) throw InputError("push-3d: axis " + std::to_string(k) + " has no operator script");
     hands[k] = make_hand(setup.operators[k]);
   }
-  Push3dSession session(setup, opt.controller, {hands[0].get(), hands[1].get(), hands[2].get()}, opt.rate_hz,
-                        opt.watchdog_periods);
+  LoopConfig loop;
+  loop.rate_hz = opt.rate_hz;
+  loop.watchdog_periods = opt.watchdog_periods;
+  Push3dSession session(setup, opt.controller, {hands[0].get(), hands[1].get(), hands[2].get()}, loop);
   const Push3dSlave& slave = session.slave();
   const Teleoperator3d& teleop = session.teleoperator();
   run.particle_radius_m = slave.model().particle_radius_m;

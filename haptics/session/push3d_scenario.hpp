@@ -63,7 +63,7 @@ class Push3dSession {
  public:
   // The setup after bind_params; InputError for a bad setup.
   Push3dSession(const Push3dSetup& setup, ControllerKind controller, const std::array<Operator*, 3>& hands,
-                double rate_hz = 1000, int watchdog_periods = 5);
+                const LoopConfig& loop = {});
   void run_ticks(std::uint64_t n) { loop_->run_simulated(n); }
   double time_s() const noexcept { return loop_->simulated_time_s(); }
   double rate_hz() const noexcept { return rate_hz_; }
@@ -119,7 +119,7 @@ struct Push3dRunOptions {
   double duration_s = 0;  // (0, 600] s; the CLI defaults to the setup's
   double rate_hz = 1000;
   bool realtime = false;
-  int watchdog_periods = 5;
+  int watchdog_periods = LoopConfig{}.watchdog_periods;
   std::uint64_t seed = 1;
 };
 

@@ -11,6 +11,7 @@
 #include "haptics/devices/linear_motor.hpp"
 #include "haptics/devices/operators.hpp"
 #include "haptics/loop/fixed_rate_loop.hpp"
+#include "haptics/session/push3d_scenario.hpp"
 #include "haptics/session/teleoperator.hpp"
 #include "haptics/slaves/nano_simulator_slave.hpp"
 
@@ -61,4 +62,28 @@ TEST(NoAllocation, TeleoperationTicks) {
   long contact_ticks = 0;
   for (TeleopRecord r; records->pop(r);) contact_ticks += r.contact;
   EXPECT_GT(contact_ticks, 0);  // the run did reach the MD contact path
+}
+
+// The 3-DOF tele-push (issue 17): approach, contact and a push of the
+// particle (step_push, the probe, three arms, per-axis controllers) on the
+// simulated clock, the record queue in use: no allocation in 6 s of ticks.
+TEST(NoAllocation, ThreeDofPushTicks) {
+  Push3dSetup setup = push3d_setup();
+  const physics::Params params = physics::load_params(TELENANO_SOURCE_DIR "/assets/params/thesis-7.5.4.json",
+                                                      physics::parse_overrides(setup.preset_overrides));
+  bind_params(setup, params, 1);
+  SpringOperator x(200, 5, 2), y(200, 5, 2), z(200, 5, 2);
+  Push3dSession session(setup, ControllerKind::ForceReflectingServo, {&x, &y, &z});
+  auto records = std::make_unique<Teleop3dRecordQueue>();
+  session.teleoperator().set_record_queue(records.get());
+  session.run_ticks(10);
+  z.set_cursor(0.006), x.set_cursor(0.0085), y.set_cursor(0.0085);
+  g_allocations = 0;
+  g_counting = true;
+  session.run_ticks(6000);
+  for (Teleop3dRecord r; records->pop(r);) {
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_TRUE(session.teleoperator().last_record().particle_contact);  // the push ran inside the count
 }
