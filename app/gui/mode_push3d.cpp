@@ -106,7 +106,9 @@ double Push3dMode::pushed_m() const {
 }
 
 void Push3dMode::set_cursor(std::size_t axis, double cursor_m) {
-  cursor_m_[axis] = std::clamp(cursor_m, -kCursorMax_m, kCursorMax_m);
+  const double c = std::clamp(cursor_m, -kCursorMax_m, kCursorMax_m);
+  if (c != cursor_m_[axis]) cursor_changed_s_ = latest_.t_s;
+  cursor_m_[axis] = c;
   if (live_)
     live_->teleoperator().commands().push(
         {haptics::Teleop3dCommand::Kind::SetCursor, std::uint8_t(axis), cursor_m_[axis]});
@@ -350,6 +352,9 @@ void Push3dMode::readouts(UiProbe& probe) const {
   probe.value("push3d_pushes", double(t.pushes));
   probe.value("push3d_pushed_m", pushed_m());
   probe.value("push3d_tip_height_m", latest_.tip_height_m);
+  // kSettle_s of the session's own time since a cursor last moved (scripts
+  // wait on it: a slow frame slows the session, not the wall clock).
+  probe.value("push3d_settled", latest_.t_s - cursor_changed_s_ >= kSettle_s);
   probe.value("push3d_faults", double(latest_.fault));
   for (std::size_t k = 0; k < 3; ++k) {
     const std::string a = kAxis[k];

@@ -48,6 +48,7 @@ class Push3dMode final : public GuiMode {
   void readouts(UiProbe& probe) const override;
 
   static constexpr double kMaxFrameStep_s = 0.1;
+  static constexpr double kSettle_s = 5;  // push3d_settled: session time since the last cursor move
   // The hand on each arm: a spring to its cursor (N/m, N s/m, N).
   static constexpr double kHandStiffness_N_per_m = 200, kHandDamping_N_s_per_m = 5, kHandMax_N = 2;
 
@@ -78,6 +79,7 @@ class Push3dMode final : public GuiMode {
   Eigen::Vector2d particle_start_m_{0, 0};
   bool dragging_ = false;
   double om_next_s_ = 0;  // UI time of the next OM frame
+  double cursor_changed_s_ = 0;  // session time of the last cursor move
   // The signals of the plot (time, felt and operator forces per axis).
   std::vector<double> t_s_;
   std::array<std::vector<double>, 3> felt_N_, hand_N_;

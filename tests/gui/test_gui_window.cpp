@@ -654,7 +654,9 @@ TEST(GuiWindow, TrainingModeRunsTouchWithTheMasterAndRecordsIt) {
 // (tau_m + F_m = 0, Eq. 5.7): the felt forces (the frame's mean) equal the
 // hands' to 10 % (the deflection noise through the stiff in-plane
 // directions, ~20 nN a tick, is ~0.05 N on a frame's mean of ~30 ticks, and
-// the arm may still creep), each a few tenths of a newton.
+// the arm may still creep), each a few tenths of a newton. The script
+// waits 5 s of the session's own time (push3d_settled): under load the
+// window draws slowly and the session, at most 0.1 s a frame, with it.
 TEST(GuiWindow, ThreeDofPushModeMovesTheParticleAndFeelsTheForces) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push3d");
@@ -665,8 +667,8 @@ TEST(GuiWindow, ThreeDofPushModeMovesTheParticleAndFeelsTheForces) {
             "do push3d cursor 0 0 0.006\n"
             "wait 1.5\n"
             "do push3d cursor 0.0085 0.0085 0.006\n"
-            "until push3d_particle_contact 60\n"
-            "wait 6\n"
+            "until push3d_particle_contact 120\n"
+            "until push3d_settled 240\n"
             "screenshot " << (dir / "pushed.png").string() << "\n"
             "quit\n";
   const auto run = play(dir, "push3d.txt", script.str());
