@@ -62,7 +62,15 @@ void ModelMediatedMaster::begin(const SlaveStream& first) noexcept {
 void ModelMediatedMaster::step(double z_command_m, double dt_s, MasterStream& out) noexcept {
   // Take up the slave's estimates: first order with time constant tau, the surface also rate limited.
   const double a = std::clamp(dt_s / std::max(params_.model_update_time_s, dt_s), 0.0, 1.0);
-  if (last_.flags & kSlaveFlagSurface) {
+  // The surface moves only on the slave's fitted contact line (it sends a
+  // stiffness then), the kind of estimate the model's sweep gives. Before
+  // that the slave's surface is where its noisy force first crossed a
+  // threshold (the snap-in): on touch-mica, held in adhesive contact, it
+  // never fits a line, and aligning its 9.18 nm snap-in with the model's
+  // 10.49 nm line put the model 1.3 nm deeper than the slave (+9.5 nN
+  // rendered, -10 nN measured: force ratio -0.97, docs/network.md). Until
+  // a line comes the model stays where it started, with the slave.
+  if ((last_.flags & kSlaveFlagSurface) && last_.est_stiffness_N_per_m > 0) {
     const double target = (model_contact_.surface_z_m - model_z0_m_) - (last_.est_surface_z_m - slave_z0_m_);
     const double max_step = params_.model_max_surface_rate_m_per_s * dt_s;
     shift_m_ += std::clamp(a * (target - shift_m_), -max_step, max_step);

@@ -240,3 +240,31 @@ TEST(LinkedSlave, EverySchemeKeepsTheTipSafeAt200MsAnd10PercentLoss) {
     }
   }
 }
+
+// Model-mediated on the undelayed link (issue 16's table): on touch-mica the
+// slave is held in adhesive contact and never fits a contact line, and the
+// master used to align the slave's snap-in (9.18 nm) with its model's line
+// (10.49 nm): the model sat 1.3 nm deeper than the slave, +9.5 nN rendered
+// against -10 nN measured, a steady force ratio of -0.97 on what the slave
+// really did. Now the surface moves on fitted lines only: the ratio has the
+// baseline's sign and lies within 0.15 of it (measured 1.136 against none's
+// 1.050: the model's sweep fits its line over 0-10 nN, the slave's around
+// its hold), and the rms force error against the undelayed run is below a
+// half of what it was (1.42 N -> 0.52 N on the finger's scale).
+TEST(LinkedSlave, ModelMediatedUndelayedFollowsTheSlavesForceOnTouchMica) {
+  const th::ScenarioSetup setup = th::scenario_setup("touch-mica");
+  const auto params = scenario_params(setup);
+  const tl::LinkReference reference = tl::run_reference(setup, params);
+  auto cell = [&](tl::Scheme scheme) {
+    tl::LinkCellOptions o;
+    o.scheme = scheme;
+    o.scheme_params = tl::scenario_scheme_params(setup, scheme);
+    return tl::run_link_cell(setup, params, o, reference);
+  };
+  const tl::LinkCellResult none = cell(tl::Scheme::none), mm = cell(tl::Scheme::model_mediated);
+  ASSERT_TRUE(std::isfinite(mm.steady_force_ratio));
+  EXPECT_NEAR(mm.steady_force_ratio, none.steady_force_ratio, 0.15);
+  EXPECT_LT(mm.rms_force_error_N, 0.7);
+  EXPECT_TRUE(mm.stable);
+  EXPECT_TRUE(mm.within_limit);
+}
