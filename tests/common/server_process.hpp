@@ -1,4 +1,4 @@
-// `telenano slave-serve` in a process of its own for the two-process link
+// `telenano slave-serve` (or rig-sim) in a process of its own for the two-process link
 // tests (tests/cli/test_link_cli.cpp, the app's tests/gui): its stdout on a
 // pipe, read line by line with a timeout; killed (by its pid) on
 // destruction if it is still running, so a failing test leaves no server.
