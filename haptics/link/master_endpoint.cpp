@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "haptics/link/slave_endpoint.hpp"
+
 namespace telenano::link {
 
 MasterEndpoint::MasterEndpoint(const SchemeParams& params, const haptics::SlaveSpecs& slave, const LocalModel* model,
@@ -60,8 +62,10 @@ void MasterEndpoint::step(double t_s, double dt_s, double z_command_m, const hap
 haptics::SlaveSample MasterEndpoint::rendered() const noexcept {
   haptics::SlaveSample s = half_->rendered();
   if (dead_) s.force_N = s.deflection_V = std::numeric_limits<double>::quiet_NaN();
-  // The slave retreats after a fault it latched: the loop fails safe too (kFaultSlave).
-  s.fault = s.fault || stats_.slave_faults != 0;
+  // The served rig latched a fault of its own and retreats by its rules:
+  // the loop fails safe too (kFaultSlave). (The link's own faults at the
+  // slave end the session or stay with the slave's retreat, as before.)
+  s.fault = s.fault || (stats_.slave_faults & kLinkFaultDevice) != 0;
   return s;
 }
 
