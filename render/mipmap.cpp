@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
+#include <utility>
 
 namespace telenano::render {
 
@@ -67,7 +68,60 @@ void upload(GLint internal_format, GLenum format, GLenum type, const std::vector
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
 
+// The next level of a maximum pyramid: texel i takes texels 2i and 2i+1
+// (and 2i+2 for the last of an odd-sized level) along each axis.
+std::vector<float> half_max(const std::vector<float>& src, int w, int h) {
+  const int w2 = std::max(w / 2, 1), h2 = std::max(h / 2, 1);
+  const auto span = [](int i, int n, int m) {  // source range [a, b) of destination texel i
+    const int a = std::min(2 * i, n - 1);
+    return std::pair{a, i == m - 1 ? n : std::min(2 * i + 2, n)};
+  };
+  std::vector<float> out(std::size_t(w2) * std::size_t(h2));
+  for (int r = 0; r < h2; ++r) {
+    const auto [r0, r1] = span(r, h, h2);
+    for (int c = 0; c < w2; ++c) {
+      const auto [c0, c1] = span(c, w, w2);
+      float m = src[std::size_t(r0) * std::size_t(w) + std::size_t(c0)];
+      for (int rr = r0; rr < r1; ++rr)
+        for (int cc = c0; cc < c1; ++cc) m = std::max(m, src[std::size_t(rr) * std::size_t(w) + std::size_t(cc)]);
+      out[std::size_t(r) * std::size_t(w2) + std::size_t(c)] = m;
+    }
+  }
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::vector<float>> max_pyramid(const std::vector<float>& heights, int xres, int yres) {
+  int w = std::max(xres - 1, 1), h = std::max(yres - 1, 1);
+  std::vector<std::vector<float>> levels(1);
+  std::vector<float>& cells = levels[0];
+  cells.resize(std::size_t(w) * std::size_t(h));
+  const auto z = [&](int c, int r) {
+    return heights[std::size_t(std::min(r, yres - 1)) * std::size_t(xres) + std::size_t(std::min(c, xres - 1))];
+  };
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c)
+      cells[std::size_t(r) * std::size_t(w) + std::size_t(c)] =
+          std::max(std::max(z(c, r), z(c + 1, r)), std::max(z(c, r + 1), z(c + 1, r + 1)));
+  while (w > 1 || h > 1) {
+    levels.push_back(half_max(levels.back(), w, h));
+    w = std::max(w / 2, 1), h = std::max(h / 2, 1);
+  }
+  return levels;
+}
+
+int upload_max_pyramid(const std::vector<float>& heights, int xres, int yres) {
+  std::vector<std::vector<float>> levels = max_pyramid(heights, xres, yres);
+  int w = std::max(xres - 1, 1), h = std::max(yres - 1, 1);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  for (std::size_t k = 1; k < levels.size(); ++k) {
+    w = std::max(w / 2, 1), h = std::max(h / 2, 1);
+    for (float& v : levels[k]) v += 1.f / 1024.f;
+    glTexImage2D(GL_TEXTURE_2D, GLint(k - 1), GL_R16F, w, h, 0, GL_RED, GL_FLOAT, levels[k].data());
+  }
+  return int(levels.size());
+}
 
 std::vector<float> half_level(const std::vector<float>& src, int w, int h, int channels) {
   return half(src, w, h, channels);

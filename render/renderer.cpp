@@ -323,10 +323,14 @@ TerrainDrawStats Renderer::draw_3d(const Viewport& vp, const View3DSettings& s, 
   glActiveTexture(GL_TEXTURE2);
   glBindTexture(GL_TEXTURE_2D, terrain_->gradient_texture());
   glBindSampler(2, surface_sampler_);
+  glActiveTexture(GL_TEXTURE3);
+  glBindTexture(GL_TEXTURE_2D, terrain_->max_texture());
   glActiveTexture(GL_TEXTURE0);
   p.set("u_gradients", 2);
+  p.set("u_max_heights", 3);
   p.set("u_eye", Eigen::Vector3f(frame.eye.cast<float>()));
-  p.set("u_search_steps", s.search_steps);
+  p.set("u_march_nodes", s.march_nodes);
+  p.set("u_max_top_level", terrain_->max_levels() - 1);
 
   Terrain::Frame tf;
   tf.view_projection = vp_matrix;

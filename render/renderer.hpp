@@ -67,7 +67,7 @@ struct View3DSettings {
   double enlarged_tip_radius = 0.035;  // reference units (render/scene_scale.hpp)
   bool lod = true;                     // false: the naive full-resolution mesh
   double max_error_px = 2.0;           // LOD: largest projected vertical error
-  int search_steps = 6;                // LOD: ray-march steps through that error band
+  int march_nodes = 48;                // LOD: nodes of the maximum pyramid the ray march visits at most
   float trail_width_px = 3.f;
 };
 

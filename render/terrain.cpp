@@ -14,6 +14,7 @@ namespace telenano::render {
 Terrain::Terrain() {
   glGenTextures(1, &texture_);
   glGenTextures(1, &gradient_texture_);
+  glGenTextures(1, &max_texture_);
   glGenVertexArrays(1, &vao_);
   glGenVertexArrays(1, &naive_vao_);
   glGenVertexArrays(1, &wall_vao_);
@@ -23,8 +24,8 @@ Terrain::Terrain() {
 }
 
 Terrain::~Terrain() {
-  const GLuint textures[] = {texture_, gradient_texture_};
-  glDeleteTextures(2, textures);
+  const GLuint textures[] = {texture_, gradient_texture_, max_texture_};
+  glDeleteTextures(3, textures);
   const GLuint arrays[] = {vao_, naive_vao_, wall_vao_};
   glDeleteVertexArrays(3, arrays);
   const GLuint buffers[] = {patch_ibo_, instance_vbo_, wall_vbo_, naive_vbo_, naive_ibo_};
@@ -50,6 +51,12 @@ void Terrain::upload(const std::vector<float>& heights, int xres, int yres) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   check_gl("Terrain::upload texture");
+  // The ray march's crossing test (read with texelFetch, no filtering).
+  glBindTexture(GL_TEXTURE_2D, max_texture_);
+  max_levels_ = upload_max_pyramid(heights, xres, yres);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  check_gl("Terrain::upload maximum pyramid");
   upload_gradients(heights);
   build_levels(heights);
   if (naive_ibo_) {

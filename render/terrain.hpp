@@ -55,6 +55,11 @@ class Terrain : core::NoCopy {
   GLuint height_texture() const { return texture_; }
   // dẑ/dcol, dẑ/drow per sample (central differences), RG16F.
   GLuint gradient_texture() const { return gradient_texture_; }
+  // Upper bounds of ẑ per 2^L x 2^L cells, L >= 1, at texture level L - 1
+  // (render/mipmap.hpp max_pyramid), R16F: the ray march skips what the ray
+  // passes above. max_levels() counts L = 0 (the cells) too.
+  GLuint max_texture() const { return max_texture_; }
+  int max_levels() const { return max_levels_; }
 
   // Per-frame inputs: the terrain program is bound by the caller with its
   // lighting and colour uniforms; Terrain sets the geometry inputs.
@@ -98,7 +103,8 @@ class Terrain : core::NoCopy {
 
   int xres_ = 0, yres_ = 0;
   std::vector<Level> levels_;     // levels_[k]: nodes of stride 2^k
-  GLuint texture_ = 0, gradient_texture_ = 0;
+  GLuint texture_ = 0, gradient_texture_ = 0, max_texture_ = 0;
+  int max_levels_ = 0;
   GLuint vao_ = 0, patch_ibo_ = 0, instance_vbo_ = 0;
   int patch_index_count_ = 0;
   GLuint naive_vao_ = 0, naive_vbo_ = 0, naive_ibo_ = 0;

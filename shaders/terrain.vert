@@ -30,6 +30,7 @@ out vec3 v_world_pos;
 out float v_height;     // normalized height of this point (walls: along the wall)
 flat out int v_side;    // -1 surface, 0..3 wall side
 flat out float v_search_error;
+flat out float v_stride;  // samples per cell of this patch (0: walls, naive mesh)
 
 float H(ivec2 s) { return texelFetch(u_heights, clamp(s, ivec2(0), u_size - 1), 0).r; }
 
@@ -49,6 +50,7 @@ void main() {
   vec2 s;
   float h;
   v_search_error = 0.0;
+  v_stride = 0.0;
   if (u_mode == 0) {
     ivec2 local = ivec2(gl_VertexID % kRowVerts, gl_VertexID / kRowVerts);
     ivec2 si = min(a_node.xy + local * a_node.z, u_size - 1);
@@ -62,6 +64,7 @@ void main() {
     v_side = -1;
     v_height = h;
     v_search_error = a_search_error;
+    v_stride = float(a_node.z);
   } else if (u_mode == 1) {
     s = a_vertex.xy;
     float top = H(ivec2(a_vertex.xy));

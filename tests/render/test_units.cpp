@@ -2,7 +2,9 @@
 // Eq. 4.1-4.3 scaling and the composite layout. No GL.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "physics/core/error.hpp"
 #include "physics/core/height_map_ops.hpp"
@@ -10,6 +12,7 @@
 #include "render/camera.hpp"
 #include "render/colormap.hpp"
 #include "render/layout.hpp"
+#include "render/mipmap.hpp"
 #include "render/scene_scale.hpp"
 
 using namespace telenano;
@@ -174,4 +177,33 @@ TEST(Camera, OrbitControls) {
   ASSERT_TRUE(render::project_to_pixel(top, {0, 1.5, 0}, 800, 600, far_edge));
   ASSERT_TRUE(render::project_to_pixel(top, {0, -1.5, 0}, 800, 600, near_edge));
   EXPECT_LT(far_edge.y(), near_edge.y());
+}
+
+// The ray march's maximum pyramid (render/mipmap.hpp) on a map of odd,
+// unequal sides: level 0 is the cells, each level halves the one below with
+// floor (GL's mip chain), and every texel of level L is exactly the largest
+// corner height of the cells it covers, [i·2^L, (i+1)·2^L) per axis, the
+// last texel of a row or column reaching the edge. Exact comparison: the
+// pyramid only takes maxima of the given floats.
+TEST(MaxPyramid, EachTexelIsTheLargestHeightOfTheCellsItCovers) {
+  const int xres = 38, yres = 24;  // 37 x 23 cells: odd sizes at several levels
+  std::vector<float> h(std::size_t(xres) * yres);
+  for (std::size_t i = 0; i < h.size(); ++i) h[i] = float((i * 7919) % 1009) / 1009.f;
+  const auto z = [&](int c, int r) { return h[std::size_t(r) * xres + std::size_t(c)]; };
+  const std::vector<std::vector<float>> levels = render::max_pyramid(h, xres, yres);
+  int w = xres - 1, hh = yres - 1;
+  ASSERT_EQ(levels.size(), 6u);  // 37x23, 18x11, 9x5, 4x2, 2x1, 1x1
+  for (std::size_t L = 0; L < levels.size(); ++L) {
+    ASSERT_EQ(levels[L].size(), std::size_t(w) * std::size_t(hh)) << "level " << L;
+    for (int j = 0; j < hh; ++j)
+      for (int i = 0; i < w; ++i) {
+        const int c0 = i << L, r0 = j << L;
+        const int c1 = i == w - 1 ? xres - 1 : (i + 1) << L, r1 = j == hh - 1 ? yres - 1 : (j + 1) << L;
+        float expected = 0.f;
+        for (int r = r0; r <= r1; ++r)
+          for (int c = c0; c <= c1; ++c) expected = std::max(expected, z(c, r));
+        EXPECT_EQ(levels[L][std::size_t(j) * std::size_t(w) + std::size_t(i)], expected) << "level " << L << " " << i << "," << j;
+      }
+    w = std::max(w / 2, 1), hh = std::max(hh / 2, 1);
+  }
 }

@@ -216,15 +216,11 @@ TEST(Views3d, LevelOfDetailMatchesFullMesh) {
 }
 
 // A map finer than the screen (1024² samples at 320x200: about four samples
-// per pixel), where the LOD draws patches coarser than the map and marches
-// the eye ray on the mip level of the pixel's footprint. The flat ground and
-// the caps match the naive mesh; the vertical walls of the particles (a
-// cliff inside one coarse triangle) do not everywhere: measured 1.6 % of the
-// pixels off by more than 8/255 (4.4 % before the footprint march), all on
-// the walls. Bound 2 %: the requirement's 1 % holds where a pixel covers
-// about one sample (Views3d.LevelOfDetailMatchesFullMesh, bench render), not
-// yet on walls finer than the screen. TELENANO_DUMP=PREFIX writes the two
-// pictures and their difference.
+// per pixel), where the LOD draws patches coarser than the map. The
+// requirement's bound holds here too: measured 0.32 % of the pixels off by
+// more than 8/255 (1.6 % with the earlier march on the averaged mip levels,
+// whose streaks ran down the particles' walls), the rest on silhouettes.
+// TELENANO_DUMP=PREFIX writes the two pictures and their difference.
 TEST(Views3d, LevelOfDetailNearTheFullMeshOnAMapFinerThanTheScreen) {
   constexpr int n = 1024;
   core::HeightMap m(n, n, 20e-6, 20e-6);
@@ -257,5 +253,5 @@ TEST(Views3d, LevelOfDetailNearTheFullMeshOnAMapFinerThanTheScreen) {
     edge::write_png(diff, std::string(dump) + "_diff.png");
   }
   EXPECT_LT(lod_stats.triangles, naive_stats.triangles / 20);
-  EXPECT_LT(core::fraction_differing(lod, naive, 8), 0.02);
+  EXPECT_LT(core::fraction_differing(lod, naive, 8), 0.01);
 }
