@@ -150,8 +150,15 @@ void OutputFile::commit() {
   if (committed_) throw FileError(path_, "written twice (internal)");
   stream_->flush();
   if (!buffer_->drain() || !*stream_) fail("write failed", buffer_->error() ? buffer_->error() : EIO);
-  // fsync: a full disk or a failing device may only say so now.
-  if (!temp_.empty() && ::fsync(fd_) != 0) fail("write failed", errno);
+  // fsync before replacing a file, so that a crash after the rename cannot
+  // leave NAME empty where the old file was (a full disk or a failing
+  // device may also only say so now). A NEW file skips it: no file existed,
+  // so none can be lost; a crash may leave it short, as a crash during the
+  // command would have left no file (docs/files.md, "Disks that fill").
+  // Whether NAME exists is asked again now: another writer may have made it.
+  struct stat now {};
+  const bool replaces = ::stat(target_.c_str(), &now) == 0;
+  if (!temp_.empty() && replaces && ::fsync(fd_) != 0) fail("write failed", errno);
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0) fail("write failed", errno);

@@ -1,8 +1,9 @@
 // Writing an output file so that it is either the old file or the whole new
 // one, never a mix or a stub (docs/files.md, "Disks that fill, files that
 // change"): the bytes go to a temporary file in the same folder
-// (".NAME.XXXXXX.part"), which is flushed, fsync'ed and then renamed over
-// NAME. Any failure on the way (full disk, file-size limit, I/O error) is a
+// (".NAME.XXXXXX.part"), which is flushed, fsync'ed when it replaces a
+// file (a new file is not: nothing existed that a crash could lose) and
+// then renamed over NAME. Any failure on the way (full disk, file-size limit, I/O error) is a
 // telenano::FileError naming the file and the reason; the temporary file is
 // removed and NAME is left as it was. Two processes writing one path each
 // rename a complete file of their own: the last one wins, whole.
@@ -44,7 +45,8 @@ class OutputFile : core::NoCopy {
     write(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   }
 
-  // Flush, fsync, close, rename over NAME. FileError on any failure.
+  // Flush, fsync (when NAME exists), close, rename over NAME. FileError on
+  // any failure.
   void commit();
 
   const std::string& path() const { return path_; }

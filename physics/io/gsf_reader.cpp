@@ -1,4 +1,8 @@
 // Reader for Gwyddion Simple Field files (layout in gsf.hpp).
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "physics/core/error.hpp"
@@ -32,6 +36,7 @@ struct GsfLayout {
   core::HeightMap map;
   std::size_t data_at = 0, count = 0;
   double z_scale = 1;
+  std::size_t non_finite = 0, first_non_finite = 0;  // NaN/Inf samples, counted while decoded
 };
 
 // Parses the header in `head`, the first bytes of a file of `file_size`
@@ -134,11 +139,35 @@ GsfLayout parse_header(std::span<const std::uint8_t> head, std::uint64_t file_si
   return layout;
 }
 
-// Appends the float32 samples in `bytes` (a multiple of 4) to the map, in its unit.
+// Appends the float32 samples in `bytes` (a multiple of 4) to the map, in
+// its unit, counting the NaN/Inf ones on the way (one pass over the
+// samples). Decoded a block at a time into a small buffer that stays in the
+// cache, then appended to the reserved map (no zero-fill, no per-sample
+// capacity check).
 void append_samples(GsfLayout& layout, std::span<const std::uint8_t> bytes) {
   std::vector<double>& data = layout.map.data;
   const double z_scale = layout.z_scale;
-  for (std::size_t k = 0; k + 4 <= bytes.size(); k += 4) data.push_back(double(load_f32le(bytes.data() + k)) * z_scale);
+  constexpr std::size_t kBlock = 2048;
+  double block[kBlock];
+  const std::size_t n = bytes.size() / 4;
+  for (std::size_t k0 = 0; k0 < n; k0 += kBlock) {
+    const std::size_t m = std::min(kBlock, n - k0);
+    const std::uint8_t* p = bytes.data() + 4 * k0;
+    std::size_t bad = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      std::uint32_t u;
+      std::memcpy(&u, p + 4 * k, 4);
+      if constexpr (std::endian::native == std::endian::big) u = __builtin_bswap32(u);
+      block[k] = double(std::bit_cast<float>(u)) * z_scale;
+      bad += std::isfinite(block[k]) ? 0 : 1;
+    }
+    if (bad > 0 && layout.non_finite == 0)
+      layout.first_non_finite = data.size() + std::size_t(std::find_if(block, block + m, [](double v) {
+                                                           return !std::isfinite(v);
+                                                         }) - block);
+    layout.non_finite += bad;
+    data.insert(data.end(), block, block + m);
+  }
 }
 
 core::AfmFile finish_file(GsfLayout& layout, const std::string& path) {
@@ -146,7 +175,7 @@ core::AfmFile finish_file(GsfLayout& layout, const std::string& path) {
   file.path = path;
   file.format = "gsf";
   file.channels.push_back(std::move(layout.map));
-  report_non_finite(file, 0, layout.data_at, 4);
+  if (layout.non_finite > 0) warn_non_finite(file, 0, layout.non_finite, layout.data_at + 4 * layout.first_non_finite);
   return file;
 }
 
