@@ -8,7 +8,9 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/slave_cli.hpp"
 #include "app/cli/stop_signals.hpp"
+#include "app/cli/teleop_push3d.hpp"
 #include "app/cli/link_cli.hpp"
+#include "app/cli/scenario_slave.hpp"
 #include "app/edge/assets.hpp"
 #include "app/edge/line_plot.hpp"
 #include "haptics/session/recording.hpp"
@@ -142,7 +144,7 @@ void write_recording(const std::string& path, const haptics::ScenarioSetup& setu
 
 int cmd_teleop(const Argv& argv) {
   Args args("telenano teleop",
-            "--scenario touch-si|touch-mica|tactile-grating|tactile-qdots --controller vi|frs "
+            "--scenario touch-si|touch-mica|tactile-grating|tactile-qdots|push-3d --controller vi|frs "
             "[--operator builtin:NAME|FILE.csv] [--duration-s T] [--rate-hz R] [--realtime] [--slave S] -o log.csv",
             "Scaled bilateral teleoperation of the Nano Simulator with the virtual linear-motor master and a\n"
             "scripted operator (thesis Sec. 6.7). Writes the log (t_s,x_m_m,F_m_N,x_s_m,F_s_N,alpha_p_x_m_m,\n"
@@ -153,8 +155,12 @@ int cmd_teleop(const Argv& argv) {
             "rise_s, hold_s, fall_s, period_s, offset_N (e.g. builtin:sine,peak_N=1).\n"
             "With --slave other than sim (docs/rig.md) the slave is first approached to the scenario's gap (or\n"
             "preload), a slave that is not simulated runs on the wall clock, and the JSON gains \"slave\": its\n"
-            "kind, link rate and latency (median, p99), faults and the soft limit the approach set.");
-  args.option("--scenario", "NAME", "touch-si | touch-mica | tactile-grating | tactile-qdots")
+            "kind, link rate and latency (median, p99), faults and the soft limit the approach set.\n"
+            "push-3d (issue 17): the virtual 3-DOF master (three linear-motor arms) pushing a particle with the\n"
+            "pushing model moved in x, y, z, a controller per axis; its log has per-axis columns (x_m_m,y_m_m,\n"
+            "z_m_m,F_m_x_N,...,F_s_z_N; docs/haptics.md) and its JSON the contact, the particle's push\n"
+            "(pushed_m) and force_ratios / position_ratios per axis (F_m/F_s = alpha_f, x_s/x_m = alpha_p ideally).");
+  args.option("--scenario", "NAME", "touch-si | touch-mica | tactile-grating | tactile-qdots | push-3d")
       .option("--controller", "vi|frs", "teleoperation controller (default: the scenario's, FRS or VI as in the thesis)")
       .option("--operator", "SPEC", "builtin:NAME[,key=value...] or a CSV file with columns t_s,F_N (default: the scenario's)")
       .option("--duration-s", "T", "simulated time [s] (default: the scenario's)")
@@ -165,13 +171,15 @@ int cmd_teleop(const Argv& argv) {
       .option("--plot", "FILE.png", "also draw the logged curves to a PNG")
       .option("--record", "FILE.tnrec", "also write the session recording (telenano replay; with net://: the master's end)")
       .option("--set", "KEY=VALUE[,...]", "override parameters of the scenario's preset (after its own overrides)")
-      .option("--master-resolution-m", "M", "position sensor step of the virtual master (default 40e-6, Sec. 5.1.1; 0: exact)");
+      .option("--master-resolution-m", "M", "position sensor step of the virtual master (default 40e-6, Sec. 5.1.1; 0: exact)")
+      .option("--seed", "N", "push-3d: the noise seed (default 1)");
   // --slave: sim, a rig (docs/rig.md) or net://HOST:PORT, a telenano
   // slave-serve across the link (docs/network.md).
   add_slave_options(args, " (net://: a telenano slave-serve across the link, docs/network.md)");
   add_link_options(args);
   if (!args.parse(argv)) return 0;
   if (!args.has("--scenario")) args.fail("--scenario is required");
+  if (args.str("--scenario") == "push-3d") return teleop_push3d(args);
   haptics::ScenarioSetup setup = haptics::scenario_setup(args.str("--scenario"));
   setup.master.position_resolution_m = args.number("--master-resolution-m", setup.master.position_resolution_m, 0, 1e-3);
   haptics::ScenarioRunOptions options;
@@ -195,35 +203,33 @@ int cmd_teleop(const Argv& argv) {
 
   // Another slave than the in-process simulator: across the network link
   // (docs/network.md), or a rig (docs/rig.md), opened, then approached.
-  std::unique_ptr<NetSession> net;
-  core::HeightMap surface;
-  std::unique_ptr<CliSlave> slave;
-  const std::string slave_text = args.str("--slave", "sim");
-  if (auto server = net_slave_address(slave_text)) {
+  const SlaveOptions slave_opts = slave_options(args);
+  const std::optional<link::HostPort> server = net_slave_address(slave_opts.slave);
+  if (server) {
     if (args.has("--dry-run") || args.has("--rig-set")) args.fail("--dry-run and --rig-set apply to a rig, not to net://");
-    std::string set = setup.preset_overrides;
-    if (auto more = args.opt_str("--set")) set += (set.empty() ? "" : ",") + *more;
-    net = open_net_session(args, *server, setup, params, set);
-    options.slave = net->slave.get();
-    options.attach = [&](haptics::Teleoperator& t) { net->slave->watch_master(&t.last_record()); };
+    refuse_remote_without_key(args, server->host, "--slave net://");
   } else {
     refuse_link_options_without_net(args);
-    if (hardware_slave(args)) {
-      slave = open_cli_slave(args, params, haptics::scenario_slave_options(setup, params, surface));
-      options.slave = &slave->device();
-      // A dry run writes nothing, so nothing moves: no approach.
-      if (!args.has("--dry-run")) options.approach = slave->opened.rig.approach;
-      options.limits = slave->opened.rig.limits;
-      options.stop = &stop_on_signals();
-    } else if (args.has("--dry-run") || args.has("--rig-set")) {
+    if (!hardware_slave(args) && (args.has("--dry-run") || args.has("--rig-set")))
       open_cli_slave(args, params, {});  // refuses them on the sim slave, in one line
-    }
   }
+  core::HeightMap surface;
+  haptics::NanoSimulatorOptions sim;
+  if (hardware_slave(args) && !server) sim = haptics::scenario_slave_options(setup, params, surface);
+  std::string set = setup.preset_overrides;
+  if (auto more = args.opt_str("--set")) set += (set.empty() ? "" : ",") + *more;
+  const std::unique_ptr<ScenarioSlave> slave = open_scenario_slave(slave_opts, link_options(args), setup, params, sim, set);
+  NetSession* net = slave->net.get();
+  options.slave = slave->device();
+  options.approach = slave->approach;
+  options.limits = slave->limits;
+  options.attach = slave->attach();
+  if (slave->rig) options.stop = &stop_on_signals();
 
   if (auto path = args.opt_str("--record")) haptics::check_recording_target(*path);  // refused before the session
   const haptics::ScenarioRun run = haptics::run_scenario(setup, params, options);
-  if (net) net->slave->close();
-  if (auto path = args.opt_str("--record")) write_recording(*path, setup, controller, net.get(), run.records);
+  slave->close();
+  if (auto path = args.opt_str("--record")) write_recording(*path, setup, controller, net, run.records);
   if (auto path = args.opt_str("--output")) write_log_csv(*path, run.records);
   if (auto path = args.opt_str("--plot")) write_plot(*path, setup, options.controller, run.records);
 
@@ -233,7 +239,7 @@ int cmd_teleop(const Argv& argv) {
   out["controller"] = controller;
   json::put(out, s, kSummaryFields);
   json::Value faults;
-  for (std::size_t k = 0; k < (slave ? haptics::kFaultKinds : haptics::kLoopFaultKinds); ++k)
+  for (std::size_t k = 0; k < (slave->rig || net ? haptics::kFaultKinds : haptics::kLoopFaultKinds); ++k)
     faults[haptics::fault_name(k)] = s.fault_ticks[k];
   out["faults"] = faults;
   json::Value loop;
@@ -258,8 +264,8 @@ int cmd_teleop(const Argv& argv) {
   if (args.has("--dry-run"))
     warnings.emplace_back("dry run: every value the slave would have written went to stderr; nothing moved, no approach");
   out["notes"] = json::Value(warnings);
-  if (slave) {
-    json::Value sj = slave_json(slave->device().status());
+  if (slave->rig) {
+    json::Value sj = slave_json(slave->rig->device().status());
     if (run.approach) {
       sj["approach"] = json::object(*run.approach, kApproachFields);
     }

@@ -94,6 +94,7 @@ void SessionHost::load_scenario(const std::string& scenario, bool start_it) {
 
 void SessionHost::start() {
   stop();
+  if (disconnected_) return;
   error_.clear();
   history_.clear();
   path_history_.clear();
@@ -113,24 +114,138 @@ void SessionHost::start() {
     if (new_sample || path_speed_m_per_s_ <= 0 || path_speed_m_per_s_ > setup_->speed_limit_m_per_s)
       path_speed_m_per_s_ = setup_->speed_limit_m_per_s;
     if (setup_->tactile) master_.set_held_force(held_force_N_);
-    live_ = std::make_unique<haptics::LiveSession>(setup_->params, setup_->config);
+    if (observing()) {
+      open_observer();
+      params_.mark_applied();
+      return;
+    }
+    // Another slave: opened for this scenario by the command line's factory
+    // (app/cli/scenario_slave.hpp), a rig approached as the session starts.
+    haptics::SessionConfig& config = setup_->config;
+    slave_ = open_scenario_slave(options_.slave, options_.link, setup_->scenario, setup_->params, config.slave,
+                                 setup_->scenario.preset_overrides);
+    config.device = slave_->device();
+    config.approach = slave_->approach;
+    config.limits = slave_->limits;
+    config.attach = slave_->attach();
+    live_ = std::make_unique<haptics::LiveSession>(setup_->params, config);
     // The loop logs the lateral position it was last told: tell it where the tip is.
     live_->post({haptics::LoopCommand::Kind::SetTipXY, setup_->tip_x0_m, setup_->tip_y0_m});
     params_.mark_applied();
   } catch (const std::exception& e) {
     error_ = e.what();
     live_.reset();
+    slave_.reset();
   }
 }
 
 void SessionHost::stop() {
   if (recording()) stop_recording();
   live_.reset();
+  observer_.reset();
+  // The link's goodbye, then a rig's outputs left safe (its destructor).
+  if (slave_) {
+    try {
+      slave_->close();
+    } catch (const std::exception& e) {
+      error_ = std::string("closing the slave: ") + e.what();
+    }
+  }
+  slave_.reset();
   have_snap_ = false;
+}
+
+// [SECTION] The slave ---------------------------------------------------------------
+
+void SessionHost::connect(const std::string& slave) {
+  stop();
+  disconnected_ = false;
+  options_.slave = SlaveOptions{};
+  options_.slave.slave = slave;
+  start();
+}
+
+void SessionHost::disconnect() {
+  stop();
+  disconnected_ = true;
+  error_.clear();
+}
+
+std::optional<haptics::SlaveStatus> SessionHost::slave_status() const {
+  if (!live_ || !slave_ || !slave_->device()) return std::nullopt;
+  return live_->session().slave().status();
 }
 
 void SessionHost::post(const haptics::LoopCommand& command) {
   if (live_) live_->post(command);
+  if (!observer_) return;
+  // An observer commands nothing: a reset goes to the server, which refuses
+  // it (and counts it); the others stay here.
+  ++refused_commands_;
+  if (command.kind != haptics::LoopCommand::Kind::ResetFaults) {
+    observer_answer_ = "observing: read-only, the command was not sent";
+    return;
+  }
+  try {
+    const json::Value answer = observer_->try_command("reset_faults");
+    const json::Value* why = answer.find("error");
+    observer_answer_ = why && why->is_string() ? why->as_string() : answer.dump();
+  } catch (const std::exception& e) {
+    observer_answer_ = e.what();
+  }
+}
+
+// [SECTION] Observing --------------------------------------------------------------
+
+void SessionHost::open_observer() {
+  const link::HostPort at = link::parse_host_port(options_.observe, "--observe");
+  observer_ = std::make_unique<link::ObserverClient>(at, link_key(options_.link.key_file, at.host, "--observe"));
+  observer_started_ = false;
+  // The remote sample for the views (a rig's slave-serve has none: the scenario's stays).
+  try {
+    observed_map_ = observer_->sample_image();
+    om_ = core::Image{};
+    shown_map_.reset();
+  } catch (const InputError&) {
+    observed_map_ = core::HeightMap{};
+  }
+}
+
+void SessionHost::pull_observer() {
+  if (!observer_->poll(0)) return;
+  const link::ObserverFrame& f = observer_->frame();
+  if (!observer_started_) {
+    observer_z0_m_ = f.z_m, observer_started_ = true;
+    observer_xy0_m_ = {f.tip_x_m, f.tip_y_m};
+  }
+  haptics::TeleopRecord r = link::observer_record(f, observer_z0_m_);
+  // A server with no sample image: the views show the scenario's sample, and
+  // the tip moves from its start point there as the remote tip moves.
+  if (observed_map_.data.empty() && setup_) {
+    r.tip_x_m += setup_->tip_x0_m - observer_xy0_m_.x();
+    r.tip_y_m += setup_->tip_y0_m - observer_xy0_m_.y();
+  }
+  if (f.alpha_p > 0) history_.alpha_p = f.alpha_p;
+  history_.append(r);
+  trim_history();
+  snap_ = haptics::TeleopSnapshot{};
+  snap_.seq = f.ticks;
+  snap_.t_s = r.t_s;
+  snap_.master_x_m = snap_.cursor_m = snap_.master_x_ref_m = r.master_x_m;
+  snap_.master_F_N = r.master_F_N;
+  snap_.slave_x_m = r.slave_x_m;
+  snap_.z_command_m = f.z_target_m;
+  snap_.slave_F_N = r.slave_F_N;
+  snap_.deflection_V = r.deflection_V;
+  snap_.gap_m = r.gap_m;
+  snap_.surface_height_m = r.surface_height_m;
+  snap_.tip_x_m = r.tip_x_m, snap_.tip_y_m = r.tip_y_m;
+  snap_.contact = r.contact;
+  snap_.alpha_p = f.alpha_p, snap_.alpha_f = f.alpha_f;
+  snap_.alpha_p_master_x_m = r.alpha_p_master_x_m;
+  snap_.alpha_f_slave_F_N = r.alpha_f_slave_F_N;
+  snap_.loop.ticks = f.ticks;
+  have_snap_ = true;
 }
 
 void SessionHost::follow(const std::vector<Eigen::Vector2d>& path_m) {
@@ -153,6 +268,7 @@ void SessionHost::set_feature_length(double feature_m) {
 // [SECTION] Once a frame ----------------------------------------------------------------
 
 void SessionHost::pull(bool finger) {
+  if (observer_ && !replaying_) return pull_observer();
   if (!live_ || replaying_) return;
   if (live_->latest(snap_)) have_snap_ = true;
   fresh_.clear();
@@ -182,10 +298,11 @@ void SessionHost::update_loop_rate(double now_s) {
 void SessionHost::show_views(ViewPanel& views) {
   if (!setup_) return;
   if (shown_map_ && *shown_map_ == views.map_serial()) return;
-  const core::HeightMap& surface = setup_->sample.surface;
+  const bool remote = observer_ && !observed_map_.data.empty();
+  const core::HeightMap& surface = remote ? observed_map_ : setup_->sample.surface;
   if (om_.empty()) {
     std::vector<core::ParticleState> particles;
-    for (std::size_t i = 0; i < setup_->sample.particles.size(); ++i) {
+    for (std::size_t i = 0; !remote && i < setup_->sample.particles.size(); ++i) {
       const auto& p = setup_->sample.particles[i];
       particles.push_back({{p.x_m, p.y_m, p.z_m}, p.radius_m, int(i), false, false});
     }
@@ -506,6 +623,10 @@ std::optional<std::string> SessionHost::action(const std::string& name, const st
     hold_finger(action_number(args, 0));
   } else if (name == "release") {
     master_.release();
+  } else if (name == "slave") {
+    // As Connect in the chooser: a slave that cannot be opened is error(), not a script error.
+    if (args[0] == "disconnect") disconnect();
+    else connect(args[0]);
   } else if (name == "reset-faults") {
     post({haptics::LoopCommand::Kind::ResetFaults});
   } else if (name == "controller") {
