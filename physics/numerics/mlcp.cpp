@@ -169,8 +169,11 @@ int basis_solution(const MlcpProblem& p, const std::array<bool, kLcpMaxSize>& z_
     const double tol = kRelativeTolerance * p.z_unit[std::size_t(idx[std::size_t(j)])];
     if (zj < -tol && violated) (*violated)[std::size_t(idx[std::size_t(j)])] = true;
     if (zj < -tol && -zj / tol > worst_violation) worst = idx[std::size_t(j)], worst_violation = -zj / tol;
-    z[std::size_t(idx[std::size_t(j)])] = std::max(zj, 0.0);
+    z[std::size_t(idx[std::size_t(j)])] = zj;
   }
+  // The w of the basis' own values (a z within its tolerance below 0 is
+  // set to 0 only after: clamped first, its coupling to the particle's
+  // velocity, 1/m_a, would show in the w rows as a violation it is not).
   std::array<double, kLcpMaxSize> w{};
   for (int i = 0; i < p.n; ++i) {
     if (z_basic[std::size_t(i)]) continue;
@@ -183,6 +186,7 @@ int basis_solution(const MlcpProblem& p, const std::array<bool, kLcpMaxSize>& z_
     w[std::size_t(i)] = std::max(wi, 0.0);
   }
   if (worst >= 0) return worst;
+  for (int i = 0; i < p.n; ++i) z[std::size_t(i)] = std::max(z[std::size_t(i)], 0.0);
   for (int j = 0; j < p.nf; ++j) s.v[std::size_t(j)] = v[std::size_t(j)];
   s.lcp.z = z;
   s.lcp.w = w;
@@ -227,31 +231,63 @@ bool repair(const MlcpProblem& p, std::array<bool, kLcpMaxSize> basis, MlcpSolut
 // complement's cancelling terms. In exact arithmetic its pivots are those
 // of Lemke's method on the Schur complement LCP (eliminating v from the
 // basis gives that tableau), with the lexicographic rule on the rows of
-// the basis inverse restricted to the w columns (the tableau's B^-1), so
-// it terminates as that method does. Every comparison is made in the
-// variables' natural units (z_unit, w_unit), since they mix impulses and
-// velocities. Variable ids: i < n is w_i, n <= i < 2n is z_(i-n), 2n is z0.
-LcpStatus full_lemke(const MlcpProblem& p, std::array<bool, kLcpMaxSize>& z_basic, int& pivots) noexcept {
+// the basis inverse times the starting basis' columns (the tableau's
+// B^-1), so it terminates as that method does. Every comparison is made in
+// the variables' natural units (z_unit, w_unit), since they mix impulses
+// and velocities. Variable ids: i < n is w_i, n <= i < 2n is z_(i-n), 2n is z0.
+//
+// Where it starts (Cottle, Pang & Stone Sec. 4.4: Lemke's method on the
+// principal pivot transform of a complementary basis, the covering vector
+// d > 0 in that basis):
+//   cold:     from z = 0 (every w basic), d_i = 1: the cover of the
+//             method of before (z0 in the largest w unit);
+//   natural:  from z = 0, d_i = w_unit_i (z0 dimensionless);
+//   warm:     from the previous step's basis, d = each basic variable's
+//             unit: its values start at the previous solution's scale, not
+//             at that of z = 0 (velocities of the attractions over the
+//             particle's mass, 10^12 of the stage's), so the ratio tests
+//             along the path are not drowned in the cover.
+// A start whose transform is not copositive-plus may end on a ray: the
+// caller goes on to the next start.
+enum class LemkeStart { cold, natural, warm };
+
+LcpStatus full_lemke(const MlcpProblem& p, std::array<bool, kLcpMaxSize>& z_basic, int& pivots,
+                     LemkeStart start = LemkeStart::cold) noexcept {
   const int n = p.n, nf = p.nf, z0 = 2 * n;
-  std::array<int, kLcpMaxSize> basis;
-  for (int k = 0; k < n; ++k) basis[std::size_t(k)] = k;
-  double z0_unit = 0;
-  for (int i = 0; i < n; ++i) z0_unit = std::max(z0_unit, p.w_unit[std::size_t(i)]);
+  std::array<int, kLcpMaxSize> basis{}, basis0{};
+  for (int k = 0; k < n; ++k)
+    basis[std::size_t(k)] = start == LemkeStart::warm && z_basic[std::size_t(k)] ? n + k : k;
+  basis0 = basis;
+  double z0_unit = start == LemkeStart::cold ? 0.0 : 1.0;
+  if (start == LemkeStart::cold)
+    for (int i = 0; i < n; ++i) z0_unit = std::max(z0_unit, p.w_unit[std::size_t(i)]);
   auto unit = [&](int id) {
     return id < n ? p.w_unit[std::size_t(id)] : id < 2 * n ? p.z_unit[std::size_t(id - n)] : z0_unit;
   };
-  // Columns of [E1: A v + B z = -a; E2: w - C v - D z - e z0 = b].
-  auto column = [&](int id, std::array<double, kFull>& c) {
+  // Columns of [E1: A v + B z = -a; E2: w - C v - D z - d z0 = b] (d z0's
+  // column is -B0 d over the starting basis B0).
+  auto column_of = [&](int id, std::array<double, kFull>& c) {
     for (int r = 0; r < nf + n; ++r) c[std::size_t(r)] = 0.0;
     if (id < n) {
       c[std::size_t(nf + id)] = 1.0;
-    } else if (id < 2 * n) {
+    } else {
       const int j = id - n;
       for (int r = 0; r < nf; ++r) c[std::size_t(r)] = p.B(r, j);
       for (int r = 0; r < n; ++r) c[std::size_t(nf + r)] = -p.D(r, j);
-    } else {
-      for (int r = 0; r < n; ++r) c[std::size_t(nf + r)] = -1.0;
     }
+  };
+  std::array<double, kFull> cover{}, tmp;
+  for (int k = 0; k < n; ++k) {
+    const int id = basis0[std::size_t(k)];
+    const double dk = start == LemkeStart::cold ? 1.0 : unit(id);
+    column_of(id, tmp);
+    for (int r = 0; r < nf + n; ++r) cover[std::size_t(r)] -= dk * tmp[std::size_t(r)];
+  }
+  auto column = [&](int id, std::array<double, kFull>& c) {
+    if (id == z0)
+      c = cover;
+    else
+      column_of(id, c);
   };
   std::array<double, kFull> rhs, x, d, c, e, lex, lex_best;
   for (int r = 0; r < nf; ++r) rhs[std::size_t(r)] = -p.a[std::size_t(r)];
@@ -269,26 +305,48 @@ LcpStatus full_lemke(const MlcpProblem& p, std::array<bool, kLcpMaxSize>& z_basi
     }
     return m.factor();
   };
-  // Row k of the basis inverse on the w columns, in units of (basic k) per
-  // (w_j), normalised by d'_k.
+  // Row k of the basis inverse on the starting basis' columns, in units of
+  // (basic k) per (starting basic j), normalised by d'_k.
   auto lex_row = [&](int k, double dk, std::array<double, kFull>& out) {
     for (int i = 0; i < nf + n; ++i) e[std::size_t(i)] = i == nf + k ? 1.0 : 0.0;
     m.solve_transposed(e, out);
     const double u = unit(basis[std::size_t(k)]);
+    if (start == LemkeStart::warm) {
+      std::array<double, kFull> y = out;
+      for (int j = 0; j < n; ++j) {
+        const int id = basis0[std::size_t(j)];
+        double v = 0;
+        if (id < n) {
+          v = y[std::size_t(nf + id)];
+        } else {
+          column_of(id, tmp);
+          for (int r = 0; r < nf + n; ++r) v += y[std::size_t(r)] * tmp[std::size_t(r)];
+        }
+        out[std::size_t(nf + j)] = v * unit(id) / u / dk;
+      }
+      return;
+    }
     for (int j = 0; j < n; ++j) out[std::size_t(nf + j)] *= p.w_unit[std::size_t(j)] / u / dk;
   };
   pivots = 0;
   if (!factor()) return LcpStatus::bad_input;
   m.solve(rhs, x);
-  // The w of z = 0: all >= 0 solves it; else z0 enters at the most negative
-  // (in w units; ties: the largest index, the lexicographic choice for B = I).
+  // The starting basis' values: all >= 0 solves it; else z0 enters at the
+  // most negative in units of d (ties: the largest index, the
+  // lexicographic choice for B = I).
+  auto cover_unit = [&](int k) { return start == LemkeStart::cold ? 1.0 : unit(basis[std::size_t(k)]); };
+  auto start_value = [&](int k) {
+    return x[std::size_t(nf + k)] / (start == LemkeStart::cold ? p.w_unit[std::size_t(k)] : cover_unit(k));
+  };
   int r = -1;
   for (int k = 0; k < n; ++k) {
-    const double wk = x[std::size_t(nf + k)] / p.w_unit[std::size_t(k)];
-    if (wk < -1e-12 && (r < 0 || wk <= x[std::size_t(nf + r)] / p.w_unit[std::size_t(r)])) r = k;
+    const double wk = start_value(k);
+    if (wk < -1e-12 && (r < 0 || wk <= start_value(r))) r = k;
   }
   if (r < 0) {
     z_basic.fill(false);
+    for (int k = 0; k < n; ++k)
+      if (basis[std::size_t(k)] >= n) z_basic[std::size_t(basis[std::size_t(k)] - n)] = true;
     return LcpStatus::solved;
   }
   int leaving = basis[std::size_t(r)];
@@ -429,6 +487,21 @@ void solve_mlcp(const MlcpProblem& p, MlcpSolution& s, const MlcpSolution* previ
   if (full_lemke(p, basis, pivots) == LcpStatus::solved && repair(p, basis, s, p.n, flips)) {
     s.lcp.pivots = pivots + flips;
     return;
+  }
+  // 2b. (stages all) Lemke from the previous basis, then from z = 0 with
+  //     the cover in natural units (full_lemke's starts).
+  if (stages == MlcpStages::all) {
+    int more = 0;
+    for (const LemkeStart start : {LemkeStart::warm, LemkeStart::natural}) {
+      if (start == LemkeStart::warm && !have_warm) continue;
+      basis = warm_basis;
+      const LcpStatus st = full_lemke(p, basis, more, start);
+      pivots += more;
+      if (st == LcpStatus::solved && repair(p, basis, s, p.n, flips)) {
+        s.lcp.pivots = pivots + flips;
+        return;
+      }
+    }
   }
   if (stages == MlcpStages::lemke) {
     s.lcp.z_basic = warm_basis;  // the caller's search starts from the previous basis
