@@ -81,3 +81,28 @@ TEST(PushFaults, EverySweepPointOfFigs716To719RunsWithoutFaults) {
   }
   EXPECT_EQ(points, 11 + 13 + 10 + 8);
 }
+
+TEST(PushFaults, TheDirectionSweepRunsWithoutFaultsForTheQuasiStaticSets) {
+  // `push --sweep push_direction_deg=0:90:7` (11 um, 2000 rows) for the
+  // preset, the sliding and the rolling set: 3-D pushes from 15 deg on.
+  // Before the Lemke cover was put in natural units and started from the
+  // previous basis (physics/numerics/mlcp.cpp), the preset faulted at
+  // every point off the axis (301400 held steps at 15 deg). The stick-slip
+  // set's 3-D slip events and the other chapters' presets off the axis
+  // still fault (docs/pushing.md Sec. 12): not in this test.
+  int points = 0;
+  for (const std::string_view name : {"thesis-7.5.4", "sliding", "rolling"}) {
+    const PushSet* set = find_push_set(name);
+    ASSERT_NE(set, nullptr) << name;
+    for (int i = 0; i < 7; ++i) {
+      const double phi = 15.0 * i;
+      const PushRun run = push(load(std::string(kPushPreset), set->overrides,
+                                    "push_direction_deg=" + json::format_number(phi)),
+                               11e-6, 2000);
+      EXPECT_EQ(run.final_state.faults, 0) << name << " at " << phi << " deg";
+      EXPECT_EQ(push_behaviour_name(run.motion.behaviour), set->behaviour) << name << " at " << phi << " deg";
+      ++points;
+    }
+  }
+  EXPECT_EQ(points, 21);
+}
