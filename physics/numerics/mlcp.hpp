@@ -16,7 +16,9 @@
 // (an adhesion impulse over the particle's mass is a velocity of km/s
 // while the stage moves at um/s); the full system does not form them, so
 // velocities come out to ~1e-16 of their own size, not of those terms.
-// The previous solution's basis is tried first (the warm start).
+// The previous solution's basis is tried first (the warm start); where it
+// does not verify, Lemke's method runs from z = 0 and (stages all) from the
+// previous basis and with its cover in natural units (mlcp.cpp, full_lemke).
 //
 // Fixed capacity, no allocation, no exceptions.
 #pragma once

@@ -65,8 +65,8 @@ struct PushOptions {
   // condensed out: no lateral contact force, so the in-plane stiffness is
   // the inverse of C's (s, z) block and the tip's lateral deflection
   // follows the in-plane force through C (zeta_lateral). Exact at phi = 0,
-  // 180 deg; the 3-D problem is 10-100x slower and its slip events can
-  // fail to verify (docs/pushing.md Sec. 12).
+  // 180 deg; the 3-D problem is slower and a stick-slipping particle's
+  // 3-D slip events can still fail to verify (docs/pushing.md Sec. 12).
   bool condense_lateral = false;
 };
 
