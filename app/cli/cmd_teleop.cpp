@@ -8,6 +8,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/slave_cli.hpp"
 #include "app/cli/stop_signals.hpp"
+#include "app/cli/teleop_options.hpp"
 #include "app/cli/teleop_push3d.hpp"
 #include "app/cli/link_cli.hpp"
 #include "app/cli/scenario_slave.hpp"
@@ -183,11 +184,11 @@ int cmd_teleop(const Argv& argv) {
   haptics::ScenarioSetup setup = haptics::scenario_setup(args.str("--scenario"));
   setup.master.position_resolution_m = args.number("--master-resolution-m", setup.master.position_resolution_m, 0, 1e-3);
   haptics::ScenarioRunOptions options;
-  const std::string controller = args.choice("--controller", haptics::controller_name(setup.controller), {"vi", "frs"});
-  options.controller =
-      controller == "vi" ? haptics::ControllerKind::VirtualImpedance : haptics::ControllerKind::ForceReflectingServo;
-  options.duration_s = args.number("--duration-s", setup.duration_s, 1e-3, 600);
-  options.rate_hz = args.number("--rate-hz", 1000, 100, 10000);
+  const TeleopBasics basics = teleop_basics(args, setup.controller, setup.duration_s);
+  const std::string& controller = basics.controller_name;
+  options.controller = basics.controller;
+  options.duration_s = basics.duration_s;
+  options.rate_hz = basics.rate_hz;
   options.realtime = args.has("--realtime");
   options.watchdog_periods = int(args.integer("--watchdog-periods", options.watchdog_periods, 1, 1000));
   auto hand = make_operator(args.str("--operator", setup.default_operator), setup.default_operator);

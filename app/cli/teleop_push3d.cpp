@@ -1,4 +1,5 @@
 #include "app/cli/teleop_push3d.hpp"
+#include "app/cli/teleop_options.hpp"
 
 #include <cmath>
 #include <iostream>
@@ -106,11 +107,11 @@ int teleop_push3d(const Args& args) {
   haptics::Push3dSetup setup = haptics::push3d_setup();
   setup.master.position_resolution_m = args.number("--master-resolution-m", setup.master.position_resolution_m, 0, 1e-3);
   haptics::Push3dRunOptions options;
-  const std::string controller = args.choice("--controller", haptics::controller_name(setup.controller), {"vi", "frs"});
-  options.controller =
-      controller == "vi" ? haptics::ControllerKind::VirtualImpedance : haptics::ControllerKind::ForceReflectingServo;
-  options.duration_s = args.number("--duration-s", setup.duration_s, 1e-3, 600);
-  options.rate_hz = args.number("--rate-hz", 1000, 100, 10000);
+  const TeleopBasics basics = teleop_basics(args, setup.controller, setup.duration_s);
+  const std::string& controller = basics.controller_name;
+  options.controller = basics.controller;
+  options.duration_s = basics.duration_s;
+  options.rate_hz = basics.rate_hz;
   if (args.has("--realtime")) args.fail("--realtime: push-3d runs on the simulated clock (the app runs it live)");
   options.seed = std::uint64_t(args.integer("--seed", 1, 0, 1LL << 53));
 
