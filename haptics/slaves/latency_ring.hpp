@@ -1,7 +1,7 @@
 // A slave's I/O figures as the status bar and the JSON report them
 // (SlaveStatus: requests, io_rate_hz, latency p50/p99): the loop's tick
 // writes, any thread reads while the loop runs. A fixed ring of the last
-// kSize latencies [s], the I/O count and the loop time, all atomics: the writer neither
+// kSize latencies [s] (4096 by default; the Nanonis slave keeps 16384), the I/O count and the loop time, all atomics: the writer neither
 // allocates nor blocks; a reader may see a sample from the tick before
 // (relaxed order is enough for figures that are medians of thousands).
 #pragma once
@@ -15,9 +15,10 @@
 
 namespace telenano::haptics {
 
-class LatencyRing {
+template <std::size_t Size>
+class LatencyRingOf {
  public:
-  static constexpr std::size_t kSize = 4096;
+  static constexpr std::size_t kSize = Size;
 
   // Loop thread (one writer): a latency [s] measured; `ios` I/Os done;
   // `dt_s` of loop time passed (the rate's denominator).
@@ -54,5 +55,7 @@ class LatencyRing {
   std::atomic<std::uint64_t> samples_{0}, ios_{0};
   std::atomic<double> time_s_{0};
 };
+
+using LatencyRing = LatencyRingOf<4096>;
 
 }  // namespace telenano::haptics

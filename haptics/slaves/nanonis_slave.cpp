@@ -13,7 +13,6 @@ namespace telenano::haptics {
 namespace {
 
 namespace fn = nanonis::fn;
-constexpr std::size_t kLatencies = 16384;
 // The model's offset moves by this fraction of a force mismatch per measurement.
 constexpr double kForceGain = 0.05;
 // The model has lost step when its z and the measured one differ by more
@@ -80,7 +79,6 @@ NanonisSlave::NanonisSlave(const RigConfig& rig, const NanonisSlaveOptions& opti
   specs_.simulated = false;
 
   history_.resize(kHistory);
-  latencies_s_.assign(kLatencies, std::numeric_limits<double>::quiet_NaN());
   build_model(options_.model.initial_gap_m, 0, x_reference_m_, y_reference_m_);
   io_ = std::thread([this] { io_main(); });
 }
@@ -303,7 +301,7 @@ void NanonisSlave::io_iteration(nanonis::Client& link, std::uint64_t iteration) 
   {
     std::lock_guard<std::mutex> lock(status_mutex_);
     newest_ = m;
-    latencies_s_[latency_next_++ % kLatencies] = t1 - t0;
+    latencies_.push(t1 - t0);
     requests_ += calls;
   }
   measured_.notify_all();
@@ -414,20 +412,13 @@ SlaveStatus NanonisSlave::status() const {
   s.faults = guard_.faults();
   s.retreated = withdrawn_.load();
   if (guard_.has_soft_limit()) s.soft_limit_z_m = guard_.soft_limit_m();
-  std::vector<double> lat;
   {
     std::lock_guard<std::mutex> lock(status_mutex_);
     s.fault_message = std::string(guard_.message()) + withdraw_note_;
     s.io_rate_hz = rate_hz_;
     s.requests = requests_;
-    for (double l : latencies_s_)
-      if (std::isfinite(l)) lat.push_back(l);
   }
-  if (!lat.empty()) {
-    std::sort(lat.begin(), lat.end());
-    s.latency_p50_s = lat[lat.size() / 2];
-    s.latency_p99_s = lat[std::min(lat.size() - 1, static_cast<std::size_t>(0.99 * double(lat.size() - 1) + 0.5))];
-  }
+  latencies_.quantiles(s.latency_p50_s, s.latency_p99_s);
   if (model_error_count_ > 0) s.model_force_rms_error_N = model_rms_N_.load();
   return s;
 }

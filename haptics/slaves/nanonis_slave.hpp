@@ -41,6 +41,7 @@
 #include "haptics/loop/triple_buffer.hpp"
 #include "haptics/nanonis/client.hpp"
 #include "haptics/slaves/dry_run.hpp"
+#include "haptics/slaves/latency_ring.hpp"
 #include "haptics/slaves/nano_simulator_slave.hpp"
 #include "haptics/slaves/rig_file.hpp"
 #include "haptics/slaves/slave_device.hpp"
@@ -127,9 +128,8 @@ class NanonisSlave final : public SlaveDevice {
   mutable std::mutex status_mutex_;
   std::condition_variable measured_;
   NanonisMeasurement newest_;             // under status_mutex_ (procedures)
-  std::vector<double> latencies_s_;       // ring, under status_mutex_
+  LatencyRingOf<16384> latencies_;       // the requests' round trips [s] (the I/O thread writes)
   std::string withdraw_note_;             // under status_mutex_: why the withdraw failed
-  std::size_t latency_next_ = 0;
   std::uint64_t requests_ = 0;
   double rate_hz_ = 0;
   std::thread io_;
