@@ -26,18 +26,22 @@ std::size_t particle_count(const haptics::Recording& rec) {
 }
 
 // Every tick; a pushing session's ticks also give each particle's last
-// recorded state (p<i>_x_m, p<i>_y_m, p<i>_angle_rad, p<i>_state, forces).
+// recorded state (p<i>_x_m, p<i>_y_m, p<i>_angle_rad, p<i>_state, forces),
+// a 3-DOF session's its axes (axes_<column>, empty on a tick without them).
 void write_samples_csv(const std::string& path, const haptics::Recording& rec) {
   core::OutputFile file(path);
   std::ostream& out = file.stream();
   const auto& columns = haptics::sample_columns();
   const auto& fields = haptics::particle_fields();
   const std::size_t particles = particle_count(rec);
+  const bool axes = !rec.axes_frames.empty();
   for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
   for (std::size_t i = 0; i < particles; ++i)
     for (const char* f : fields) out << ",p" << i << '_' << f;
+  if (axes)
+    for (const char* a : haptics::axis_columns()) out << ",axes_" << a;
   out << '\n';
-  std::size_t frame = 0;
+  std::size_t frame = 0, axes_frame = 0;
   const haptics::ParticleFrame* current = nullptr;
   for (std::size_t k = 0; k < rec.samples.size(); ++k) {
     const auto& r = rec.samples[k];
@@ -49,6 +53,12 @@ void write_samples_csv(const std::string& path, const haptics::Recording& rec) {
       const haptics::RecordedParticle& p = has ? current->particles[i] : haptics::RecordedParticle{};
       for (std::size_t f = 0; f < fields.size(); ++f)
         out << ',' << (has ? json::format_number(haptics::particle_value(p, f)) : "");
+    }
+    if (axes) {
+      while (axes_frame < rec.axes_frames.size() && rec.axes_frames[axes_frame].sample_index < k) ++axes_frame;
+      const bool has = axes_frame < rec.axes_frames.size() && rec.axes_frames[axes_frame].sample_index == k;
+      for (std::size_t c = 0; c < haptics::kAxisColumnCount; ++c)
+        out << ',' << (has ? json::format_number(haptics::axis_value(rec.axes_frames[axes_frame].axes, c)) : "");
     }
     out << '\n';
   }
@@ -73,6 +83,7 @@ json::Value summary(const std::string& path, const haptics::Recording& rec) {
   out["samples"] = static_cast<unsigned long long>(rec.samples.size());
   out["particles"] = static_cast<unsigned long long>(particle_count(rec));
   out["particle_frames"] = static_cast<unsigned long long>(rec.particle_frames.size());
+  if (!rec.axes_frames.empty()) out["axes_frames"] = static_cast<unsigned long long>(rec.axes_frames.size());
   out["events"] = static_cast<unsigned long long>(rec.events.size());
   out["complete"] = rec.complete();
   out["tail"] = rec.tail;
@@ -151,7 +162,10 @@ int cmd_replay(const Argv& argv) {
             "session (teleop --record at the master, slave-serve --record-dir at the slave; docs/network.md)\n"
             "replay the same way, with \"end\", \"scheme\" and \"link_delay_s\" (median, max) in the summary.\n"
             "A pushing session (mode push, assemble) adds per particle p<i>_x_m,p<i>_y_m,p<i>_angle_rad,\n"
-            "p<i>_state (0 free, 1 pushed, 2 sliding, 3 rolling),p<i>_F_x_N,p<i>_F_y_N.\n"
+            "p<i>_state (0 free, 1 pushed, 2 sliding, 3 rolling),p<i>_F_x_N,p<i>_F_y_N. A 3-DOF session\n"
+            "(mode push-3d) holds z in the columns above and adds every axis as axes_x_m_m,axes_y_m_m,\n"
+            "axes_z_m_m,axes_F_m_x_N,...,axes_F_s_z_N,axes_tau_m_x_N,...,axes_lateral_V,axes_zeta_lateral_m\n"
+            "(teleop --scenario push-3d's names; \"axes_frames\" counts them).\n"
             "A recording cut short (the app was\n"
             "killed) replays up to its last complete record; \"tail\" says what was left out. A damaged record\n"
             "inside is skipped (the next good one found by its framing and checksum): \"lost\" lists the\n"

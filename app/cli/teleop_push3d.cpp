@@ -6,7 +6,7 @@
 
 #include "app/edge/assets.hpp"
 #include "haptics/session/push3d_scenario.hpp"
-#include "haptics/session/recording.hpp"
+#include "haptics/session/push3d_recording.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/file_write.hpp"
 #include "physics/core/json.hpp"
@@ -25,8 +25,10 @@ constexpr const char* kAxes[3] = {"x", "y", "z"};
 void write_log_csv(const std::string& path, const std::vector<Teleop3dRecord>& rows) {
   core::OutputFile file(path);
   std::ostream& out = file.stream();
-  out << "t_s,x_m_m,y_m_m,z_m_m,F_m_x_N,F_m_y_N,F_m_z_N,x_s_m,y_s_m,z_s_m,F_s_x_N,F_s_y_N,F_s_z_N,"
-         "tau_m_x_N,tau_m_y_N,tau_m_z_N,normal_V,lateral_V,zeta_lateral_m,tip_x_m,tip_y_m,tip_height_m,"
+  // The per-axis names are the recording's axis columns (x_m_m ... tau_m_z_N).
+  out << "t_s";
+  for (std::size_t c = 0; c < haptics::kAxisTripleColumns; ++c) out << ',' << haptics::axis_columns()[c];
+  out << ",normal_V,lateral_V,zeta_lateral_m,tip_x_m,tip_y_m,tip_height_m,"
          "p0_x_m,p0_y_m,substrate_contact,particle_contact,fault\n";
   auto put3 = [&](const std::array<double, 3>& v) {
     for (double x : v) out << ',' << json::format_number(x);
@@ -42,52 +44,18 @@ void write_log_csv(const std::string& path, const std::vector<Teleop3dRecord>& r
   file.commit();
 }
 
-// The session recording (mode push-3d): the z axis in the 1-DOF sample
-// columns (master, slave, forces, gap = the tip's height, the tip over the
-// sample, the substrate contact), the particle every tick.
+// The session recording (mode push-3d; haptics/session/push3d_recording.hpp).
 void write_recording(const std::string& path, const haptics::Push3dSetup& setup, const std::string& controller,
                      const haptics::Push3dRun& run) {
-  json::Value meta;
-  meta["mode"] = "push-3d";
-  meta["end"] = "single-process";
-  meta["scenario"] = setup.name;
-  meta["preset"] = setup.preset;
-  meta["controller"] = controller;
-  meta["sample_axis"] = "z";
-  meta["particle_radius_m"] = run.particle_radius_m;
-  json::Array alpha_p, alpha_f;
-  for (const auto& a : run.summary.axes) alpha_p.emplace_back(a.alpha_p), alpha_f.emplace_back(a.alpha_f);
-  meta["alpha_p"] = json::Value(alpha_p);
-  meta["alpha_f"] = json::Value(alpha_f);
-  haptics::RecordingWriter writer(path, meta);
-  std::vector<haptics::RecordedParticle> particle(1);
-  const double a_p = run.summary.axes[2].alpha_p, a_f = run.summary.axes[2].alpha_f;
-  for (const Teleop3dRecord& r : run.records) {
-    haptics::TeleopRecord t{};
-    t.t_s = r.t_s;
-    t.master_x_m = r.master_x_m[2], t.master_F_N = r.master_F_N[2];
-    t.slave_x_m = r.slave_x_m[2], t.slave_F_N = r.slave_F_N[2];
-    t.alpha_p_master_x_m = a_p * r.master_x_m[2], t.alpha_f_slave_F_N = a_f * r.slave_F_N[2];
-    t.master_tau_N = r.master_tau_N[2];
-    t.fault = r.fault;
-    t.master_x_ref_m = r.master_x_m[2];
-    t.gap_m = r.tip_height_m;
-    t.deflection_V = r.normal_V;
-    t.tip_x_m = r.tip_x_m, t.tip_y_m = r.tip_y_m;
-    t.compute_s = r.compute_s;
-    t.stage_z_m = r.slave_x_m[2];
-    t.contact = r.substrate_contact;
-    writer.add_sample(t);
-    haptics::RecordedParticle& p = particle[0];
-    p.x_m = r.particle_x_m, p.y_m = r.particle_y_m, p.angle_rad = r.particle_angle_rad;
-    p.state = !r.particle_contact ? haptics::RecordedParticleState::free
-              : r.particle_sliding ? haptics::RecordedParticleState::sliding
-              : r.particle_rolling ? haptics::RecordedParticleState::rolling
-                                   : haptics::RecordedParticleState::pushed;
-    p.F_x_N = r.particle_contact ? r.slave_F_N[0] : 0.0;
-    p.F_y_N = r.particle_contact ? r.slave_F_N[1] : 0.0;
-    writer.add_particles(particle);
-  }
+  haptics::Push3dRecordingMeta meta;
+  meta.scenario = setup.name;
+  meta.preset = setup.preset;
+  meta.controller = controller;
+  meta.particle_radius_m = run.particle_radius_m;
+  meta.tip_radius_m = run.tip_radius_m;
+  for (std::size_t k = 0; k < 3; ++k) meta.alpha_p[k] = run.summary.axes[k].alpha_p, meta.alpha_f[k] = run.summary.axes[k].alpha_f;
+  haptics::RecordingWriter writer(path, haptics::push3d_recording_header(meta));
+  for (const Teleop3dRecord& r : run.records) haptics::add_push3d_tick(writer, r, meta);
   writer.close();
 }
 

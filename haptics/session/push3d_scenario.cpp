@@ -120,6 +120,7 @@ Push3dRun run_push3d(const Push3dSetup& setup_in, const physics::Params& params,
   const Push3dSlave& slave = session.slave();
   const Teleoperator3d& teleop = session.teleoperator();
   run.particle_radius_m = slave.model().particle_radius_m;
+  run.tip_radius_m = slave.model().tip_radius_m;
   run.range_rule_lateral_alpha_f = push3d_range_rule_lateral_alpha_f(setup, slave);
   const auto ticks = std::uint64_t(std::llround(opt.duration_s * opt.rate_hz));
   run.records.reserve(ticks);

@@ -110,7 +110,7 @@ struct Push3dRun {
   std::string scheduling;
   std::uint64_t dropped_records = 0;
   std::vector<std::string> notes;
-  double particle_radius_m = 0;
+  double particle_radius_m = 0, tip_radius_m = 0;
   double range_rule_lateral_alpha_f = 0;
 };
 

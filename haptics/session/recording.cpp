@@ -18,7 +18,7 @@ namespace telenano::haptics {
 namespace {
 
 constexpr char kMagic[8] = {'T', 'N', 'R', 'E', 'C', '0', '1', '\n'};
-constexpr std::uint8_t kTypeSample = 1, kTypeEvent = 2, kTypeEnd = 3, kTypeParticles = 4;
+constexpr std::uint8_t kTypeSample = 1, kTypeEvent = 2, kTypeEnd = 3, kTypeParticles = 4, kTypeAxes = 5;
 constexpr std::uint32_t kMaxHeaderBytes = 1u << 20;  // a header is a few kB; more is not a recording
 constexpr std::uint32_t kMaxRecordBytes = 1u << 20;
 constexpr std::uint32_t kMaxEventBytes = 1u << 16;   // an event is a small JSON object
@@ -65,7 +65,7 @@ void set_sample_value(haptics::TeleopRecord& r, std::size_t column, double v) {
     case 5: r.alpha_p_master_x_m = v; break;
     case 6: r.alpha_f_slave_F_N = v; break;
     case 7: r.master_tau_N = v; break;
-    case 8: r.fault = static_cast<std::uint32_t>(v); break;
+    case 8: r.fault = v >= 0 && v <= 4294967295.0 ? static_cast<std::uint32_t>(v) : 0; break;  // bits; else none
     case 9: r.master_x_ref_m = v; break;
     case 10: r.gap_m = v; break;
     case 11: r.deflection_V = v; break;
@@ -123,6 +123,32 @@ void set_particle_value(RecordedParticle& p, std::size_t field, double v) {
 }
 
 }  // namespace
+
+const std::array<const char*, kAxisColumnCount>& axis_columns() {
+  static const std::array<const char*, kAxisColumnCount> names = {
+      "x_m_m",     "y_m_m",     "z_m_m",     "F_m_x_N", "F_m_y_N", "F_m_z_N", "x_s_m",     "y_s_m",         "z_s_m",
+      "F_s_x_N",   "F_s_y_N",   "F_s_z_N",   "tau_m_x_N", "tau_m_y_N", "tau_m_z_N", "lateral_V", "zeta_lateral_m"};
+  return names;
+}
+
+namespace {
+
+// The field of RecordedAxes behind an axis column (x, y, z per quantity).
+double* axis_field(RecordedAxes& a, std::size_t column) {
+  std::array<double, 3>* const per_axis[5] = {&a.master_x_m, &a.master_F_N, &a.slave_x_m, &a.slave_F_N,
+                                              &a.master_tau_N};
+  if (column < kAxisTripleColumns) return &(*per_axis[column / 3])[column % 3];
+  if (column == kAxisTripleColumns) return &a.lateral_V;
+  if (column == kAxisTripleColumns + 1) return &a.zeta_lateral_m;
+  return nullptr;
+}
+
+}  // namespace
+
+double axis_value(const RecordedAxes& axes, std::size_t column) {
+  const double* v = axis_field(const_cast<RecordedAxes&>(axes), column);
+  return v ? *v : 0.0;
+}
 
 double sample_value(const haptics::TeleopRecord& r, std::size_t column) {
   switch (column) {
@@ -216,6 +242,9 @@ RecordingWriter::RecordingWriter(const std::string& path, const json::Value& met
   json::Array fields;
   for (const char* f : particle_fields()) fields.emplace_back(f);
   header["particle_fields"] = std::move(fields);
+  json::Array axes;
+  for (const char* a : axis_columns()) axes.emplace_back(a);
+  header["axis_columns"] = std::move(axes);
   if (meta.is_object())
     for (const auto& [key, value] : meta.as_object()) header[key] = value;
   const std::string text = header.dump();
@@ -280,6 +309,14 @@ void RecordingWriter::add_particles(const std::vector<RecordedParticle>& particl
   append_record(kTypeParticles, payload);
 }
 
+void RecordingWriter::add_axes(const RecordedAxes& axes) {
+  if (closed_ || !sampled_) return;
+  std::string payload;
+  payload.reserve(8 * kAxisColumnCount);
+  for (std::size_t c = 0; c < kAxisColumnCount; ++c) put_f64(payload, axis_value(axes, c));
+  append_record(kTypeAxes, payload);
+}
+
 void RecordingWriter::add_event(double t_s, const json::Value& event) {
   if (closed_) return;
   std::string payload;
@@ -322,7 +359,7 @@ bool framed_at(const unsigned char* data, std::size_t size, std::size_t at) {
 // resynchronising scan looks for (the strict sizes leave few candidates
 // whose checksum must be computed).
 bool record_at(const unsigned char* data, std::size_t size, std::size_t at, std::size_t sample_bytes,
-               std::size_t particle_bytes) {
+               std::size_t particle_bytes, std::size_t axes_bytes) {
   if (size - at < 4 + 1 + 4) return false;
   const std::uint32_t length = get_u32(data + at);
   const std::uint8_t type = data[at + 4];
@@ -330,7 +367,8 @@ bool record_at(const unsigned char* data, std::size_t size, std::size_t at, std:
                        (type == kTypeEvent && length >= 9 && length <= kMaxEventBytes) ||
                        (type == kTypeEnd && length == kEndBytes) ||
                        (type == kTypeParticles && particle_bytes > 0 && length >= 5 &&
-                        (length - 5) % particle_bytes == 0 && (length - 5) / particle_bytes <= kMaxRecordedParticles);
+                        (length - 5) % particle_bytes == 0 && (length - 5) / particle_bytes <= kMaxRecordedParticles) ||
+                       (type == kTypeAxes && axes_bytes > 0 && length == 1 + axes_bytes);
   return size_ok && framed_at(data, size, at);
 }
 
@@ -344,10 +382,30 @@ std::string record_problem(const unsigned char* data, std::size_t size, std::siz
   return "fails its checksum";
 }
 
+// The names a header lists under `key`, as indices into `ours` (-1: a name
+// this reader does not know, skipped so that newer files still read); empty
+// when the header has no such list.
+template <std::size_t N>
+std::vector<int> header_map(const json::Value& header, const char* key, const std::array<const char*, N>& ours) {
+  std::vector<int> map;
+  if (const json::Value* names = header.find(key); names && names->is_array())
+    for (const json::Value& c : names->as_array()) {
+      int index = -1;
+      if (c.is_string())
+        for (std::size_t k = 0; k < N; ++k)
+          if (c.as_string() == ours[k]) index = int(k);
+      map.push_back(index);
+    }
+  return map;
+}
+
 }  // namespace
 
 Recording read_recording(const std::string& path) {
-  const std::string bytes = core::read_input_text(path, kMaxRecordingBytes, "recording");
+  return read_recording_bytes(core::read_input_text(path, kMaxRecordingBytes, "recording"), path);
+}
+
+Recording read_recording_bytes(std::string_view bytes, const std::string& path) {
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   const std::size_t size = bytes.size();
   Recording rec;
@@ -373,27 +431,14 @@ Recording read_recording(const std::string& path) {
   if (!columns || !columns->is_array() || columns->as_array().empty())
     throw FileError(path, at + 4, "header has no sample_columns");
   // Map the file's columns onto ours (unknown ones are skipped, so newer
-  // files with more columns still read).
-  std::vector<int> column_map;
-  for (const json::Value& c : columns->as_array()) {
-    int index = -1;
-    if (c.is_string())
-      for (std::size_t k = 0; k < kSampleColumnCount; ++k)
-        if (c.as_string() == sample_columns()[k]) index = int(k);
-    column_map.push_back(index);
-  }
+  // files with more columns still read); the particle fields (absent before
+  // issue 17) and the axis columns (absent before the 3-DOF block) likewise.
+  const std::vector<int> column_map = header_map(rec.header, "sample_columns", sample_columns());
+  const std::vector<int> field_map = header_map(rec.header, "particle_fields", particle_fields());
+  const std::vector<int> axes_map = header_map(rec.header, "axis_columns", axis_columns());
   const std::size_t sample_bytes = 8 * column_map.size();
-  // The particle fields likewise (absent before issue 17: no particle records).
-  std::vector<int> field_map;
-  if (const json::Value* fields = rec.header.find("particle_fields"); fields && fields->is_array())
-    for (const json::Value& f : fields->as_array()) {
-      int index = -1;
-      if (f.is_string())
-        for (std::size_t k = 0; k < kParticleFieldCount; ++k)
-          if (f.as_string() == particle_fields()[k]) index = int(k);
-      field_map.push_back(index);
-    }
   const std::size_t particle_bytes = 8 * field_map.size();
+  const std::size_t axes_bytes = 8 * axes_map.size();
   at += 4 + header_length + 4;
   rec.valid_bytes = at;
 
@@ -415,7 +460,7 @@ Recording read_recording(const std::string& path) {
     if (!framed_at(data, size, at)) {
       const std::string why = "record at byte " + std::to_string(at) + " " + record_problem(data, size, at);
       std::size_t next = at + 1;
-      while (next < size && !record_at(data, size, next, sample_bytes, particle_bytes)) ++next;
+      while (next < size && !record_at(data, size, next, sample_bytes, particle_bytes, axes_bytes)) ++next;
       if (next >= size) {  // nothing good after it: the torn end of a killed session
         rec.tail = why;
         break;
@@ -461,6 +506,16 @@ Recording read_recording(const std::string& path) {
               set_particle_value(frame.particles[i], std::size_t(field_map[f]),
                                  get_f64(payload + 4 + i * particle_bytes + 8 * f));
         rec.particle_frames.push_back(std::move(frame));
+      }
+    } else if (type == kTypeAxes) {
+      if (axes_bytes == 0 || payload_size != axes_bytes || rec.samples.empty()) {
+        lose(at, at + 4 + length + 4, "axes record at byte " + std::to_string(at) + " does not match the header");
+      } else {
+        AxesFrame frame;
+        frame.sample_index = rec.samples.size() - 1;
+        for (std::size_t c = 0; c < axes_map.size(); ++c)
+          if (axes_map[c] >= 0) *axis_field(frame.axes, std::size_t(axes_map[c])) = get_f64(payload + 8 * c);
+        rec.axes_frames.push_back(frame);
       }
     } else if (type == kTypeEnd && payload_size == kEndBytes - 1) {
       rec.ended = true;

@@ -14,8 +14,13 @@
 //                type 4, particles (pushing sessions, issue 17): u32 count,
 //                        then per particle the header's "particle_fields"
 //                        as f64 each; it belongs to the sample before it
+//                type 5, axes (3-DOF sessions, push-3d): the header's
+//                        "axis_columns" as f64 each; it belongs to the
+//                        sample before it (whose 1-DOF columns hold z)
 // A file without "particle_fields" (every recording before issue 17) has
-// no type-4 records and reads as before.
+// no type-4 records and reads as before; one without "axis_columns" (every
+// recording before the 3-DOF block) no type-5 records. A reader skips a
+// record type it does not know, so older readers read newer files' samples.
 // The writer only appends whole records and hands them to the kernel at
 // least every 100 ms, so a killed app leaves a file whose last record may be
 // torn, and without the end record. The reader keeps every good record: one
@@ -32,6 +37,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "haptics/session/teleop_snapshot.hpp"
@@ -72,6 +78,26 @@ struct ParticleFrame {
   std::vector<RecordedParticle> particles;
 };
 
+// The 3-DOF master and slave of a tick (push-3d), axes x, y, z: what the
+// 1-DOF sample columns cannot hold. The sample beside it carries z in its
+// 1-DOF columns, the normal signal, the tip and the contacts.
+struct RecordedAxes {
+  std::array<double, 3> master_x_m{}, master_F_N{}, master_tau_N{}, slave_x_m{}, slave_F_N{};
+  double lateral_V = 0, zeta_lateral_m = 0;  // the torsional channel
+};
+// The axis columns in file order (the push-3d CSV's names; the replay
+// CSV's axes_<name>).
+constexpr std::size_t kAxisColumnCount = 17;
+constexpr std::size_t kAxisTripleColumns = 15;  // the first ones: five quantities times x, y, z
+const std::array<const char*, kAxisColumnCount>& axis_columns();
+double axis_value(const RecordedAxes& axes, std::size_t column);
+
+// The axes after sample `sample_index`.
+struct AxesFrame {
+  std::size_t sample_index = 0;
+  RecordedAxes axes;
+};
+
 struct RecordingEvent {
   double t_s = 0;      // loop time of the event [s]
   json::Value data;    // {"kind": "...", ...}
@@ -93,6 +119,8 @@ class RecordingWriter {
   void add_sample(const haptics::TeleopRecord& record);
   // The particles at the last sample's tick (pushing sessions).
   void add_particles(const std::vector<RecordedParticle>& particles);
+  // The 3-DOF axes at the last sample's tick (push-3d sessions).
+  void add_axes(const RecordedAxes& axes);
   void add_event(double t_s, const json::Value& event);
   // Hand the buffered records to the kernel (one write per call).
   // telenano::FileError when the write fails.
@@ -121,6 +149,7 @@ struct Recording {
   std::vector<haptics::TeleopRecord> samples;
   std::vector<RecordingEvent> events;
   std::vector<ParticleFrame> particle_frames;  // pushing sessions; empty for tele-touch and older files
+  std::vector<AxesFrame> axes_frames;          // 3-DOF sessions; empty for 1-DOF ones and older files
   std::uint64_t file_bytes = 0;
   std::uint64_t valid_bytes = 0;   // up to the end of the last good record
   std::string tail;                // "" when the file ends with its end record, else what is wrong with its end
@@ -138,6 +167,8 @@ inline constexpr std::uint64_t kMaxRecordingBytes = std::uint64_t(1) << 32;
 // its magic or header is bad; damage inside is skipped and listed in `lost`,
 // a torn or missing end reported in `tail`.
 Recording read_recording(const std::string& path);
+// The same from the file's bytes (`name` in the messages; the fuzz target's entry).
+Recording read_recording_bytes(std::string_view bytes, const std::string& name);
 
 // Whether `path` can take a recording (its folder exists, it is not a
 // folder, device or FIFO): telenano::FileError saying why not. For

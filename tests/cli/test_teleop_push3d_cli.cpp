@@ -87,6 +87,22 @@ TEST_F(Push3dCli, PerAxisColumnsSummaryAndTheReplayedTrack) {
     moved += replay[k][rx] != replay[1][rx];
   }
   EXPECT_GT(moved, 5000u);
+
+  // Every axis replayed as recorded: the axes block's columns (axes_<name>)
+  // hold the live log's per-axis values, the same doubles (the same text),
+  // on every tick; x and y move (the push), not only z.
+  EXPECT_EQ(j.find("axes_frames")->as_number(), 14000);
+  for (const char* name : {"x_m_m", "y_m_m", "z_m_m", "F_m_x_N", "F_m_y_N", "F_m_z_N", "x_s_m", "y_s_m", "z_s_m",
+                           "F_s_x_N", "F_s_y_N", "F_s_z_N", "tau_m_x_N", "tau_m_y_N", "tau_m_z_N", "lateral_V",
+                           "zeta_lateral_m"}) {
+    const std::size_t l = column(log[0], name), a = column(replay[0], std::string("axes_") + name);
+    std::size_t varied = 0;
+    for (std::size_t k = 1; k < log.size(); ++k) {
+      ASSERT_EQ(replay[k][a], log[k][l]) << name << " tick " << k;
+      varied += log[k][l] != log[1][l];
+    }
+    EXPECT_GT(varied, 1000u) << name;
+  }
 }
 
 TEST_F(Push3dCli, RefusesWhatDoesNotApply) {

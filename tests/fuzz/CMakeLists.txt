@@ -27,7 +27,14 @@ target_include_directories(telenano_image_fuzz PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(telenano_image_fuzz PUBLIC ${TELENANO_FUZZ_FLAGS} PRIVATE -fsanitize=fuzzer-no-link)
 target_link_libraries(telenano_image_fuzz PUBLIC telenano_io_fuzz PNG::PNG TIFF::TIFF PRIVATE telenano_warnings)
 
-set(TELENANO_FUZZERS gwy gsf text_matrix json png tiff)
+# The session-recording reader (haptics/session/recording.cpp alone: it uses core only).
+add_library(telenano_tnrec_fuzz STATIC ${CMAKE_SOURCE_DIR}/haptics/session/recording.cpp
+                                       ${CMAKE_SOURCE_DIR}/physics/core/utc_time.cpp)
+target_include_directories(telenano_tnrec_fuzz PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_options(telenano_tnrec_fuzz PUBLIC ${TELENANO_FUZZ_FLAGS} PRIVATE -fsanitize=fuzzer-no-link)
+target_link_libraries(telenano_tnrec_fuzz PUBLIC telenano_io_fuzz PRIVATE telenano_warnings)
+
+set(TELENANO_FUZZERS gwy gsf text_matrix json png tiff tnrec)
 foreach(reader ${TELENANO_FUZZERS})
   add_executable(fuzz_${reader} fuzz_${reader}.cpp)
   target_compile_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
@@ -36,6 +43,7 @@ foreach(reader ${TELENANO_FUZZERS})
 endforeach()
 target_link_libraries(fuzz_png PRIVATE telenano_image_fuzz)
 target_link_libraries(fuzz_tiff PRIVATE telenano_image_fuzz)
+target_link_libraries(fuzz_tnrec PRIVATE telenano_tnrec_fuzz)
 
 list(TRANSFORM TELENANO_FUZZERS PREPEND fuzz_ OUTPUT_VARIABLE _fuzz_targets)
 add_custom_target(fuzz_all DEPENDS ${_fuzz_targets})

@@ -8,7 +8,7 @@ bin=${1:-$here/../../build/bin/telenano}
 out=$here/corpus
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-mkdir -p "$out/gwy" "$out/gsf" "$out/text_matrix" "$out/json" "$out/png" "$out/tiff"
+mkdir -p "$out/gwy" "$out/gsf" "$out/text_matrix" "$out/json" "$out/png" "$out/tiff" "$out/tnrec"
 
 # Small scans of three kinds; the .gwy ones hold two channels (scan + true surface).
 "$bin" sample grating -o "$tmp/grating.gwy" --pixels 6,4 >/dev/null
@@ -62,4 +62,9 @@ def tiff(path, w, h, bits, fmt, data):
 tiff(out + '/tiff/grey8.tif', 3, 2, 8, 1, bytes([0, 128, 255, 1, 2, 3]))
 tiff(out + '/tiff/float32.tif', 2, 2, 32, 3, struct.pack('<4f', -1.5e-9, 0.0, 2.5e-9, float('nan')))
 PY
+# Session recordings: a 3-DOF push (samples, axes and particle blocks) and a
+# touch, two ticks each, and a push-3d file from before the axes block.
+"$bin" teleop --scenario push-3d --duration-s 0.02 --rate-hz 100 --record "$out/tnrec/push3d.tnrec" -o "$tmp/p.csv" >/dev/null
+"$bin" teleop --scenario touch-si --duration-s 0.02 --rate-hz 100 --record "$out/tnrec/touch.tnrec" -o "$tmp/t.csv" >/dev/null
+cp "$here/../haptics/data/push3d-v1.tnrec" "$out/tnrec/push3d-v1.tnrec"
 ls -l "$out"/*

@@ -12,9 +12,9 @@ if [ $# -ne 1 ] || [ ! -d "$1" ]; then
 fi
 build=$(cd "$1" && pwd)
 here=$(cd "$(dirname "$0")" && pwd)
-readers="gwy gsf text_matrix json png tiff"
+readers="gwy gsf text_matrix json png tiff tnrec"
 total=${FUZZ_SECONDS:-60}
-share=$((total / 6))
+share=$((total / 7))
 [ "$share" -ge 1 ] || share=1
 status=0
 for reader in $readers; do
