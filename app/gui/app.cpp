@@ -73,7 +73,8 @@ GuiApp::GuiApp(GuiWindow& window, const GuiOptions& options)
   auto touch = std::make_unique<TouchMode>(host, session_);
   auto tactile = std::make_unique<TactileMode>(host, session_);
   auto viewer = std::make_unique<ViewerMode>(host);
-  auto replay = std::make_unique<ReplayMode>(host, session_, *touch, *tactile);
+  auto push3d = std::make_unique<Push3dMode>(host, session_);
+  auto replay = std::make_unique<ReplayMode>(host, session_, *touch, *tactile, *push3d);
   viewer_ = viewer.get();
   replay_ = replay.get();
   replay_->set_speed(options_.replay_speed);
@@ -82,7 +83,7 @@ GuiApp::GuiApp(GuiWindow& window, const GuiOptions& options)
   modes_.push_back(std::move(viewer));
   modes_.push_back(std::make_unique<PushMode>(host, session_));
   modes_.push_back(std::make_unique<TrainMode>(host, session_));
-  modes_.push_back(std::make_unique<Push3dMode>(host, session_));
+  modes_.push_back(std::move(push3d));
   modes_.push_back(std::move(replay));
 
   const ModeKind first = options_.file.empty() ? options_.mode : ModeKind::viewer;
@@ -92,7 +93,13 @@ GuiApp::GuiApp(GuiWindow& window, const GuiOptions& options)
   if (!options_.file.empty())
     if (const std::string why = viewer_->open_file(options_.file); !why.empty()) toast(why, true);
   switch_mode(first);
-  if (!options_.record.empty()) session_.record_from_start(options_.record, active_->shown_as());
+  if (!options_.record.empty()) {
+    if (auto why = active_->start_recording(options_.record)) {  // a mode with its own session (the 3-DOF push)
+      if (!why->empty()) throw InputError("--record " + options_.record + ": " + *why);
+    } else {
+      session_.record_from_start(options_.record, active_->shown_as());
+    }
+  }
   if (!options_.replay.empty())
     if (const std::string why = open_replay(options_.replay); !why.empty()) throw InputError(why);
 }
@@ -110,6 +117,21 @@ void GuiApp::switch_mode(ModeKind kind) {
   if (active_) active_->leave();
   active_ = &mode(kind);
   active_->enter();
+}
+
+// The active mode's own session when it has one, else the shared one.
+void GuiApp::start_recording(const std::string& path) {
+  if (auto why = active_->start_recording(path)) {
+    if (why->empty()) toast("recording to " + path);
+    else toast(*why, true);
+    return;
+  }
+  session_.start_recording(path, active_->shown_as());
+}
+
+void GuiApp::stop_recording() {
+  if (active_->recording()) active_->stop_recording();
+  else session_.stop_recording();
 }
 
 std::string GuiApp::open_replay(const std::string& path) {
@@ -274,7 +296,8 @@ void GuiApp::readouts() {
     probe_.value("F_s_N", snap->slave_F_N);
     probe_.value("gap_m", snap->gap_m);
   }
-  if (session_.live()) probe_.value("recording", session_.recording());
+  if (active_->recording()) probe_.value("recording", true);
+  else if (session_.live()) probe_.value("recording", session_.recording());
   probe_.value("session_running", session_.live() != nullptr);
   if (session_.observing()) {
     probe_.value("observing", session_.observed());
@@ -318,20 +341,22 @@ void GuiApp::top_bar(float height) {
   ImGui::SameLine(0, 24);
   // Record, replay, screenshot.
   const bool replaying = active_ == replay_;
-  const bool recording = session_.recording();
+  const auto own = active_->recording();  // a mode recording its own session
+  const bool recording = own || session_.recording();
   if (recording) ImGui::PushStyleColor(ImGuiCol_Button, IM_COL32(160, 40, 36, 255));
   std::string rec_label = recording ? "Stop recording" : "Record";
   if (recording) {
     const haptics::TeleopSnapshot* snap = session_.snapshot();
     char buf[64];
     std::snprintf(buf, sizeof buf, "Stop recording (%.1f s)",
-                  double(session_.live()->recorded_samples()) / std::max(1.0, snap ? snap->loop.rate_hz : 0.0));
+                  own ? own->second
+                      : double(session_.live()->recorded_samples()) / std::max(1.0, snap ? snap->loop.rate_hz : 0.0));
     rec_label = buf;
   }
   if (replaying) ImGui::BeginDisabled();
   if (ImGui::Button((rec_label + "###record").c_str())) {
-    if (recording) session_.stop_recording();
-    else session_.start_recording(out_path("session", "tnrec"), active_->shown_as());
+    if (recording) stop_recording();
+    else start_recording(out_path("session", "tnrec"));
   }
   if (replaying) ImGui::EndDisabled();
   if (recording) ImGui::PopStyleColor();
@@ -410,6 +435,7 @@ void GuiApp::status_bar(float y, float height) {
   const haptics::LiveSession* live = session_.live();
   if (live && active_ != replay_) right = live->session().scheduling();
   if (live && live->recording()) right = "● REC " + live->recording_path() + "   " + right;
+  if (const auto own = active_->recording()) right = "● REC " + own->first;
   if (!right.empty()) {
     const float w = ImGui::CalcTextSize(right.c_str()).x;
     ImGui::SameLine(0, spacing);
@@ -587,8 +613,8 @@ std::string GuiApp::script_action(const std::string& name, const std::vector<std
   if (name == "mode") {
     switch_mode(*parse_mode(args[0]));
   } else if (name == "record") {
-    if (!args.empty() && args[0] == "stop") session_.stop_recording();
-    else session_.start_recording(args.empty() ? out_path("session", "tnrec") : args[0], active_->shown_as());
+    if (!args.empty() && args[0] == "stop") stop_recording();
+    else start_recording(args.empty() ? out_path("session", "tnrec") : args[0]);
   } else if (name == "camera") {
     render::OrbitCamera& camera = views_->edit_3d().camera;
     if (args.size() > 0) camera.azimuth_deg = action_number(args, 0);

@@ -94,6 +94,8 @@ class GuiApp final : private ModeHost {
   bool readout_true(const std::string& name) const;
   std::string out_path(const std::string& stem, const std::string& extension) const;
   std::string open_replay(const std::string& path);
+  void start_recording(const std::string& path);
+  void stop_recording();
 
   GuiWindow& window_;
   GuiOptions options_;

@@ -19,6 +19,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/gui/file_browser.hpp"
@@ -116,6 +117,13 @@ class GuiMode {
   }
   // The mode's readouts for scripts and screenshots' JSON (active mode only).
   virtual void readouts(UiProbe& /*probe*/) const {}
+  // A mode that runs a session of its own (the 3-DOF push) records it
+  // itself: the top bar's Record, `do record` and --record come here first
+  // (nullopt: the shared tele-touch session records; else "" or why not).
+  virtual std::optional<std::string> start_recording(const std::string& /*path*/) { return std::nullopt; }
+  virtual void stop_recording() {}
+  // While it records: the file and the session time it holds [s].
+  virtual std::optional<std::pair<std::string, double>> recording() const { return std::nullopt; }
 };
 
 }  // namespace telenano::app::gui

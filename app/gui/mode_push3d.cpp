@@ -11,6 +11,7 @@
 #include "app/gui/script_actions.hpp"
 #include "app/gui/style.hpp"
 #include "app/vision/om_synthetic.hpp"
+#include "physics/core/error.hpp"
 #include "physics/core/si_format.hpp"
 
 namespace telenano::app::gui {
@@ -46,6 +47,10 @@ Push3dMode::~Push3dMode() = default;
 void Push3dMode::enter() {
   session_.stop();  // the 3-DOF session is its own loop, stepped here
   if (!live_) error_ = restart();
+  show_views();
+}
+
+void Push3dMode::show_views() {
   ViewPanel& views = host_.views();
   views.set_map(map_, core::Image{});
   // Eq. 4.3 with z near the lateral scale: the particle round, the tip's height true.
@@ -64,17 +69,24 @@ void Push3dMode::enter() {
 }
 
 void Push3dMode::leave() {
+  stop_recording();
   ViewPanel& views = host_.views();
   views.edit_3d().z_range = render::View3DSettings{}.z_range;
   views.edit_3d().tip_model = render::View3DSettings{}.tip_model;
   views.edit_2d().color_bar = render::View2DSettings{}.color_bar;
 }
 
-std::string Push3dMode::restart() {
-  live_.reset();
+void Push3dMode::clear_signals() {
   t_s_.clear();
   for (auto& v : felt_N_) v.clear();
   for (auto& v : hand_N_) v.clear();
+  felt_mean_N_ = hand_mean_N_ = {};
+}
+
+std::string Push3dMode::restart() {
+  stop_recording();  // a recording is of one session
+  live_.reset();
+  clear_signals();
   cursor_m_ = {};
   try {
     setup_ = haptics::push3d_setup();
@@ -94,6 +106,11 @@ std::string Push3dMode::restart() {
     live_->run_ticks(1);
     latest_ = live_->teleoperator().last_record();
     particle_start_m_ = {latest_.particle_x_m, latest_.particle_y_m};
+    for (haptics::Teleop3dRecord r; records_->pop(r);) {
+    }
+    alpha_f_ = setup_.alpha_f;
+    particle_radius_m_ = live_->slave().model().particle_radius_m;
+    tip_radius_m_ = live_->slave().model().tip_radius_m;
     return "";
   } catch (const std::exception& e) {
     live_.reset();
@@ -126,9 +143,9 @@ double Push3dMode::cursor_for_tip(std::size_t axis, double tip_m) const {
 // [SECTION] Per frame: keys, then a frame's worth of ticks --------------------------------
 
 void Push3dMode::pull() {
-  if (!live_) return;
+  if (!live_ && !replaying_) return;
   const double dt = std::min(host_.clock().frame_ms * 1e-3, kMaxFrameStep_s);
-  if (!ImGui::GetIO().WantTextInput) {
+  if (!replaying_ && !ImGui::GetIO().WantTextInput) {
     const double step = kKeyRate_m_per_s * dt;
     if (ImGui::IsKeyDown(GLFW_KEY_RIGHT)) set_cursor(0, cursor_m_[0] + step);
     if (ImGui::IsKeyDown(GLFW_KEY_LEFT)) set_cursor(0, cursor_m_[0] - step);
@@ -148,17 +165,34 @@ void Push3dMode::pull() {
     om.cantilever_angle_deg = 180;  // the beam toward -y (cantilever_angle_deg 0 of the slave)
     host_.views().set_om_frame(vision::synthesize_om_image(map_, scene().particles, om));
   }
+  if (replaying_) return;  // ReplayMode feeds the ticks
   const auto ticks = std::uint64_t(std::llround(dt * live_->rate_hz()));
   if (ticks == 0) return;
   live_->run_ticks(ticks);
-  latest_ = live_->teleoperator().last_record();
+  frame_rows_.clear();
+  for (haptics::Teleop3dRecord r; records_->pop(r);) frame_rows_.push_back(r);
+  absorb(frame_rows_);
+}
+
+void Push3dMode::absorb(const std::vector<haptics::Teleop3dRecord>& rows) {
+  if (rows.empty()) return;
+  if (writer_) {
+    try {
+      for (const haptics::Teleop3dRecord& r : rows) haptics::add_push3d_tick(*writer_, r, writer_meta_);
+      writer_->flush();
+    } catch (const FileError& e) {
+      host_.toast(std::string("recording stopped: ") + e.what(), true);
+      writer_.reset();  // disk full or gone: stop recording rather than the session
+    }
+  }
+  latest_ = rows.back();
   std::array<double, 3> felt{}, hand{};
-  int n = 0;
-  for (haptics::Teleop3dRecord r; records_->pop(r); ++n)
-    for (std::size_t k = 0; k < 3; ++k) felt[k] += setup_.alpha_f[k] * r.slave_F_N[k], hand[k] += r.master_F_N[k];
+  const double n = double(rows.size());
+  for (const haptics::Teleop3dRecord& r : rows)
+    for (std::size_t k = 0; k < 3; ++k) felt[k] += alpha_f_[k] * r.slave_F_N[k], hand[k] += r.master_F_N[k];
   t_s_.push_back(latest_.t_s);
   for (std::size_t k = 0; k < 3; ++k) {
-    felt_mean_N_[k] = n ? felt[k] / n : 0.0, hand_mean_N_[k] = n ? hand[k] / n : 0.0;
+    felt_mean_N_[k] = felt[k] / n, hand_mean_N_[k] = hand[k] / n;
     felt_N_[k].push_back(felt_mean_N_[k]);
     hand_N_[k].push_back(hand_mean_N_[k]);
   }
@@ -179,6 +213,13 @@ void Push3dMode::controls() {
   ImGui::Spacing();
   UiProbe& probe = host_.probe();
   if (!error_.empty()) ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(colors::fault), "%s", error_.c_str());
+  // A replay: the recorded session's controls, shown but off.
+  if (replaying_) {
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(colors::master), "replay: the controls are off (%s)",
+                       writer_meta_.controller.empty() ? "recorded" : writer_meta_.controller.c_str());
+    probe.item("push3d_replay_note");
+    ImGui::BeginDisabled();
+  }
   int c = controller_ == haptics::ControllerKind::VirtualImpedance ? 0 : 1;
   ImGui::TextDisabled("controller");
   ImGui::SameLine(110);
@@ -227,6 +268,7 @@ void Push3dMode::controls() {
                       latest_.particle_contact ? "pushing" : "particle free");
   ImGui::TextDisabled("tip height %s", core::format_si(latest_.tip_height_m, "m", 3).c_str());
   ImGui::TextDisabled("torsional signal %.1f mV, normal %.2f V", 1e3 * latest_.lateral_V, latest_.normal_V);
+  if (replaying_) ImGui::EndDisabled();
 }
 
 // The felt forces: the lateral one as an arrow in the sample plane, the
@@ -274,19 +316,20 @@ void Push3dMode::force_display() {
 
 core::Scene Push3dMode::scene() const {
   core::Scene scene;
-  if (!live_) return scene;
-  const double ra = live_->slave().model().particle_radius_m;
+  if (!live_ && !replaying_) return scene;
+  const double ra = particle_radius_m_;
   scene.particles.push_back({{latest_.particle_x_m, latest_.particle_y_m, ra}, ra, 0, latest_.particle_contact, false});
   core::TipState tip;
   tip.apex_m = {latest_.tip_x_m, latest_.tip_y_m, std::max(0.0, latest_.tip_height_m)};
-  tip.radius_m = live_->slave().model().tip_radius_m;
+  tip.radius_m = tip_radius_m_;
   tip.in_contact = latest_.substrate_contact || latest_.particle_contact;
   scene.tip = tip;
   return scene;
 }
 
 void Push3dMode::views_input(const ViewInput2D& input) {
-  // A drag on the 2-D view: the tip's target in the plane.
+  // A drag on the 2-D view: the tip's target in the plane (not in a replay).
+  if (replaying_) return;
   if (input.drag_started) dragging_ = true;
   if (dragging_ && input.drag_m) {
     set_cursor(0, cursor_for_tip(0, input.drag_m->x()));
@@ -310,7 +353,7 @@ void Push3dMode::plots(ImVec2 size) {
 }
 
 std::optional<ModeStatus> Push3dMode::status() const {
-  if (!live_) return std::nullopt;
+  if (!live_ || replaying_) return std::nullopt;
   ModeStatus s;
   s.loop = std::string("3-DOF ") + haptics::controller_name(controller_) + " loop, " +
            std::to_string(int(live_->rate_hz())) + " Hz on the UI thread";
@@ -330,6 +373,7 @@ std::optional<std::string> Push3dMode::action(const std::string& name, const std
     return error_ = restart();
   }
   if (!live_) return error_.empty() ? std::string("no 3-DOF session") : error_;
+  if (replaying_) return std::string("a replay takes no cursor (Back to live first)");
   if (sub == "cursor") {
     for (std::size_t k = 0; k < 3; ++k) set_cursor(k, action_number(args, k + 1));
   } else if (sub == "target") {
@@ -343,13 +387,22 @@ std::optional<std::string> Push3dMode::action(const std::string& name, const std
 
 void Push3dMode::readouts(UiProbe& probe) const {
   probe.value("push3d_running", live_ != nullptr);
-  if (!live_) return;
-  const haptics::Push3dTruth& t = live_->slave().truth();
+  probe.value("push3d_replaying", replaying_);
+  if (!live_ && !replaying_) return;
+  if (replaying_) {
+    probe.value("push3d_replayed_ticks", double(replay_next_));
+    probe.value("push3d_replay_done", replay_next_ >= replay_rows_.size());
+  }
+  probe.value("push3d_recording", writer_ != nullptr);
   probe.value("push3d_t_s", latest_.t_s);
+  probe.value("push3d_tip_x_m", latest_.tip_x_m);
+  probe.value("push3d_tip_y_m", latest_.tip_y_m);
+  probe.value("push3d_particle_x_m", latest_.particle_x_m);
+  probe.value("push3d_particle_y_m", latest_.particle_y_m);
   probe.value("push3d_controller", haptics::controller_name(controller_));
   probe.value("push3d_contact", latest_.substrate_contact);
   probe.value("push3d_particle_contact", latest_.particle_contact);
-  probe.value("push3d_pushes", double(t.pushes));
+  probe.value("push3d_pushes", replaying_ ? double(replay_pushes_) : double(live_->slave().truth().pushes));
   probe.value("push3d_pushed_m", pushed_m());
   probe.value("push3d_tip_height_m", latest_.tip_height_m);
   // kSettle_s of the session's own time since a cursor last moved (scripts
@@ -361,8 +414,100 @@ void Push3dMode::readouts(UiProbe& probe) const {
     probe.value("push3d_hand_" + a + "_N", hand_mean_N_[k]);  // the last frame's means
     probe.value("push3d_felt_" + a + "_N", felt_mean_N_[k]);
     probe.value("push3d_F_s_" + a + "_N", latest_.slave_F_N[k]);
+    probe.value("push3d_F_m_" + a + "_N", latest_.master_F_N[k]);  // the last tick's
+    probe.value("push3d_x_m_" + a + "_m", latest_.master_x_m[k]);
     probe.value("push3d_cursor_" + a + "_m", cursor_m_[k]);
   }
+}
+
+// [SECTION] Recording and replay ---------------------------------------------------------
+
+std::optional<std::string> Push3dMode::start_recording(const std::string& path) {
+  if (replaying_) return std::string("a replay is not recorded");
+  if (!live_) return error_.empty() ? std::string("no 3-DOF session to record") : error_;
+  stop_recording();
+  writer_meta_ = haptics::Push3dRecordingMeta{};
+  writer_meta_.preset = setup_.preset;
+  writer_meta_.controller = haptics::controller_name(controller_);
+  writer_meta_.end = "app";
+  writer_meta_.alpha_p = setup_.alpha_p, writer_meta_.alpha_f = setup_.alpha_f;
+  writer_meta_.particle_radius_m = particle_radius_m_, writer_meta_.tip_radius_m = tip_radius_m_;
+  try {
+    json::Value header = haptics::push3d_recording_header(writer_meta_);
+    header["rate_hz"] = live_->rate_hz();
+    writer_ = std::make_unique<haptics::RecordingWriter>(path, header);
+  } catch (const FileError& e) {
+    return std::string(e.what());
+  }
+  writer_t0_s_ = latest_.t_s;
+  return std::string();
+}
+
+void Push3dMode::stop_recording() {
+  if (!writer_) return;
+  const std::string path = writer_->path();
+  const auto n = writer_->samples();
+  try {
+    writer_->close();
+    host_.toast("recorded " + std::to_string(n) + " ticks to " + path + " (telenano replay " + path + ")");
+  } catch (const FileError& e) {
+    host_.toast(e.what(), true);
+  }
+  writer_.reset();
+}
+
+std::optional<std::pair<std::string, double>> Push3dMode::recording() const {
+  if (!writer_) return std::nullopt;
+  return std::pair{writer_->path(), latest_.t_s - writer_t0_s_};
+}
+
+std::string Push3dMode::begin_replay(const haptics::Recording& rec) {
+  if (!haptics::is_push3d_recording(rec)) return "not a 3-DOF push recording (mode push-3d)";
+  stop_recording();
+  live_.reset();  // Back to live starts a fresh session (enter())
+  replay_rows_ = haptics::push3d_records(rec);
+  writer_meta_ = haptics::push3d_recording_meta(rec);
+  alpha_f_ = writer_meta_.alpha_f;
+  particle_radius_m_ = writer_meta_.particle_radius_m;
+  tip_radius_m_ = writer_meta_.tip_radius_m;
+  replaying_ = true;
+  replay_restart();
+  return "";
+}
+
+void Push3dMode::replay_restart() {
+  clear_signals();
+  replay_next_ = 0;
+  replay_pushes_ = 0;
+  if (!replay_rows_.empty()) {
+    latest_ = replay_rows_.front();
+    particle_start_m_ = {latest_.particle_x_m, latest_.particle_y_m};
+  }
+}
+
+void Push3dMode::replay_until(double t_s) {
+  // In chunks of at most kReplayChunk_s of the recording: a slow frame or a
+  // fast replay still gives the plot its rows (a frame's worth when live).
+  frame_rows_.clear();
+  for (; replay_next_ < replay_rows_.size() && replay_rows_[replay_next_].t_s <= t_s; ++replay_next_) {
+    const haptics::Teleop3dRecord& r = replay_rows_[replay_next_];
+    const bool was = replay_next_ > 0 && replay_rows_[replay_next_ - 1].particle_contact;
+    if (r.particle_contact && !was) ++replay_pushes_;
+    if (!frame_rows_.empty() && r.t_s - frame_rows_.front().t_s >= kReplayChunk_s) {
+      absorb(frame_rows_);
+      frame_rows_.clear();
+    }
+    frame_rows_.push_back(r);
+  }
+  absorb(frame_rows_);
+}
+
+void Push3dMode::end_replay() {
+  if (!replaying_) return;
+  replaying_ = false;
+  replay_rows_.clear();
+  writer_meta_ = haptics::Push3dRecordingMeta{};
+  clear_signals();
 }
 
 }  // namespace telenano::app::gui

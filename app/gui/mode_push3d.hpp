@@ -12,6 +12,11 @@
 // The session runs on the UI thread, a frame's worth of ticks at a time on
 // its simulated clock (at most kMaxFrameStep_s a frame: a slow frame slows
 // the push instead of jumping it), as the Training mode steps its attempts.
+//
+// Record (the top bar, `do record`, --record) writes the session's every
+// tick as a push-3d recording (haptics/session/push3d_recording.hpp); the
+// replay mode plays one back here: the views, the force display and the plot
+// follow the recorded ticks, the controls are off and say so.
 #pragma once
 
 #include <array>
@@ -24,6 +29,7 @@
 #include "app/gui/plot.hpp"
 #include "app/gui/session_host.hpp"
 #include "haptics/devices/operators.hpp"
+#include "haptics/session/push3d_recording.hpp"
 #include "haptics/session/push3d_scenario.hpp"
 #include "physics/core/height_map.hpp"
 
@@ -46,8 +52,23 @@ class Push3dMode final : public GuiMode {
   // push3d cursor X Y Z | target FX FY | z Z | controller vi|frs | restart
   std::optional<std::string> action(const std::string& name, const std::vector<std::string>& args) override;
   void readouts(UiProbe& probe) const override;
+  std::optional<std::string> start_recording(const std::string& path) override;
+  void stop_recording() override;
+  std::optional<std::pair<std::string, double>> recording() const override;
+
+  // [SECTION] Replay (driven by ReplayMode) ----------------------------------
+  // Stops the live session and takes the recording's ticks; "" or why not.
+  std::string begin_replay(const haptics::Recording& recording);
+  // Feed the ticks up to `t_s` of the recording's time.
+  void replay_until(double t_s);
+  void replay_restart();
+  void end_replay();
+  bool replaying() const { return replaying_; }
+  // The views set for this mode (map, tip meshes, scales); enter() does it.
+  void show_views();
 
   static constexpr double kMaxFrameStep_s = 0.1;
+  static constexpr double kReplayChunk_s = 0.02;  // a replay's plot row at most this much of the recording
   static constexpr double kSettle_s = 5;  // push3d_settled: session time since the last cursor move
   // The hand on each arm: a spring to its cursor (N/m, N s/m, N).
   static constexpr double kHandStiffness_N_per_m = 200, kHandDamping_N_s_per_m = 5, kHandMax_N = 2;
@@ -60,6 +81,10 @@ class Push3dMode final : public GuiMode {
   double cursor_for_tip(std::size_t axis, double tip_m) const;
   void force_display();
   double pushed_m() const;  // the particle from where it started
+  // This frame's ticks: recorded (while recording), the latest, the means
+  // shown, the plot's row.
+  void absorb(const std::vector<haptics::Teleop3dRecord>& rows);
+  void clear_signals();
 
   ModeHost& host_;
   SessionHost& session_;
@@ -73,6 +98,19 @@ class Push3dMode final : public GuiMode {
   // means: the forces shown and read out (the per-tick deflection noise,
   // some 20 nN through the stiff in-plane directions, averages out).
   std::unique_ptr<haptics::Teleop3dRecordQueue> records_;
+  std::vector<haptics::Teleop3dRecord> frame_rows_;  // this frame's (reused)
+  // What the views and the felt forces need, from the live slave or the recording.
+  std::array<double, 3> alpha_f_{};
+  double particle_radius_m_ = 0, tip_radius_m_ = 0;
+  // Recording.
+  std::unique_ptr<haptics::RecordingWriter> writer_;
+  haptics::Push3dRecordingMeta writer_meta_;
+  double writer_t0_s_ = 0;
+  // Replay.
+  bool replaying_ = false;
+  std::vector<haptics::Teleop3dRecord> replay_rows_;
+  std::size_t replay_next_ = 0;
+  int replay_pushes_ = 0;
   std::array<double, 3> felt_mean_N_{}, hand_mean_N_{};
   std::string error_;
   core::HeightMap map_;

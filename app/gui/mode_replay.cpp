@@ -9,8 +9,8 @@ namespace telenano::app::gui {
 
 namespace fs = std::filesystem;
 
-ReplayMode::ReplayMode(ModeHost& host, SessionHost& session, GuiMode& touch, GuiMode& tactile)
-    : host_(host), session_(session), touch_(touch), tactile_(tactile), recorded_(&touch) {}
+ReplayMode::ReplayMode(ModeHost& host, SessionHost& session, GuiMode& touch, GuiMode& tactile, Push3dMode& push3d)
+    : host_(host), session_(session), touch_(touch), tactile_(tactile), push3d_(push3d), recorded_(&touch) {}
 
 std::string ReplayMode::open(const std::string& path) {
   std::unique_ptr<haptics::Recording> rec;
@@ -20,6 +20,15 @@ std::string ReplayMode::open(const std::string& path) {
     return e.what();
   }
   if (rec->samples.empty()) return path + ": the recording holds no samples";
+  if (haptics::is_push3d_recording(*rec)) {  // the 3-DOF push mode plays its own ticks
+    if (recorded_ != &push3d_) leave();      // the replay shown so far ends
+    session_.stop();
+    if (const std::string why = push3d_.begin_replay(*rec); !why.empty()) return path + ": " + why;
+    recorded_ = &push3d_;
+    push3d_.show_views();
+    return start(std::move(rec), path);
+  }
+  if (recorded_ == &push3d_) push3d_.end_replay();
   // The views of the recorded scenario; the live session stops meanwhile.
   const json::Value* scenario = rec->header.find("scenario");
   const json::Value* mode = rec->header.find("mode");
@@ -32,6 +41,10 @@ std::string ReplayMode::open(const std::string& path) {
   const std::optional<ModeKind> kind = mode && mode->is_string() ? parse_mode(mode->as_string()) : std::nullopt;
   recorded_ = kind == ModeKind::tactile ? &tactile_ : &touch_;
   session_.show_views(host_.views());  // the recorded scenario's sample, now
+  return start(std::move(rec), path);
+}
+
+std::string ReplayMode::start(std::unique_ptr<haptics::Recording> rec, const std::string& path) {
   if (!rec->tail.empty()) host_.toast("recording ends early: " + rec->tail, true);
   recording_ = std::move(rec);
   path_ = path;
@@ -42,9 +55,22 @@ std::string ReplayMode::open(const std::string& path) {
   return "";
 }
 
+void ReplayMode::enter() {
+  if (recorded_ == &push3d_) push3d_.show_views();  // after the previous mode's leave()
+}
+
 void ReplayMode::leave() {
   recording_.reset();
-  session_.end_replay();
+  if (recorded_ == &push3d_) {
+    push3d_.end_replay();
+    push3d_.leave();
+  } else {
+    session_.end_replay();
+  }
+}
+
+void ReplayMode::readouts(UiProbe& probe) const {
+  if (recorded_ == &push3d_) push3d_.readouts(probe);
 }
 
 void ReplayMode::pull() {
@@ -54,9 +80,14 @@ void ReplayMode::pull() {
     wall_s_ = now_s;
     if (!paused_) t_s_ += dt * speed_;
     const auto& samples = recording_->samples;
-    const bool along_path = recorded_->kind() == ModeKind::tactile;
-    while (next_ < samples.size() && samples[next_].t_s <= t_s_) session_.replay_row(samples[next_++], along_path);
-    session_.trim_history();
+    if (recorded_ == &push3d_) {
+      push3d_.replay_until(t_s_);
+      while (next_ < samples.size() && samples[next_].t_s <= t_s_) ++next_;
+    } else {
+      const bool along_path = recorded_->kind() == ModeKind::tactile;
+      while (next_ < samples.size() && samples[next_].t_s <= t_s_) session_.replay_row(samples[next_++], along_path);
+      session_.trim_history();
+    }
     if (next_ >= samples.size()) t_s_ = samples.back().t_s, paused_ = true;
   }
   recorded_->pull();
@@ -84,7 +115,8 @@ void ReplayMode::controls() {
     ImGui::SameLine();
     if (ImGui::Button("Restart")) {
       next_ = 0, t_s_ = t0, paused_ = false;
-      session_.replay_restart();
+      if (recorded_ == &push3d_) push3d_.replay_restart();
+      else session_.replay_restart();
     }
     const bool back = ImGui::Button("Back to live", {-1, 0});
     host_.probe().item("back_to_live");

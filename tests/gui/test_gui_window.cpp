@@ -646,6 +646,64 @@ TEST(GuiWindow, TrainingModeRunsTouchWithTheMasterAndRecordsIt) {
   }
 }
 
+// The 3-DOF push recorded in the app (Record while in the mode) holds every
+// axis (its axes block) and replays in the mode: fed every recorded tick,
+// the mode ends on the recorded last tick exactly (the tip, the particle,
+// each axis' sensed and hand force, as `telenano replay` reads the file),
+// with the push's one contact, the plot drawn from the ticks and the
+// controls off and saying so.
+void three_dof_push_replays_as_recorded(const fs::path& dir, const fs::path& recording) {
+  const auto rp = test_cli::run({"replay", recording.string(), "-o", (dir / "replay.csv").string()});
+  ASSERT_EQ(rp.status, 0) << rp.err;
+  const json::Value file = json::parse(rp.out);
+  EXPECT_EQ(file.find("mode")->as_string(), "push-3d");
+  EXPECT_TRUE(file.find("complete")->as_bool());
+  const double samples = file.find("samples")->as_number();
+  EXPECT_GT(samples, 2000);  // seconds of session at 1 kHz
+  EXPECT_EQ(file.find("axes_frames")->as_number(), samples);
+  // The recorded last tick.
+  std::ifstream csv(dir / "replay.csv");
+  std::string header, line, last;
+  std::getline(csv, header);
+  while (std::getline(csv, line)) last = line;
+  auto cells = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream ss(text);
+    for (std::string c; std::getline(ss, c, ',');) out.push_back(c);
+    return out;
+  };
+  const auto names = cells(header), row = cells(last);
+  auto recorded = [&](const std::string& name) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return std::stod(row.at(i));
+    throw std::runtime_error("no column " + name);
+  };
+  const json::Value doc = read_json(dir / "replayed.json");
+  EXPECT_EQ(doc.find("values")->find("mode")->as_string(), "push-3d");
+  EXPECT_EQ(value(doc, "replaying"), 1);
+  EXPECT_EQ(value(doc, "push3d_replaying"), 1);
+  EXPECT_EQ(value(doc, "push3d_replayed_ticks"), samples);
+  EXPECT_EQ(value(doc, "push3d_tip_x_m"), recorded("tip_x_m"));
+  EXPECT_EQ(value(doc, "push3d_tip_y_m"), recorded("tip_y_m"));
+  EXPECT_EQ(value(doc, "push3d_particle_x_m"), recorded("p0_x_m"));
+  EXPECT_EQ(value(doc, "push3d_particle_y_m"), recorded("p0_y_m"));
+  for (const char* axis : {"x", "y", "z"}) {
+    EXPECT_EQ(value(doc, std::string("push3d_F_s_") + axis + "_N"), recorded(std::string("axes_F_s_") + axis + "_N"))
+        << axis;
+    EXPECT_EQ(value(doc, std::string("push3d_F_m_") + axis + "_N"), recorded(std::string("axes_F_m_") + axis + "_N"))
+        << axis;
+    EXPECT_EQ(value(doc, std::string("push3d_x_m_") + axis + "_m"), recorded(std::string("axes_") + axis + "_m_m"))
+        << axis;
+  }
+  EXPECT_EQ(value(doc, "push3d_pushes"), 1);
+  EXPECT_GT(value(doc, "push3d_pushed_m"), 0.5e-6);
+  doc.find("widgets")->find("push3d_replay_note") ? SUCCEED() : ADD_FAILURE() << "no replay note in the controls";
+  // The plot follows the ticks: the felt x force's blue fills part of it.
+  const core::Image img = edge::read_png((dir / "replayed.png").string());
+  const auto blue = [](int r, int g, int b) { return b > 200 && g > 130 && g < 190 && r < 120; };
+  EXPECT_GT(count(img, widget(doc, "plot_push3d"), blue), 100);
+}
+
 // The 3-DOF tele-push mode (issue 17): the script presses the tip down with
 // the z arm and pulls the x and y arms toward a cursor beyond the particle
 // (a spring hand on each arm, 200 N/m); the tip comes down, meets the
@@ -661,15 +719,23 @@ TEST(GuiWindow, ThreeDofPushModeMovesTheParticleAndFeelsTheForces) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push3d");
   std::ostringstream script;
+  const fs::path recording = dir / "push3d.tnrec";
   script << "do mode push-3d\n"
             "wait 0.3\n"
             "screenshot " << (dir / "start.png").string() << "\n"
+            "do record " << recording.string() << "\n"
             "do push3d cursor 0 0 0.006\n"
             "wait 1.5\n"
             "do push3d cursor 0.0085 0.0085 0.006\n"
             "until push3d_particle_contact 120\n"
             "until push3d_settled 240\n"
             "screenshot " << (dir / "pushed.png").string() << "\n"
+            "do record stop\n"
+            // The recording played back in the mode, at 10x, to its end.
+            "do replay " << recording.string() << " 10\n"
+            "until push3d_replay_done 240\n"
+            "wait 0.3\n"
+            "screenshot " << (dir / "replayed.png").string() << "\n"
             "quit\n";
   const auto run = play(dir, "push3d.txt", script.str());
   ASSERT_EQ(run.status, 0) << run.err;
@@ -692,4 +758,10 @@ TEST(GuiWindow, ThreeDofPushModeMovesTheParticleAndFeelsTheForces) {
   const core::Image img = edge::read_png((dir / "pushed.png").string());
   const auto blue = [](int r, int g, int b) { return b > 200 && g > 130 && g < 190 && r < 120; };
   EXPECT_GT(count(img, widget(pushed, "push3d_forces"), blue), 150);
+  EXPECT_EQ(value(pushed, "recording"), 1);
+  EXPECT_EQ(value(pushed, "push3d_recording"), 1);
+  {
+    SCOPED_TRACE("the app recorded the 3-DOF push and replays it: the replay ends on the recorded last tick");
+    three_dof_push_replays_as_recorded(dir, recording);
+  }
 }
