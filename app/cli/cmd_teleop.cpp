@@ -239,7 +239,7 @@ int cmd_teleop(const Argv& argv) {
   out["controller"] = controller;
   json::put(out, s, kSummaryFields);
   json::Value faults;
-  for (std::size_t k = 0; k < (slave->rig ? haptics::kFaultKinds : haptics::kLoopFaultKinds); ++k)
+  for (std::size_t k = 0; k < (slave->rig || net ? haptics::kFaultKinds : haptics::kLoopFaultKinds); ++k)
     faults[haptics::fault_name(k)] = s.fault_ticks[k];
   out["faults"] = faults;
   json::Value loop;

@@ -1,4 +1,4 @@
-// `telenano slave-serve` in a process of its own for the two-process link
+// `telenano slave-serve` (or rig-sim) in a process of its own for the two-process link
 // tests (tests/cli/test_link_cli.cpp, the app's tests/gui): its stdout on a
 // pipe, read line by line with a timeout; killed (by its pid) on
 // destruction if it is still running, so a failing test leaves no server.
@@ -21,7 +21,9 @@ namespace telenano::test_cli {
 // `telenano slave-serve ARGS`, its stdout on a pipe; killed on destruction if still running.
 class ServerProcess {
  public:
-  explicit ServerProcess(const std::vector<std::string>& args) {
+  explicit ServerProcess(const std::vector<std::string>& args) : ServerProcess("slave-serve", args) {}
+  // `telenano COMMAND ARGS` (rig-sim: the Nanonis-protocol server).
+  ServerProcess(const std::string& command, const std::vector<std::string>& args) {
     int fds[2];
     if (::pipe(fds) != 0) return;
     pid_ = ::fork();
@@ -29,7 +31,7 @@ class ServerProcess {
       ::dup2(fds[1], STDOUT_FILENO);
       ::close(fds[0]);
       ::close(fds[1]);
-      std::vector<std::string> all = {TELENANO_BINARY, "slave-serve"};
+      std::vector<std::string> all = {TELENANO_BINARY, command};
       all.insert(all.end(), args.begin(), args.end());
       std::vector<char*> argv;
       for (auto& a : all) argv.push_back(a.data());
@@ -82,6 +84,13 @@ class ServerProcess {
   }
   int status() const { return status_; }
   bool started() const { return pid_ > 0 && out_ >= 0; }
+  // Stops it now (SIGKILL: a controller that dies mid-session) and reaps it.
+  void kill_now() {
+    if (pid_ <= 0 || exited_) return;
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, nullptr, 0);
+    exited_ = true;
+  }
 
  private:
   pid_t pid_ = -1;
