@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "app/edge/png_file.hpp"
+#include "app/gui/mode_calibrate.hpp"
 #include "app/gui/mode_push.hpp"
 #include "app/gui/mode_push3d.hpp"
 #include "app/gui/mode_replay.hpp"
@@ -83,6 +84,7 @@ GuiApp::GuiApp(GuiWindow& window, const GuiOptions& options)
   modes_.push_back(std::make_unique<PushMode>(host, session_));
   modes_.push_back(std::make_unique<TrainMode>(host, session_));
   modes_.push_back(std::make_unique<Push3dMode>(host, session_));
+  modes_.push_back(std::make_unique<CalibrateMode>(host, session_));
   modes_.push_back(std::move(replay));
 
   const ModeKind first = options_.file.empty() ? options_.mode : ModeKind::viewer;

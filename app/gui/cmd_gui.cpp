@@ -31,7 +31,7 @@ const char* kHeadless =
 
 int cmd_gui(const Argv& argv) {
   Args args("telenano gui",
-            "[FILE] [--script FILE] [--mode tele-touch|tactile|viewer|push|training|push-3d] [--slave S | --observe HOST:PORT] [options]",
+            "[FILE] [--script FILE] [--mode tele-touch|tactile|viewer|push|training|push-3d|calibration] [--slave S | --observe HOST:PORT] [options]",
             "The desktop app: the Nano Visulator's 3-D view, 2-D view and OM panel, the virtual master and\n"
             "live plots, in training mode (virtual master, Nano Simulator, virtual sample) unless FILE opens\n"
             "the file viewer. Needs a display (X11); docs/user-guide.md walks through it.\n"
@@ -40,7 +40,7 @@ int cmd_gui(const Argv& argv) {
             "With --observe the app shows a running slave-serve session (tip, force, master, sample) and\n"
             "commands nothing.");
   args.positional("FILE", "an AFM file to open in the file viewer", false)
-      .option("--mode", "MODE", "tele-touch (default), tactile, viewer, push (task-based pushing), training (the course) or push-3d (3-DOF tele-push)")
+      .option("--mode", "MODE", "tele-touch (default), tactile, viewer, push (task-based pushing), training (the course), push-3d (3-DOF tele-push) or calibration (the calibration wizard)")
       .option("--scenario", "NAME", "touch-si | touch-mica | tactile-grating | tactile-qdots (default: the mode's first)")
       .option("--script", "FILE", "play scripted input (keys, mouse, waits, screenshots), then quit; prints a JSON summary")
       .option("--record", "FILE.tnrec", "record the session from the start")
@@ -61,7 +61,7 @@ int cmd_gui(const Argv& argv) {
   gui::GuiOptions options;
   if (!args.positionals().empty()) options.file = args.positional_at(0);
   options.mode = *gui::parse_mode(
-      args.choice("--mode", options.file.empty() ? "tele-touch" : "viewer", {"tele-touch", "tactile", "viewer", "push", "training", "push-3d"}));
+      args.choice("--mode", options.file.empty() ? "tele-touch" : "viewer", {"tele-touch", "tactile", "viewer", "push", "training", "push-3d", "calibration"}));
   options.scenario = args.str("--scenario", "");
   options.record = args.str("--record", "");
   if (!options.record.empty()) haptics::check_recording_target(options.record);  // before any window opens

@@ -14,13 +14,14 @@ struct ModeRow {
   const char* alias;
   const char* button;
 };
-constexpr std::array<ModeRow, 7> kModeTable = {{
+constexpr std::array<ModeRow, 8> kModeTable = {{
     {ModeKind::touch, "tele-touch", "touch", "Tele-touch"},
     {ModeKind::tactile, "tactile", "tactile", "Surface tactile"},
     {ModeKind::viewer, "viewer", "file-viewer", "File viewer"},
     {ModeKind::push, "push", "pushing", "Pushing"},
     {ModeKind::push3d, "push-3d", "push3d", "3-DOF push"},
     {ModeKind::train, "training", "train", "Training"},
+    {ModeKind::calibrate, "calibration", "calibrate", "Calibration"},
     {ModeKind::replay, "replay", "replay", nullptr},
 }};
 

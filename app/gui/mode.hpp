@@ -31,10 +31,10 @@ namespace telenano::app::gui {
 class Plot;
 struct Fonts;
 
-enum class ModeKind { touch, tactile, viewer, push, replay, train, push3d };
+enum class ModeKind { touch, tactile, viewer, push, replay, train, push3d, calibrate };
 
 // The mode's name in --mode, `do mode`, recordings and readouts
-// ("tele-touch", "tactile", "viewer", "push", "replay", "training", "push-3d").
+// ("tele-touch", "tactile", "viewer", "push", "replay", "training", "push-3d", "calibration").
 const char* mode_name(ModeKind kind);
 // The modes a user can pick (top bar, --mode, `do mode`), by name or alias
 // ("touch", "file-viewer", "pushing"); nullopt for any other text.

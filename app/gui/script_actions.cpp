@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 
+#include "app/cli/calibration_run.hpp"
 #include "app/cli/cli_args.hpp"
 #include "app/gui/master_widget.hpp"
 #include "app/gui/mode.hpp"
@@ -125,10 +126,28 @@ std::string check_push3d(const std::vector<std::string>& a) {
   return "unknown push3d action '" + sub + "' (cursor, target, z, controller, restart)";
 }
 
+// `calibrate` (app/gui/mode_calibrate.cpp): run a kind, cancel, save, apply, name the cantilever.
+std::string check_calibrate(const std::vector<std::string>& a) {
+  const std::string& sub = a[0];
+  const auto args_for = [&](std::size_t n) -> std::string {
+    if (a.size() == n + 1) return "";
+    return "'calibrate " + sub + "' takes " + std::to_string(n) + " argument" + (n == 1 ? "" : "s");
+  };
+  if (sub == "cancel" || sub == "apply") return args_for(0);
+  if (sub == "save" || sub == "cantilever") return args_for(1);
+  if (sub == "run") {
+    if (auto why = args_for(1); !why.empty()) return why;
+    std::vector<std::string> kinds;
+    for (const auto& k : calibration_kinds()) kinds.emplace_back(k.name);
+    return one_of(a[1], kinds, "a calibration");
+  }
+  return "unknown calibrate action '" + sub + "' (run, cancel, save, apply, cantilever)";
+}
+
 const std::vector<ActionSpec>& actions() {
   using Camera = render::OrbitCamera;
   static const std::vector<ActionSpec> table = {
-      {"mode", "tele-touch|tactile|viewer|push|training|push-3d", 1, 1, {},
+      {"mode", "tele-touch|tactile|viewer|push|training|push-3d|calibration", 1, 1, {},
        [](const auto& a) { return one_of(a[0], mode_words(), "a mode"); }},
       {"scenario", "NAME", 1, 1, {}, [](const auto& a) { return one_of(a[0], training_scenarios(), "a scenario"); }},
       {"finger", "F_N", 1, 1, {{0, 1, -MasterWidget::kSensorRange_N, MasterWidget::kSensorRange_N}}, nullptr},
@@ -160,6 +179,7 @@ const std::vector<ActionSpec>& actions() {
       {"param", "KEY VALUE", 2, 2, {}, nullptr},
       {"train", "start|stop|exercise ID [LEVEL]|trainee NAME|db FILE|guidance auto|on|off|answer K", 1, 3, {}, check_train},
       {"push3d", "cursor X_M Y_M Z_M|target FX FY|z Z_M|controller vi|frs|restart", 1, 4, {}, check_push3d},
+      {"calibrate", "run deflection|spring-constant|stage|cancel|save FILE|apply|cantilever NAME", 1, 2, {}, check_calibrate},
   };
   return table;
 }

@@ -165,6 +165,13 @@ void SessionHost::connect(const std::string& slave) {
   start();
 }
 
+void SessionHost::choose_slave(const std::string& slave) {
+  stop();
+  disconnected_ = false;
+  error_.clear();
+  options_.slave.slave = slave;
+}
+
 void SessionHost::disconnect() {
   stop();
   disconnected_ = true;

@@ -101,6 +101,11 @@ class SessionHost {
   void disconnect();
   bool disconnected() const { return disconnected_; }
   const std::string& slave_text() const { return options_.slave.slave; }
+  // The slave with its --rig-set and --dry-run (the calibration wizard opens it so).
+  const SlaveOptions& slave_options() const { return options_.slave; }
+  // Drive `slave` from the next start() on (its --rig-set and --dry-run kept);
+  // nothing starts now (the calibration wizard's Apply).
+  void choose_slave(const std::string& slave);
   // The slave's status while a session runs on another slave than the
   // session's own simulator (kind, I/O rate, latency, latched faults).
   std::optional<haptics::SlaveStatus> slave_status() const;

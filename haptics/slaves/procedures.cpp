@@ -29,6 +29,7 @@ void ProcedureClock::tick() {
   if (stop_ && stop_->load()) throw InputError("interrupted (the slave was left safe)");
   slave_.advance(t_s_, tick_s_);
   t_s_ += tick_s_;
+  if (time_out_) time_out_->store(t_s_, std::memory_order_relaxed);
   if (!real_time_) return;
   // On schedule when ahead of it; when behind (a slow measurement), the
   // tick still lasts its length, so that a wait waits.

@@ -38,6 +38,8 @@ class ProcedureClock {
   double tick_s() const noexcept { return tick_s_; }
   // Set: wait() throws telenano::InputError("interrupted") when it turns true (SIGINT/SIGTERM).
   void set_stop_flag(const std::atomic<bool>* stop) noexcept { stop_ = stop; }
+  // Set: each tick stores now_s() there (another thread's progress readout).
+  void set_time_out(std::atomic<double>* t_s) noexcept { time_out_ = t_s; }
 
  private:
   SlaveDevice& slave_;
@@ -45,6 +47,7 @@ class ProcedureClock {
   bool real_time_;
   std::chrono::steady_clock::time_point deadline_;
   const std::atomic<bool>* stop_ = nullptr;
+  std::atomic<double>* time_out_ = nullptr;
 };
 
 struct ApproachResult {
