@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "app/gui/mode_panel.hpp"
+#include "app/gui/slave_chooser.hpp"
 #include "app/gui/style.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/si_format.hpp"
@@ -53,13 +54,14 @@ CalibrateMode::CalibrateMode(ModeHost& host, SessionHost& session)
 
 void CalibrateMode::enter() {
   // The slave is the wizard's while it is open: the teleoperation session lets it go.
-  session_.stop();
+  session_.set_held(true);
   session_.show_views(host_.views());
 }
 
 void CalibrateMode::leave() {
   // The slave goes back to the session: a running calibration stops first (the slave left safe).
   worker_.stop_and_join();
+  session_.set_held(false);
 }
 
 void CalibrateMode::pull() {
@@ -79,7 +81,6 @@ std::string CalibrateMode::run(CalibrationKind kind) {
   if (worker_.busy()) return "a calibration is running (cancel it first)";
   if (session_.observing()) return "observing: read-only, no slave to calibrate";
   kind_ = kind;
-  session_.stop();
   const physics::Params params = session_.params().params();
   CalibrationSettings settings = default_calibration_settings(params);
   settings.cantilever = cantilever_;
@@ -128,19 +129,16 @@ std::string CalibrateMode::apply() {
 void CalibrateMode::controls() {
   UiProbe& probe = host_.probe();
   mode_heading(host_.fonts(), "Calibration", "Sec. 3.1, Figs. 3.5, 3.17: a new cantilever, the stage",
-               "Choose what to calibrate, Run, check the result against its data, then Save and Apply.");
+               "Choose the slave and what to calibrate, Run, check the result against its data, then Save and Apply.");
   const bool busy = worker_.busy();
-  ImGui::Spacing();
-  ImGui::PushTextWrapPos(0);
-  ImGui::TextDisabled("slave");
-  ImGui::SameLine(80);
-  ImGui::TextUnformatted(session_.slave_text().c_str());
-  probe.item("calibration_slave");
-  ImGui::TextDisabled("(chosen in Tele-touch > Slave; the teleoperation session is stopped here)");
-  ImGui::PopTextWrapPos();
+  // The slave: the session's (Connect here picks it for the wizard and, after it, the session).
+  section("1  Slave");
+  if (busy) ImGui::BeginDisabled();
+  chooser_.draw(session_, probe);
+  if (busy) ImGui::EndDisabled();
 
   // 1. What.
-  section("1  Calibration");
+  section("2  Calibration");
   if (busy) ImGui::BeginDisabled();
   for (const CalibrationKindInfo& k : calibration_kinds()) {
     if (ImGui::RadioButton(k.name, kind_ == k.kind)) kind_ = k.kind;
@@ -155,7 +153,7 @@ void CalibrateMode::controls() {
   if (busy) ImGui::EndDisabled();
 
   // 2. Run, progress, cancel.
-  section("2  Run");
+  section("3  Run");
   if (busy) ImGui::BeginDisabled();
   if (ImGui::Button("Run", {120, 0}))
     if (const std::string why = run(kind_); !why.empty()) host_.toast(why, true);
@@ -178,19 +176,20 @@ void CalibrateMode::controls() {
     ImGui::PushTextWrapPos(0);
     if (progress_.state == State::failed)
       ImGui::TextColored({1.f, 0.45f, 0.35f, 1.f}, "%s", progress_.message.c_str());
-    else if (!progress_.message.empty())
-      ImGui::TextDisabled("%s (%.1f s)", progress_.message.c_str(), progress_.wall_s);
-    if (!busy && std::abs(progress_.backed_off_m) > 1e-9)
-      ImGui::TextDisabled("z backed off %s from the sample as the slave closed", si(progress_.backed_off_m, "m", 3).c_str());
+    else if (!progress_.message.empty()) {
+      const std::string backed = std::abs(progress_.backed_off_m) > 1e-9
+                                     ? "; z backed off " + si(progress_.backed_off_m, "m", 3) : std::string();
+      ImGui::TextDisabled("%s%s (%.1f s)", progress_.message.c_str(), backed.c_str(), progress_.wall_s);
+    }
     ImGui::PopTextWrapPos();
   }
 
   // 3. The result.
-  section("3  Result");
+  section("4  Result");
   result_panel();
 
   // 4. Save and apply.
-  section("4  Save and apply");
+  section("5  Save and apply");
   if (!outcome_ || busy) ImGui::BeginDisabled();
   if (progress_.beside && ImGui::Button("Use the file beside the rig"))
     std::snprintf(save_path_, sizeof save_path_, "%s", progress_.beside->c_str());

@@ -11,8 +11,9 @@
 //      averaged step responses);
 //   4. Save the calibration file (merged as `calibrate -o` merges), and
 //      Apply: the session drives the slave with it (?cal=FILE).
-// The teleoperation session is stopped while the wizard is open: the slave
-// is the wizard's.
+// The slave is the session's (the chooser here or in tele-touch picks it);
+// the session is held (stopped) while the wizard is open: the slave is the
+// wizard's.
 #pragma once
 
 #include <memory>
@@ -22,6 +23,7 @@
 #include "app/gui/mode.hpp"
 #include "app/gui/plot.hpp"
 #include "app/gui/session_host.hpp"
+#include "app/gui/slave_chooser.hpp"
 
 namespace telenano::app::gui {
 
@@ -58,6 +60,7 @@ class CalibrateMode final : public GuiMode {
   std::string save_error_;
   unsigned long long frames_while_running_ = 0;  // frames drawn while the worker ran
   Plot plot_;
+  SlaveChooser chooser_;
 };
 
 }  // namespace telenano::app::gui

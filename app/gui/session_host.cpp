@@ -94,7 +94,7 @@ void SessionHost::load_scenario(const std::string& scenario, bool start_it) {
 
 void SessionHost::start() {
   stop();
-  if (disconnected_) return;
+  if (disconnected_ || held_) return;
   error_.clear();
   history_.clear();
   path_history_.clear();
@@ -163,6 +163,11 @@ void SessionHost::connect(const std::string& slave) {
   options_.slave = SlaveOptions{};
   options_.slave.slave = slave;
   start();
+}
+
+void SessionHost::set_held(bool held) {
+  held_ = held;
+  if (held_) stop();
 }
 
 void SessionHost::choose_slave(const std::string& slave) {

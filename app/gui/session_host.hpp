@@ -100,6 +100,10 @@ class SessionHost {
   // Stop the session and close the slave: nothing runs until connect().
   void disconnect();
   bool disconnected() const { return disconnected_; }
+  // Held: a mode has the slave to itself (the calibration wizard); the
+  // session stops and start() and connect() start nothing until released.
+  void set_held(bool held);
+  bool held() const { return held_; }
   const std::string& slave_text() const { return options_.slave.slave; }
   // The slave with its --rig-set and --dry-run (the calibration wizard opens it so).
   const SlaveOptions& slave_options() const { return options_.slave; }
@@ -201,6 +205,7 @@ class SessionHost {
   std::unique_ptr<haptics::LiveSession> live_;
   std::string error_;
   bool disconnected_ = false;
+  bool held_ = false;
   std::unique_ptr<link::ObserverClient> observer_;
   double observer_z0_m_ = 0;           // the first frame's z and tip (the plots start at 0)
   Eigen::Vector2d observer_xy0_m_{0, 0};

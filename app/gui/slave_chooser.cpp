@@ -68,7 +68,9 @@ void SlaveChooser::draw(SessionHost& session, UiProbe& probe) {
   probe.item("slave_disconnect");
   // One line: what the session drives, or why not.
   ImGui::PushTextWrapPos(0);
-  if (session.disconnected())
+  if (session.held())
+    ImGui::TextDisabled("the calibration wizard uses %s (no session runs here)", session.slave_text().c_str());
+  else if (session.disconnected())
     ImGui::TextDisabled("disconnected: no session runs (Connect starts one)");
   else if (!session.error().empty())
     ImGui::TextColored({1.f, 0.45f, 0.35f, 1.f}, "no session: %s", session.error().c_str());

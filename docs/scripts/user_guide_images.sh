@@ -32,6 +32,9 @@ port=$(sed -n 's/.*"tcp_port": \([0-9]*\).*/\1/p' serve.out | head -1)
 gui --observe "127.0.0.1:$port" --script "$scripts/observe.txt"
 wait
 gui --script "$scripts/push3d.txt"
+# The wizard's panel needs the full height: 1600x1000.
+gui --width 1600 --height 1000 --slave comedi:sim --rig-set deflection_sensitivity_m_per_V=40e-9 --mode calibration \
+    --script "$scripts/calibration.txt"
 # The OM camera's noise makes these large: 256-colour palettes.
 /usr/bin/python3 "$shrink" shots/guide-push-*.png
 for f in shots/*.png; do cp "$f" "$images/"; done
