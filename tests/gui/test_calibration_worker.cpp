@@ -35,6 +35,10 @@ TEST(CalibrationWorker, CancelledAtOnceStopsAndLeavesTheRigRetracted) {
   EXPECT_FALSE(w.start(app::CalibrationKind::stage, slave, params, app::default_calibration_settings(params)))
       << "one calibration at a time";
   w.cancel();
+  // The simulated board is not paced: how far the procedure got before the
+  // flag was set depends on the scheduler; after it, at most the tick under
+  // way runs (ProcedureClock checks the flag before each tick of 1 ms).
+  const double at_cancel_s = w.progress().slave_time_s;
   const CalibrationWorker::Progress p = finished(w);
   EXPECT_EQ(p.state, CalibrationWorker::State::cancelled) << p.message;
   EXPECT_EQ(w.outcome(), nullptr);
@@ -42,7 +46,7 @@ TEST(CalibrationWorker, CancelledAtOnceStopsAndLeavesTheRigRetracted) {
   // the stage a few ms behind its ramp (and 20 nm p-p of noise).
   EXPECT_GT(p.backed_off_m, 1.5e-6);
   EXPECT_LT(p.backed_off_m, 2.1e-6);
-  EXPECT_LT(p.slave_time_s, 0.01) << "stopped at its first ticks";
+  EXPECT_LE(p.slave_time_s, at_cancel_s + 2e-3) << "stopped at the tick under way";
 }
 
 TEST(CalibrationWorker, ADoneRunMatchesTheCommandsCodeAndABadSlaveFails) {
