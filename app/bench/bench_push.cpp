@@ -17,7 +17,7 @@ namespace {
 const json::Fields<physics::PushState> kCounterFields = {
     TELENANO_JSON_MEMBERS(physics::PushState, quasi_static_steps, rejected_steps),
     json::field("slip_events", &physics::PushState::events),
-    TELENANO_JSON_MEMBERS(physics::PushState, event_substeps, lcp_pivots, warm_solves, faults)};
+    TELENANO_JSON_MEMBERS(physics::PushState, event_substeps, lcp_pivots, warm_solves, regularised_solves, faults)};
 
 json::Value time_push(const std::string& overrides, int reps) {
   const physics::Params p =

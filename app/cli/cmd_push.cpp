@@ -371,6 +371,7 @@ int cmd_push(const Argv& argv) {
   out["zeta_z_settled_m"] = late_mean(run.history, [](const PushSample& h) { return h.zeta_z_m; });
   out["slip_events"] = s.events;
   out["faults"] = s.faults;
+  out["regularised_solves"] = s.regularised_solves;
   out["wall_s"] = run.wall_s;
   out["simulated_s"] = s.time_s;
   out["speed_vs_real_time"] = number_or_null(run.wall_s > 0 ? s.time_s / run.wall_s : NAN);

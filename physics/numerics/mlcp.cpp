@@ -538,6 +538,21 @@ void solve_mlcp(const MlcpProblem& p, MlcpSolution& s, const MlcpSolution* previ
   s.refined = false;
 }
 
+double solve_mlcp_regularised(MlcpProblem& p, MlcpSolution& s, const MlcpSolution* previous) noexcept {
+  if (p.nf < 1 || p.nf > kMlcpMaxFree || p.n < 0 || p.n > kLcpMaxSize) return 0.0;
+  double eps_now = 0;
+  int pivots = 0;
+  for (const double eps : kMlcpRegularisation) {
+    for (int i = 0; i < p.n; ++i) p.D(i, i) += (eps - eps_now) * p.w_unit[std::size_t(i)] / p.z_unit[std::size_t(i)];
+    eps_now = eps;
+    solve_mlcp(p, s, previous);
+    pivots += s.lcp.pivots;
+    s.lcp.pivots = pivots;
+    if (s.lcp.status == LcpStatus::solved && s.refined) return eps;
+  }
+  return 0.0;
+}
+
 bool solve_mlcp_basis(const MlcpProblem& p, const std::array<bool, kLcpMaxSize>& z_basic, MlcpSolution& s) noexcept {
   if (p.nf < 1 || p.nf > kMlcpMaxFree || p.n < 0 || p.n > kLcpMaxSize) return false;
   return basis_solution(p, z_basic, s) == -1;

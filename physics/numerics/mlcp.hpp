@@ -70,6 +70,19 @@ enum class MlcpStages { warm, lemke, all };
 void solve_mlcp(const MlcpProblem& problem, MlcpSolution& out, const MlcpSolution* previous = nullptr,
                 MlcpStages stages = MlcpStages::all) noexcept;
 
+// The regularised problem, where solve_mlcp's stages found no verified
+// basis: D + eps L with L_ii = w_unit_i / z_unit_i (each row gains a
+// compliance of eps of its unit per unit of its variable), eps from
+// kMlcpRegularisation in turn until a basis verifies on the regularised
+// problem, which is left in `problem`. The guarantee: for an M = D - C A^-1
+// B that is copositive (a contact problem: A symmetric positive definite,
+// B = -C^T, D copositive, docs/pushing.md Sec. 2), M + eps L is strictly
+// copositive, so its LCP has a solution for every q and Lemke's method ends
+// on one (Cottle, Pang & Stone 1992, Thm 3.8.5 and 4.4.9). Returns the eps
+// that verified, 0 if none did (out as solve_mlcp left it).
+inline constexpr std::array<double, 4> kMlcpRegularisation{1e-10, 1e-9, 1e-8, 1e-7};
+double solve_mlcp_regularised(MlcpProblem& problem, MlcpSolution& out, const MlcpSolution* previous = nullptr) noexcept;
+
 // The solution of one complementary basis (z_i basic where z_basic[i]),
 // verified: true only if it satisfies every condition (for callers that
 // enumerate the bases of a structured problem).

@@ -365,7 +365,18 @@ void moreau_jean_step(const PushModel& m, PushState& s, double h, double theta, 
     solve_mlcp(P, s.mlcp, &s.mlcp, MlcpStages::lemke);
     if (s.mlcp.lcp.status != LcpStatus::solved) enumerate_planar_modes(P, cones, ncones, s.mlcp);
   } else {
-    solve_mlcp(P, s.mlcp, &s.mlcp);
+    const MlcpSolution previous = s.mlcp;
+    solve_mlcp(P, s.mlcp, &previous);
+    if (s.mlcp.lcp.status != LcpStatus::solved || !s.mlcp.refined) {
+      // No verified basis: the regularised LCP, which has a solution for
+      // every configuration (physics/numerics/mlcp.hpp; the compliance it
+      // adds, at most 1e-7 of each row's unit per impulse unit, is a creep
+      // far below kSlipSpeedTolerance).
+      const int pivots = s.mlcp.lcp.pivots;
+      solve_mlcp_regularised(P, s.mlcp, &previous);
+      s.mlcp.lcp.pivots += pivots;
+      ++s.regularised_solves;
+    }
   }
   s.lcp_pivots += s.mlcp.lcp.pivots;
   if (s.mlcp.lcp.warm) ++s.warm_solves;

@@ -126,6 +126,7 @@ struct PushState {
   long event_substeps = 0;
   long lcp_pivots = 0;
   long warm_solves = 0;        // steps the previous basis solved (no pivots)
+  long regularised_solves = 0;  // 3-D solves redone with the regularised LCP (Sec. 2 of docs/pushing.md)
   long unrefined_solves = 0;   // steps whose basis did not verify on the full system (Schur values kept)
   long rejected_steps = 0;     // quasi-static steps redone shorter or as an event
   long faults = 0;             // LCPs the solver could not solve (none are expected: Sec. 2 of docs/pushing.md)
