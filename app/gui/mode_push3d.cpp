@@ -35,14 +35,17 @@ Push3dMode::Push3dMode(ModeHost& host, SessionHost& session)
     : host_(host),
       session_(session),
       setup_(haptics::push3d_setup()),
-      plot_("felt forces α_f·F_s (solid) and hand forces F_m (dashed), frame means", {"t", "s"}, {"F", "N"}) {
+      plot_("felt forces α_f·F_s (solid) and hand forces F_m (dashed), means of " +
+                std::to_string(int(std::lround(kPlotChunk_s * 1e3))) + " ms",
+            {"t", "s"}, {"F", "N"}) {
   plot_.export_dir = host.out_dir();
   map_ = core::HeightMap(64, 64, kMapSize_m, kMapSize_m);
   map_.xoff_m = map_.yoff_m = kMapOrigin_m;
   map_.title = "substrate (3-DOF push)";
 }
 
-Push3dMode::~Push3dMode() = default;
+// The loop thread first: it pushes into records_ and reads the hands.
+Push3dMode::~Push3dMode() { live_.reset(); }
 
 void Push3dMode::enter() {
   session_.stop();  // the 3-DOF session is its own loop, stepped here
@@ -70,6 +73,7 @@ void Push3dMode::show_views() {
 
 void Push3dMode::leave() {
   stop_recording();
+  live_.reset();  // the loop thread ends with the mode
   ViewPanel& views = host_.views();
   views.edit_3d().z_range = render::View3DSettings{}.z_range;
   views.edit_3d().tip_model = render::View3DSettings{}.tip_model;
@@ -81,6 +85,11 @@ void Push3dMode::clear_signals() {
   for (auto& v : felt_N_) v.clear();
   for (auto& v : hand_N_) v.clear();
   felt_mean_N_ = hand_mean_N_ = {};
+  pushes_ = 0;
+  last_particle_contact_ = false;
+  tick_samples_.clear();
+  loop_rate_measured_hz_ = 0;
+  snap_ = {};
 }
 
 std::string Push3dMode::restart() {
@@ -95,22 +104,26 @@ std::string Push3dMode::restart() {
     haptics::bind_params(setup_, params, 1);
     for (auto& h : hands_)
       h = std::make_unique<haptics::SpringOperator>(kHandStiffness_N_per_m, kHandDamping_N_s_per_m, kHandMax_N);
-    live_ = std::make_unique<haptics::Push3dSession>(setup_, controller_,
-                                                     std::array<haptics::Operator*, 3>{hands_[0].get(), hands_[1].get(),
-                                                                                       hands_[2].get()});
+    haptics::LoopConfig loop;
+    loop.request_fifo = session_.options().realtime_priority;
+    loop.watchdog_periods = session_.options().watchdog_periods;
+    live_ = std::make_unique<haptics::Push3dSession>(
+        setup_, controller_, std::array<haptics::Operator*, 3>{hands_[0].get(), hands_[1].get(), hands_[2].get()}, loop);
     live_->teleoperator().set_spring_operators({hands_[0].get(), hands_[1].get(), hands_[2].get()});
     if (!records_) records_ = std::make_unique<haptics::Teleop3dRecordQueue>();
     for (haptics::Teleop3dRecord r; records_->pop(r);) {
     }
     live_->teleoperator().set_record_queue(records_.get());
-    live_->run_ticks(1);
-    latest_ = live_->teleoperator().last_record();
+    // Where the slave starts (read before the loop thread owns it).
+    const haptics::Push3dTruth& truth = live_->slave().truth();
+    latest_ = haptics::Teleop3dRecord{};
+    latest_.tip_x_m = truth.tip_m.x(), latest_.tip_y_m = truth.tip_m.y(), latest_.tip_height_m = truth.tip_height_m;
+    latest_.particle_x_m = truth.particle_m.x(), latest_.particle_y_m = truth.particle_m.y();
     particle_start_m_ = {latest_.particle_x_m, latest_.particle_y_m};
-    for (haptics::Teleop3dRecord r; records_->pop(r);) {
-    }
     alpha_f_ = setup_.alpha_f;
     particle_radius_m_ = live_->slave().model().particle_radius_m;
     tip_radius_m_ = live_->slave().model().tip_radius_m;
+    live_->start();
     return "";
   } catch (const std::exception& e) {
     live_.reset();
@@ -144,7 +157,7 @@ double Push3dMode::cursor_for_tip(std::size_t axis, double tip_m) const {
 
 void Push3dMode::pull() {
   if (!live_ && !replaying_) return;
-  const double dt = std::min(host_.clock().frame_ms * 1e-3, kMaxFrameStep_s);
+  const double dt = std::min(host_.clock().frame_ms * 1e-3, 0.1);  // a long frame moves a key's cursor no further
   if (!replaying_ && !ImGui::GetIO().WantTextInput) {
     const double step = kKeyRate_m_per_s * dt;
     if (ImGui::IsKeyDown(GLFW_KEY_RIGHT)) set_cursor(0, cursor_m_[0] + step);
@@ -154,11 +167,12 @@ void Push3dMode::pull() {
     if (ImGui::IsKeyDown(GLFW_KEY_PAGE_DOWN)) set_cursor(2, cursor_m_[2] + step);  // toward the sample
     if (ImGui::IsKeyDown(GLFW_KEY_PAGE_UP)) set_cursor(2, cursor_m_[2] - step);
   }
-  // The OM panel: the synthetic microscope over the tip, a few times a second
-  // (the particle lies under the beam, as on the rig: hence the 3-D view).
+  // The OM panel: the synthetic microscope over the tip, a few times a second.
+  // The particle lies under the beam's pointed end (5 um beyond the tip, as
+  // on the rig), so the image cannot show it: overlay() marks it.
   if (host_.clock().now_s >= om_next_s_) {
     om_next_s_ = host_.clock().now_s + 0.25;
-    vision::OmOptions om;
+    vision::OmOptions& om = om_;
     om.width = 320, om.height = 240, om.supersampling = 1;  // Table 3.1's 95 nm/px: 30 x 23 um
     om.center_m = Eigen::Vector2d(0.8e-6, 0.8e-6);
     om.tip_m = Eigen::Vector2d(latest_.tip_x_m, latest_.tip_y_m);
@@ -166,12 +180,20 @@ void Push3dMode::pull() {
     host_.views().set_om_frame(vision::synthesize_om_image(map_, scene().particles, om));
   }
   if (replaying_) return;  // ReplayMode feeds the ticks
-  const auto ticks = std::uint64_t(std::llround(dt * live_->rate_hz()));
-  if (ticks == 0) return;
-  live_->run_ticks(ticks);
+  // The ticks the loop thread ran since the last frame, and its newest snapshot.
   frame_rows_.clear();
   for (haptics::Teleop3dRecord r; records_->pop(r);) frame_rows_.push_back(r);
   absorb(frame_rows_);
+  live_->teleoperator().snapshots().read(snap_);
+  update_loop_rate();
+}
+
+void Push3dMode::update_loop_rate() {
+  if (snap_.seq == 0) return;
+  tick_samples_.emplace_back(host_.clock().now_s, snap_.loop.ticks);
+  while (tick_samples_.size() > 2 && tick_samples_.back().first - tick_samples_.front().first > 2.0) tick_samples_.pop_front();
+  const double dt = tick_samples_.back().first - tick_samples_.front().first;
+  if (dt > 0.2) loop_rate_measured_hz_ = double(tick_samples_.back().second - tick_samples_.front().second) / dt;
 }
 
 void Push3dMode::absorb(const std::vector<haptics::Teleop3dRecord>& rows) {
@@ -186,16 +208,36 @@ void Push3dMode::absorb(const std::vector<haptics::Teleop3dRecord>& rows) {
     }
   }
   latest_ = rows.back();
-  std::array<double, 3> felt{}, hand{};
-  const double n = double(rows.size());
-  for (const haptics::Teleop3dRecord& r : rows)
-    for (std::size_t k = 0; k < 3; ++k) felt[k] += alpha_f_[k] * r.slave_F_N[k], hand[k] += r.master_F_N[k];
-  t_s_.push_back(latest_.t_s);
-  for (std::size_t k = 0; k < 3; ++k) {
-    felt_mean_N_[k] = felt[k] / n, hand_mean_N_[k] = hand[k] / n;
-    felt_N_[k].push_back(felt_mean_N_[k]);
-    hand_N_[k].push_back(hand_mean_N_[k]);
+  for (const haptics::Teleop3dRecord& r : rows) {
+    if (r.particle_contact && !last_particle_contact_) ++pushes_;
+    last_particle_contact_ = r.particle_contact;
   }
+  // The frame's means (shown), and the plot's rows: the means of every
+  // kPlotChunk_s of ticks, whatever the frame rate.
+  std::array<double, 3> felt{}, hand{}, chunk_felt{}, chunk_hand{};
+  std::size_t chunk = 0;
+  double chunk_start_s = rows.front().t_s;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const haptics::Teleop3dRecord& r = rows[i];
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double f = alpha_f_[k] * r.slave_F_N[k];
+      felt[k] += f, hand[k] += r.master_F_N[k];
+      chunk_felt[k] += f, chunk_hand[k] += r.master_F_N[k];
+    }
+    ++chunk;
+    if (i + 1 == rows.size() || rows[i + 1].t_s - chunk_start_s >= kPlotChunk_s) {
+      t_s_.push_back(r.t_s);
+      for (std::size_t k = 0; k < 3; ++k) {
+        felt_N_[k].push_back(chunk_felt[k] / double(chunk));
+        hand_N_[k].push_back(chunk_hand[k] / double(chunk));
+      }
+      chunk_felt = chunk_hand = {};
+      chunk = 0;
+      if (i + 1 < rows.size()) chunk_start_s = rows[i + 1].t_s;
+    }
+  }
+  for (std::size_t k = 0; k < 3; ++k)
+    felt_mean_N_[k] = felt[k] / double(rows.size()), hand_mean_N_[k] = hand[k] / double(rows.size());
   if (t_s_.size() > kPlotRows) {
     const auto cut = std::ptrdiff_t(kPlotRows / 4);
     t_s_.erase(t_s_.begin(), t_s_.begin() + cut);
@@ -327,6 +369,36 @@ core::Scene Push3dMode::scene() const {
   return scene;
 }
 
+// Over the OM frame: the particle's outline and the tip where the model
+// has them (the predictive display's marks, as the pushing mode draws them;
+// the image itself shows the beam over both).
+void Push3dMode::overlay(ImDrawList* dl) {
+  const ViewPanel& views = host_.views();
+  if ((!live_ && !replaying_) || views.om_width() != om_.width || views.om_height() != om_.height) return;
+  const ImVec4 ri = views.om_image_rect();
+  const float sx = (ri.z - ri.x) / float(om_.width), sy = (ri.w - ri.y) / float(om_.height);
+  auto at = [&](double x_m, double y_m) {
+    const Eigen::Vector2d px = vision::om_pixel_of(map_, om_, {x_m, y_m});
+    return ImVec2{ri.x + float(px.x()) * sx, ri.y + float(px.y()) * sy};
+  };
+  dl->PushClipRect({ri.x, ri.y}, {ri.z, ri.w}, true);
+  const ImVec2 p = at(latest_.particle_x_m, latest_.particle_y_m);
+  const float r = std::max(4.f, float(particle_radius_m_ / om_.m_per_px) * sx);
+  const ImU32 col = latest_.particle_contact ? colors::slave : IM_COL32(230, 200, 60, 255);
+  dl->AddCircle(p, r, col, 32, 2.f);
+  const ImVec2 t = at(latest_.tip_x_m, latest_.tip_y_m);
+  dl->AddLine({t.x - 6, t.y}, {t.x + 6, t.y}, colors::master, 1.5f);
+  dl->AddLine({t.x, t.y - 6}, {t.x, t.y + 6}, colors::master, 1.5f);
+  // The label beside the mark, kept inside the frame.
+  const char* label = "particle (under the beam)";
+  const ImVec2 ts = ImGui::CalcTextSize(label);
+  const ImVec2 lp{std::clamp(p.x - ts.x / 2, ri.x + 2, std::max(ri.x + 2, ri.z - ts.x - 2)), p.y + r + 4};
+  dl->AddRectFilled({lp.x - 2, lp.y - 1}, {lp.x + ts.x + 2, lp.y + ts.y + 1}, IM_COL32(0, 0, 0, 150), 2);
+  dl->AddText(lp, col, label);
+  dl->PopClipRect();
+  host_.probe().rect("push3d_om_particle", {p.x - r - 2, p.y - r - 2, p.x + r + 2, p.y + r + 2});
+}
+
 void Push3dMode::views_input(const ViewInput2D& input) {
   // A drag on the 2-D view: the tip's target in the plane (not in a replay).
   if (replaying_) return;
@@ -355,8 +427,11 @@ void Push3dMode::plots(ImVec2 size) {
 std::optional<ModeStatus> Push3dMode::status() const {
   if (!live_ || replaying_) return std::nullopt;
   ModeStatus s;
-  s.loop = std::string("3-DOF ") + haptics::controller_name(controller_) + " loop, " +
-           std::to_string(int(live_->rate_hz())) + " Hz on the UI thread";
+  char loop[160];
+  std::snprintf(loop, sizeof loop, "3-DOF %s loop thread %d Hz (measured %.0f), %llu misses",
+                haptics::controller_name(controller_), int(live_->rate_hz()), loop_rate_measured_hz_,
+                static_cast<unsigned long long>(snap_.loop.deadline_misses));
+  s.loop = loop;
   char clock[48];
   std::snprintf(clock, sizeof clock, "t = %.2f s", latest_.t_s);
   s.clock = clock;
@@ -402,13 +477,21 @@ void Push3dMode::readouts(UiProbe& probe) const {
   probe.value("push3d_controller", haptics::controller_name(controller_));
   probe.value("push3d_contact", latest_.substrate_contact);
   probe.value("push3d_particle_contact", latest_.particle_contact);
-  probe.value("push3d_pushes", replaying_ ? double(replay_pushes_) : double(live_->slave().truth().pushes));
+  probe.value("push3d_pushes", double(pushes_));
   probe.value("push3d_pushed_m", pushed_m());
   probe.value("push3d_tip_height_m", latest_.tip_height_m);
   // kSettle_s of the session's own time since a cursor last moved (scripts
   // wait on it: a slow frame slows the session, not the wall clock).
   probe.value("push3d_settled", latest_.t_s - cursor_changed_s_ >= kSettle_s);
   probe.value("push3d_faults", double(latest_.fault));
+  if (live_) {  // the loop thread's figures (its snapshot)
+    probe.value("push3d_loop_ticks", static_cast<unsigned long long>(snap_.loop.ticks));
+    probe.value("push3d_loop_time_s", snap_.record.t_s);
+    probe.value("push3d_loop_measured_rate_hz", loop_rate_measured_hz_);
+    probe.value("push3d_deadline_misses", static_cast<unsigned long long>(snap_.loop.deadline_misses));
+    probe.value("push3d_latched_faults", double(snap_.latched_faults));
+    probe.value("push3d_scheduling", live_->loop().scheduling());
+  }
   for (std::size_t k = 0; k < 3; ++k) {
     const std::string a = kAxis[k];
     probe.value("push3d_hand_" + a + "_N", hand_mean_N_[k]);  // the last frame's means
@@ -478,7 +561,6 @@ std::string Push3dMode::begin_replay(const haptics::Recording& rec) {
 void Push3dMode::replay_restart() {
   clear_signals();
   replay_next_ = 0;
-  replay_pushes_ = 0;
   if (!replay_rows_.empty()) {
     latest_ = replay_rows_.front();
     particle_start_m_ = {latest_.particle_x_m, latest_.particle_y_m};
@@ -486,19 +568,9 @@ void Push3dMode::replay_restart() {
 }
 
 void Push3dMode::replay_until(double t_s) {
-  // In chunks of at most kReplayChunk_s of the recording: a slow frame or a
-  // fast replay still gives the plot its rows (a frame's worth when live).
   frame_rows_.clear();
-  for (; replay_next_ < replay_rows_.size() && replay_rows_[replay_next_].t_s <= t_s; ++replay_next_) {
-    const haptics::Teleop3dRecord& r = replay_rows_[replay_next_];
-    const bool was = replay_next_ > 0 && replay_rows_[replay_next_ - 1].particle_contact;
-    if (r.particle_contact && !was) ++replay_pushes_;
-    if (!frame_rows_.empty() && r.t_s - frame_rows_.front().t_s >= kReplayChunk_s) {
-      absorb(frame_rows_);
-      frame_rows_.clear();
-    }
-    frame_rows_.push_back(r);
-  }
+  for (; replay_next_ < replay_rows_.size() && replay_rows_[replay_next_].t_s <= t_s; ++replay_next_)
+    frame_rows_.push_back(replay_rows_[replay_next_]);
   absorb(frame_rows_);
 }
 

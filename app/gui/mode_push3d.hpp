@@ -9,9 +9,13 @@
 // its cantilever (the meshes of assets/meshes/) and the particle, the panel
 // the forces as an arrow (lateral) and a bar (normal).
 //
-// The session runs on the UI thread, a frame's worth of ticks at a time on
-// its simulated clock (at most kMaxFrameStep_s a frame: a slow frame slows
-// the push instead of jumping it), as the Training mode steps its attempts.
+// The session runs in real time on a loop thread of its own (as the 1-DOF
+// modes' sessions do: FixedRateLoop, SCHED_FIFO when permitted, the app's
+// --watchdog-periods, a latched fault zeroes the master's force and holds
+// the slave), so the haptic rate does not follow the frame rate. The UI
+// thread only posts the cursors (the command queue), drains the ticks (the
+// record queue: means, plot, recording) and reads the newest snapshot (loop
+// statistics, latched faults). Leaving the mode ends its session.
 //
 // Record (the top bar, `do record`, --record) writes the session's every
 // tick as a push-3d recording (haptics/session/push3d_recording.hpp); the
@@ -20,6 +24,7 @@
 #pragma once
 
 #include <array>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,6 +33,7 @@
 #include "app/gui/mode.hpp"
 #include "app/gui/plot.hpp"
 #include "app/gui/session_host.hpp"
+#include "app/vision/om_synthetic.hpp"
 #include "haptics/devices/operators.hpp"
 #include "haptics/session/push3d_recording.hpp"
 #include "haptics/session/push3d_scenario.hpp"
@@ -46,6 +52,7 @@ class Push3dMode final : public GuiMode {
   void controls() override;
   core::Scene scene() const override;
   void views_input(const ViewInput2D& input) override;
+  void overlay(ImDrawList* dl) override;
   void plots(ImVec2 size) override;
   ModeLayout layout() const override { return {"2-D  (drag: move the tip)", "OM  optical microscope", 0.62f}; }
   std::optional<ModeStatus> status() const override;
@@ -67,8 +74,7 @@ class Push3dMode final : public GuiMode {
   // The views set for this mode (map, tip meshes, scales); enter() does it.
   void show_views();
 
-  static constexpr double kMaxFrameStep_s = 0.1;
-  static constexpr double kReplayChunk_s = 0.02;  // a replay's plot row at most this much of the recording
+  static constexpr double kPlotChunk_s = 0.02;  // a plot row: the means of this much of the ticks
   static constexpr double kSettle_s = 5;  // push3d_settled: session time since the last cursor move
   // The hand on each arm: a spring to its cursor (N/m, N s/m, N).
   static constexpr double kHandStiffness_N_per_m = 200, kHandDamping_N_s_per_m = 5, kHandMax_N = 2;
@@ -85,6 +91,7 @@ class Push3dMode final : public GuiMode {
   // shown, the plot's row.
   void absorb(const std::vector<haptics::Teleop3dRecord>& rows);
   void clear_signals();
+  void update_loop_rate();  // ticks over the last 2 s of wall time
 
   ModeHost& host_;
   SessionHost& session_;
@@ -110,13 +117,20 @@ class Push3dMode final : public GuiMode {
   bool replaying_ = false;
   std::vector<haptics::Teleop3dRecord> replay_rows_;
   std::size_t replay_next_ = 0;
-  int replay_pushes_ = 0;
+  // Pushes seen in the ticks (rising edges of the particle contact).
+  int pushes_ = 0;
+  bool last_particle_contact_ = false;
+  // The loop's newest snapshot and its measured rate.
+  haptics::Teleop3dSnapshot snap_{};
+  std::deque<std::pair<double, std::uint64_t>> tick_samples_;  // (wall s, ticks)
+  double loop_rate_measured_hz_ = 0;
   std::array<double, 3> felt_mean_N_{}, hand_mean_N_{};
   std::string error_;
   core::HeightMap map_;
   Eigen::Vector2d particle_start_m_{0, 0};
   bool dragging_ = false;
   double om_next_s_ = 0;  // UI time of the next OM frame
+  vision::OmOptions om_;  // the last OM frame's
   double cursor_changed_s_ = 0;  // session time of the last cursor move
   // The signals of the plot (time, felt and operator forces per axis).
   std::vector<double> t_s_;

@@ -79,6 +79,8 @@ class SessionHost {
   // failure is error() (shown in the fault banner), not an exception.
   void start();
   void stop();
+  // The app's session options (--no-realtime, --watchdog-periods: the 3-DOF mode's loop takes them too).
+  const SessionOptions& options() const { return options_; }
   haptics::LiveSession* live() { return live_.get(); }  // nullptr: not running
   const haptics::LiveSession* live() const { return live_.get(); }
   const TrainingSetup* setup() const { return setup_.get(); }

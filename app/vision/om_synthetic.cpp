@@ -65,7 +65,18 @@ cv::Mat heights_on_grid(const core::HeightMap& map, int w, int h, double x0, dou
   return z;
 }
 
+// The sample point at the frame's top-left corner.
+Eigen::Vector2d frame_origin_m(const core::HeightMap& map, const OmOptions& o) {
+  const Eigen::Vector2d center =
+      o.center_m.value_or(Eigen::Vector2d(map.xoff_m + 0.5 * map.xreal_m, map.yoff_m + 0.5 * map.yreal_m));
+  return center - 0.5 * o.m_per_px * Eigen::Vector2d(o.width, o.height);
+}
+
 }  // namespace
+
+Eigen::Vector2d om_pixel_of(const core::HeightMap& map, const OmOptions& o, const Eigen::Vector2d& sample_m) {
+  return (sample_m - frame_origin_m(map, o)) / o.m_per_px;
+}
 
 core::Image synthesize_om_image(const core::HeightMap& map, const std::vector<core::ParticleState>& particles,
                                   const OmOptions& o) {
@@ -77,7 +88,8 @@ core::Image synthesize_om_image(const core::HeightMap& map, const std::vector<co
   const double pitch = o.m_per_px / ss;
   const Eigen::Vector2d center =
       o.center_m.value_or(Eigen::Vector2d(map.xoff_m + 0.5 * map.xreal_m, map.yoff_m + 0.5 * map.yreal_m));
-  const double x0 = center.x() - 0.5 * o.width * o.m_per_px, y0 = center.y() - 0.5 * o.height * o.m_per_px;
+  const Eigen::Vector2d origin = frame_origin_m(map, o);
+  const double x0 = origin.x(), y0 = origin.y();
 
   // Reflected light from the substrate: grey Si, dark where steep.
   const cv::Mat z = heights_on_grid(map, w, h, x0, y0, pitch);

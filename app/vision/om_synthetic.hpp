@@ -48,6 +48,11 @@ struct OmOptions {
   int supersampling = 3;                // computed at 3x finer pitch, then averaged
 };
 
+// Where a point of the sample lies in the frame synthesize_om_image makes
+// with these options: pixels from the frame's top-left corner (x right, +y
+// down the rows), at the frame's pitch. For marks drawn over the frame.
+Eigen::Vector2d om_pixel_of(const core::HeightMap& surface, const OmOptions& options, const Eigen::Vector2d& sample_m);
+
 // RGB, 8 bit, rows top-down. `surface` gives the relief (its slopes); the
 // particles are drawn as gold-coated spheres. Outside the map: flat Si.
 core::Image synthesize_om_image(const core::HeightMap& surface,

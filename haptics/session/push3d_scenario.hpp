@@ -58,13 +58,21 @@ double push3d_range_rule_lateral_alpha_f(const Push3dSetup& setup, const Push3dS
 // The parts of one 3-DOF tele-push, wired: the virtual 3-DOF master with
 // the given hands (not owned; null: none), the slave, the controllers, the
 // teleoperator and its loop, stepped on the simulated clock by the caller
-// (the scenario tick by tick, the app's mode a frame at a time).
+// (the scenario tick by tick) or run in real time on the loop's thread (the
+// app's mode).
 class Push3dSession {
  public:
   // The setup after bind_params; InputError for a bad setup.
   Push3dSession(const Push3dSetup& setup, ControllerKind controller, const std::array<Operator*, 3>& hands,
                 const LoopConfig& loop = {});
   void run_ticks(std::uint64_t n) { loop_->run_simulated(n); }
+  // Or in real time on the loop's own thread (SCHED_FIFO when permitted,
+  // the LoopConfig's watchdog): start() returns once it runs; stop() (or
+  // the destructor) joins it. Meanwhile other threads touch only the
+  // teleoperator's queues and snapshot buffer, and must not run_ticks().
+  void start() { loop_->start(); }
+  void stop() { loop_->stop(); }
+  bool running() const noexcept { return loop_->running(); }
   double time_s() const noexcept { return loop_->simulated_time_s(); }
   double rate_hz() const noexcept { return rate_hz_; }
   Teleoperator3d& teleoperator() noexcept { return *teleop_; }

@@ -646,6 +646,23 @@ TEST(GuiWindow, TrainingModeRunsTouchWithTheMasterAndRecordsIt) {
   }
 }
 
+// The 3-DOF loop on its own thread: ticks over its own (real-time) clock
+// and over the last 2 s of wall time are the nominal 1 kHz while the window
+// draws at a few to a few tens of frames a second (tens of ticks a frame;
+// stepped by the UI thread, a slow frame under load ran fewer), deadline
+// misses rare. The bounds are the tele-touch loop's (2 %, 5 %: a shared
+// machine).
+void three_dof_loop_keeps_its_rate(const json::Value& doc) {
+  const double ticks = value(doc, "push3d_loop_ticks"), t = value(doc, "push3d_loop_time_s");
+  ASSERT_GT(t, 4.0);
+  EXPECT_GT(ticks / t, 980);
+  EXPECT_GT(value(doc, "push3d_loop_measured_rate_hz"), 950);
+  EXPECT_LT(value(doc, "push3d_deadline_misses"), 0.02 * ticks);
+  EXPECT_EQ(value(doc, "push3d_latched_faults"), 0);
+  const double fps = value(doc, "fps");
+  EXPECT_GT(value(doc, "push3d_loop_measured_rate_hz") / fps, 10) << "fps " << fps;
+}
+
 // The 3-DOF push recorded in the app (Record while in the mode) holds every
 // axis (its axes block) and replays in the mode: fed every recorded tick,
 // the mode ends on the recorded last tick exactly (the tip, the particle,
@@ -711,10 +728,11 @@ void three_dof_push_replays_as_recorded(const fs::path& dir, const fs::path& rec
 // particle resists. At rest the FRS master feels alpha_f F_s on every axis
 // (tau_m + F_m = 0, Eq. 5.7): the felt forces (the frame's mean) equal the
 // hands' to 10 % (the deflection noise through the stiff in-plane
-// directions, ~20 nN a tick, is ~0.05 N on a frame's mean of ~30 ticks, and
-// the arm may still creep), each a few tenths of a newton. The script
-// waits 5 s of the session's own time (push3d_settled): under load the
-// window draws slowly and the session, at most 0.1 s a frame, with it.
+// directions, ~20 nN a tick, is ~0.05 N on a frame's mean of ~30 ticks or
+// more, and the arm may still creep), each a few tenths of a newton. The
+// script waits 5 s of the session's own time since the last cursor move
+// (push3d_settled). The app records the session meanwhile and replays it
+// at the end.
 TEST(GuiWindow, ThreeDofPushModeMovesTheParticleAndFeelsTheForces) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test_cli::scratch_dir("telenano-test-gui-push3d");
@@ -737,7 +755,9 @@ TEST(GuiWindow, ThreeDofPushModeMovesTheParticleAndFeelsTheForces) {
             "wait 0.3\n"
             "screenshot " << (dir / "replayed.png").string() << "\n"
             "quit\n";
-  const auto run = play(dir, "push3d.txt", script.str());
+  // The watchdog at 100 periods, as in the tele-touch run (a vCPU preemption
+  // of a few ms on this shared machine would latch it by design).
+  const auto run = play(dir, "push3d.txt", script.str(), {"--watchdog-periods", "100"});
   ASSERT_EQ(run.status, 0) << run.err;
   const json::Value start = read_json(dir / "start.json");
   EXPECT_EQ(start.find("values")->find("push3d_controller")->as_string(), "frs");
@@ -758,8 +778,17 @@ TEST(GuiWindow, ThreeDofPushModeMovesTheParticleAndFeelsTheForces) {
   const core::Image img = edge::read_png((dir / "pushed.png").string());
   const auto blue = [](int r, int g, int b) { return b > 200 && g > 130 && g < 190 && r < 120; };
   EXPECT_GT(count(img, widget(pushed, "push3d_forces"), blue), 150);
+  // The OM frame cannot show the particle (under the beam's pointed end, 5 um
+  // beyond the tip): its mark is drawn over it, in the slave's blue while pushed.
+  EXPECT_GT(count(img, widget(pushed, "push3d_om_particle"), blue), 30);
+  const Rect om = widget(pushed, "om"), mark = widget(pushed, "push3d_om_particle");
+  EXPECT_TRUE(mark.x0 >= om.x0 && mark.x1 <= om.x1 && mark.y0 >= om.y0 && mark.y1 <= om.y1);
   EXPECT_EQ(value(pushed, "recording"), 1);
   EXPECT_EQ(value(pushed, "push3d_recording"), 1);
+  {
+    SCOPED_TRACE("the 3-DOF loop runs on its own thread at its rate, not at the frame rate");
+    three_dof_loop_keeps_its_rate(pushed);
+  }
   {
     SCOPED_TRACE("the app recorded the 3-DOF push and replays it: the replay ends on the recorded last tick");
     three_dof_push_replays_as_recorded(dir, recording);
