@@ -278,6 +278,9 @@ void GuiApp::readouts() {
   }
   if (session_.live()) probe_.value("recording", session_.recording());
   probe_.value("session_running", session_.live() != nullptr);
+  probe_.value("session_opening", session_.opening());
+  probe_.value("session_opening_text", session_.opening_text());
+  probe_.value("frames_while_opening", static_cast<unsigned long long>(session_.frames_while_opening()));
   if (session_.observing()) {
     probe_.value("observing", session_.observed());
     probe_.value("observer_frames", static_cast<unsigned long long>(session_.observer_frames()));
@@ -362,7 +365,7 @@ void GuiApp::status_bar(float y, float height) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {10, 3});
   ImGui::Begin("##status", nullptr, kPanelFlags);
   // Graphics rate, loop rate, jitter, misses, faults; the scheduling on the right.
-  char fps[48], loop[64], jitter[48], misses[48];
+  char fps[48], loop[192], jitter[48], misses[48];
   std::snprintf(fps, sizeof fps, "GUI %.1f fps", clock_.fps);
   const std::optional<ModeStatus> own = active_->status();
   const haptics::TeleopSnapshot* snap = session_.snapshot();
@@ -371,6 +374,10 @@ void GuiApp::status_bar(float y, float height) {
     std::snprintf(loop, sizeof loop, "observing %s", session_.observed().c_str());
     std::snprintf(jitter, sizeof jitter, "remote loop %.0f Hz", session_.measured_rate_hz());
     std::snprintf(misses, sizeof misses, "frames %llu", static_cast<unsigned long long>(session_.observer_frames()));
+  } else if (session_.opening() && !own) {
+    // A rig's approach on its worker: the window goes on, the bar says how far it is.
+    std::snprintf(loop, sizeof loop, "%s", session_.opening_text().c_str());
+    jitter[0] = misses[0] = 0;
   } else if (own) {
     std::snprintf(loop, sizeof loop, "%s", own->loop.c_str());
     std::snprintf(jitter, sizeof jitter, "%s", own->clock.c_str());

@@ -28,7 +28,7 @@ TactileMode::TactileMode(ModeHost& host, SessionHost& session)
 
 void TactileMode::enter() {
   if (!session_.tactile_scenario()) session_.load_scenario("tactile-grating");
-  else if (!session_.live() && session_.error().empty()) session_.start();
+  else if (!session_.live() && !session_.opening() && session_.error().empty()) session_.start();
   session_.show_views(host_.views());  // now, not in the first frame
 }
 

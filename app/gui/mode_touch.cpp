@@ -16,7 +16,7 @@ TouchMode::TouchMode(ModeHost& host, SessionHost& session)
 void TouchMode::enter() {
   // A tactile scenario has no start gap to touch from: the tele-touch one.
   if (session_.tactile_scenario()) session_.load_scenario("touch-si");
-  else if (!session_.live() && session_.error().empty()) session_.start();
+  else if (!session_.live() && !session_.opening() && session_.error().empty()) session_.start();
   session_.show_views(host_.views());  // now, not in the first frame (its OM image takes a while)
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "app/edge/assets.hpp"
 #include "app/gui/script_actions.hpp"
@@ -128,10 +129,12 @@ void SessionHost::start() {
     config.approach = slave_->approach;
     config.limits = slave_->limits;
     config.attach = slave_->attach();
+    params_.mark_applied();
+    // A rig: its approach (real time) and the loop's start on the worker.
+    if (config.approach) return launch_opening(config);
     live_ = std::make_unique<haptics::LiveSession>(setup_->params, config);
     // The loop logs the lateral position it was last told: tell it where the tip is.
     live_->post({haptics::LoopCommand::Kind::SetTipXY, setup_->tip_x0_m, setup_->tip_y0_m});
-    params_.mark_applied();
   } catch (const std::exception& e) {
     error_ = e.what();
     live_.reset();
@@ -140,8 +143,20 @@ void SessionHost::start() {
 }
 
 void SessionHost::stop() {
+  // An approach under way stops at its next tick (the slave is closed below).
+  if (opening_.valid()) {
+    opening_stop_ = true;
+    try {
+      opening_.get();
+    } catch (const std::exception&) {
+    }
+  }
   if (recording()) stop_recording();
   live_.reset();
+  opening_params_.reset();
+  opening_config_.reset();
+  if (observer_command_.valid()) observer_command_.wait();  // its answer, before the client goes
+  observer_command_ = {};
   observer_.reset();
   // The link's goodbye, then a rig's outputs left safe (its destructor).
   if (slave_) {
@@ -153,6 +168,46 @@ void SessionHost::stop() {
   }
   slave_.reset();
   have_snap_ = false;
+}
+
+// [SECTION] The opening on its worker ----------------------------------------------------
+
+void SessionHost::launch_opening(const haptics::SessionConfig& config) {
+  opening_stop_ = false;
+  opening_time_s_ = 0;
+  frames_while_opening_ = 0;
+  opening_since_ = std::chrono::steady_clock::now();
+  auto c = std::make_shared<haptics::SessionConfig>(config);
+  c->approach_stop = &opening_stop_;
+  c->approach_time_s = &opening_time_s_;
+  opening_config_ = c;
+  opening_params_ = std::make_shared<const physics::Params>(setup_->params);
+  opening_ = std::async(std::launch::async, [p = opening_params_, c = opening_config_] {
+    return std::make_unique<haptics::LiveSession>(*p, *c);
+  });
+}
+
+void SessionHost::adopt_opening(bool wait) {
+  if (!opening_.valid()) return;
+  if (!wait && opening_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  try {
+    live_ = opening_.get();
+    live_->post({haptics::LoopCommand::Kind::SetTipXY, setup_->tip_x0_m, setup_->tip_y0_m});
+  } catch (const std::exception& e) {
+    // The approach failed (no surface, the slave's fault): said, and the slave closed (left safe).
+    const std::string why = e.what();
+    stop();
+    error_ = why;
+  }
+}
+
+std::string SessionHost::opening_text() const {
+  if (!opening_.valid()) return "";
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - opening_since_).count();
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "approaching %s: %.2f s on the slave (%.1f s)", options_.slave.slave.c_str(),
+                opening_time_s_.load(std::memory_order_relaxed), wall);
+  return buf;
 }
 
 // [SECTION] The slave ---------------------------------------------------------------
@@ -198,13 +253,21 @@ void SessionHost::post(const haptics::LoopCommand& command) {
     observer_answer_ = "observing: read-only, the command was not sent";
     return;
   }
-  try {
-    const json::Value answer = observer_->try_command("reset_faults");
-    const json::Value* why = answer.find("error");
-    observer_answer_ = why && why->is_string() ? why->as_string() : answer.dump();
-  } catch (const std::exception& e) {
-    observer_answer_ = e.what();
+  // The server's answer comes on a worker (up to its 3 s timeout), read by pull().
+  if (observer_command_.valid()) {
+    observer_answer_ = "a command is on its way: wait for the server's answer";
+    return;
   }
+  observer_answer_.clear();
+  observer_command_ = std::async(std::launch::async, [client = observer_.get()]() -> std::string {
+    try {
+      const json::Value answer = client->try_command("reset_faults");
+      const json::Value* why = answer.find("error");
+      return why && why->is_string() ? why->as_string() : answer.dump();
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+  });
 }
 
 // [SECTION] Observing --------------------------------------------------------------
@@ -280,6 +343,12 @@ void SessionHost::set_feature_length(double feature_m) {
 // [SECTION] Once a frame ----------------------------------------------------------------
 
 void SessionHost::pull(bool finger) {
+  if (opening_.valid()) {
+    ++frames_while_opening_;
+    adopt_opening(false);
+  }
+  if (observer_command_.valid() && observer_command_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
+    observer_answer_ = observer_command_.get();
   if (observer_ && !replaying_) return pull_observer();
   if (!live_ || replaying_) return;
   if (live_->latest(snap_)) have_snap_ = true;
@@ -437,6 +506,7 @@ void SessionHost::start_recording(const std::string& path, ModeKind mode) {
 }
 
 void SessionHost::record_from_start(const std::string& path, ModeKind mode) {
+  adopt_opening(true);  // the session from its first loop row: after a rig's approach
   if (!live_) throw InputError("--record " + path + ": no session to record (" + error_ + ")");
   live_->start_recording(path, recording_meta(mode), true);
 }

@@ -8,7 +8,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
+#include <chrono>
 #include <deque>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -79,6 +82,13 @@ class SessionHost {
   // failure is error() (shown in the fault banner), not an exception.
   void start();
   void stop();
+  // A rig's approach and the loop's start run on a worker thread (a Nanonis
+  // approach takes seconds of real time): start() launches it, pull()
+  // takes the running session when it is done (a failure is error()).
+  bool opening() const { return opening_.valid(); }
+  // "approaching nanonis://...: 1.23 s" while opening ("" otherwise).
+  std::string opening_text() const;
+  std::uint64_t frames_while_opening() const { return frames_while_opening_; }
   haptics::LiveSession* live() { return live_.get(); }  // nullptr: not running
   const haptics::LiveSession* live() const { return live_.get(); }
   const TrainingSetup* setup() const { return setup_.get(); }
@@ -93,9 +103,9 @@ class SessionHost {
 
   // [SECTION] The slave ------------------------------------------------------
   // Drive `slave` (the --slave text: sim, comedi:..., nanonis://, net://):
-  // the session restarts on it; it opens (and a rig is approached) on the
-  // UI thread. A failure is error() and no session runs (never the simulator
-  // in its place).
+  // the session restarts on it; it opens on the UI thread (a connection),
+  // a rig is approached on the worker (opening()). A failure is error() and
+  // no session runs (never the simulator in its place).
   void connect(const std::string& slave);
   // Stop the session and close the slave: nothing runs until connect().
   void disconnect();
@@ -203,6 +213,19 @@ class SessionHost {
   std::unique_ptr<TrainingSetup> setup_;
   std::unique_ptr<ScenarioSlave> slave_;  // another slave than the session's own simulator (after setup_: it uses its surface)
   std::unique_ptr<haptics::LiveSession> live_;
+  // The opening on its worker: the session it builds, the set and config it
+  // builds it from (copies, kept while the session lives), its stop flag and clock.
+  void launch_opening(const haptics::SessionConfig& config);
+  void adopt_opening(bool wait);
+  std::future<std::unique_ptr<haptics::LiveSession>> opening_;
+  std::shared_ptr<const physics::Params> opening_params_;
+  std::shared_ptr<const haptics::SessionConfig> opening_config_;
+  std::atomic<bool> opening_stop_{false};
+  std::atomic<double> opening_time_s_{0};
+  std::chrono::steady_clock::time_point opening_since_;
+  std::uint64_t frames_while_opening_ = 0;
+  // The observer's command (a reset) and the server's answer, off the UI thread.
+  std::future<std::string> observer_command_;
   std::string error_;
   bool disconnected_ = false;
   bool held_ = false;

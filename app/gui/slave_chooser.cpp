@@ -70,6 +70,8 @@ void SlaveChooser::draw(SessionHost& session, UiProbe& probe) {
   ImGui::PushTextWrapPos(0);
   if (session.held())
     ImGui::TextDisabled("the calibration wizard uses %s (no session runs here)", session.slave_text().c_str());
+  else if (session.opening())
+    ImGui::TextDisabled("%s", session.opening_text().c_str());
   else if (session.disconnected())
     ImGui::TextDisabled("disconnected: no session runs (Connect starts one)");
   else if (!session.error().empty())

@@ -18,6 +18,8 @@ TeleopSession::TeleopSession(const physics::Params& params, const SessionConfig&
   }
   if (c.device && c.approach) {
     ProcedureClock clock(*slave_, 1.0 / c.loop.rate_hz);
+    clock.set_stop_flag(c.approach_stop);
+    clock.set_time_out(c.approach_time_s);
     approach_ = approach_surface(*slave_, clock, *c.approach, c.limits, c.slave.initial_gap_m, c.slave.preload_N);
   }
   if (c.controller == ControllerKind::VirtualImpedance)

@@ -16,6 +16,8 @@
 //   session.stop();
 #pragma once
 
+#include <atomic>
+
 #include <functional>
 #include <memory>
 #include <optional>
@@ -57,6 +59,10 @@ struct SessionConfig {
   // surface (or to slave.preload_N), the soft limit from `limits`.
   std::optional<ApproachConfig> approach;
   SlaveSafetyLimits limits;
+  // Set: the approach stops ("interrupted") when it turns true, and its
+  // clock's time is stored here each tick (a UI's progress; another thread).
+  const std::atomic<bool>* approach_stop = nullptr;
+  std::atomic<double>* approach_time_s = nullptr;
   // Called with the teleoperator before the loop runs (a link slave watches its record).
   std::function<void(Teleoperator&)> attach;
 };

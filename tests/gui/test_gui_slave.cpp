@@ -139,7 +139,7 @@ TEST(GuiSlave, AnObserverSeesTheRemoteSessionLiveAndItsCommandIsRefused) {
                                 test_cli::shell_quote((dir / "master.csv").string()));
   });
   const std::string script = "until observer_master_connected 20\nwait 0.5\nscreenshot " + (dir / "a.png").string() +
-                             "\nwait 1.0\ndo reset-faults\nwait 0.3\nscreenshot " + (dir / "b.png").string() + "\nquit\n";
+                             "\nwait 1.0\ndo reset-faults\nuntil observer_answer 5\nscreenshot " + (dir / "b.png").string() + "\nquit\n";
   const auto run = play(dir, script, {"--observe", at});
   teleop.join();
   ASSERT_EQ(run.status, 0) << run.err;
