@@ -407,7 +407,7 @@ void GuiApp::status_bar(float y, float height) {
     std::snprintf(loop, sizeof loop, "loop: not running");
     jitter[0] = misses[0] = 0;
   }
-  const std::uint32_t faults = snap && !own ? (snap->latched_faults | snap->faults) : 0;
+  const std::uint32_t faults = own ? own->faults : snap ? (snap->latched_faults | snap->faults) : 0;
   const std::string fault_text = faults ? "faults: " + fault_list(faults) : "faults: none";
   ImGui::PushFont(window_.fonts().mono);
   const float spacing = 26;

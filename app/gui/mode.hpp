@@ -15,6 +15,7 @@
 
 #include <imgui.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -89,6 +90,7 @@ struct ModeLayout {
 // pushing rig): otherwise the bar shows the teleoperation loop's.
 struct ModeStatus {
   std::string loop, clock;
+  std::uint32_t faults = 0;  // the mode's own loop's fault bits (haptics/control/safety.hpp), shown beside
 };
 
 class GuiMode {

@@ -331,7 +331,7 @@ std::optional<ModeStatus> PushMode::status() const {
   else if (live_.busy) std::snprintf(rig, sizeof rig, "rig %.1f× real time", live_.real_time_factor);
   else std::snprintf(rig, sizeof rig, "rig idle%s", live_.calibrated ? " (parked)" : "");
   std::snprintf(clock, sizeof clock, "rig t = %.2f s", live_.sim_time_s);
-  return ModeStatus{rig, clock};
+  return ModeStatus{rig, clock, 0};
 }
 
 ModeLayout PushMode::layout() const {

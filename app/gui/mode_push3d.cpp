@@ -435,6 +435,7 @@ std::optional<ModeStatus> Push3dMode::status() const {
   char clock[48];
   std::snprintf(clock, sizeof clock, "t = %.2f s", latest_.t_s);
   s.clock = clock;
+  s.faults = snap_.latched_faults | latest_.fault;
   return s;
 }
 

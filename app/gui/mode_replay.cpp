@@ -131,7 +131,7 @@ std::optional<ModeStatus> ReplayMode::status() const {
   char loop[48], clock[48];
   std::snprintf(loop, sizeof loop, "loop: replay %.3g×", speed_);
   std::snprintf(clock, sizeof clock, "t = %.2f s", t_s_);
-  return ModeStatus{loop, clock};
+  return ModeStatus{loop, clock, 0};
 }
 
 std::optional<std::string> ReplayMode::action(const std::string& name, const std::vector<std::string>& args) {

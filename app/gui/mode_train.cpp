@@ -366,7 +366,7 @@ std::optional<ModeStatus> TrainMode::status() const {
     std::snprintf(loop, sizeof loop, "training: %s", course_ ? "no attempt running" : "no course");
     std::snprintf(clock, sizeof clock, "%zu attempts", rows_.size());
   }
-  return ModeStatus{loop, clock};
+  return ModeStatus{loop, clock, 0};
 }
 
 // `do train exercise ID [LEVEL] | trainee NAME | db FILE | guidance auto|on|off
