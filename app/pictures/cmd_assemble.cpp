@@ -161,16 +161,17 @@ int cmd_assemble(const Argv& argv) {
   tasks::AssemblyResult result = recorder ? session.run(record_tick, kRecordInterval_s) : session.run();
   if (recorder) {
     // The end: the particles where the run left them, and the plan.
-    const auto& ps = session.rig().particles();
+    const tasks::WorldView end = session.world().view();
+    const auto& ps = end.particles;
     tracked.resize(ps.size());
     for (std::size_t i = 0; i < ps.size(); ++i) tracked[i].center_m = ps[i].center_m;
-    const double t_end = session.rig().read().time_s;
+    const double t_end = session.stage().read().time_s;
     json::Value plan;
     plan["kind"] = "plan";
     if (const json::Value* p = result.report.find("plan")) plan["plan"] = *p;
     recorder->event(t_end, plan);
-    recorder->add(t_end, session.rig().tip_over_sample_m(), session.rig().tip_above_substrate_m(),
-                  session.rig().read().deflection_V, tracked, -1);
+    recorder->add(t_end, end.tip_over_sample_m, end.tip_above_substrate_m, session.stage().read().deflection_V,
+                  tracked, -1);
     recorder->close();
   }
   const std::string path = args.str("--output");

@@ -46,8 +46,7 @@ struct AssemblySession::Impl {
   std::vector<double> trace_t, trace_V, trace_model_V;
 };
 
-AssemblySession::AssemblySession(const AssemblySetup& setup) : setup_(setup), impl_(std::make_unique<Impl>()) {
-  impl_->rng = core::SeededRandom(setup.seed ^ 0xa55e5b1eULL);
+tasks::VirtualRigConfig rig_config_of(const AssemblySetup& setup) {
   tasks::VirtualRigConfig c;
   c.params = setup.rig_params.value_or(setup.params);
   for (const auto& p : setup.sample.particles) c.particles.push_back({Vector2d(p.x_m, p.y_m), p.radius_m});
@@ -57,20 +56,30 @@ AssemblySession::AssemblySession(const AssemblySetup& setup) : setup_(setup), im
   c.start_height_m = 4e-6;  // above every particle (2 R_a <= 2 um)
   c.seed = setup.seed;
   c.cantilever_angle_deg = setup.camera.cantilever_angle_deg;  // the beam the camera sees
-  rig_ = std::make_unique<tasks::VirtualTaskRig>(c);
-  stage_ = rig_.get();
-  if (setup.daq_rig) {
-    if (setup.daq_rig->device != "sim")
-      throw InputError(setup.daq_rig->origin + ": device " + setup.daq_rig->device +
-                       ": assemble on a board needs the optical microscope's frames from a camera, which this "
-                       "command does not read yet (device sim: the simulated board with the rig's world)");
-    daq_world_ = std::make_unique<tasks::RigDaqWorld>(*rig_);
-    haptics::SimulatedDaqOptions o;
-    o.world.seed = setup.seed;
-    auto board = std::make_unique<haptics::SimulatedDaq>(*daq_world_, o);
-    daq_slave_ = std::make_unique<haptics::DaqRigSlave>(*setup.daq_rig, std::move(board));
+  return c;
+}
+
+AssemblySession::AssemblySession(const AssemblySetup& setup)
+    : setup_(setup), rig_config_(rig_config_of(setup)), impl_(std::make_unique<Impl>()) {
+  impl_->rng = core::SeededRandom(setup.seed ^ 0xa55e5b1eULL);
+  if (setup.remote_slave) {
+    // Across the link: the rig is the slave's; the tasks' z starts at 0 where it is.
+    if (!setup.remote_world) throw InputError("assembly across the link: no world to see it by");
+    world_ = setup.remote_world;
+    const Vector3d at = world_->view().stage_true_m;
+    slave_rig_ = std::make_unique<tasks::SlaveTaskRig>(*setup.remote_slave, Vector3d(at.x(), at.y(), 0.0),
+                                                       setup.params.electronics.noise_pp_V);
+    stage_ = slave_rig_.get();
+  } else {
+    rig_ = std::make_unique<tasks::VirtualTaskRig>(rig_config_);
+    local_world_ = std::make_unique<tasks::LocalTaskWorld>(*rig_, setup.camera);
+    world_ = local_world_.get();
+    stage_ = rig_.get();
+  }
+  if (setup.daq_rig && rig_) {
+    daq_ = tasks::open_rig_daq(*rig_, *setup.daq_rig, setup.seed);
     const Vector3d at = rig_->stage_true_m();  // the tasks' z starts at 0
-    slave_rig_ = std::make_unique<tasks::SlaveTaskRig>(*daq_slave_, Vector3d(at.x(), at.y(), 0.0),
+    slave_rig_ = std::make_unique<tasks::SlaveTaskRig>(*daq_.slave, Vector3d(at.x(), at.y(), 0.0),
                                                        setup.params.electronics.noise_pp_V);
     stage_ = slave_rig_.get();
   }
@@ -79,18 +88,19 @@ AssemblySession::AssemblySession(const AssemblySetup& setup) : setup_(setup), im
   frozen_stage_ = Vector2d(s.x(), s.y());
   // The nominal models (the same set: the display predicts with the rig's
   // own physics; the comparison with the image shows what it misses).
-  for (std::size_t i = 0; i < rig_->particles().size(); ++i) {
+  const std::vector<tasks::RigParticle>& particles = rig_config_.particles;
+  for (const tasks::RigParticle& rp : particles) {
     physics::Params p = setup.params;
-    p.particle.radius_m = rig_->particles()[i].radius_m;
+    p.particle.radius_m = rp.radius_m;
     impl_->nominal.push_back(
-        std::make_unique<physics::PushModel>(physics::make_push_model(p, rig_->config().push_options)));
+        std::make_unique<physics::PushModel>(physics::make_push_model(p, rig_config_.push_options)));
   }
-  const double ra = rig_->particles().empty() ? setup.params.particle.radius_m : rig_->particles()[0].radius_m;
+  const double ra = particles.empty() ? setup.params.particle.radius_m : particles[0].radius_m;
   physics::Params p0 = setup.params;
   p0.particle.radius_m = ra;
   settings_ = tasks::task_settings_for(p0, physics::make_push_model(p0));
   settings_.control = setup.control;
-  for (std::size_t i = 0; i < rig_->particles().size(); ++i) {
+  for (std::size_t i = 0; i < particles.size(); ++i) {
     const tasks::TaskSettings si = tasks::task_settings_for(setup.params, *impl_->nominal[i]);
     impl_->hxy_settle.push_back(si.hxy_settle_m);
   }
@@ -103,16 +113,15 @@ AssemblySession::~AssemblySession() = default;
 Vector2d AssemblySession::world_of_pixel(const Vector2d& px) const { return frame_.world_delta(px - tip_px_); }
 Vector2d AssemblySession::pixel_of_world(const Vector2d& w) const { return tip_px_ + frame_.pixel_delta(w); }
 Vector2d AssemblySession::sample_of_world(const Vector2d& w) const {
-  return w + rig_->sample_under_tip(frozen_stage_);
+  return w + tasks::VirtualTaskRig::sample_under_tip(rig_config_, frozen_stage_);
 }
 
 core::Image AssemblySession::frame(const std::optional<vision::Roi>& roi) {
-  return vision::render_om_frame(setup_.camera, rig_->tip_over_sample_m(), rig_->particle_states(), roi,
-                         impl_->rng.next_u64());
+  return world_->om_frame(roi, impl_->rng.next_u64());
 }
 
 Vector2d AssemblySession::simulated_click(const Vector2d& sample_m, double radius_m) {
-  const Vector2d px = setup_.camera.pixel_of(sample_m, rig_->tip_over_sample_m());
+  const Vector2d px = setup_.camera.pixel_of(sample_m, world_->view().tip_over_sample_m);
   const double r = setup_.click_spread * radius_m / setup_.camera.frame.scale_m_per_px * std::sqrt(impl_->rng.uniform());
   const double a = 2 * kPi * impl_->rng.uniform();
   return px + r * Vector2d(std::cos(a), std::sin(a));
@@ -120,16 +129,17 @@ Vector2d AssemblySession::simulated_click(const Vector2d& sample_m, double radiu
 
 void AssemblySession::publish(const char* activity, int pushing, const physics::PushPredictor* predictor, bool force) {
   if (!on_progress_) return;
-  const double t = rig_->read().time_s;
+  const double t = stage_->read().time_s;
   if (!force && t - last_progress_s_ < progress_interval_s_) return;
   last_progress_s_ = t;
+  WorldView view = world_->view();
   SessionProgress s;
   s.time_s = t;
   s.activity = activity;
-  s.tip_over_sample_m = rig_->tip_over_sample_m();
-  s.tip_height_m = rig_->tip_above_substrate_m();
+  s.tip_over_sample_m = view.tip_over_sample_m;
+  s.tip_height_m = view.tip_above_substrate_m;
   s.deflection_V = stage_->read().deflection_V;
-  s.particles = rig_->particles();
+  s.particles = std::move(view.particles);
   s.pushing = pushing;
   if (predictor && predictor->started()) {
     s.predicted = true;
@@ -146,10 +156,10 @@ void AssemblySession::tick_rig() {
 }
 
 void AssemblySession::finish_retreat() {
-  if (!daq_slave_) return;
+  if (!slave_rig_) return;
   // The slave's retreat ramps z away at its own speed: 10 simulated seconds
   // is far more than any retreat distance the rig file allows needs.
-  for (int i = 0; i < 10000 && !daq_slave_->status().retreated; ++i) stage_->step(kTaskTick_s, ref_);
+  for (int i = 0; i < 10000 && !slave_rig_->slave().status().retreated; ++i) stage_->step(kTaskTick_s, ref_);
 }
 
 template <class Task>
@@ -172,7 +182,7 @@ void AssemblySession::start_leg(const tasks::PushLeg& leg, double ra, const core
     physics::Params p = setup_.params;
     p.particle.radius_m = ra;
     impl_->nominal.push_back(
-        std::make_unique<physics::PushModel>(physics::make_push_model(p, rig_->config().push_options)));
+        std::make_unique<physics::PushModel>(physics::make_push_model(p, rig_config_.push_options)));
     impl_->hxy_settle.push_back(tasks::task_settings_for(setup_.params, *impl_->nominal.back()).hxy_settle_m);
   }
   leg_ = std::make_unique<RunningLeg>(settings_);
@@ -180,7 +190,7 @@ void AssemblySession::start_leg(const tasks::PushLeg& leg, double ra, const core
   l.settings.hxy_settle_m = impl_->hxy_settle[model];
   l.predictor = std::make_unique<physics::PushPredictor>(*impl_->nominal[model], l.settings.hxy_settle_m,
                                                          0.5 * l.settings.scale_m_per_V * l.settings.noise_pp_V,
-                                                         rig_->config().cantilever_angle_deg * kPi / 180);
+                                                         rig_config_.cantilever_angle_deg * kPi / 180);
   // Click on the particle where it should be.
   vision::DetectOptions od;
   od.method = method;
@@ -195,7 +205,7 @@ void AssemblySession::start_leg(const tasks::PushLeg& leg, double ra, const core
   in.parked_z_m = parked_z_;
   in.parked_at_m = parked_at_;
   l.task.start(in, l.settings, ref_, l.predictor.get());
-  l.start_s = rig_->read().time_s;
+  l.start_s = stage_->read().time_s;
 }
 
 bool AssemblySession::step_leg() {
@@ -217,7 +227,8 @@ void AssemblySession::move_stage_to(const Vector2d& xy, const char* activity) {
 json::Value AssemblySession::calibrate_frame() {
   json::Value out;
   // The particle nearest to the middle of the field, clear of the others.
-  const auto& ps = rig_->particles();
+  const WorldView view = world_->view();
+  const auto& ps = view.particles;
   if (ps.empty()) throw InputError("frame calibration: the sample has no particle to track");
   int pick = -1;
   double best = 1e300;
@@ -227,7 +238,7 @@ json::Value AssemblySession::calibrate_frame() {
     for (std::size_t j = 0; j < ps.size(); ++j)
       if (j != i) nearest = std::min(nearest, (ps[i].center_m - ps[j].center_m).norm());
     if (nearest < 4 * ps[i].radius_m + 2e-6) continue;  // the scan would bring a neighbour into its window
-    const double d = (setup_.camera.pixel_of(ps[i].center_m, rig_->tip_over_sample_m()) - middle).norm();
+    const double d = (setup_.camera.pixel_of(ps[i].center_m, view.tip_over_sample_m) - middle).norm();
     if (d < best) best = d, pick = int(i);
   }
   if (pick < 0) pick = 0;
@@ -331,10 +342,11 @@ json::Value AssemblySession::calibrate_tilt() {
 
 // ------------------------------------------------ 3. tip position
 json::Value AssemblySession::calibrate_tip() {
-  const auto& ps = rig_->particles();
+  const WorldView view = world_->view();
+  const auto& ps = view.particles;
   if (ps.empty()) throw InputError("tip calibration: the sample has no particle");
   const Vector2d start(ref_.x(), ref_.y());
-  const Vector2d q_tip = rig_->sample_under_tip(start);
+  const Vector2d q_tip = tasks::VirtualTaskRig::sample_under_tip(rig_config_, start);
   // The particle nearest to the tip; the operator's guess of the tip pixel.
   int pick = 0;
   for (std::size_t i = 1; i < ps.size(); ++i)
@@ -363,9 +375,9 @@ json::Value AssemblySession::calibrate_tip() {
   scan.tip = physics::TipShape::sphere(setup_.params.tip.radius_m);
   scan.noise_m = 1e-9;
   scan.seed = setup_.seed;
-  const Vector2d q_tip_now = rig_->sample_under_tip(Vector2d(ref_.x(), ref_.y()));
+  const Vector2d q_tip_now = tasks::VirtualTaskRig::sample_under_tip(rig_config_, Vector2d(ref_.x(), ref_.y()));
   const Vector2d scan_center = q_tip_now + wanted_rel;  // known: the scan is programmed relative to the tip
-  impl_->tip_afm = rig_->afm_image(scan_center, 15e-6, 256, scan);
+  impl_->tip_afm = world_->afm_image(scan_center, 15e-6, 256, scan);
   // The particle T2 brought to the middle of the image (another, as high,
   // may lie at its edge).
   const tasks::HeightCentroid c = tasks::height_threshold_centroid(impl_->tip_afm, 0.5, scan_center);
@@ -412,15 +424,20 @@ json::Value AssemblySession::park() {
                                                    std::abs(std::tan(settings_.tilt->phi_y_rad)))
                                         : 0.0;
     const double field_m = std::hypot(setup_.sample.surface.xreal_m, setup_.sample.surface.yreal_m);
-    slave_rig_->set_soft_limit(t1.contact_z_m() + setup_.daq_rig->limits.beyond_contact_m + slope * field_m);
+    const double contact_m = t1.contact_z_m() + slope * field_m;
+    if (setup_.daq_rig)
+      slave_rig_->set_soft_limit(contact_m + setup_.daq_rig->limits.beyond_contact_m);
+    else if (setup_.remote_soft_limit)  // the slave's end adds its own rig file's margin
+      setup_.remote_soft_limit(slave_rig_->slave_z(contact_m));
   }
   frozen_stage_ = parked_at_;
   json::Value out;
   out["h_set_m"] = settings_.park_height_m;
   out["zeta_set_V"] = settings_.surface_threshold_V;
   out["held_deflection_m"] = t1.held_deflection_m();
-  out["tip_height_m"] = rig_->tip_above_substrate_m();
-  out["parking_error_m"] = rig_->tip_above_substrate_m() - settings_.park_height_m;
+  const double height_m = world_->view().tip_above_substrate_m;
+  out["tip_height_m"] = height_m;
+  out["parking_error_m"] = height_m - settings_.park_height_m;
   // Lift for the pushes (each T3 starts from the lifted tip).
   return out;
 }
@@ -458,7 +475,8 @@ AssemblyResult AssemblySession::run_pipeline(const ProgressCallback& on_progress
 
   // 5. The frozen image: clicks on every particle, then the targets.
   const core::Image frozen = frame();
-  const auto& ps = rig_->particles();
+  WorldView view = world_->view();  // refreshed after each leg
+  const auto& ps = view.particles;
   std::vector<tasks::PlannerParticle> planner;
   std::vector<int> planner_to_rig;
   json::Array detections;
@@ -472,7 +490,7 @@ AssemblyResult AssemblySession::run_pipeline(const ProgressCallback& on_progress
     json::Value dj;
     dj["particle"] = int(i);
     dj["found"] = d.found;
-    const Vector2d truth_px = setup_.camera.pixel_of(ps[i].center_m, rig_->tip_over_sample_m());
+    const Vector2d truth_px = setup_.camera.pixel_of(ps[i].center_m, view.tip_over_sample_m);
     region_points.push_back(truth_px);
     if (pictures && i == 0) {
       // The three detectors at the same click, close up.
@@ -503,12 +521,12 @@ AssemblyResult AssemblySession::run_pipeline(const ProgressCallback& on_progress
   rep["detections"] = detections;
   std::vector<Vector2d> targets_world, targets_px;
   for (const Vector2d& t : setup_.targets_m) {
-    targets_px.push_back(setup_.camera.pixel_of(t, rig_->tip_over_sample_m()));
+    targets_px.push_back(setup_.camera.pixel_of(t, view.tip_over_sample_m));
     targets_world.push_back(world_of_pixel(targets_px.back()));
     region_points.push_back(targets_px.back());
   }
   tasks::PlannerOptions po(setup_.params.tip.radius_m);
-  po.cantilever_angle_rad = rig_->config().cantilever_angle_deg * kPi / 180;
+  po.cantilever_angle_rad = rig_config_.cantilever_angle_deg * kPi / 180;
   const tasks::AssemblyPlan plan = tasks::plan_assembly(planner, targets_world, po);
   result.feasible = plan.feasible;
   json::Value pj;
@@ -580,21 +598,21 @@ AssemblyResult AssemblySession::run_pipeline(const ProgressCallback& on_progress
         if (a.str() != activity) activity = a.str();
         publish(activity.c_str(), rig_index, &predictor);
         if (!picture_this || !t3.pushing()) continue;
-        const double now = rig_->read().time_s - t0;
+        const double now = stage_->read().time_s - t0;
         impl_->trace_t.push_back(now);
         impl_->trace_V.push_back(stage_->read().deflection_V);
         impl_->trace_model_V.push_back(predictor.started() ? predictor.model_zeta_z_m() / s.scale_m_per_V : 0.0);
         if (predictor.started() && trace_touch_s < 0) trace_touch_s = now;
         if (t3.step() != 10) continue;
-        if (push_t0 < 0) push_t0 = rig_->read().time_s;
-        const double frac = (rig_->read().time_s - push_t0) / push_len_s;
+        if (push_t0 < 0) push_t0 = stage_->read().time_s;
+        const double frac = (stage_->read().time_s - push_t0) / push_len_s;
         if (pictures_taken < setup_.predictive_frames &&
             frac >= (pictures_taken + 0.5) / double(setup_.predictive_frames)) {
           // The live OM view: what the camera sees, and the display's prediction.
           const Vector2d shift = frame_.pixel_delta(Vector2d(ref_.x(), ref_.y()) - frozen_stage_);
           std::ostringstream l;
           l.precision(2);
-          l << std::fixed << "t = " << (rig_->read().time_s - push_t0) << " s   model " << predictor.model_pushed_m() * 1e6
+          l << std::fixed << "t = " << (stage_->read().time_s - push_t0) << " s   model " << predictor.model_pushed_m() * 1e6
             << " um   H_xy " << predictor.hxy_pushed_m() * 1e6 << " um";
           save(picture_predictive(frame(), pixel_of_world(predictor.model_position_m()) + shift,
                                   pixel_of_world(predictor.hxy_position_m()) + shift, pixel_of_world(leg.to_m) + shift,
@@ -606,9 +624,10 @@ AssemblyResult AssemblySession::run_pipeline(const ProgressCallback& on_progress
       if (aborted_) return result.aborted = true, result;
       lr.task = t3.result();
       lr.failed = t3.failed();
-      lr.simulated_s = rig_->read().time_s - t0;
+      lr.simulated_s = stage_->read().time_s - t0;
       lr.predicted_model_m = sample_of_world(predictor.model_position_m());
       lr.predicted_hxy_m = sample_of_world(predictor.hxy_position_m());
+      view = world_->view();
       lr.true_m = ps[std::size_t(rig_index)].center_m;
       // The post-push image: where did it go?
       const core::Image after = frame();
@@ -623,6 +642,7 @@ AssemblyResult AssemblySession::run_pipeline(const ProgressCallback& on_progress
   }
 
   // Results per target.
+  view = world_->view();
   json::Array particles;
   double sum2 = 0;
   for (std::size_t t = 0; t < setup_.targets_m.size(); ++t) {
@@ -683,7 +703,7 @@ AssemblyResult AssemblySession::run_pipeline(const ProgressCallback& on_progress
   rep["control"] = setup_.control == tasks::PushControl::hxy ? "hxy" : "open";
   rep["method"] = vision::detect_method_name(setup_.method);
   rep["calibrated"] = setup_.calibrate;
-  rep["simulated_s"] = rig_->read().time_s;
+  rep["simulated_s"] = stage_->read().time_s;
   rep["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   if (pictures) {
@@ -692,7 +712,7 @@ AssemblyResult AssemblySession::run_pipeline(const ProgressCallback& on_progress
     for (std::size_t k = 0; k < result.legs.size(); ++k) {
       const LegResult& lr = result.legs[k];
       const bool last = k + 1 == result.legs.size() || result.legs[k + 1].particle != lr.particle;
-      if (last && lr.detected) seen.push_back(setup_.camera.pixel_of(lr.detected_m, rig_->tip_over_sample_m()));
+      if (last && lr.detected) seen.push_back(setup_.camera.pixel_of(lr.detected_m, view.tip_over_sample_m));
     }
     const double rp = settings_.park_height_m / frame_.scale_m_per_px;
     save(picture_final(frame(), targets_px, seen, rp, tip_px_, region), "om-final.png");

@@ -34,6 +34,7 @@
 #include "app/tasks/push_tasks.hpp"
 #include "app/tasks/surface_tilt.hpp"
 #include "app/tasks/task_rig.hpp"
+#include "app/tasks/task_world.hpp"
 #include "app/vision/detect.hpp"
 #include "app/vision/om_camera.hpp"
 #include "app/vision/om_frame.hpp"
@@ -79,7 +80,20 @@ struct AssemblySetup {
   // virtual rig (rig_daq_world.hpp); the OM frames are that world's, as the
   // rig moved its particles.
   std::optional<haptics::RigConfig> daq_rig;
+  // Across the link (assemble --slave net://, docs/network.md): the slave
+  // the tasks drive and the world at its end that shows the frames, the
+  // scans and the truth (not owned; both or neither). The virtual rig is
+  // then the slave's, built there from rig_config_of(this setup).
+  haptics::SlaveDevice* remote_slave = nullptr;
+  TaskWorld* remote_world = nullptr;
+  // T1's contact (plus the tilt's fall across the field) in the slave's z,
+  // for the slave's end to set its soft limit past (its own margin).
+  std::function<void(double contact_z_m)> remote_soft_limit;
 };
+
+// The virtual rig a setup describes (its true set, particles, substrate,
+// start, seed, the camera's beam).
+tasks::VirtualRigConfig rig_config_of(const AssemblySetup& setup);
 
 // What the views draw while the pipeline runs (copied out to a UI thread).
 struct SessionProgress {
@@ -131,12 +145,16 @@ class AssemblySession {
 
   // Pieces, for the desktop app and the tests.
   core::Image frame(const std::optional<vision::Roi>& roi = std::nullopt);  // what the camera sees now
+  // The virtual rig in this process (not across the link: remote() is false).
   const tasks::VirtualTaskRig& rig() const { return *rig_; }
+  bool remote() const { return !rig_; }
+  // The world the pipeline sees (this process's rig, or the slave's end's).
+  tasks::TaskWorld& world() { return *world_; }
   // What the tasks drive: the virtual rig itself, or the rig slave over it.
   const tasks::TaskRig& stage() const { return *stage_; }
-  // The rig slave when there is one (setup.daq_rig), else null; after a
-  // fault it latched, run() has let its retreat finish.
-  haptics::SlaveDevice* slave() { return daq_slave_.get(); }
+  // The rig slave when there is one (setup.daq_rig or setup.remote_slave),
+  // else null; after a fault it latched, run() has let its retreat finish.
+  haptics::SlaveDevice* slave() { return slave_rig_ ? &slave_rig_->slave() : nullptr; }
   bool slave_faulted() const { return slave_fault_; }
   const AssemblySetup& setup() const { return setup_; }
   const vision::OmFrame& frame_calibration() const { return frame_; }
@@ -208,10 +226,12 @@ class AssemblySession {
   AssemblyResult run_pipeline(const ProgressCallback& on_progress, double progress_interval_s);
 
   AssemblySetup setup_;
-  std::unique_ptr<tasks::VirtualTaskRig> rig_;
+  tasks::VirtualRigConfig rig_config_;
+  std::unique_ptr<tasks::VirtualTaskRig> rig_;  // null across the link
+  std::unique_ptr<tasks::LocalTaskWorld> local_world_;
+  tasks::TaskWorld* world_ = nullptr;           // local_world_ or setup.remote_world
   // With setup.daq_rig: the board's analog world (rig_), the board, the slave.
-  std::unique_ptr<tasks::RigDaqWorld> daq_world_;
-  std::unique_ptr<haptics::DaqRigSlave> daq_slave_;
+  tasks::RigDaqStack daq_;
   std::unique_ptr<tasks::SlaveTaskRig> slave_rig_;
   tasks::TaskRig* stage_ = nullptr;  // rig_ or slave_rig_
   bool slave_fault_ = false;

@@ -14,9 +14,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <memory>
 
 #include "app/tasks/task_rig.hpp"
 #include "haptics/slaves/daq_analog_world.hpp"
+#include "haptics/slaves/daq_rig_slave.hpp"
+#include "haptics/slaves/rig_file.hpp"
 
 namespace telenano::tasks {
 
@@ -36,5 +40,15 @@ class RigDaqWorld final : public haptics::DaqAnalogWorld {
   Eigen::Vector3d reference_m_;
   double gain_2_;
 };
+
+// The thesis DAQ rig slave of `config` (device sim) on the simulated board
+// (its noise from `seed`) whose analog world is `rig`: what assemble
+// --slave comedi:... drives in process, and what task-serve serves.
+// telenano::InputError for a rig file of another device.
+struct RigDaqStack {
+  std::unique_ptr<RigDaqWorld> world;
+  std::unique_ptr<haptics::DaqRigSlave> slave;
+};
+RigDaqStack open_rig_daq(VirtualTaskRig& rig, const haptics::RigConfig& config, std::uint64_t seed);
 
 }  // namespace telenano::tasks

@@ -7,12 +7,15 @@
 // is where it opened when X is `stage_at_open_m`. A slave with a fault
 // latched takes no more commands from here (its retreat owns z); faulted()
 // says so, and the session stops.
-// step() is a loop tick: noexcept, no allocation.
+// step() is a loop tick: noexcept, no allocation; on a slave that runs in
+// real time (a served rig across the link) it also waits for the tick's
+// wall-clock deadline (haptics::ProcedureClock's rule).
 #pragma once
 
 #include <Eigen/Core>
 
 #include "app/tasks/task_rig.hpp"
+#include "haptics/slaves/procedures.hpp"
 #include "haptics/slaves/slave_device.hpp"
 
 namespace telenano::tasks {
@@ -32,6 +35,8 @@ class SlaveTaskRig final : public TaskRig {
   bool faulted() const noexcept { return last_.fault; }
   // z toward the sample no further than this, in the tasks' frame [m].
   void set_soft_limit(double z_m);
+  // A z of the tasks' frame in the slave's.
+  double slave_z(double z_m) const noexcept { return z_m - origin_task_m_.z() + origin_slave_m_.z(); }
   haptics::SlaveDevice& slave() noexcept { return slave_; }
 
  private:
@@ -40,6 +45,7 @@ class SlaveTaskRig final : public TaskRig {
   haptics::SlaveDevice& slave_;
   Eigen::Vector3d origin_task_m_, origin_slave_m_;  // the same point in both frames
   double noise_pp_V_;
+  haptics::ProcedureClock clock_;
   haptics::SlaveSample last_;
   TaskRigReading reading_;
   double time_s_ = 0;

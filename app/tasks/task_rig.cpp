@@ -72,8 +72,12 @@ Vector3d VirtualTaskRig::stage_true_m() const noexcept {
   return Vector3d(xy.x(), xy.y(), probe_.truth().stage_position_m);
 }
 
+Vector2d VirtualTaskRig::sample_under_tip(const VirtualRigConfig& c, const Vector2d& stage_xy) noexcept {
+  return c.tip_over_sample_m - (stage_xy - c.stage_center_m);
+}
+
 Vector2d VirtualTaskRig::sample_under_tip(const Vector2d& stage_xy) const noexcept {
-  return config_.tip_over_sample_m - (stage_xy - config_.stage_center_m);
+  return sample_under_tip(config_, stage_xy);
 }
 
 Vector2d VirtualTaskRig::tip_over_sample_m() const noexcept {

@@ -127,6 +127,7 @@ class VirtualTaskRig final : public TaskRig {
   const VirtualRigConfig& config() const noexcept { return config_; }
   // The sample point under the tip for a stage position (x, y).
   Eigen::Vector2d sample_under_tip(const Eigen::Vector2d& stage_xy_m) const noexcept;
+  static Eigen::Vector2d sample_under_tip(const VirtualRigConfig& config, const Eigen::Vector2d& stage_xy_m) noexcept;
   // The push model the rig uses for a particle.
   const physics::PushModel& push_model(int particle) const;
 
