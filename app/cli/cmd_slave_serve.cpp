@@ -1,17 +1,14 @@
 // `telenano slave-serve`: the slave's side of the network link
 // (haptics/link/slave_server.hpp, docs/network.md). Prints one JSON line when
 // it listens, one per session when it ends, one when it stops.
-#include <csignal>
-#include <filesystem>
-#include <iostream>
 #include <memory>
 #include <optional>
-#include <unistd.h>
 
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/link_cli.hpp"
 #include "app/cli/sample_options.hpp"
+#include "app/cli/serve_cli.hpp"
 #include "app/cli/slave_cli.hpp"
 #include "app/edge/assets.hpp"
 #include "haptics/link/slave_server.hpp"
@@ -25,9 +22,6 @@
 namespace telenano::app {
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop.store(true); }
 
 // The slave of a session, of any kind of the one slave parser
 // (haptics/slaves/slave_factory.hpp) but net://: the server's preset (or the
@@ -105,38 +99,23 @@ int cmd_slave_serve(const Argv& argv) {
             "pre-shared key). A listen address beyond loopback requires --key-file. The slave retreats (holds,\n"
             "then moves z away from the sample, latched) when the link dies (3 heartbeats) or the session ends.\n"
             "Prints one JSON line when it listens ({\"listening\", \"tcp_port\", \"udp_port\", ...}), one per\n"
-            "session when it ends and one when it stops (SIGINT, SIGTERM, or after --sessions).");
-  args.option("--listen", "HOST:PORT", "where to listen (TCP and UDP); PORT 0 picks a free one (default 127.0.0.1:0)")
-      .option("--slave", "SLAVE", "the slave served: sim (the Nano Simulator, default), comedi:RIG.json, comedi:sim,\n"
+            "session when it ends and one when it stops (SIGINT, SIGTERM, or after --sessions). The task rig\n"
+            "of assemble --slave net:// is served by telenano task-serve.");
+  add_serve_options(args);
+  args.option("--slave", "SLAVE", "the slave served: sim (the Nano Simulator, default), comedi:RIG.json, comedi:sim,\n"
               "nanonis://HOST:PORT[?rig=RIG.json&cal=CAL.json] (docs/rig.md; approached to the master's scenario gap\n"
               "first); not net://")
       .option("--preset", "NAME", "the simulator's parameter set (default: the one the master asks for)")
-      .option("--sessions", "N", "stop after N master sessions (default: serve until stopped)")
-      .option("--max-observers", "N", "observers served at once, 0 to 64 (default 8)")
-      .option("--observer-rate-hz", "R", "frames per second to each observer, 1 to 200 (default 30)")
-      .option("--key-file", "FILE", "pre-shared key, 64 hex digits, mode 600 (required beyond loopback)")
-      .option("--sample", "KIND", "a virtual sample under the tip (" + sample_kind_help() + ")")
-      .option("--record-dir", "DIR", "record each master session at the slave to DIR/session-ID.tnrec (telenano replay)");
+      .option("--sample", "KIND", "a virtual sample under the tip (" + sample_kind_help() + ")");
   add_sample_options(args);
   if (!args.parse(argv)) return 0;
-  const link::HostPort listen = link::parse_host_port(args.str("--listen", "127.0.0.1:0"), "--listen", true);
   const std::string slave = args.str("--slave", "sim");
   const haptics::SlaveSpec spec = haptics::parse_slave_spec(slave);
   if (spec.kind == haptics::SlaveKind::net)
     args.fail("--slave " + slave + ": slave-serve serves a slave, not another slave-serve (no chaining of net://)");
 
-  link::SlaveServerConfig config;
-  config.listen = listen;
-  config.key = link_key(args, listen.host == "0.0.0.0" || listen.host == "::" ? "any" : listen.host, "--listen");
-  config.key_source = args.has("--key-file") ? "file" : "loopback";
-  config.sessions = static_cast<int>(args.integer("--sessions", 0, 0, 1000000));
-  config.max_observers = static_cast<int>(args.integer("--max-observers", 8, 0, 64));
-  config.observer_rate_hz = args.number("--observer-rate-hz", 30, 1, 200);
+  link::SlaveServerConfig config = serve_config(args);
   config.slave_kind = haptics::slave_kind_name(spec.kind);
-  if (auto dir = args.opt_str("--record-dir")) {
-    if (!std::filesystem::is_directory(*dir)) args.fail("--record-dir " + *dir + ": not a folder");
-    config.record_dir = *dir;
-  }
 
   // The sample under the tip (and the observers' image): the surface the tip can reach.
   std::unique_ptr<core::HeightMap> sample;
@@ -149,33 +128,9 @@ int cmd_slave_serve(const Argv& argv) {
   config.sample = sample.get();
   auto factory = std::make_shared<SessionSlaveFactory>(spec, args.str("--preset"), sample.get());
   config.open_slave = [factory](const json::Value& request) { return factory->open(request); };
-  config.report = [](const json::Value& summary) { std::cout << summary.dump() << std::endl; };
-
-  link::SlaveServer server(config);
   json::Value hello;
-  hello["listening"] = listen.host + ":" + std::to_string(server.tcp_port());
-  hello["tcp_port"] = server.tcp_port();
-  hello["udp_port"] = server.udp_port();
-  hello["slave"] = slave;
   hello["preset"] = args.has("--preset") ? json::Value(args.str("--preset")) : json::Value(nullptr);
-  hello["key"] = config.key_source;
-  hello["max_observers"] = config.max_observers;
-  hello["pid"] = static_cast<long long>(::getpid());
-  hello["record_dir"] = config.record_dir.empty() ? json::Value(nullptr) : json::Value(config.record_dir);
-  std::cout << hello.dump() << std::endl;
-
-  g_stop.store(false);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  server.run(g_stop);
-  json::Value bye;
-  bye["stopped"] = true;
-  bye["sessions"] = server.sessions_served();
-  bye["datagrams"] = link::counters_json(server.counters(), true);
-  bye["refused_connections"] = server.refused_connections();
-  bye["refused_commands"] = server.refused_commands();
-  std::cout << bye.dump() << std::endl;
-  return 0;
+  return run_slave_server(config, slave, hello);
 }
 
 }  // namespace telenano::app

@@ -112,7 +112,7 @@ std::unique_ptr<NetSession> open_net_session(const LinkOptions& options, const l
 std::unique_ptr<NetSession> open_net_procedure(const Args& args, const link::HostPort& server,
                                                const link::SchemeParams& scheme, const json::Value& simulator,
                                                const physics::Params& params, const haptics::NanoSimulatorOptions& model,
-                                               double probe_force_N) {
+                                               double probe_force_N, bool every_slave_fault) {
   refuse_remote_without_key(args, server.host, "--slave net://");
   const LinkOptions options = link_options(args);
   auto s = new_session(options, server);
@@ -120,6 +120,7 @@ std::unique_ptr<NetSession> open_net_procedure(const Args& args, const link::Hos
   c.scheme = scheme;
   c.scheme.scheme = s->scheme;
   c.simulator = simulator;
+  c.every_slave_fault = every_slave_fault;
   s->model.params = &params;
   s->model.options = model;
   s->model.probe_force_N = probe_force_N;

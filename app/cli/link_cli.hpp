@@ -64,11 +64,12 @@ std::unique_ptr<NetSession> open_net_session(const Args& args, const link::HostP
 // The same for a procedure (push): the scheme of --scheme with `scheme`'s
 // parameters, the slave's own force limit, the simulator request `simulator`
 // ({"preset", "set"}), `model` the local model's parameters and options
-// (model-mediated; its probe force `probe_force_N`).
+// (model-mediated; its probe force `probe_force_N`); `every_slave_fault`:
+// NetSlaveConfig's (assemble stops on any fault the slave latched).
 std::unique_ptr<NetSession> open_net_procedure(const Args& args, const link::HostPort& server,
                                                const link::SchemeParams& scheme, const json::Value& simulator,
                                                const physics::Params& params, const haptics::NanoSimulatorOptions& model,
-                                               double probe_force_N);
+                                               double probe_force_N, bool every_slave_fault = false);
 
 // {"server", "scheme", "rtt_ms": {"mean", "max", "last"}, "emulator":
 //  {"delay_ms", "jitter_ms", "loss", "seed"} (when on), "datagrams": {...},

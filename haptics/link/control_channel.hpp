@@ -10,7 +10,8 @@
 //   u32 length L (= 1 + body + 16), u8 type, body sealed (ChaCha20-Poly1305,
 //   the first 5 bytes as associated data, the message counter of that
 //   direction as the nonce: a replayed, dropped or reordered message fails).
-// Bodies are JSON except `image` (a JSON header line, then the f64 heights).
+// Bodies are JSON except `image` (a JSON header line, then the f64 heights)
+// and `world` (a JSON header line, then what it announces: pixels, heights).
 // A message longer than its direction allows, a bad tag or a JSON error
 // ends the connection (the peer learns why when it can: an `error`
 // message). Nothing is allocated beyond the message limit.
@@ -41,6 +42,8 @@ enum class MessageType : std::uint8_t {
   image_request = 9,  // client -> server: {"what": "sample"}
   bye = 10,        // either way: the session ends normally (JSON {})
   status = 11,     // server -> clients: the session's summary when it ends (JSON)
+  world_request = 12,  // master -> server: a question to a served world (JSON; served_world.hpp); refused from observers
+  world = 13,      // server -> master: its answer (a JSON header line, then its bytes)
 };
 
 constexpr std::uint32_t kMaxClientMessageBytes = 64u << 10;  // a client never needs more

@@ -10,6 +10,11 @@
 
 namespace telenano::link {
 
+// The link threads' SCHED_FIFO priority (when permitted): below the haptic
+// loop's 80, above every plain thread, so that a loaded machine delays
+// neither a heartbeat nor the slave's stream past the dead-link rule.
+constexpr int kLinkThreadPriority = 70;
+
 // How the bilateral loop is closed across the link (docs/network.md, "Schemes").
 enum class Scheme : std::uint8_t {
   none,            // the current controllers with the link's delay in the loop (undelayed baseline)

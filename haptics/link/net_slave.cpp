@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "haptics/link/session_setup.hpp"
+#include "haptics/loop/realtime_thread.hpp"
 #include "physics/core/error.hpp"
 
 namespace telenano::link {
@@ -65,7 +66,10 @@ NetSlave::NetSlave(const NetSlaveConfig& config) : config_(config), start_(std::
   }
   inbound_ = std::make_unique<haptics::SpscQueue<Inbound, 1024>>();
   outbound_ = std::make_unique<haptics::SpscQueue<Outbound, 1024>>();
-  link_ = std::thread([this] { link_main(); });
+  link_ = std::thread([this] {
+    haptics::request_fifo_scheduling(kLinkThreadPriority);  // under load too: heartbeats and datagrams on time
+    link_main();
+  });
 }
 
 NetSlave::~NetSlave() {
@@ -73,6 +77,12 @@ NetSlave::~NetSlave() {
     close();
   } catch (...) {
   }
+}
+
+haptics::SlaveSample NetSlave::read() noexcept {
+  haptics::SlaveSample s = master_->rendered();
+  if (config_.every_slave_fault) s.fault = s.fault || master_->stats().slave_faults != 0 || master_->dead();
+  return s;
 }
 
 double NetSlave::clock_s() const noexcept {
@@ -216,6 +226,33 @@ std::string NetSlave::request_image() {
   std::string body;
   if (!channel.receive(type, body, 10.0) || type != MessageType::image) return {};
   return body;
+}
+
+std::string NetSlave::world_request(const json::Value& request, double timeout_s) {
+  ControlChannel& channel = *connection_.channel;
+  if (!channel.send_json(MessageType::world_request, request))
+    throw InputError("the served world: the request could not be sent (the connection is gone)");
+  // Until the answer starts to arrive the stream goes on at the loop's tick,
+  // the last command held: the slave's end sees a live master (its dead-link
+  // rule), and this end takes the slave's datagrams as they come (its own).
+  constexpr double kTick_s = 1e-3;
+  const double give_up_s = clock_s() + timeout_s;
+  while (!channel.stream().readable(kTick_s)) {
+    if (clock_s() > give_up_s)
+      throw InputError("the served world did not answer within " + std::to_string(int(timeout_s)) + " s");
+    advance(0, kTick_s);
+  }
+  MessageType type{};
+  std::string body;
+  if (!channel.receive(type, body, timeout_s))
+    throw InputError("the served world's answer did not arrive whole within " + std::to_string(int(timeout_s)) + " s");
+  if (type == MessageType::world) return body;
+  if (type == MessageType::reply) {
+    const json::Value r = json::parse(body, "the served world's reply");
+    const json::Value* e = r.find("error");
+    throw InputError("the served world refused: " + (e && e->is_string() ? e->as_string() : std::string("no reason")));
+  }
+  throw InputError("the served world answered with an unexpected message");
 }
 
 }  // namespace telenano::link

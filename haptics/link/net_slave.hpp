@@ -46,6 +46,11 @@ struct NetSlaveConfig {
   double force_limit_N = 0;         // the session's slave force limit (0: the slave's own)
   json::Value simulator;            // a simulated slave's options: scenario, preset, set, seed
   HostPort udp_via;                 // port > 0: send the stream through this relay instead (tests, NAT)
+  // A procedure's slave (assemble): any fault the slave latched (it then
+  // retreats) and a dead link make read()'s fault, so the procedure stops.
+  // (Off for teleoperation: the loop fails safe on the rig's own 'device'
+  // fault only, docs/network.md.)
+  bool every_slave_fault = false;
 };
 
 class NetSlave final : public haptics::SlaveDevice {
@@ -55,7 +60,7 @@ class NetSlave final : public haptics::SlaveDevice {
   ~NetSlave() override;
 
   const haptics::SlaveSpecs& specs() const override { return specs_; }
-  haptics::SlaveSample read() noexcept override { return master_->rendered(); }
+  haptics::SlaveSample read() noexcept override;
   void command_z(double z_m) noexcept override { z_command_m_ = z_m; }
   void hold() noexcept override { z_command_m_ = master_->rendered().z_m; }
   void set_xy(double x_m, double y_m) noexcept override { master_->set_xy(x_m, y_m); }
@@ -75,6 +80,12 @@ class NetSlave final : public haptics::SlaveDevice {
   bool reset_faults();
   // Over TCP: the slave's sample height map as an image message (empty when none).
   std::string request_image();
+  // Over TCP, from the thread that drives the slave: a question to the
+  // served world (served_world.hpp) and its answer body; while it waits,
+  // the slave is advanced each 1 ms tick on its last command (held), so
+  // the stream, and both ends' dead-link rules, go on. telenano::InputError (one line)
+  // when the slave refuses it or does not answer within `timeout_s`.
+  std::string world_request(const json::Value& request, double timeout_s = 30.0);
 
   // Read after the loop stopped.
   const MasterEndpointStats& stats() const { return master_->stats(); }

@@ -1,5 +1,7 @@
 #include "haptics/link/slave_server.hpp"
 
+#include "haptics/link/served_world.hpp"
+
 #include <poll.h>
 
 #include <algorithm>
@@ -14,6 +16,7 @@
 #include "haptics/loop/fixed_rate_loop.hpp"
 #include "haptics/loop/spsc_queue.hpp"
 #include "haptics/loop/triple_buffer.hpp"
+#include "haptics/loop/realtime_thread.hpp"
 #include "physics/core/error.hpp"
 
 namespace telenano::link {
@@ -125,6 +128,7 @@ struct SlaveServer::Impl {
   std::atomic<bool> stop_link{false};
   ObserverFrame last_frame;
   std::uint32_t next_id = 0;
+  double last_world_s = -1e9;  // when the last world request was answered (control thread)
 
   Impl(SlaveServer& o, const SlaveServerConfig& c)
       : owner(o), config(c), listener(c.listen), udp_holder(udp_socket(c.listen.host, listener.port())), udp(*udp_holder) {
@@ -189,7 +193,10 @@ LinkCounters SlaveServer::counters() const {
 }
 
 void SlaveServer::run(const std::atomic<bool>& stop) {
-  impl_->link = std::thread([this] { impl_->link_main(); });
+  impl_->link = std::thread([this] {
+    haptics::request_fifo_scheduling(kLinkThreadPriority);  // under load too: heartbeats and datagrams on time
+    impl_->link_main();
+  });
   while (!stop.load()) {
     impl_->control_pass(stop);
     if (config_sessions_done()) break;
@@ -476,6 +483,32 @@ bool SlaveServer::Impl::answer_request(ControlChannel& channel, MessageType type
     r["ok"] = false;
     r["error"] = "this slave has no sample image";
     return channel.send_json(MessageType::reply, r);
+  }
+  if (type == MessageType::world_request) {
+    json::Value r;
+    r["ok"] = false;
+    if (!may_command) {
+      owner.refused_commands_.fetch_add(1);
+      r["error"] = "observers cannot ask the served world";
+      return channel.send_json(MessageType::reply, r);
+    }
+    ServedWorld* world = session ? dynamic_cast<ServedWorld*>(session->device.get()) : nullptr;
+    if (!world) {
+      r["error"] = "this slave serves no world (telenano task-serve does)";
+      return channel.send_json(MessageType::reply, r);
+    }
+    // At most world_rate_hz answers a second: a request sooner waits its turn.
+    const double wait_s = last_world_s + 1.0 / config.world_rate_hz - clock_s();
+    if (wait_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
+    last_world_s = clock_s();
+    std::string answer;
+    try {
+      answer = world->answer(json::parse(body, "world request"));
+    } catch (const InputError& e) {
+      r["error"] = e.what();
+      return channel.send_json(MessageType::reply, r);
+    }
+    return channel.send(MessageType::world, answer, 30.0);
   }
   if (type == MessageType::command) {
     json::Value r;

@@ -50,6 +50,8 @@ struct SlaveServerConfig {
   // (telenano::InputError with the reason to refuse it).
   std::function<std::unique_ptr<haptics::SlaveDevice>(const json::Value& simulator)> open_slave;
   std::string slave_kind = "sim";
+  // A served world's answers (served_world.hpp) at most this often [1/s].
+  double world_rate_hz = 100;
   const core::HeightMap* sample = nullptr;  // sent on image requests (not owned; null: none)
   // Non-empty: each master session is recorded at the slave, one row per
   // tick, to RECORD_DIR/session-ID.tnrec (session_recorder.hpp).

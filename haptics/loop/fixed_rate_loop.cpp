@@ -1,5 +1,7 @@
 #include "haptics/loop/fixed_rate_loop.hpp"
 
+#include "haptics/loop/realtime_thread.hpp"
+
 #include <pthread.h>
 #include <sched.h>
 #include <time.h>
@@ -125,11 +127,7 @@ void FixedRateLoop::stop() {
 void FixedRateLoop::thread_main() {
   // Scheduling: SCHED_FIFO when permitted, a plain thread otherwise.
   if (config_.request_fifo) {
-    sched_param param{};
-    param.sched_priority = config_.fifo_priority;
-    const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
-    scheduling_ = err == 0 ? "SCHED_FIFO priority " + std::to_string(config_.fifo_priority)
-                           : std::string("SCHED_OTHER (SCHED_FIFO not permitted: ") + std::strerror(err) + ")";
+    scheduling_ = request_fifo_scheduling(config_.fifo_priority);
   } else {
     scheduling_ = "SCHED_OTHER (SCHED_FIFO not requested)";
   }
