@@ -5,6 +5,7 @@
 #   tasks   task-based pushing, thesis Sec. 7.5.2: rig, T1-T3, planner,
 #           calibrations, assembly session, workbench, pictures
 #   cli     the subcommands without GL, OpenCV or GLFW (the front's)
+#   taskserve  the task rig across the link: task-serve, assemble's remote world
 #   pictures  the commands that draw or see: snapshot, demo, assemble
 #   training  the course: exercises, operator models, scores, records
 #           (SQLite), and its command `train`
@@ -34,7 +35,10 @@ telenano_component(tasks DIRS app/tasks USES physics haptics vision edge)
 telenano_component(cli DIRS app/cli USES core io physics haptics edge link nanonis rigsim calibration)
 target_compile_definitions(telenano_cli PRIVATE TELENANO_VERSION="${PROJECT_VERSION}")
 
-telenano_component(pictures DIRS app/pictures USES cli render vision tasks edge)
+# The task rig across the link: task-serve's served rig and assemble's remote world.
+telenano_component(taskserve DIRS app/taskserve USES cli tasks vision link)
+
+telenano_component(pictures DIRS app/pictures USES cli render vision tasks edge taskserve)
 
 # The training course (issue 15): exercises, operator models, scores, trainee
 # records in SQLite (Debian's libsqlite3-dev), and `telenano train`. No GL, but
@@ -98,6 +102,6 @@ endfunction()
 
 telenano_executable(telenano-render HOME render LINKS pictures training bench FORBIDS gui)
 telenano_executable(telenano-gui HOME gui LINKS gui training)
-telenano_executable(telenano HOME front LINKS cli FORBIDS render vision tasks pictures training bench gui)
+telenano_executable(telenano HOME front LINKS cli FORBIDS render vision tasks taskserve pictures training bench gui)
 # Building (or testing) the front builds the siblings it starts.
 add_dependencies(telenano telenano-render telenano-gui)

@@ -30,6 +30,7 @@
 #include "app/cli/commands.hpp"
 #include "app/gui/cmd_gui.hpp"
 #include "app/pictures/commands.hpp"
+#include "app/taskserve/commands.hpp"
 #include "app/training/cmd_train.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/utf8.hpp"
@@ -97,7 +98,9 @@ const std::vector<CommandGroup>& command_groups() {
         {"teleop", cmd_teleop, "scaled bilateral teleoperation scenarios of the thesis (log CSV, JSON summary)"},
         {"replay", cmd_replay, "replay a session recording of the app headless: summary JSON, signals CSV"},
         {"slave-serve", cmd_slave_serve,
-         "serve a slave over the network link: one master, observers; authenticated UDP + TCP (docs/network.md)"}}},
+         "serve a slave over the network link: one master, observers; authenticated UDP + TCP (docs/network.md)"},
+        {"task-serve", IN_RENDER(cmd_task_serve),
+         "serve the task rig of assemble over the network link: its DAQ rig slave, OM frames, AFM scan (docs/network.md)"}}},
       {"pushing",
        {{"push", cmd_push, "simulate pushing a particle (Ch. 7): histories CSV, shear point, behaviour, conditions JSON"},
         {"tribology", cmd_tribology,

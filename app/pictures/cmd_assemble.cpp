@@ -6,12 +6,16 @@
 #include <iostream>
 
 #include "app/cli/cli_args.hpp"
+#include "app/cli/link_cli.hpp"
+#include "haptics/link/link_experiment.hpp"
 #include "app/pictures/commands.hpp"
 #include "app/cli/params_cli.hpp"
 #include "app/cli/push_recording.hpp"
 #include "app/cli/sample_options.hpp"
 #include "app/cli/slave_cli.hpp"
 #include "app/edge/assets.hpp"
+#include "app/taskserve/remote_task_world.hpp"
+#include "app/taskserve/task_rig_request.hpp"
 #include "app/tasks/assembly_session.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/file_write.hpp"
@@ -79,7 +83,10 @@ int cmd_assemble(const Argv& argv) {
   args.option("--slave", "SLAVE",
               "sim (default: the virtual rig in process) | comedi:sim | comedi:RIG.json (device sim): T1-T3 drive "
               "the thesis DAQ rig slave, its safety included, on the simulated board whose world is the sample; "
-              "the OM frames are that world's (docs/rig.md). nanonis:// and net:// are refused: no camera frames");
+              "the OM frames are that world's (docs/rig.md) | net://HOST:PORT: the same rig at a telenano "
+              "task-serve across the link, its frames, scan and truth over the link's TCP (docs/network.md; "
+              "--preset by name, --scheme none; the JSON gains \"link\"). nanonis:// is refused: no camera frames");
+  add_link_options(args);
   if (!args.parse(argv)) return 0;
   // The one --slave parser first (a malformed text gets its line), then the
   // kinds that have no optical microscope's frames.
@@ -88,10 +95,16 @@ int cmd_assemble(const Argv& argv) {
     args.fail("--slave " + slave.text +
               ": a Nanonis controller has no camera, and the task-based pipeline needs the optical microscope's "
               "frames (assemble runs on comedi:sim; telenano push --slave pushes on a Nanonis rig; docs/rig.md)");
-  if (slave.kind == haptics::SlaveKind::net)
-    args.fail("--slave " + slave.text +
-              ": slave-serve does not send camera frames over the link yet, and the task-based pipeline needs "
-              "them (assemble runs on comedi:sim; telenano push --slave net:// pushes across the link)");
+  const std::optional<link::HostPort> server = net_slave_address(slave.text);
+  if (server) {
+    if (args.has("--params"))
+      args.fail("--slave net://: the slave loads a preset by name: give --preset (default thesis-7.5.4), not --params");
+    if (link_scheme(args) != link::Scheme::none)
+      args.fail("--scheme " + args.str("--scheme") +
+                ": the tasks close their own position loops on the stage; across the link they take --scheme none");
+  } else {
+    refuse_link_options_without_net(args);
+  }
   if (!args.has("--output")) args.fail("an output file is needed: -o result.json");
   if (!args.has("--targets")) args.fail("a targets file is needed: --targets FILE");
   const bool from_sample = args.has("--sample");
@@ -133,6 +146,25 @@ int cmd_assemble(const Argv& argv) {
   setup.seed = std::uint64_t(args.integer("--seed", 1, 0, (1LL << 53)));
   setup.images_dir = args.str("--images");
   if (slave.kind == haptics::SlaveKind::comedi) setup.daq_rig = haptics::load_slave_rig(slave, rig_path_of(slave));
+
+  // Across the link: the task-serve builds this setup's rig; the tasks drive
+  // it through the link and see it through the remote world.
+  std::unique_ptr<NetSession> net;
+  std::unique_ptr<taskserve::RemoteTaskWorld> remote;
+  if (server) {
+    taskserve::TaskRigNames names;
+    names.preset = args.str("--preset", "thesis-7.5.4");
+    names.set = args.str("--set", "");
+    names.rig_set = args.str("--rig-set", "");
+    const link::SchemeParams scheme =
+        link::scenario_scheme_params(haptics::scenario_setup("touch-si"), link::Scheme::none);
+    net = open_net_procedure(args, *server, scheme, taskserve::task_rig_request(setup, names), setup.params, {}, 0,
+                             true);
+    remote = std::make_unique<taskserve::RemoteTaskWorld>(*net->slave);
+    setup.remote_slave = net->slave.get();
+    setup.remote_world = remote.get();
+    setup.remote_soft_limit = [w = remote.get()](double contact_z_m) { w->set_soft_limit_past(contact_z_m); };
+  }
 
   std::unique_ptr<PushSessionRecorder> recorder;
   if (auto record = args.opt_str("--record")) {
@@ -177,6 +209,14 @@ int cmd_assemble(const Argv& argv) {
   const std::string path = args.str("--output");
   result.report["output"] = path;
   if (haptics::SlaveDevice* rig = session.slave()) result.report["slave"] = slave_json(rig->status());
+  if (net) {
+    net->slave->close();  // the session's end: the slave retreats, its summary comes back
+    json::Value l = link_json(*net->slave, net->server, net->scheme, net->emulator);
+    l["world_requests"] = static_cast<long long>(remote->requests());
+    l["world_bytes"] = remote->bytes_received();
+    l["world_max_request_s"] = remote->max_request_s();
+    result.report["link"] = l;
+  }
   core::write_file_atomically(path, result.report.dump_pretty() + "\n");
   json::Value summary;
   summary["feasible"] = result.feasible;
@@ -195,6 +235,7 @@ int cmd_assemble(const Argv& argv) {
   summary["particles"] = ps;
   summary["output"] = path;
   if (const json::Value* rig = result.report.find("slave")) summary["slave"] = *rig;
+  if (const json::Value* l = result.report.find("link")) summary["link"] = *l;
   std::cout << summary.dump() << "\n";
   if (result.slave_fault) {
     std::cerr << "telenano assemble: --slave " << slave.text << ": the rig latched a fault and retreated: "

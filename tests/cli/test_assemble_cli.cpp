@@ -163,18 +163,27 @@ TEST(AssembleCli, PushesTwoParticlesIntoALineInTheRightOrder) {
   fs::remove_all(d);
 }
 
-// --slave: the kinds without an optical microscope's frames are refused with
-// one line; on a rig file of the simulated board whose deflection A/D range
+// --slave: a Nanonis controller (no optical microscope's frames) is refused
+// with one line, a net:// server that is not there too; on a rig file of the simulated board whose deflection A/D range
 // is +-1 V, the first contact rails it, the rig latches the fault and
 // retreats, and the command says so (exit 1, one line, "slave" in the JSON).
 TEST(AssembleCli, OnARigSlaveTheFaultIsReportedAndOtherKindsAreRefused) {
   const fs::path d = temp_dir();
   const std::string targets = write(d / "t.json", R"({"targets_m": [[15e-6, 10e-6]]})");
   const std::string out = (d / "r.json").string();
-  for (const char* slave : {"nanonis://127.0.0.1:1", "net://127.0.0.1:1"}) {
-    const auto r = run({"assemble", "--sample", "particles", "--targets", targets, "-o", out, "--slave", slave});
-    EXPECT_EQ(r.status, 2) << slave;
+  {
+    const auto r = run({"assemble", "--sample", "particles", "--targets", targets, "-o", out, "--slave",
+                        "nanonis://127.0.0.1:1"});
+    EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("frames"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  {
+    // net:// with no task-serve there: one line naming the server (tests/cli/test_assemble_link_cli.cpp has one).
+    const auto r = run({"assemble", "--sample", "particles", "--targets", targets, "-o", out, "--slave",
+                        "net://127.0.0.1:1"});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("127.0.0.1:1"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
   telenano::json::Value rig = telenano::json::parse_file(std::string(TELENANO_SOURCE_DIR) + "/assets/rigs/thesis-daq-sim.json");
