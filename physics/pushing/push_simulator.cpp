@@ -27,7 +27,10 @@ constexpr int kSpatialGenerators = 8;         // facets of each friction pyramid
 constexpr double kClosedGap_m = 1e-12;        // a contact this close carries its attraction A
 constexpr int kEventStepsPerPeriod = 32;      // slip events resolve the tip's period
 constexpr double kEventTheta = 0.55;          // theta of the event steps (0.5: no numerical damping)
-constexpr int kMaxEventSteps = 4 * kEventStepsPerPeriod;
+// A slip that goes on is left to the settling step after two periods (its
+// ringing is not resolved, Sec. 2 of docs/pushing.md): four periods cost
+// 40 % more steps for the stick-slip set with its behaviour unchanged.
+constexpr int kMaxEventSteps = 2 * kEventStepsPerPeriod;
 constexpr double kSlipSpeedTolerance = 1e-6;  // of V: a contact slower than this sticks
 
 // Local contact rows (velocity level): the tip contact (normal, t1, t2), the
