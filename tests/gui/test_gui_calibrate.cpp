@@ -26,15 +26,8 @@ using test_gui::have_xvfb;
 using test_gui::kXvfb;
 using test_gui::read_json;
 
-double number(const json::Value& doc, const std::string& name) {
-  const json::Value* v = doc.find("values")->find(name);
-  if (!v) throw std::runtime_error("no value " + name + " in the screenshot JSON");
-  return v->is_bool() ? double(v->as_bool()) : v->as_number();
-}
-std::string text(const json::Value& doc, const std::string& name) {
-  const json::Value* v = doc.find("values")->find(name);
-  return v && v->is_string() ? v->as_string() : "";
-}
+double number(const json::Value& doc, const std::string& name) { return test_gui::readout_number(doc, name); }
+std::string text(const json::Value& doc, const std::string& name) { return test_gui::readout_text(doc, name); }
 
 test_cli::Result play(const fs::path& dir, const std::string& script, const std::vector<std::string>& more) {
   const fs::path path = dir / "script.txt";
@@ -96,15 +89,9 @@ TEST(GuiCalibrate, OnRigSimTheWindowKeepsDrawingAndCancelStops) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test_cli::scratch_dir("telenano-test-gui-calibrate-rigsim");
   test_cli::ServerProcess server("rig-sim", {"--nanonis-port", "0", "--set", "deflection_sensitivity_m_per_V=0.05e-6"});
-  ASSERT_TRUE(server.started());
-  const std::string line = server.line(10);
-  ASSERT_FALSE(line.empty()) << "rig-sim prints its listening line";
-  const int port = int(json::parse(line).find("nanonis_port")->as_number());
-  json::Value rig = read_json(fs::path(TELENANO_SOURCE_DIR) / "assets/rigs/nanonis.json");
-  rig["values"]["reply_timeout_s"] = 1.0;
-  rig["values"]["min_io_rate_hz"] = 5.0;
-  std::ofstream(dir / "lab.json") << rig.dump_pretty();
-  const std::string slave = "nanonis://127.0.0.1:" + std::to_string(port) + "?rig=" + (dir / "lab.json").string();
+  const int port = test_gui::rig_sim_port(server);
+  ASSERT_GT(port, 0) << "rig-sim prints its listening line";
+  const std::string slave = "nanonis://127.0.0.1:" + std::to_string(port) + "?rig=" + test_gui::rig_sim_rig_file(dir);
   const std::string script = "do calibrate run deflection\nuntil calibration_finished 120\nframes 2\n"
                              "do calibrate save " + (dir / "lab.cal.json").string() + "\ndo calibrate apply\nframes 2\n"
                              "screenshot " + (dir / "deflection.png").string() + "\n"

@@ -23,34 +23,10 @@ using test_gui::have_xvfb;
 using test_gui::kXvfb;
 using test_gui::read_json;
 
-double number(const json::Value& doc, const std::string& name) {
-  const json::Value* v = doc.find("values")->find(name);
-  if (!v) throw std::runtime_error("no value " + name + " in the screenshot JSON");
-  return v->is_bool() ? double(v->as_bool()) : v->as_number();
-}
-std::string text(const json::Value& doc, const std::string& name) {
-  const json::Value* v = doc.find("values")->find(name);
-  return v && v->is_string() ? v->as_string() : "";
-}
-
-// A rig file for rig-sim: the shipped one with `values` on top. The link
-// gets 1 s to reply (the shipped 0.1 s is a fault on this shared machine
-// while llvmpipe draws the window; these tests are about the window).
-std::string rig_file(const fs::path& dir, const json::Value& values) {
-  json::Value rig = read_json(fs::path(TELENANO_SOURCE_DIR) / "assets/rigs/nanonis.json");
-  rig["values"]["reply_timeout_s"] = 1.0;
-  rig["values"]["min_io_rate_hz"] = 5.0;
-  for (const auto& [k, v] : values.as_object()) rig["values"][k] = v;
-  const fs::path path = dir / "lab.json";
-  std::ofstream(path) << rig.dump_pretty();
-  return path.string();
-}
-
-int rig_sim_port(test_cli::ServerProcess& server) {
-  if (!server.started()) return 0;
-  const std::string line = server.line(10);
-  return line.empty() ? 0 : int(json::parse(line).find("nanonis_port")->as_number());
-}
+using test_gui::rig_sim_port;
+using test_gui::rig_sim_rig_file;
+double number(const json::Value& doc, const std::string& name) { return test_gui::readout_number(doc, name); }
+std::string text(const json::Value& doc, const std::string& name) { return test_gui::readout_text(doc, name); }
 
 test_cli::Result play(const fs::path& dir, const std::string& script, const std::string& slave) {
   const fs::path path = dir / "script.txt";
@@ -73,7 +49,7 @@ TEST(GuiOpening, FramesKeepComingWhileARigSimApproachRuns) {
   ASSERT_GT(port, 0) << "rig-sim prints its listening line";
   json::Value values;
   values["approach_speed_m_per_s"] = 0.3e-6;
-  const std::string slave = "nanonis://127.0.0.1:" + std::to_string(port) + "?rig=" + rig_file(dir, values);
+  const std::string slave = "nanonis://127.0.0.1:" + std::to_string(port) + "?rig=" + rig_sim_rig_file(dir, values);
   const std::string script = "frames 3\nscreenshot " + (dir / "a.png").string() + "\nuntil session_running 90\nwait 0.3\n"
                              "screenshot " + (dir / "b.png").string() + "\nquit\n";
   const auto run = play(dir, script, slave);
@@ -101,7 +77,7 @@ TEST(GuiOpening, AnApproachThatFindsNoSurfaceSaysSoAndTheWindowGoesOn) {
   ASSERT_GT(port, 0) << "rig-sim prints its listening line";
   json::Value values;
   values["approach_max_travel_m"] = 20e-9;  // far short of rig-sim's start gap
-  const std::string slave = "nanonis://127.0.0.1:" + std::to_string(port) + "?rig=" + rig_file(dir, values);
+  const std::string slave = "nanonis://127.0.0.1:" + std::to_string(port) + "?rig=" + rig_sim_rig_file(dir, values);
   const std::string script = "until session_error 60\nframes 3\nscreenshot " + (dir / "a.png").string() + "\nquit\n";
   const auto run = play(dir, script, slave);
   ASSERT_EQ(run.status, 0) << run.err;
