@@ -82,6 +82,8 @@ class SessionHost {
   // failure is error() (shown in the fault banner), not an exception.
   void start();
   void stop();
+  // The app's session options (--no-realtime, --watchdog-periods: the 3-DOF mode's loop takes them too).
+  const SessionOptions& options() const { return options_; }
   // A rig's approach and the loop's start run on a worker thread (a Nanonis
   // approach takes seconds of real time): start() launches it, pull()
   // takes the running session when it is done (a failure is error()).
