@@ -1,6 +1,6 @@
 // The calibration wizard's worker (app/gui/calibration_worker.hpp) without a
 // window: a run cancelled at once on the simulated DAQ rig stops at its
-// first tick and closes the rig with z ramped away by the rig file's
+// next tick and closes the rig with z ramped away by the rig file's
 // retreat distance; a run done gives the same S as the command's code for
 // the same slave; a slave that cannot be opened fails with its reason.
 #include <gtest/gtest.h>
@@ -31,9 +31,12 @@ TEST(CalibrationWorker, CancelledAtOnceStopsAndLeavesTheRigRetracted) {
   CalibrationWorker w;
   app::SlaveOptions slave;
   slave.slave = "comedi:sim";
-  ASSERT_TRUE(w.start(app::CalibrationKind::deflection, slave, params, app::default_calibration_settings(params)));
-  EXPECT_FALSE(w.start(app::CalibrationKind::stage, slave, params, app::default_calibration_settings(params)))
-      << "one calibration at a time";
+  // A long stage calibration (2 x 100 steps of 80 ms: 16 s on the slave), so
+  // that the cancel comes long before its end however the threads are scheduled.
+  app::CalibrationSettings settings = app::default_calibration_settings(params);
+  settings.stage.repeats = 100;
+  ASSERT_TRUE(w.start(app::CalibrationKind::stage, slave, params, settings));
+  EXPECT_FALSE(w.start(app::CalibrationKind::deflection, slave, params, settings)) << "one calibration at a time";
   w.cancel();
   // The simulated board is not paced: how far the procedure got before the
   // flag was set depends on the scheduler; after it, at most the tick under
