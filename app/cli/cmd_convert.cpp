@@ -1,14 +1,18 @@
 // `telenano convert IN OUT [--channel N] [--level none|plane|rows]`: convert
 // between height-map formats, chosen by the extensions.
 #include <iostream>
+#include <optional>
 
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/file_info.hpp"
+#include "app/edge/controller_scan.hpp"
 #include "app/edge/height_file.hpp"
 #include "physics/core/error.hpp"
 #include "physics/core/height_map_ops.hpp"
 #include "physics/core/utf8.hpp"
+#include "physics/io/gsf.hpp"
+#include "physics/io/gwy.hpp"
 #include "physics/io/native.hpp"
 
 namespace telenano::app {
@@ -36,8 +40,23 @@ int cmd_convert(const Argv& argv) {
   if (!to_gwy && !edge::is_image_path(out) && !io::format_for_extension(out))
     args.fail("OUT '" + out + "': unknown extension (use one of " + edge::writable_extensions() + ")");
 
-  core::AfmFile file = edge::load_height_file(in, load_options_from(args));
-  print_file_warnings(std::cerr, "convert", file);
+  const edge::LoadOptions load = load_options_from(args);
+  // A .gsf to a .gwy as it is (no levelling) is streamed: each block of
+  // samples written as it is decoded, no map held (docs/files.md, convert);
+  // the same file, the same errors, and the same warnings, printed once the
+  // samples are through. Anything else is read whole first.
+  std::optional<io::GsfSampleReader> gsf;
+  core::AfmFile file;
+  if (to_gwy && level == "none" && !edge::is_controller_path(in) &&
+      io::detect_native_format(in) == io::NativeFormat::kGsf) {
+    gsf.emplace(in);
+    file.path = in;
+    file.format = "gsf";
+    file.channels.push_back(gsf->channel());
+  } else {
+    file = edge::load_height_file(in, load);
+    print_file_warnings(std::cerr, "convert", file);
+  }
   const long long count = static_cast<long long>(file.channels.size());
   std::vector<std::size_t> picked;
   std::string note;  // printed once OUT is written (a failure is the one line)
@@ -57,15 +76,22 @@ int cmd_convert(const Argv& argv) {
              "' (pick another with --channel N)\n";
   }
 
-  core::AfmFile result;
-  result.path = out;
-  for (std::size_t k : picked) {
-    core::HeightMap map = std::move(file.channels[k]);  // each picked once: no copy of the samples
-    if (level == "plane") core::level_plane(map);
-    if (level == "rows") core::level_rows_median(map);
-    result.channels.push_back(std::move(map));
+  std::size_t lost = 0;
+  if (gsf) {
+    io::write_gwy_streamed(file.channels[0], out, [&](std::span<double> block) { return gsf->read(block); });
+    file = gsf->finish();
+    print_file_warnings(std::cerr, "convert", file);
+  } else {
+    core::AfmFile result;
+    result.path = out;
+    for (std::size_t k : picked) {
+      core::HeightMap map = std::move(file.channels[k]);  // each picked once: no copy of the samples
+      if (level == "plane") core::level_plane(map);
+      if (level == "rows") core::level_rows_median(map);
+      result.channels.push_back(std::move(map));
+    }
+    lost = edge::save_height_file(result, out);
   }
-  const std::size_t lost = edge::save_height_file(result, out);
   std::cerr << note;
   if (lost > 0)
     std::cerr << "telenano convert: warning: " << core::printable(out) << ": " << lost

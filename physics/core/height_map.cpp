@@ -15,13 +15,17 @@ HeightMap::HeightMap(int xres_, int yres_, double xreal, double yreal)
 }
 
 void HeightMap::validate() const {
+  validate_header();
+  if (data.size() != std::size_t(xres) * std::size_t(yres))
+    throw InputError("height map '" + title + "': data size does not match xres*yres");
+}
+
+void HeightMap::validate_header() const {
   if (xres <= 0 || yres <= 0)
     throw InputError("height map '" + title + "': resolution " + std::to_string(xres) + "x" + std::to_string(yres) +
                      " is not positive");
   if (std::size_t(xres) * std::size_t(yres) > kMaxSamples)
     throw InputError("height map '" + title + "': more than 2^28 samples");
-  if (data.size() != std::size_t(xres) * std::size_t(yres))
-    throw InputError("height map '" + title + "': data size does not match xres*yres");
   if (!(std::isfinite(xreal_m) && xreal_m > 0 && std::isfinite(yreal_m) && yreal_m > 0))
     throw InputError("height map '" + title + "': physical size must be positive and finite");
   if (!(std::isfinite(xoff_m) && std::isfinite(yoff_m)))

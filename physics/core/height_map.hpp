@@ -47,6 +47,9 @@ struct HeightMap {
 
   // Throws telenano::InputError when the shape, size or data are inconsistent.
   void validate() const;
+  // The same without the samples (a map whose samples are streamed): the
+  // shape, the physical size and the offsets.
+  void validate_header() const;
 };
 
 // A file's worth of channels (topography, deflection, current, ...).

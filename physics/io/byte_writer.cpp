@@ -68,15 +68,20 @@ std::size_t ByteWriter::begin_size() {
 bool ByteWriter::end_size(std::size_t pos) {
   std::size_t size = bytes_.size() - pos - 4;
   for (const Ref& r : refs_)
-    if (r.at > pos) size += r.values.size() * 8;
+    if (r.at > pos) size += r.count * 8;
   if (size > 0xFFFFFFFFu) return false;
   for (int k = 0; k < 4; ++k) bytes_[pos + std::size_t(k)] = std::uint8_t(size >> (8 * k));
   return true;
 }
 
 void ByteWriter::f64_array_ref(std::span<const double> values) {
-  refs_.push_back({bytes_.size(), values});
+  refs_.push_back({bytes_.size(), values, values.size(), false});
   ref_bytes_ += values.size() * 8;
+}
+
+void ByteWriter::f64_array_streamed(std::size_t count) {
+  refs_.push_back({bytes_.size(), {}, count, true});
+  ref_bytes_ += count * 8;
 }
 
 std::vector<std::uint8_t>& ByteWriter::bytes() {
@@ -84,26 +89,45 @@ std::vector<std::uint8_t>& ByteWriter::bytes() {
   return bytes_;
 }
 
-void ByteWriter::write_file(const std::string& path) const {
+void ByteWriter::write_file(const std::string& path, const F64Source& source) const {
   // Through core::OutputFile: a temporary file renamed over PATH when whole,
-  // so a failed write (disk full, a file-size limit) keeps the old file.
+  // so a failed write (disk full, a file-size limit) or a source that throws
+  // (a .gsf that changed while read) keeps the old file and leaves no other.
   core::OutputFile file(path);
   const auto put = [&](const void* data, std::size_t n) {
     if (n > 0) file.write(std::string_view(static_cast<const char*>(data), n));
   };
+  // Values in little-endian order: as they are, or a chunk at a time swapped.
+  const auto put_values = [&](std::span<const double> values) {
+    if constexpr (std::endian::native == std::endian::little) {
+      put(values.data(), values.size() * 8);
+    } else {
+      constexpr std::size_t kChunk = 8192;  // values per conversion to little-endian
+      for (std::size_t k = 0; k < values.size(); k += kChunk) {
+        ByteWriter w;
+        w.f64_array(values.subspan(k, std::min(kChunk, values.size() - k)));
+        put(w.bytes_.data(), w.bytes_.size());
+      }
+    }
+  };
+  // One block for every streamed array, reused (32768 values, 256 KiB: the
+  // pages are touched once, and each block is one write(2) past the buffer).
+  std::vector<double> block;
   std::size_t done = 0;
   for (const Ref& r : refs_) {
     put(bytes_.data() + done, r.at - done);
     done = r.at;
-    if constexpr (std::endian::native == std::endian::little) {
-      put(r.values.data(), r.values.size() * 8);
-    } else {
-      constexpr std::size_t kChunk = 8192;  // values per conversion to little-endian
-      for (std::size_t k = 0; k < r.values.size(); k += kChunk) {
-        ByteWriter w;
-        w.f64_array(r.values.subspan(k, std::min(kChunk, r.values.size() - k)));
-        put(w.bytes_.data(), w.bytes_.size());
-      }
+    if (!r.streamed) {
+      put_values(r.values);
+      continue;
+    }
+    if (!source) throw std::logic_error("ByteWriter::write_file: a streamed array needs a source");
+    block.resize(std::size_t(1) << 15);
+    for (std::size_t left = r.count; left > 0;) {
+      const std::size_t n = source(std::span(block).first(std::min(left, block.size())));
+      if (n == 0) throw FileError(path, "internal: the samples ended " + std::to_string(left) + " values early");
+      put_values(std::span<const double>(block).first(n));
+      left -= n;
     }
   }
   put(bytes_.data() + done, bytes_.size() - done);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -34,17 +35,31 @@ class ByteWriter {
   // bytes() is not available once one is added.
   void f64_array_ref(std::span<const double> values);
 
+  // A float64 array of `count` values that do not exist yet: its bytes count
+  // in the sizes, and write_file asks its `source` for them block by block
+  // when it reaches the array (a .gsf converted to .gwy without the map:
+  // docs/files.md, convert). bytes() is not available once one is added.
+  void f64_array_streamed(std::size_t count);
+
+  // Fills `block` with the next values of the streamed arrays, in order;
+  // returns how many (fewer than block.size() only at an array's end or
+  // when it has run dry). An exception leaves the file unwritten.
+  using F64Source = std::function<std::size_t(std::span<double> block)>;
+
   void reserve(std::size_t n) { bytes_.reserve(n); }
   std::size_t size() const { return bytes_.size() + ref_bytes_; }
   std::vector<std::uint8_t>& bytes();
-  // The buffer and the referenced arrays, in order, to `path` (replacing it);
-  // telenano::FileError on failure.
-  void write_file(const std::string& path) const;
+  // The buffer and the referenced and streamed arrays, in order, to `path`
+  // (replacing it, whole or not at all); telenano::FileError on failure, and
+  // when `source` gives fewer values than a streamed array announced.
+  void write_file(const std::string& path, const F64Source& source = {}) const;
 
  private:
   struct Ref {
     std::size_t at;  // position in bytes_ where the array goes
-    std::span<const double> values;
+    std::span<const double> values;  // empty for a streamed array
+    std::size_t count;               // values in the array
+    bool streamed;
   };
   std::vector<std::uint8_t> bytes_;
   std::vector<Ref> refs_;

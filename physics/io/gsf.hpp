@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -24,6 +25,34 @@ namespace telenano::io {
 
 core::AfmFile read_gsf(const std::string& path);
 core::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::string& path);
+
+// A .gsf read front to back in pieces, its samples handed out a block at a
+// time (read_gsf is built on it; `telenano convert` streams a .gsf into a
+// .gwy through it without holding the map: docs/files.md, convert).
+// The constructor reads the header and makes every refusal of the format
+// read_gsf makes (the file's length against the announced samples
+// included); read() throws FileError when the file changes while it is
+// read, at the latest with the last samples.
+class GsfSampleReader {
+ public:
+  explicit GsfSampleReader(const std::string& path);
+  ~GsfSampleReader();
+  GsfSampleReader(const GsfSampleReader&) = delete;
+  GsfSampleReader& operator=(const GsfSampleReader&) = delete;
+
+  // The channel without its samples (shape, sizes, units, title, metadata).
+  const core::HeightMap& channel() const;
+  // The next samples (in the map's z unit) into `out`; how many: out.size()
+  // but at the end, 0 once all xres*yres are out.
+  std::size_t read(std::span<double> out);
+  // After the last read(): the file as read_gsf gives it, with `data` as
+  // its channel's samples (none for a stream) and the NaN/Inf warning.
+  core::AfmFile finish(std::vector<double> data = {});
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
 
 // One channel; samples are stored as float32 (about 7 significant digits).
 void write_gsf(const core::HeightMap& map, const std::string& path);

@@ -139,33 +139,39 @@ GsfLayout parse_header(std::span<const std::uint8_t> head, std::uint64_t file_si
   return layout;
 }
 
-// Appends the float32 samples in `bytes` (a multiple of 4) to the map, in
-// its unit, counting the NaN/Inf ones on the way (one pass over the
-// samples). Decoded a block at a time into a small buffer that stays in the
+// Decodes the `m` float32 samples at `p` into `out`, in the map's unit,
+// counting the NaN/Inf ones on the way (`index0`: the first one's index in
+// the map, for the warning's byte offset). One pass, no per-sample call.
+void decode_samples(GsfLayout& layout, const std::uint8_t* p, std::size_t m, double* out, std::size_t index0) {
+  const double z_scale = layout.z_scale;
+  std::size_t bad = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    std::uint32_t u;
+    std::memcpy(&u, p + 4 * k, 4);
+    if constexpr (std::endian::native == std::endian::big) u = __builtin_bswap32(u);
+    out[k] = double(std::bit_cast<float>(u)) * z_scale;
+    bad += std::isfinite(out[k]) ? 0 : 1;
+  }
+  if (bad > 0 && layout.non_finite == 0)
+    layout.first_non_finite =
+        index0 + std::size_t(std::find_if(out, out + m, [](double v) { return !std::isfinite(v); }) - out);
+  layout.non_finite += bad;
+}
+
+// Samples are decoded a block at a time into a buffer that stays in the
 // cache, then appended to the reserved map (no zero-fill, no per-sample
-// capacity check).
+// capacity check); the file is read through one buffer of 256 KiB.
+constexpr std::size_t kBlock = 2048;
+constexpr std::size_t kChunk = std::size_t(256) << 10;
+
+// Appends the float32 samples in `bytes` (a multiple of 4) to the map.
 void append_samples(GsfLayout& layout, std::span<const std::uint8_t> bytes) {
   std::vector<double>& data = layout.map.data;
-  const double z_scale = layout.z_scale;
-  constexpr std::size_t kBlock = 2048;
   double block[kBlock];
   const std::size_t n = bytes.size() / 4;
   for (std::size_t k0 = 0; k0 < n; k0 += kBlock) {
     const std::size_t m = std::min(kBlock, n - k0);
-    const std::uint8_t* p = bytes.data() + 4 * k0;
-    std::size_t bad = 0;
-    for (std::size_t k = 0; k < m; ++k) {
-      std::uint32_t u;
-      std::memcpy(&u, p + 4 * k, 4);
-      if constexpr (std::endian::native == std::endian::big) u = __builtin_bswap32(u);
-      block[k] = double(std::bit_cast<float>(u)) * z_scale;
-      bad += std::isfinite(block[k]) ? 0 : 1;
-    }
-    if (bad > 0 && layout.non_finite == 0)
-      layout.first_non_finite = data.size() + std::size_t(std::find_if(block, block + m, [](double v) {
-                                                           return !std::isfinite(v);
-                                                         }) - block);
-    layout.non_finite += bad;
+    decode_samples(layout, bytes.data() + 4 * k0, m, block, data.size());
     data.insert(data.end(), block, block + m);
   }
 }
@@ -188,13 +194,21 @@ core::AfmFile read_gsf_bytes(std::span<const std::uint8_t> bytes, const std::str
   return finish_file(layout, path);
 }
 
-// In pieces: the header first (read until its NUL and padding are in), then
-// the samples decoded from a small buffer straight into the map, so that no
-// buffer of the file's size is filled and copied (docs/files.md, convert).
-core::AfmFile read_gsf(const std::string& path) {
-  FileReader in(path);
-  constexpr std::size_t kChunk = std::size_t(256) << 10;  // stays in the cache while decoded
-  std::vector<std::uint8_t> head;
+// The file in pieces through one buffer of kChunk bytes: the header first, read until its NUL and padding are in,
+// then the samples, refilled as they are decoded.
+struct GsfSampleReader::State {
+  explicit State(const std::string& p) : path(p), in(p) {}
+  std::string path;
+  FileReader in;
+  GsfLayout layout;
+  std::vector<std::uint8_t> buffer;
+  std::size_t at = 0, end = 0;  // the bytes of `buffer` not decoded yet
+  std::size_t decoded = 0;      // samples given out
+};
+
+GsfSampleReader::GsfSampleReader(const std::string& path) : s_(std::make_unique<State>(path)) {
+  FileReader& in = s_->in;
+  std::vector<std::uint8_t>& head = s_->buffer;
   std::size_t nul = std::string_view::npos;
   while (in.offset() < in.size()) {
     const std::size_t at = head.size();
@@ -206,24 +220,54 @@ core::AfmFile read_gsf(const std::string& path) {
     if (nul == std::string_view::npos) nul = find_nul(head, at);
     if (nul != std::string_view::npos && head.size() >= nul + 4) break;
   }
-  GsfLayout layout = parse_header(head, in.size(), path);
-  reserve_samples(layout.map.data, layout.count);
-  // The samples that came with the header; a partial one (1-3 bytes) moves
-  // to the front of the buffer and is completed by the next read.
-  const std::span<const std::uint8_t> first = std::span(head).subspan(layout.data_at);
-  const std::size_t whole = first.size() / 4 * 4;
-  append_samples(layout, first.first(whole));
-  std::vector<std::uint8_t> chunk(kChunk);
-  std::size_t carry = first.size() - whole;
-  std::memcpy(chunk.data(), first.data() + whole, carry);
-  while (in.offset() < in.size()) {
-    const std::size_t got = carry + in.read(chunk.data() + carry, kChunk - carry);
-    append_samples(layout, std::span(chunk).first(got / 4 * 4));
-    carry = got % 4;
-    std::memcpy(chunk.data(), chunk.data() + got - carry, carry);
+  s_->layout = parse_header(head, in.size(), path);
+  // The samples that came with the header are the first ones decoded.
+  s_->at = s_->layout.data_at;
+  s_->end = head.size();
+}
+
+GsfSampleReader::~GsfSampleReader() = default;
+
+const core::HeightMap& GsfSampleReader::channel() const { return s_->layout.map; }
+
+std::size_t GsfSampleReader::read(std::span<double> out) {
+  State& s = *s_;
+  const std::size_t count = s.layout.count;
+  std::size_t n = 0;
+  while (n < out.size() && s.decoded < count) {
+    if (s.end - s.at < 4) {
+      // A partial sample (0-3 bytes) moves to the front and is completed.
+      const std::size_t carry = s.end - s.at;
+      std::memmove(s.buffer.data(), s.buffer.data() + s.at, carry);
+      s.buffer.resize(kChunk);
+      s.end = carry + s.in.read(s.buffer.data() + carry, kChunk - carry);
+      s.at = 0;
+      if (s.end < 4) throw FileError(s.path, std::size_t(s.in.offset()), "file ends inside the data");
+    }
+    const std::size_t m = std::min({out.size() - n, (s.end - s.at) / 4, count - s.decoded});
+    decode_samples(s.layout, s.buffer.data() + s.at, m, out.data() + n, s.decoded);
+    s.at += 4 * m;
+    n += m;
+    s.decoded += m;
   }
-  in.finish();
-  return finish_file(layout, path);
+  // Past the last sample the file has been read whole (its length is the
+  // header's): refused now if it changed meanwhile, before anything is kept.
+  if (s.decoded == count && n > 0) s.in.finish();
+  return n;
+}
+
+core::AfmFile GsfSampleReader::finish(std::vector<double> data) {
+  s_->layout.map.data = std::move(data);
+  return finish_file(s_->layout, s_->path);
+}
+
+core::AfmFile read_gsf(const std::string& path) {
+  GsfSampleReader reader(path);
+  std::vector<double> data;
+  reserve_samples(data, std::size_t(reader.channel().xres) * std::size_t(reader.channel().yres));
+  double block[kBlock];
+  while (const std::size_t n = reader.read(block)) data.insert(data.end(), block, block + n);
+  return reader.finish(std::move(data));
 }
 
 }  // namespace telenano::io

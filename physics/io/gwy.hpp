@@ -17,7 +17,9 @@
 // stored unit string (chip.gwy says "nm" for data in metres), and so do we.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -39,5 +41,15 @@ core::AfmFile read_gwy_bytes(std::span<const std::uint8_t> bytes, const std::str
 void write_gwy(const core::AfmFile& file, const std::string& path);
 void write_gwy(const core::HeightMap& map, const std::string& path);
 std::vector<std::uint8_t> gwy_bytes(std::span<const core::HeightMap> channels);
+
+// One channel whose samples are not held: `header` gives the shape, sizes,
+// units, title and metadata (its data are ignored), `samples` the
+// xres*yres values in order, a block at a time, as they are written (fills
+// the span it is given, returns how many; see ByteWriter::F64Source). The
+// file is byte for byte what write_gwy writes for the map with those
+// samples, and is replaced whole or not at all: an exception from
+// `samples` leaves no file and the old one as it was.
+using SampleSource = std::function<std::size_t(std::span<double> block)>;
+void write_gwy_streamed(const core::HeightMap& header, const std::string& path, const SampleSource& samples);
 
 }  // namespace telenano::io

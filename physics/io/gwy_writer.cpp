@@ -20,15 +20,20 @@ bool distinct_ids(std::span<const core::HeightMap> channels) {
   return true;
 }
 
+// Where the samples of the data fields come from.
+enum class Samples {
+  kCopied,     // into the writer's buffer (gwy_bytes)
+  kReferenced, // the maps' arrays, written in place by ByteWriter::write_file
+  kStreamed,   // not held at all: the write's source gives xres*yres per map
+};
+
 class GwyWriter {
  public:
-  // by_reference: the data arrays stay in the maps and are streamed by
-  // ByteWriter::write_file (no second copy of the samples).
-  explicit GwyWriter(bool by_reference) : by_reference_(by_reference) {}
+  explicit GwyWriter(Samples samples) : samples_(samples) {}
 
   ByteWriter& write(std::span<const core::HeightMap> channels) {
     std::size_t total = 64;
-    for (const auto& map : channels) total += (by_reference_ ? 0 : map.data.size() * 8) + 512;
+    for (const auto& map : channels) total += (samples_ == Samples::kCopied ? map.data.size() * 8 : 0) + 512;
     w_.reserve(total);
     w_.raw("GWYP");
     const std::size_t top = begin_object("GwyContainer");
@@ -56,7 +61,7 @@ class GwyWriter {
   }
 
  private:
-  bool by_reference_;
+  Samples samples_;
   ByteWriter w_;
 
   void component(std::string_view name, char type) {
@@ -94,8 +99,10 @@ class GwyWriter {
     si_unit("si_unit_xy", map.xy_unit);
     si_unit("si_unit_z", map.z_unit);
     component("data", 'D');
-    w_.u32(std::uint32_t(map.data.size()));
-    if (by_reference_) w_.f64_array_ref(map.data);
+    const std::size_t count = std::size_t(map.xres) * std::size_t(map.yres);  // validated: < 2^28
+    w_.u32(std::uint32_t(count));
+    if (samples_ == Samples::kStreamed) w_.f64_array_streamed(count);
+    else if (samples_ == Samples::kReferenced) w_.f64_array_ref(map.data);
     else w_.f64_array(map.data);
     end_object(obj);
   }
@@ -114,7 +121,7 @@ void check_channels(std::span<const core::HeightMap> channels) {
 // the output's size).
 void stream_gwy(std::span<const core::HeightMap> channels, const std::string& path) {
   check_channels(channels);
-  GwyWriter writer(true);
+  GwyWriter writer(Samples::kReferenced);
   writer.write(channels).write_file(path);
 }
 
@@ -122,8 +129,14 @@ void stream_gwy(std::span<const core::HeightMap> channels, const std::string& pa
 
 std::vector<std::uint8_t> gwy_bytes(std::span<const core::HeightMap> channels) {
   check_channels(channels);
-  GwyWriter writer(false);
+  GwyWriter writer(Samples::kCopied);
   return std::move(writer.write(channels).bytes());
+}
+
+void write_gwy_streamed(const core::HeightMap& header, const std::string& path, const SampleSource& samples) {
+  header.validate_header();
+  GwyWriter writer(Samples::kStreamed);
+  writer.write(std::span(&header, 1)).write_file(path, samples);
 }
 
 void write_gwy(const core::AfmFile& file, const std::string& path) { stream_gwy(file.channels, path); }

@@ -3,11 +3,13 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <random>
 
 #include "physics/core/error.hpp"
 #include "physics/io/gsf.hpp"
+#include "physics/io/gwy.hpp"
 #include "tests/common/file_error_of.hpp"
 #include "tests/io/io_test_util.hpp"
 
@@ -195,4 +197,62 @@ TEST(Gsf, UnitsWithControlBytesComeBackClean) {
   const auto m = io::read_gsf_bytes(gsf_file("XRes = 1\nYRes = 1\nZUnits = m\x14T\n", {1.0f}), "u.gsf").channels[0];
   EXPECT_EQ(m.z_unit, "m T");
   EXPECT_EQ(io::read_gsf_bytes(io::gsf_bytes(m), "v.gsf").channels[0].z_unit, "m T");
+}
+
+// `telenano convert A.gsf B.gwy` streams: GsfSampleReader's blocks go to
+// write_gwy_streamed as they are decoded, no map held. The file must be
+// byte for byte what the whole-map writer makes of read_gsf's map (gwy_bytes
+// and write_gwy), and the warnings the same, for maps of one block and of
+// many (blocks of 32768 values cut across the 256 KiB reads), a header
+// longer than a read, NaN samples and a prefixed z unit (scaled on decoding).
+TEST(Gsf, StreamedToGwyIsByteIdenticalToTheWholeMapWriter) {
+  test_util::ScratchDir dir;
+  core::HeightMap big = make_map(300, 501);  // 150 300 samples: 4.6 blocks, 2.3 reads
+  big.title = "streamed";
+  big.z_unit = "V";
+  big.metadata["Operator"] = "io test";
+  big.at(7, 400) = std::numeric_limits<double>::quiet_NaN();
+  big.at(299, 500) = std::numeric_limits<double>::infinity();
+  core::HeightMap long_header = make_map(20, 10);
+  long_header.metadata["Note"] = std::string((std::size_t(256) << 10) + 100, 'n');
+  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> inputs = {
+      {"300x501", io::gsf_bytes(big)},
+      {"a header longer than a read", io::gsf_bytes(long_header)},
+      {"1x1", io::gsf_bytes(make_map(1, 1))},
+      {"nm", gsf_file("XRes = 2\nYRes = 1\nZUnits = nm\nTitle = t\n", {1.5f, -2.25f})}};
+  for (const auto& [what, bytes] : inputs) {
+    const std::string in = dir.file("in.gsf"), out = dir.file("out.gwy"), whole = dir.file("whole.gwy");
+    test_util::write_bytes(in, bytes);
+    io::GsfSampleReader reader(in);
+    io::write_gwy_streamed(reader.channel(), out, [&](std::span<double> b) { return reader.read(b); });
+    const core::AfmFile streamed = reader.finish();
+    const core::AfmFile read = io::read_gsf(in);
+    io::write_gwy(read, whole);
+    EXPECT_EQ(test_util::read_bytes(out), io::gwy_bytes(read.channels)) << what;
+    EXPECT_EQ(test_util::read_bytes(out), test_util::read_bytes(whole)) << what;
+    EXPECT_EQ(streamed.warnings, read.warnings) << what;
+    EXPECT_TRUE(streamed.channels.at(0).data.empty()) << what;  // nothing held
+    EXPECT_EQ(streamed.warnings.size(), what == "300x501" ? 1u : 0u) << what;  // the NaN and the Inf, one line
+  }
+}
+
+// A stream that fails part-way (a .gsf changed while read; here the source
+// throws after two blocks) leaves the old output whole and no other file.
+TEST(Gsf, AStreamThatFailsLeavesTheOldOutputAndNoTemporaryFile) {
+  test_util::ScratchDir dir;
+  const std::string in = dir.file("in.gsf"), out = dir.file("out.gwy");
+  test_util::write_bytes(in, io::gsf_bytes(make_map(300, 501)));
+  test_util::write_bytes(out, bytes_of("the old file"));
+  io::GsfSampleReader reader(in);
+  int blocks = 0;
+  EXPECT_THROW(io::write_gwy_streamed(reader.channel(), out,
+                                      [&](std::span<double> b) {
+                                        if (++blocks > 2) throw FileError(in, "changed while it was read");
+                                        return reader.read(b);
+                                      }),
+               FileError);
+  EXPECT_EQ(test_util::read_bytes(out), bytes_of("the old file"));
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 2u);  // in.gsf and out.gwy: the temporary file is gone
 }
