@@ -21,6 +21,8 @@ find_package(assimp REQUIRED)
 telenano_component(vision DIRS app/vision USES core)
 target_include_directories(telenano_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(telenano_vision PRIVATE opencv_core opencv_imgproc opencv_videoio)
+# Its multiply-add loops are vectorised at -O3 (GCC's -O2 cost model leaves them scalar).
+set_source_files_properties(vision/blur_bin.cpp PROPERTIES COMPILE_OPTIONS -O3)
 
 # No OpenCV: the plots are drawn by its own canvas and bitmap font (issue 12).
 telenano_component(edge DIRS app/edge USES core io nanonis)

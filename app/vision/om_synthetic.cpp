@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "app/vision/blur_bin.hpp"
 #include "physics/core/error.hpp"
 
 namespace telenano::vision {
@@ -19,6 +20,9 @@ const cv::Vec3f kSilicon(0.56f, 0.58f, 0.63f);
 const cv::Vec3f kGold(0.95f, 0.74f, 0.33f);
 const cv::Vec3f kCantilever(0.065f, 0.066f, 0.075f);
 constexpr float kScatter = 0.07f;  // what a steep slope still sends back (diffuse)
+// The out-of-focus cantilever's edge: a Gaussian of this σ (several µm above
+// the focal plane, Fig. 3.6).
+constexpr double kCantileverBlur_m = 1.0e-6;
 
 // Share of the specular reflection of a facet tilted by `slope_rad` that
 // enters an objective of numerical aperture `na`: the reflected ray leaves
@@ -30,39 +34,140 @@ float acceptance(double slope_rad, double na) {
   return float(kScatter + (1.0 - kScatter) * (1.0 - smooth));
 }
 
-// The map's heights on the fine grid (sample coordinates of pixel centres),
-// bilinear, NaN outside the map.
-cv::Mat heights_on_grid(const core::HeightMap& map, int w, int h, double x0, double y0, double pitch) {
-  cv::Mat z(h, w, CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
-  if (map.xres < 2 || map.yres < 2) return z;
-  // Average the map down first where it is finer than the grid.
-  const double dx = map.dx_m();
-  cv::Mat m(map.yres, map.xres, CV_64F, const_cast<double*>(map.data.data()));
-  cv::Mat mf;
-  m.convertTo(mf, CV_32F);
-  cv::patchNaNs(mf, 0.0);
-  if (dx < pitch) {
-    const int nx = std::max(2, int(std::lround(map.xreal_m / pitch))), ny = std::max(2, int(std::lround(map.yreal_m / pitch)));
-    cv::resize(mf, mf, cv::Size(nx, ny), 0, 0, cv::INTER_AREA);
+// acceptance() of a facet of gradient (gx, gy): flat and steep facets (the
+// most) skip the trigonometry; the values are acceptance()'s.
+class SlopeAcceptance {
+ public:
+  explicit SlopeAcceptance(double na) : na_(na) {
+    const double limit = 0.5 * std::asin(std::clamp(na, 0.05, 0.95));
+    flat_below2_ = std::pow(std::tan(0.8 * limit), 2) * (1 - 1e-9);
+    steep_above2_ = std::pow(std::tan(1.2 * limit), 2) * (1 + 1e-9);
+    flat_ = acceptance(0, na);
+    steep_ = acceptance(0.5 * kPi, na);
   }
-  const double sx = map.xreal_m / mf.cols, sy = map.yreal_m / mf.rows;
-  for (int r = 0; r < h; ++r) {
-    float* row = z.ptr<float>(r);
-    const double fy = (y0 + (r + 0.5) * pitch - map.yoff_m) / sy - 0.5;
-    if (fy < -0.5 || fy > mf.rows - 0.5) continue;
-    const int r0 = std::clamp(int(std::floor(fy)), 0, mf.rows - 1), r1 = std::min(r0 + 1, mf.rows - 1);
-    const float ty = float(std::clamp(fy - r0, 0.0, 1.0));
-    for (int c = 0; c < w; ++c) {
-      const double fx = (x0 + (c + 0.5) * pitch - map.xoff_m) / sx - 0.5;
-      if (fx < -0.5 || fx > mf.cols - 0.5) continue;
-      const int c0 = std::clamp(int(std::floor(fx)), 0, mf.cols - 1), c1 = std::min(c0 + 1, mf.cols - 1);
-      const float tx = float(std::clamp(fx - c0, 0.0, 1.0));
-      const float top = mf.at<float>(r0, c0) * (1 - tx) + mf.at<float>(r0, c1) * tx;
-      const float bottom = mf.at<float>(r1, c0) * (1 - tx) + mf.at<float>(r1, c1) * tx;
-      row[c] = top * (1 - ty) + bottom * ty;
+  float operator()(double gx, double gy) const {
+    const double g2 = gx * gx + gy * gy;
+    if (g2 < flat_below2_) return flat_;
+    if (g2 > steep_above2_) return steep_;
+    return acceptance(std::atan(std::hypot(gx, gy)), na_);
+  }
+
+ private:
+  double na_, flat_below2_, steep_above2_;
+  float flat_, steep_;
+};
+
+// The reflected light on the fine grid (w x h pixels of `pitch`, origin
+// x0, y0), a row at a time: the image is never held whole (blur_and_bin
+// asks for the rows its window needs; docs/visulator.md, snapshot).
+class LightRows {
+ public:
+  LightRows(const core::HeightMap& map, const std::vector<core::ParticleState>& particles, const OmOptions& o, int w,
+            int h, double x0, double y0, double pitch)
+      : map_(map), particles_(particles), accepted_(o.numerical_aperture), na_(o.numerical_aperture), w_(w), h_(h),
+        x0_(x0), y0_(y0), pitch_(pitch), z_(kZRows * std::size_t(w)) {
+    if (map.xres < 2 || map.yres < 2) return;
+    // Average the map down first where it is finer than the grid.
+    cv::Mat m(map.yres, map.xres, CV_64F, const_cast<double*>(map.data.data()));
+    m.convertTo(mf_, CV_32F);
+    cv::patchNaNs(mf_, 0.0);
+    if (map.dx_m() < pitch) {
+      const int nx = std::max(2, int(std::lround(map.xreal_m / pitch))),
+                ny = std::max(2, int(std::lround(map.yreal_m / pitch)));
+      cv::resize(mf_, mf_, cv::Size(nx, ny), 0, 0, cv::INTER_AREA);
     }
   }
-  return z;
+
+  // Row r (w x 3 floats) into `out`: grey Si, dark where steep, and the
+  // gold-coated spheres (the slope of a sphere at distance d from its axis
+  // is asin(d/r), so a bright cap with a dark rim).
+  const float* row(int r, float* out) {
+    const float* z = z_row(r);
+    const float* up = z_row(std::max(r - 1, 0));
+    const float* down = z_row(std::min(r + 1, h_ - 1));  // the ring holds all three
+    for (int c = 0; c < w_; ++c) {
+      cv::Vec3f v = kSilicon;
+      const float zc = z[c];
+      if (!std::isnan(zc)) {
+        const auto or_here = [&](float q) { return std::isnan(q) ? zc : q; };
+        const float left = or_here(z[std::max(c - 1, 0)]), right = or_here(z[std::min(c + 1, w_ - 1)]);
+        const double gx = (right - left) / (2 * pitch_), gy = (or_here(down[c]) - or_here(up[c])) / (2 * pitch_);
+        v = kSilicon * accepted_(gx, gy);
+      }
+      for (int k = 0; k < 3; ++k) out[3 * c + k] = v[k];
+    }
+    for (const auto& p : particles_) {
+      const double cx = (p.center_m.x() - x0_) / pitch_, cy = (p.center_m.y() - y0_) / pitch_, rp = p.radius_m / pitch_;
+      if (r < int(cy - rp) - 1 || r > int(cy + rp) + 1) continue;
+      for (int c = std::max(0, int(cx - rp) - 1); c <= std::min(w_ - 1, int(cx + rp) + 1); ++c) {
+        const double d = std::hypot(c + 0.5 - cx, r + 0.5 - cy);
+        if (d >= rp) continue;
+        const cv::Vec3f v = kGold * acceptance(std::asin(d / rp), na_);
+        for (int k = 0; k < 3; ++k) out[3 * c + k] = v[k];
+      }
+    }
+    return out;
+  }
+
+ private:
+  static constexpr std::size_t kZRows = 4;  // rows r - 1, r, r + 1 and one to spare
+  const core::HeightMap& map_;
+  const std::vector<core::ParticleState>& particles_;
+  SlopeAcceptance accepted_;
+  double na_;
+  int w_, h_;
+  double x0_, y0_, pitch_;
+  cv::Mat mf_;  // the map as floats (averaged down where finer than the grid)
+  std::vector<float> z_;
+  int z_held_[kZRows] = {-1, -1, -1, -1};
+
+  // The map's heights along fine row r (sample coordinates of pixel
+  // centres), bilinear, NaN outside the map; kept in a ring of four rows.
+  const float* z_row(int r) {
+    const std::size_t slot = std::size_t(r) % kZRows;
+    float* row = z_.data() + slot * std::size_t(w_);
+    if (z_held_[slot] == r) return row;
+    z_held_[slot] = r;
+    std::fill(row, row + w_, std::numeric_limits<float>::quiet_NaN());
+    if (mf_.empty()) return row;
+    const double sx = map_.xreal_m / mf_.cols, sy = map_.yreal_m / mf_.rows;
+    const double fy = (y0_ + (r + 0.5) * pitch_ - map_.yoff_m) / sy - 0.5;
+    if (fy < -0.5 || fy > mf_.rows - 0.5) return row;
+    const int r0 = std::clamp(int(std::floor(fy)), 0, mf_.rows - 1), r1 = std::min(r0 + 1, mf_.rows - 1);
+    const float ty = float(std::clamp(fy - r0, 0.0, 1.0));
+    for (int c = 0; c < w_; ++c) {
+      const double fx = (x0_ + (c + 0.5) * pitch_ - map_.xoff_m) / sx - 0.5;
+      if (fx < -0.5 || fx > mf_.cols - 0.5) continue;
+      const int c0 = std::clamp(int(std::floor(fx)), 0, mf_.cols - 1), c1 = std::min(c0 + 1, mf_.cols - 1);
+      const float tx = float(std::clamp(fx - c0, 0.0, 1.0));
+      const float top = mf_.at<float>(r0, c0) * (1 - tx) + mf_.at<float>(r0, c1) * tx;
+      const float bottom = mf_.at<float>(r1, c0) * (1 - tx) + mf_.at<float>(r1, c1) * tx;
+      row[c] = top * (1 - ty) + bottom * ty;
+    }
+    return row;
+  }
+};
+
+// The cantilever's out-of-focus silhouette on the camera's grid (w x h
+// pixels): the polygon's coverage blurred by a Gaussian of `blur_m`. Its
+// corners are given in fine pixels (`ss` to a camera pixel, pitch
+// `fine_pitch`, origin x0, y0), placed to 1/16 of a camera pixel. The blur
+// (1 µm, ~10 camera pixels) makes the mask smooth over many camera pixels,
+// so it is computed at the camera's pitch, not the fine one (1/ss² of
+// the cost; docs/visulator.md, snapshot).
+cv::Mat silhouette(const Eigen::Vector2d (&corners)[5], int w, int h, double x0, double y0, double fine_pitch,
+                   int ss, double blur_m) {
+  constexpr int kShift = 4;  // fractional bits of the vertices
+  std::vector<cv::Point> poly;
+  for (const auto& q : corners) {
+    // A fine pixel centre u (as the fine grid rounds it) is the camera (u + 0.5) / ss - 0.5.
+    const auto camera = [&](double u) { return int(std::lround(((u + 0.5) / ss - 0.5) * (1 << kShift))); };
+    poly.emplace_back(camera((q.x() - x0) / fine_pitch), camera((q.y() - y0) / fine_pitch));
+  }
+  cv::Mat mask(h, w, CV_32F, cv::Scalar(0));
+  cv::fillConvexPoly(mask, poly, cv::Scalar(1.0), cv::LINE_AA, kShift);
+  cv::GaussianBlur(mask, mask, cv::Size(0, 0), blur_m / (fine_pitch * ss));
+  return mask;
 }
 
 }  // namespace
@@ -79,37 +184,17 @@ core::Image synthesize_om_image(const core::HeightMap& map, const std::vector<co
       o.center_m.value_or(Eigen::Vector2d(map.xoff_m + 0.5 * map.xreal_m, map.yoff_m + 0.5 * map.yreal_m));
   const double x0 = center.x() - 0.5 * o.width * o.m_per_px, y0 = center.y() - 0.5 * o.height * o.m_per_px;
 
-  // Reflected light from the substrate: grey Si, dark where steep.
-  const cv::Mat z = heights_on_grid(map, w, h, x0, y0, pitch);
-  cv::Mat light(h, w, CV_32FC3, cv::Scalar(kSilicon[0], kSilicon[1], kSilicon[2]));
-  for (int r = 0; r < h; ++r)
-    for (int c = 0; c < w; ++c) {
-      const float zc = z.at<float>(r, c);
-      if (std::isnan(zc)) continue;
-      const auto at = [&](int rr, int cc) {
-        const float v = z.at<float>(std::clamp(rr, 0, h - 1), std::clamp(cc, 0, w - 1));
-        return std::isnan(v) ? zc : v;
-      };
-      const double gx = (at(r, c + 1) - at(r, c - 1)) / (2 * pitch), gy = (at(r + 1, c) - at(r - 1, c)) / (2 * pitch);
-      light.at<cv::Vec3f>(r, c) = kSilicon * acceptance(std::atan(std::hypot(gx, gy)), o.numerical_aperture);
-    }
-  // Gold-coated spheres: the slope of a sphere at distance d from its axis
-  // is asin(d/r), so a bright cap with a dark rim.
-  for (const auto& p : particles) {
-    const double cx = (p.center_m.x() - x0) / pitch, cy = (p.center_m.y() - y0) / pitch, rp = p.radius_m / pitch;
-    for (int r = std::max(0, int(cy - rp) - 1); r <= std::min(h - 1, int(cy + rp) + 1); ++r)
-      for (int c = std::max(0, int(cx - rp) - 1); c <= std::min(w - 1, int(cx + rp) + 1); ++c) {
-        const double d = std::hypot(c + 0.5 - cx, r + 0.5 - cy);
-        if (d >= rp) continue;
-        light.at<cv::Vec3f>(r, c) = kGold * acceptance(std::asin(d / rp), o.numerical_aperture);
-      }
-  }
-  // Diffraction-limited blur: Gaussian of the given FWHM.
+  // The reflected light on the fine grid, blurred by the diffraction-limited
+  // PSF (a Gaussian of the given FWHM) and averaged down to camera pixels,
+  // in one pass over rows made as the blur needs them (blur_bin.hpp).
+  LightRows light(map, particles, o, w, h, x0, y0, pitch);
   const double sigma_px = o.resolution_m / (2 * std::sqrt(2 * std::log(2.0))) / pitch;
-  cv::GaussianBlur(light, light, cv::Size(0, 0), sigma_px);
+  cv::Mat small =
+      blur_and_bin(w, h, [&](int r, float* scratch) { return light.row(r, scratch); }, sigma_px, ss);
 
   // The cantilever: a beam from the tip towards the image top (rotated by
-  // the angle), pointed at its free end, out of focus.
+  // the angle), pointed at its free end, out of focus. Laid over the camera
+  // pixels (the mask varies little across the ss x ss fine pixels of one).
   if (o.cantilever) {
     const Eigen::Vector2d tip = o.tip_m.value_or(Eigen::Vector2d(map.xoff_m + 0.5 * map.xreal_m, map.yoff_m));
     double a = 0;
@@ -125,21 +210,15 @@ core::Image synthesize_om_image(const core::HeightMap& map, const std::vector<co
     const double shoulder = half / std::tan(o.cantilever_point_deg * kPi / 180);
     const Eigen::Vector2d corners[5] = {point, point + along * shoulder + side * half, far + side * half,
                                         far - side * half, point + along * shoulder - side * half};
-    std::vector<cv::Point> poly;
-    for (const auto& q : corners) poly.emplace_back(int(std::lround((q.x() - x0) / pitch)), int(std::lround((q.y() - y0) / pitch)));
-    cv::Mat mask(h, w, CV_32F, cv::Scalar(0));
-    cv::fillConvexPoly(mask, poly, cv::Scalar(1.0), cv::LINE_AA);
-    cv::GaussianBlur(mask, mask, cv::Size(0, 0), 1.0e-6 / pitch);
-    for (int r = 0; r < h; ++r)
-      for (int c = 0; c < w; ++c) {
+    const cv::Mat mask = silhouette(corners, o.width, o.height, x0, y0, pitch, ss, kCantileverBlur_m);
+    for (int r = 0; r < o.height; ++r)
+      for (int c = 0; c < o.width; ++c) {
         const float m = mask.at<float>(r, c);
-        cv::Vec3f& v = light.at<cv::Vec3f>(r, c);
+        cv::Vec3f& v = small.at<cv::Vec3f>(r, c);
         v = v * (1 - m) + kCantilever * m;
       }
   }
-  // To camera pixels, with vignetting, noise and the sRGB-like gamma of a camera.
-  cv::Mat small;
-  cv::resize(light, small, cv::Size(o.width, o.height), 0, 0, cv::INTER_AREA);
+  // Vignetting, noise and the sRGB-like gamma of a camera.
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<float> noise(0.f, float(o.noise));
   core::Image out(o.width, o.height, 3);
